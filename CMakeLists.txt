@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.22)
+project(speech_to_trajectory VERSION 0.1.0 LANGUAGES CXX)
+
+# Speech-to-Trajectory: a language-conditioned motion prior (the DLM) inside a
+# real planner. Each top-level folder is one module with its own library target;
+# see ../shared/DESIGN.md for what each module may know.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(S2T_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(S2T_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(S2T_BUILD_EXAMPLES "Build the command-line programs" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(octomap REQUIRED)
+find_package(fcl REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# Every module's headers are included by module path ("maps/pose.h"), from the
+# source root while building and from include/s2t once installed.
+set(S2T_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/s2t)
+
+function(s2t_module name)
+  target_include_directories(s2t_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${S2T_INSTALL_INCLUDEDIR}>)
+  target_compile_options(s2t_${name} PRIVATE -Wall -Wextra -Wpedantic)
+  set_target_properties(s2t_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  add_library(s2t::${name} ALIAS s2t_${name})
+  install(TARGETS s2t_${name} EXPORT s2tTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  file(GLOB headers ${PROJECT_SOURCE_DIR}/${name}/*.h)
+  install(FILES ${headers} DESTINATION ${S2T_INSTALL_INCLUDEDIR}/${name})
+endfunction()
+
+add_subdirectory(maps)
+add_subdirectory(constraints)
+add_subdirectory(render)
+add_subdirectory(dlm)
+
+if(S2T_BUILD_EXAMPLES)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(examples)
+endif()
+if(S2T_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()
+if(S2T_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+install(EXPORT s2tTargets NAMESPACE s2t:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/s2t)
+configure_package_config_file(cmake/s2tConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/s2tConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/s2t)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/s2tConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/s2tConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/s2tConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/s2t)
+install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/s2t/scenarios)

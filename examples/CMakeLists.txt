@@ -1,0 +1,14 @@
+# The command-line programs. Each is a thin shell over the modules: argument
+# parsing (CLI11), clear errors, exit codes; no algorithm lives here.
+function(s2t_add_tool name file)
+  add_executable(${name} ${file})
+  target_link_libraries(${name} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ${ARGN})
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+s2t_add_tool(dlm-map dlm_map.cpp s2t::maps)
+s2t_add_tool(dlm-render dlm_render.cpp s2t::render s2t::maps)
+if(TARGET s2t_dlm)
+  # Tools of the dlm module are added below this line.
+endif()

@@ -1,0 +1,59 @@
+#pragma once
+// The 2-D occupancy slice of an OcTree: which floor cells are blocked anywhere
+// within a height band (the band the robot's body occupies). Cells are aligned
+// with the tree's voxels and have the tree's resolution.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <octomap/OcTree.h>
+
+#include "maps/scenario.h"
+
+namespace s2t::maps {
+
+/// What is known of one floor cell.
+enum class Cell : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+
+/// A row-major grid of cells; cell (ix, iy) covers
+/// [origin + (ix, iy) * resolution, origin + (ix + 1, iy + 1) * resolution).
+class OccupancyGrid {
+ public:
+  /// An all-unknown grid. Throws std::invalid_argument for non-positive sizes.
+  OccupancyGrid(const Eigen::Vector2d& origin, double resolution, int width, int height);
+
+  const Eigen::Vector2d& origin() const { return origin_; }  ///< min corner, m
+  double resolution() const { return resolution_; }          ///< cell edge, m
+  int width() const { return width_; }                       ///< cells along x
+  int height() const { return height_; }                     ///< cells along y
+  /// The floor rectangle the grid covers.
+  Area bounds() const;
+
+  Cell at(int ix, int iy) const { return cells_[index(ix, iy)]; }
+  void set(int ix, int iy, Cell c) { cells_[index(ix, iy)] = c; }
+  /// The cell containing the point, or nothing outside the grid.
+  std::optional<Eigen::Vector2i> cellOf(const Eigen::Vector2d& p) const;
+  /// Centre of a cell, m.
+  Eigen::Vector2d center(int ix, int iy) const;
+  /// Number of cells in the given state.
+  std::size_t count(Cell c) const;
+
+ private:
+  std::size_t index(int ix, int iy) const { return static_cast<std::size_t>(iy) * width_ + ix; }
+
+  Eigen::Vector2d origin_;
+  double resolution_;
+  int width_, height_;
+  std::vector<Cell> cells_;
+};
+
+/// The slice of `tree` over the height band [z_low, z_high] (m): a cell is
+/// occupied when any occupied voxel of the band lies over it, free when only
+/// free voxels do, unknown when none. `bounds` defaults to the tree's metric
+/// bounding box. Throws MapError ("<OcTree>") for an empty tree or an empty band.
+OccupancyGrid sliceOcTree(const octomap::OcTree& tree, double z_low, double z_high,
+                          const std::optional<Area>& bounds = std::nullopt);
+
+}  // namespace s2t::maps

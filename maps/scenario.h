@@ -1,0 +1,93 @@
+#pragma once
+// A scenario: the flat area the robot works in, its obstacles, the robot's
+// start and the targets a person may guide it to. Scenarios are JSON files
+// (format "s2t-scenario", version 1; see scenarios/README.md) and become an
+// octomap::OcTree with buildOcTree().
+//
+// Units: metres and radians. Obstacles stand on the floor (z = 0) and rise to
+// their height; the floor itself is not an obstacle.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <octomap/OcTree.h>
+
+#include "maps/footprint.h"
+#include "maps/pose.h"
+
+namespace s2t::maps {
+
+/// An axis-aligned rectangle of the floor, metres.
+struct Area {
+  Eigen::Vector2d min{0.0, 0.0};
+  Eigen::Vector2d max{8.0, 8.0};
+
+  bool contains(const Eigen::Vector2d& p) const {
+    return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
+  }
+  Eigen::Vector2d size() const { return max - min; }
+};
+
+/// A box or an upright cylinder standing on the floor.
+struct Obstacle {
+  enum class Shape { kBox, kCylinder };
+  Shape shape = Shape::kBox;
+  Pose2 pose;                        ///< centre on the floor and yaw (yaw unused by cylinders)
+  Eigen::Vector2d size{0.5, 0.5};    ///< box: extent along its own x and y, m
+  double radius = 0.25;              ///< cylinder radius, m
+  double height = 1.0;               ///< m above the floor
+
+  /// True when the floor point lies inside the obstacle's outline.
+  bool containsXY(const Eigen::Vector2d& p) const;
+  /// Signed distance (m) from the floor point to the outline: negative inside.
+  double signedDistanceXY(const Eigen::Vector2d& p) const;
+};
+
+/// What the paper's real-robot trial of this scenario is, for trial runners.
+enum class TrialKind {
+  kSingleTargetClear,
+  kTwoTargetsClear,
+  kSingleTargetOneObstacle,
+  kSingleTargetThreeObstacles,
+  kSingleTargetImplicit,
+  kFree,  ///< no trial attached
+};
+
+/// A parsed, validated scenario.
+struct Scenario {
+  std::string name;
+  std::string description;
+  TrialKind trial = TrialKind::kFree;
+  Area area;
+  double resolution = 0.05;  ///< OcTree voxel edge, m
+  Footprint robot;
+  Pose2 start;
+  std::vector<Eigen::Vector2d> targets;
+  std::vector<Obstacle> obstacles;
+};
+
+/// Parses scenario JSON text. `source` names the text in errors (a path).
+/// Throws MapError for malformed JSON, an unknown key, a missing or wrong-typed
+/// field, NaN or infinity, a non-positive size, a start or target outside the
+/// area, a wrong format or version.
+Scenario parseScenario(const std::string& json_text, const std::string& source = "<scenario JSON>");
+
+/// Reads and parses a scenario file. Throws MapError as parseScenario, and for
+/// a missing or unreadable file.
+Scenario loadScenario(const std::string& path);
+
+/// The scenario as JSON text that parseScenario reads back to an equal scenario.
+std::string toJson(const Scenario& scenario);
+
+/// Builds the OcTree: every voxel of the area from the floor to the robot's
+/// height is known, occupied where its centre lies inside an obstacle and free
+/// elsewhere; obstacles taller than the robot are occupied to their full
+/// height. Inner occupancy is updated and the tree pruned.
+std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& scenario);
+
+/// Human-readable name of a trial kind ("single_target_clear", ...).
+std::string toString(TrialKind kind);
+
+}  // namespace s2t::maps

@@ -1,0 +1,74 @@
+#include "maps/occupancy_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "maps/map_error.h"
+
+namespace s2t::maps {
+
+OccupancyGrid::OccupancyGrid(const Eigen::Vector2d& origin, double resolution, int width, int height)
+    : origin_(origin), resolution_(resolution), width_(width), height_(height) {
+  if (!(resolution > 0.0) || width <= 0 || height <= 0)
+    throw std::invalid_argument("occupancy grid: resolution and size must be positive");
+  cells_.assign(static_cast<std::size_t>(width) * height, Cell::kUnknown);
+}
+
+Area OccupancyGrid::bounds() const {
+  return {origin_, origin_ + Eigen::Vector2d(width_, height_) * resolution_};
+}
+
+std::optional<Eigen::Vector2i> OccupancyGrid::cellOf(const Eigen::Vector2d& p) const {
+  const Eigen::Vector2d u = (p - origin_) / resolution_;
+  if (!(u.x() >= 0.0 && u.y() >= 0.0 && u.x() < width_ && u.y() < height_)) return std::nullopt;
+  return Eigen::Vector2i(static_cast<int>(u.x()), static_cast<int>(u.y()));
+}
+
+Eigen::Vector2d OccupancyGrid::center(int ix, int iy) const {
+  return origin_ + (Eigen::Vector2d(ix, iy).array() + 0.5).matrix() * resolution_;
+}
+
+std::size_t OccupancyGrid::count(Cell c) const { return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), c)); }
+
+OccupancyGrid sliceOcTree(const octomap::OcTree& tree, double z_low, double z_high,
+                          const std::optional<Area>& bounds) {
+  if (tree.size() == 0) throw MapError("<OcTree>", "the map is empty (0 nodes)");
+  if (!(z_high > z_low)) throw MapError("<OcTree>", "the height band is empty (z_high <= z_low)");
+  const double res = tree.getResolution();
+  Area area;
+  if (bounds) {
+    area = *bounds;
+  } else {
+    double x0, y0, z0, x1, y1, z1;
+    tree.getMetricMin(x0, y0, z0);
+    tree.getMetricMax(x1, y1, z1);
+    area = {{x0, y0}, {x1, y1}};
+  }
+  // Snap the grid to the voxel lattice so every cell is exactly one voxel column.
+  const Eigen::Vector2d origin = (area.min / res).array().floor().matrix() * res;
+  const Eigen::Vector2i cells = ((area.max - origin) / res).array().ceil().cast<int>().max(1).matrix();
+  OccupancyGrid grid(origin, res, cells.x(), cells.y());
+
+  const double eps = res * 1e-3;
+  const octomap::point3d lo(origin.x() + eps, origin.y() + eps, z_low + eps);
+  const octomap::point3d hi(origin.x() + cells.x() * res - eps, origin.y() + cells.y() * res - eps, z_high - eps);
+  for (auto it = tree.begin_leafs_bbx(lo, hi), end = tree.end_leafs_bbx(); it != end; ++it) {
+    const bool occupied = tree.isNodeOccupied(*it);
+    const double half = it.getSize() / 2.0;
+    // A pruned leaf covers several cells: mark each of them.
+    const int x0 = std::max(0, static_cast<int>(std::floor((it.getX() - half - origin.x()) / res + 1e-6)));
+    const int y0 = std::max(0, static_cast<int>(std::floor((it.getY() - half - origin.y()) / res + 1e-6)));
+    const int x1 = std::min(cells.x(), static_cast<int>(std::ceil((it.getX() + half - origin.x()) / res - 1e-6)));
+    const int y1 = std::min(cells.y(), static_cast<int>(std::ceil((it.getY() + half - origin.y()) / res - 1e-6)));
+    for (int iy = y0; iy < y1; ++iy)
+      for (int ix = x0; ix < x1; ++ix)
+        if (occupied)
+          grid.set(ix, iy, Cell::kOccupied);
+        else if (grid.at(ix, iy) == Cell::kUnknown)
+          grid.set(ix, iy, Cell::kFree);
+  }
+  return grid;
+}
+
+}  // namespace s2t::maps

@@ -1,0 +1,25 @@
+include(GoogleTest)
+
+# One executable per test file; the file sits in the folder of the module it
+# tests. S2T_SOURCE_DIR lets tests find the bundled scenarios.
+function(s2t_add_test file)
+  get_filename_component(name ${file} NAME_WE)
+  add_executable(${name} ${file})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
+  target_compile_definitions(${name} PRIVATE S2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endfunction()
+
+foreach(module maps constraints render)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  foreach(t ${tests})
+    s2t_add_test(${t} s2t::${module} s2t::maps nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  endforeach()
+endforeach()
+
+if(TARGET s2t_dlm)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dlm/*_test.cpp)
+  foreach(t ${tests})
+    s2t_add_test(${t} s2t::dlm nlohmann_json::nlohmann_json)
+  endforeach()
+endif()
