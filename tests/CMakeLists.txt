@@ -23,3 +23,12 @@ if(TARGET s2t_dlm)
     s2t_add_test(${t} s2t::dlm nlohmann_json::nlohmann_json)
   endforeach()
 endif()
+
+# The exported CMake package: install to a scratch prefix, then build and run
+# a consumer project against it.
+add_test(NAME Package.FindPackageBuildsAConsumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
+set_tests_properties(Package.FindPackageBuildsAConsumer PROPERTIES TIMEOUT 300)

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Configures and builds the project in build/ (Release). Idempotent and
+# incremental: a second run rebuilds only what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+generator=()
+command -v ninja >/dev/null 2>&1 && generator=(-G Ninja)
+if [ ! -f build/CMakeCache.txt ]; then
+  cmake -S . -B build "${generator[@]}" -DCMAKE_BUILD_TYPE=Release
+fi
+cmake --build build -j "$(nproc)"
