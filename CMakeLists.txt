@@ -24,6 +24,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(octomap REQUIRED)
 find_package(fcl REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Torch REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 

@@ -4,8 +4,7 @@ file(GLOB S2T_DLM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cp
 if(S2T_DLM_SOURCES)
   add_library(s2t_dlm ${S2T_DLM_SOURCES})
   target_link_libraries(s2t_dlm
-    PUBLIC s2t::maps
-    PRIVATE nlohmann_json::nlohmann_json)
+    PUBLIC s2t::maps torch nlohmann_json::nlohmann_json)
   # Debian's wordnet-dev ships a static libwordnet.a and wn.h, no CMake package.
   find_library(WORDNET_LIBRARY NAMES wordnet)
   find_path(WORDNET_INCLUDE_DIR wn.h)

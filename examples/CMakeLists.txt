@@ -11,4 +11,7 @@ s2t_add_tool(dlm-map dlm_map.cpp s2t::maps)
 s2t_add_tool(dlm-render dlm_render.cpp s2t::render s2t::maps)
 if(TARGET s2t_dlm)
   # Tools of the dlm module are added below this line.
+  s2t_add_tool(dlm-dataset dlm_dataset.cpp s2t::dlm)
+  s2t_add_tool(dlm-train dlm_train.cpp s2t::dlm)
+  s2t_add_tool(dlm-eval dlm_eval.cpp s2t::dlm)
 endif()

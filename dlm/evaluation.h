@@ -1,0 +1,53 @@
+#pragma once
+// The paper's accuracy metrics for the DLM on a held-out test set, measured
+// against ../shared/COMMANDS.md and the test pair's demonstration:
+//   SR    success rate: the consensus trajectory's final position within
+//         `success_radius` (10 cm) of the COMMANDS.md final pose;
+//   RMSE  root mean squared position error (cm) of the consensus against the
+//         demonstration, pose by pose over the horizon (a trajectory cut by
+//         ATLD holds its final pose for the rest of the horizon);
+//   MAOE  mean absolute orientation error (deg), pose by pose, likewise;
+//   time  median wall time of one sample() call (ms), K samples.
+// A command the model refuses counts as a failure that never moved.
+// Pure reporting; the model is only read.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dlm/corruption.h"
+#include "dlm/dataset.h"
+#include "dlm/directive_model.h"
+
+namespace s2t::dlm {
+
+struct EvaluationOptions {
+  SampleOptions sampling;         ///< K, DDIM steps, eta, ATLD; the seed is per command
+  std::uint64_t seed = 1;         ///< command i samples with seed + i
+  std::size_t limit = 0;          ///< first N utterances (0: all)
+  std::size_t stride = 1;         ///< every n-th utterance, for spread-out slices
+  double success_radius = 0.10;   ///< m
+  std::optional<CorruptionKind> corruption;  ///< corrupt each command first (seeded by its index)
+};
+
+struct EvaluationResult {
+  std::size_t commands = 0;
+  std::size_t refused = 0;        ///< not a motion, or empty, by the model's standardization
+  double success_rate = 0;        ///< fraction in [0, 1]
+  double rmse_cm = 0;             ///< mean over commands of the per-trajectory RMSE
+  double maoe_deg = 0;            ///< mean over commands of the per-trajectory MAOE
+  double median_final_error_cm = 0;
+  double median_inference_ms = 0;
+  double p95_inference_ms = 0;
+};
+
+/// Evaluates the model on utterances of `test`. `progress` gets the fraction done.
+EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, const EvaluationOptions& options = {},
+                          const std::function<void(double)>& progress = {});
+
+/// The consensus trajectory padded (or cut) to `horizon` poses by holding its final pose.
+maps::Path2 holdToHorizon(const maps::Path2& trajectory, std::size_t horizon);
+
+}  // namespace s2t::dlm

@@ -1,0 +1,355 @@
+#include "dlm/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unordered_map>
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <nlohmann/json.hpp>
+
+#include "dlm/diffusion_schedule.h"
+#include "dlm/random.h"
+
+namespace s2t::dlm {
+
+using nlohmann::json;
+
+namespace {
+
+/// Standardizes every text once (many utterances repeat), on all cores.
+std::vector<StandardizedCommand> standardizeAll(const std::vector<std::string>& texts, bool standardize) {
+  std::vector<StandardizedCommand> out(texts.size());
+  const Standardizer standardizer;
+  const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < workers; ++w)
+    pool.emplace_back([&, w] {
+      for (std::size_t i = w; i < texts.size(); i += workers)
+        out[i] = standardize ? standardizer.standardize(texts[i]) : rawTokens(texts[i]);
+    });
+  for (auto& t : pool) t.join();
+  return out;
+}
+
+template <typename T>
+T take(const json& j, const std::string& key, T fallback, std::set<std::string>& seen) {
+  seen.insert(key);
+  return j.contains(key) ? j.at(key).get<T>() : fallback;
+}
+
+}  // namespace
+
+TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::string& source) {
+  TrainingConfig c;
+  try {
+    const json j = json::parse(text);
+    if (!j.is_object()) throw std::runtime_error("expected a JSON object");
+    std::set<std::string> seen;
+    c.seed = take(j, "seed", c.seed, seen);
+    c.dataset_seed = take(j, "dataset_seed", c.dataset_seed, seen);
+    c.steps = take(j, "steps", c.steps, seen);
+    c.batch = take(j, "batch", c.batch, seen);
+    c.learning_rate = take(j, "learning_rate", c.learning_rate, seen);
+    c.warmup = take(j, "warmup", c.warmup, seen);
+    c.weight_decay = take(j, "weight_decay", c.weight_decay, seen);
+    c.ema = take(j, "ema", c.ema, seen);
+    c.checkpoint_every = take(j, "checkpoint_every", c.checkpoint_every, seen);
+    c.max_minutes = take(j, "max_minutes", c.max_minutes, seen);
+    c.standardize = take(j, "standardize", c.standardize, seen);
+    c.augmentation = take(j, "augmentation", c.augmentation, seen);
+    c.max_tokens = take(j, "max_tokens", c.max_tokens, seen);
+    c.position_scale = take(j, "position_scale", c.position_scale, seen);
+    c.shape.width = take(j, "width", c.shape.width, seen);
+    c.shape.heads = take(j, "heads", c.shape.heads, seen);
+    c.shape.encoder_layers = take(j, "encoder_layers", c.shape.encoder_layers, seen);
+    c.shape.decoder_layers = take(j, "decoder_layers", c.shape.decoder_layers, seen);
+    c.shape.feedforward = take(j, "feedforward", c.shape.feedforward, seen);
+    c.shape.bag_of_words = take(j, "bag_of_words", c.shape.bag_of_words, seen);
+    c.shape.horizon = take(j, "horizon", c.shape.horizon, seen);
+    for (const auto& item : j.items())
+      if (!seen.count(item.key())) throw std::runtime_error("'" + item.key() + "' is not a known key");
+  } catch (const json::exception& e) {
+    throw std::runtime_error(source + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(source + ": " + e.what());
+  }
+  if (c.steps < 1 || c.batch < 1 || c.warmup < 0 || !(c.learning_rate > 0) || c.ema < 0 || c.ema >= 1 ||
+      c.checkpoint_every < 1 || !(c.position_scale > 0))
+    throw std::runtime_error(source + ": steps, batch, checkpoint_every must be >= 1, learning_rate and "
+                                      "position_scale positive, ema in [0, 1)");
+  return c;
+}
+
+TrainingConfig TrainingConfig::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the training config");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return fromJson(s.str(), path);
+}
+
+std::string TrainingConfig::toJson() const {
+  return json{{"seed", seed},
+              {"dataset_seed", dataset_seed},
+              {"steps", steps},
+              {"batch", batch},
+              {"learning_rate", learning_rate},
+              {"warmup", warmup},
+              {"weight_decay", weight_decay},
+              {"ema", ema},
+              {"checkpoint_every", checkpoint_every},
+              {"max_minutes", max_minutes},
+              {"standardize", standardize},
+              {"augmentation", augmentation},
+              {"max_tokens", max_tokens},
+              {"position_scale", position_scale},
+              {"width", shape.width},
+              {"heads", shape.heads},
+              {"encoder_layers", shape.encoder_layers},
+              {"decoder_layers", shape.decoder_layers},
+              {"feedforward", shape.feedforward},
+              {"bag_of_words", shape.bag_of_words},
+              {"horizon", shape.horizon}}
+      .dump(2);
+}
+
+struct Trainer::Impl {
+  TrainingConfig config;
+  std::shared_ptr<DirectiveModel> model;
+  DiffusionSchedule schedule{100};
+  torch::Tensor alpha_bar;                            // (T)
+  torch::Tensor ids, numeric, attention, trajectory;  // per utterance
+  torch::Tensor features;                             // (trajectories, H, 4)
+  std::vector<torch::Tensor> ema;
+  std::unique_ptr<torch::optim::AdamW> optimizer;
+  at::Generator generator;
+  SplitMix64 batch_rng{0};
+  int step = 0;
+  std::vector<float> losses;  // this run's
+
+  double learningRate(int s) const {
+    const double peak = config.learning_rate;
+    if (s < config.warmup) return peak * (s + 1) / config.warmup;
+    const double progress = double(s - config.warmup) / std::max(1, config.steps - config.warmup);
+    return peak * (0.05 + 0.95 * 0.5 * (1 + std::cos(M_PI * std::min(progress, 1.0))));
+  }
+
+  float trainStep() {
+    const std::int64_t B = config.batch, N = ids.size(0);
+    std::vector<std::int64_t> pick(B);
+    for (auto& p : pick) p = static_cast<std::int64_t>(batch_rng.below(static_cast<std::size_t>(N)));
+    const torch::Tensor index = torch::tensor(pick, torch::kLong);
+    const torch::Tensor x0 = features.index_select(0, trajectory.index_select(0, index));
+    const torch::Tensor t = torch::randint(0, schedule.steps(), {B}, generator, torch::kLong);
+    const torch::Tensor eps = torch::randn(x0.sizes(), generator);
+    const torch::Tensor ab = alpha_bar.index_select(0, t).view({B, 1, 1});
+    const torch::Tensor noisy = ab.sqrt() * x0 + (1 - ab).sqrt() * eps;
+
+    DlmNetwork net = model->network();
+    auto [memory, mask] = net->encode(ids.index_select(0, index), numeric.index_select(0, index),
+                                      attention.index_select(0, index));
+    const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
+    for (auto& group : optimizer->param_groups())
+      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate(step));
+    optimizer->zero_grad();
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
+    optimizer->step();
+    updateEma();
+    ++step;
+    return loss.item<float>();
+  }
+
+  void updateEma() {
+    torch::NoGradGuard no_grad;
+    // A short warm-up of the decay so early EMA weights are not the random init.
+    const double decay = std::min(config.ema, (1.0 + step) / (10.0 + step));
+    const auto params = model->network()->parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) ema[i].mul_(decay).add_(params[i].detach(), 1 - decay);
+  }
+
+  void save(const std::string& path) const {
+    torch::serialize::OutputArchive archive;
+    const std::string cfg = config.toJson();
+    archive.write("config", torch::tensor(std::vector<std::int64_t>(cfg.begin(), cfg.end())));
+    archive.write("step", torch::tensor(static_cast<std::int64_t>(step)));
+    archive.write("batch_state", torch::tensor(static_cast<std::int64_t>(batch_rng.state())));
+    archive.write("generator", generator.get_state());
+    const auto params = model->network()->parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      archive.write("param" + std::to_string(i), params[i].detach());
+      archive.write("ema" + std::to_string(i), ema[i]);
+    }
+    torch::serialize::OutputArchive optim;
+    optimizer->save(optim);
+    archive.write("optimizer", optim);
+    const std::string tmp = path + ".tmp";
+    archive.save_to(tmp);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": could not write checkpoint");
+  }
+
+  void restore(const std::string& path) {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    torch::Tensor cfg;
+    archive.read("config", cfg);
+    std::string text;
+    for (std::int64_t i = 0; i < cfg.numel(); ++i) text += static_cast<char>(cfg[i].item<std::int64_t>());
+    if (text != config.toJson())
+      throw std::runtime_error(path + ": the checkpoint was made with another training config; remove it or use that config");
+    torch::Tensor s, b, g;
+    archive.read("step", s);
+    archive.read("batch_state", b);
+    archive.read("generator", g);
+    step = static_cast<int>(s.item<std::int64_t>());
+    batch_rng = SplitMix64(static_cast<std::uint64_t>(b.item<std::int64_t>()));
+    generator.set_state(g);
+    torch::NoGradGuard no_grad;
+    auto params = model->network()->parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      torch::Tensor p, e;
+      archive.read("param" + std::to_string(i), p);
+      archive.read("ema" + std::to_string(i), e);
+      params[i].copy_(p);
+      ema[i].copy_(e);
+    }
+    torch::serialize::InputArchive optim;
+    archive.read("optimizer", optim);
+    optimizer->load(optim);
+  }
+};
+
+Trainer::Trainer(TrainingConfig config, const Dataset& train, const std::function<void(const std::string&)>& log)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.config = std::move(config);
+  auto say = [&](const std::string& s) {
+    if (log) log(s);
+  };
+  if (train.horizon != m.config.shape.horizon)
+    throw std::invalid_argument("trainer: the dataset's horizon differs from the config's");
+
+  std::vector<std::string> texts;
+  std::vector<std::int64_t> trajectory_of;
+  for (const Utterance& u : train.utterances) {
+    if (u.paraphrase && !m.config.augmentation) continue;
+    texts.push_back(u.text);
+    trajectory_of.push_back(u.trajectory);
+  }
+  say("standardizing " + std::to_string(texts.size()) + " utterances");
+  std::vector<StandardizedCommand> standardized = standardizeAll(texts, m.config.standardize);
+  std::vector<StandardizedCommand> kept;
+  std::vector<std::int64_t> kept_trajectory;
+  for (std::size_t i = 0; i < standardized.size(); ++i)
+    if (standardized[i].ok()) {
+      kept.push_back(std::move(standardized[i]));
+      kept_trajectory.push_back(trajectory_of[i]);
+    }
+  say("kept " + std::to_string(kept.size()) + " with a motion meaning");
+  if (kept.empty()) throw std::invalid_argument("trainer: no utterance with a motion meaning");
+
+  TokenizerOptions token_options;
+  token_options.max_length = m.config.max_tokens;
+  Tokenizer tokenizer = Tokenizer::build(kept, token_options);
+  say("vocabulary of " + std::to_string(tokenizer.size()) + " tokens");
+
+  ModelConfig model_config;
+  model_config.shape = m.config.shape;
+  model_config.position_scale = m.config.position_scale;
+  model_config.time_step = train.time_step;
+  model_config.standardize = m.config.standardize;
+  model_config.provenance = "trained by dlm-train on DatasetConfig::training(" +
+                            std::to_string(m.config.dataset_seed) + "); config " + json::parse(m.config.toJson()).dump();
+  m.model = std::make_shared<DirectiveModel>(model_config, std::move(tokenizer), m.config.seed);
+  m.model->network()->train();
+
+  const std::int64_t N = static_cast<std::int64_t>(kept.size()), L = static_cast<std::int64_t>(m.config.max_tokens);
+  m.ids = torch::empty({N, L}, torch::kLong);
+  m.numeric = torch::empty({N, L}, torch::kFloat);
+  m.attention = torch::empty({N, L}, torch::kLong);
+  auto ids = m.ids.accessor<std::int64_t, 2>();
+  auto numeric = m.numeric.accessor<float, 2>();
+  auto attention = m.attention.accessor<std::int64_t, 2>();
+  for (std::int64_t i = 0; i < N; ++i) {
+    const Encoding e = m.model->tokenizer().encode(kept[i]);
+    for (std::int64_t j = 0; j < L; ++j) {
+      ids[i][j] = e.ids[j];
+      numeric[i][j] = e.numeric[j];
+      attention[i][j] = e.attention[j];
+    }
+  }
+  m.trajectory = torch::tensor(kept_trajectory, torch::kLong);
+  std::vector<maps::Path2> poses;
+  for (const Trajectory& t : train.trajectories) poses.push_back(t.poses);
+  m.features = m.model->toFeatures(poses);
+
+  std::vector<double> ab;
+  for (int t = 0; t < m.schedule.steps(); ++t) ab.push_back(m.schedule.alphaBar(t));
+  m.alpha_bar = torch::tensor(ab, torch::kFloat);
+  for (const auto& p : m.model->network()->parameters()) m.ema.push_back(p.detach().clone());
+  m.optimizer = std::make_unique<torch::optim::AdamW>(
+      m.model->network()->parameters(),
+      torch::optim::AdamWOptions(m.config.learning_rate).weight_decay(m.config.weight_decay));
+  m.generator = at::detail::createCPUGenerator(m.config.seed ^ 0x5eed);
+  m.batch_rng = SplitMix64(m.config.seed * 0x9e3779b97f4a7c15ull + 1);
+  say("network of " + std::to_string(m.model->parameterCount()) + " parameters");
+}
+
+Trainer::~Trainer() = default;
+
+int Trainer::run(const std::string& checkpoint, const std::function<void(const TrainingProgress&)>& progress) {
+  Impl& m = *impl_;
+  if (!checkpoint.empty() && std::ifstream(checkpoint).good()) m.restore(checkpoint);
+  const auto start = std::chrono::steady_clock::now();
+  const int first = m.step;
+  std::deque<float> recent;
+  double recent_sum = 0;
+  while (m.step < m.config.steps) {
+    const float loss = m.trainStep();
+    m.losses.push_back(loss);
+    recent.push_back(loss);
+    recent_sum += loss;
+    if (recent.size() > 200) recent_sum -= recent.front(), recent.pop_front();
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const bool out_of_time = m.config.max_minutes > 0 && elapsed > m.config.max_minutes * 60;
+    if (!checkpoint.empty() && (m.step % m.config.checkpoint_every == 0 || m.step == m.config.steps || out_of_time))
+      m.save(checkpoint);
+    if (progress)
+      progress({m.step, m.config.steps, recent_sum / recent.size(), m.learningRate(m.step),
+                (m.step - first) / std::max(elapsed, 1e-9), elapsed});
+    if (out_of_time) break;
+  }
+  return m.step;
+}
+
+std::shared_ptr<DirectiveModel> Trainer::emaModel() const {
+  const Impl& m = *impl_;
+  torch::NoGradGuard no_grad;
+  auto copy = std::make_shared<DirectiveModel>(m.model->config(), m.model->tokenizer());
+  const auto params = copy->network()->parameters();
+  for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(m.ema[i]);
+  copy->network()->eval();
+  return copy;
+}
+
+double Trainer::meanLossOfFirst(int n) const {
+  const auto& l = impl_->losses;
+  const int k = std::min<int>(n, l.size());
+  return k ? std::accumulate(l.begin(), l.begin() + k, 0.0) / k : 0.0;
+}
+
+double Trainer::meanLossOfLast(int n) const {
+  const auto& l = impl_->losses;
+  const int k = std::min<int>(n, l.size());
+  return k ? std::accumulate(l.end() - k, l.end(), 0.0) / k : 0.0;
+}
+
+}  // namespace s2t::dlm

@@ -1,0 +1,78 @@
+// dlm-eval: the paper's metrics for a trained model on the held-out test set.
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "dlm/evaluation.h"
+#include "dlm/threads.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Evaluate a DLM model on the held-out test set: success rate (final position of the consensus\n"
+      "within 10 cm of the COMMANDS.md pose), RMSE (cm) and MAOE (deg) against the demonstration,\n"
+      "and the median inference time of one command (K samples).\n\n"
+      "Exit codes: 0 done, 1 bad model or dataset, 2 usage."};
+  std::string model_path = "models/dlm.model", test_path, corruption, json_out;
+  s2t::dlm::EvaluationOptions o;
+  int threads = 0;
+  std::uint64_t dataset_seed = 1;
+  app.add_option("--model", model_path, "model file")->capture_default_str();
+  app.add_option("--test", test_path, "test set (.s2td); default: generate it from --dataset-seed");
+  app.add_option("--dataset-seed", dataset_seed, "seed of the generated test set")->capture_default_str();
+  app.add_option("--limit", o.limit, "evaluate only this many commands (0: all)")->capture_default_str();
+  app.add_option("--stride", o.stride, "take every n-th command")->capture_default_str();
+  app.add_option("--samples", o.sampling.samples, "K samples per command")->capture_default_str();
+  app.add_option("--ddim-steps", o.sampling.ddim_steps, "denoising iterations")->capture_default_str();
+  app.add_option("--eta", o.sampling.eta, "DDIM stochasticity")->capture_default_str();
+  app.add_flag("!--no-atld", o.sampling.atld, "do not cut the samples with ATLD (ablation)");
+  app.add_option("--corrupt", corruption, "corrupt each command: dropout, truncation or mixed")
+      ->check(CLI::IsMember({"dropout", "truncation", "mixed"}));
+  app.add_option("--threads", threads, "LibTorch threads (default: all cores)");
+  app.add_option("--json", json_out, "write the result as JSON to this file ('-' for standard output)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (corruption == "dropout") o.corruption = s2t::dlm::CorruptionKind::kWordDropout;
+  if (corruption == "truncation") o.corruption = s2t::dlm::CorruptionKind::kTruncation;
+  if (corruption == "mixed") o.corruption = s2t::dlm::CorruptionKind::kMixedSpeaker;
+  s2t::dlm::configureThreads(threads);
+  try {
+    const auto model = s2t::dlm::DirectiveModel::load(model_path);
+    const s2t::dlm::Dataset test = test_path.empty()
+                                       ? s2t::dlm::generate(s2t::dlm::DatasetConfig::testSet(dataset_seed))
+                                       : s2t::dlm::readDataset(test_path);
+    const auto r = s2t::dlm::evaluate(*model, test, o, [](double f) {
+      std::fprintf(stderr, "\revaluating %5.1f %%", 100 * f);
+    });
+    std::cerr << "\n";
+    const nlohmann::json j = {{"model", model_path},
+                              {"commands", r.commands},
+                              {"refused", r.refused},
+                              {"corruption", corruption.empty() ? "none" : corruption},
+                              {"samples", o.sampling.samples},
+                              {"ddim_steps", o.sampling.ddim_steps},
+                              {"atld", o.sampling.atld},
+                              {"success_rate", r.success_rate},
+                              {"rmse_cm", r.rmse_cm},
+                              {"maoe_deg", r.maoe_deg},
+                              {"median_final_error_cm", r.median_final_error_cm},
+                              {"median_inference_ms", r.median_inference_ms},
+                              {"p95_inference_ms", r.p95_inference_ms}};
+    std::printf("commands %zu (refused %zu)  SR %.1f %%  RMSE %.1f cm  MAOE %.2f deg  median final error %.1f cm  "
+                "inference median %.1f ms (p95 %.1f)\n",
+                r.commands, r.refused, 100 * r.success_rate, r.rmse_cm, r.maoe_deg, r.median_final_error_cm,
+                r.median_inference_ms, r.p95_inference_ms);
+    if (json_out == "-") std::cout << j.dump(2) << "\n";
+    else if (!json_out.empty()) std::ofstream(json_out) << j.dump(2) << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "dlm-eval: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,178 @@
+#include "dlm/directive_model.h"
+
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "dlm/dataset.h"
+#include "dlm/trainer.h"
+
+namespace s2t::dlm {
+namespace {
+
+/// A small training set: a few sessions with two paraphrases each.
+const Dataset& smallDataset() {
+  static const Dataset d = [] {
+    DatasetConfig c = DatasetConfig::training(3);
+    c.sessions = 12;
+    c.paraphrases = 2;
+    return generate(c);
+  }();
+  return d;
+}
+
+TrainingConfig tinyConfig(int steps) {
+  TrainingConfig c;
+  c.steps = steps;
+  c.batch = 32;
+  c.warmup = 10;
+  c.learning_rate = 2e-3;
+  c.checkpoint_every = 10;
+  c.shape.width = 32;
+  c.shape.heads = 2;
+  c.shape.encoder_layers = 1;
+  c.shape.decoder_layers = 1;
+  c.shape.feedforward = 64;
+  return c;
+}
+
+std::shared_ptr<DirectiveModel> untrainedModel() {
+  static Trainer trainer(tinyConfig(1), smallDataset());
+  return trainer.emaModel();
+}
+
+TEST(DirectiveModel, SamplesHaveTheRightShapeAndFiniteValues) {
+  const auto model = untrainedModel();
+  SampleOptions o;
+  o.samples = 5;
+  o.atld = false;
+  const MotionSamples m = model->sample("move forward five meters", o);
+  ASSERT_TRUE(m.ok()) << m.message;
+  ASSERT_EQ(m.samples.size(), 5u);
+  for (const auto& s : m.samples) {
+    ASSERT_EQ(s.size(), 22u);
+    for (const auto& p : s) ASSERT_TRUE(maps::isFinite(p));
+  }
+  EXPECT_EQ(m.consensus.size(), 22u);
+  EXPECT_EQ(m.spread.size(), 22u);
+  EXPECT_NE(m.standardized.find("forward"), std::string::npos);
+}
+
+TEST(DirectiveModel, SameSeedSameSamplesDifferentSeedDifferentSamples) {
+  const auto model = untrainedModel();
+  SampleOptions o;
+  o.samples = 4;
+  o.seed = 42;
+  const MotionSamples a = model->sample("turn left", o), b = model->sample("turn left", o);
+  o.seed = 43;
+  const MotionSamples c = model->sample("turn left", o);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t k = 0; k < a.samples.size(); ++k) EXPECT_EQ(a.samples[k], b.samples[k]);
+  EXPECT_NE(a.samples[0], c.samples[0]);
+}
+
+TEST(DirectiveModel, NonsenseAndEmptyTextAreNotMotions) {
+  const auto model = untrainedModel();
+  const MotionSamples nonsense = model->sample("banana purple");
+  EXPECT_EQ(nonsense.status, MotionSamples::Status::kNotAMotion);
+  EXPECT_TRUE(nonsense.samples.empty());
+  EXPECT_FALSE(nonsense.message.empty());
+  EXPECT_EQ(model->sample("   ").status, MotionSamples::Status::kEmpty);
+  EXPECT_TRUE(model->sample(std::string(10000, 'x')).samples.empty());
+}
+
+TEST(DirectiveModel, TwoThreadsSampleAtOnceAndAgreeWithOne) {
+  const auto model = untrainedModel();
+  SampleOptions o;
+  o.samples = 3;
+  o.seed = 7;
+  const MotionSamples alone = model->sample("go back two meters", o);
+  MotionSamples in_thread[2];
+  std::thread t0([&] { in_thread[0] = model->sample("go back two meters", o); });
+  std::thread t1([&] { in_thread[1] = model->sample("go back two meters", o); });
+  t0.join();
+  t1.join();
+  EXPECT_EQ(in_thread[0].samples, alone.samples);
+  EXPECT_EQ(in_thread[1].samples, alone.samples);
+}
+
+TEST(DirectiveModel, FileRoundTripsAndBadFilesAreRefused) {
+  const auto model = untrainedModel();
+  const std::string path = testing::TempDir() + "tiny.dlm";
+  model->save(path);
+  const auto loaded = DirectiveModel::load(path);
+  SampleOptions o;
+  o.samples = 2;
+  EXPECT_EQ(loaded->sample("turn right", o).samples, model->sample("turn right", o).samples);
+
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto refused = [&](const std::string& content, const std::string& why) {
+    const std::string bad = testing::TempDir() + "bad.dlm";
+    std::ofstream(bad, std::ios::binary) << content;
+    try {
+      DirectiveModel::load(bad);
+      ADD_FAILURE() << "accepted a model file that is " << why;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  };
+  refused(bytes.substr(0, bytes.size() / 2), "truncated");
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x40;
+  refused(flipped, "corrupt");
+  std::string version = bytes;
+  version[8] = 9;
+  refused(version, "of another version");
+  refused("not a model at all", "not a model");
+  EXPECT_THROW(DirectiveModel::load("/nonexistent/model.dlm"), ModelError);
+}
+
+TEST(DirectiveModel, ConsensusIsTheMedianAndTheCircularMean) {
+  const std::vector<maps::Path2> t = {{{0, 0, 3.0}}, {{1, 0, -3.0}}, {{5, 0, 3.1}}};
+  std::vector<double> spread;
+  const maps::Path2 c = consensusOf(t, &spread);
+  EXPECT_DOUBLE_EQ(c[0].x, 1.0);
+  EXPECT_GT(std::abs(c[0].theta), 3.0);  // near pi, not the arithmetic mean near 1
+  EXPECT_GT(spread[0], 1.0);
+}
+
+TEST(Trainer, ATinyRunLowersTheLoss) {
+  Trainer trainer(tinyConfig(80), smallDataset());
+  EXPECT_EQ(trainer.run(""), 80);
+  EXPECT_LT(trainer.meanLossOfLast(10), 0.7 * trainer.meanLossOfFirst(10));
+}
+
+TEST(Trainer, AnInterruptedRunResumesToTheSameWeights) {
+  const TrainingConfig config = tinyConfig(40);
+  Trainer straight(config, smallDataset());
+  straight.run("");
+
+  const std::string checkpoint = testing::TempDir() + "tiny_checkpoint.pt";
+  std::remove(checkpoint.c_str());
+  {
+    Trainer interrupted(config, smallDataset());
+    EXPECT_THROW(interrupted.run(checkpoint,
+                                 [](const TrainingProgress& p) {
+                                   if (p.step == 20) throw std::runtime_error("interrupted");
+                                 }),
+                 std::runtime_error);
+  }
+  Trainer resumed(config, smallDataset());
+  int first_step = -1;
+  EXPECT_EQ(resumed.run(checkpoint, [&](const TrainingProgress& p) { if (first_step < 0) first_step = p.step; }), 40);
+  EXPECT_EQ(first_step, 21);
+  const auto a = straight.emaModel()->network()->parameters(), b = resumed.emaModel()->network()->parameters();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(torch::equal(a[i], b[i])) << "parameter " << i;
+
+  TrainingConfig other = config;
+  other.learning_rate *= 2;
+  Trainer mismatched(other, smallDataset());
+  EXPECT_THROW(mismatched.run(checkpoint), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace s2t::dlm
