@@ -87,6 +87,11 @@ double defaultTurnAngle();
 /// True for the actions that translate (Forward, Backward, Left, Right, Diagonal, Goal).
 bool isTranslation(Action a);
 
+/// The bearing (rad, + left) a step travels along, relative to its start
+/// heading: 0 forward, +-pi/2 left/right, the step's angle for diagonals and
+/// goals. Backward reverses along 0 and is not a bearing of travel.
+double travelBearing(const Step& step);
+
 /// The final pose of one step in the frame of its start (COMMANDS.md table).
 maps::Pose2 finalPose(const Step& step);
 

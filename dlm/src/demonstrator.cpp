@@ -127,19 +127,6 @@ double bearingNear(double px, double py, double nominal) {
   return nominal + maps::wrapAngle(std::atan2(py, px) - nominal);
 }
 
-double travelBearing(const Step& s) {
-  switch (s.action) {
-    case Action::Forward:
-      return 0.0;
-    case Action::Left:
-      return kPi / 2;
-    case Action::Right:
-      return -kPi / 2;
-    default:
-      return s.angle;
-  }
-}
-
 // One step of the directive, from the timeline's current pose.
 void execute(Timeline& tl, const Step& s, const DriverStyle& d, const StepNoise& e) {
   const Pose2 start = tl.end();

@@ -23,7 +23,9 @@ Step translation(Action a, double d, Magnitude m) {
   return s;
 }
 
-// Where the step travels, relative to its start heading; Backward is handled apart.
+
+}  // namespace
+
 double travelBearing(const Step& s) {
   switch (s.action) {
     case Action::Forward:
@@ -36,8 +38,6 @@ double travelBearing(const Step& s) {
       return s.angle;  // Diagonal, Goal
   }
 }
-
-}  // namespace
 
 double vagueDistance(Magnitude m) {
   switch (m) {

@@ -355,7 +355,7 @@ std::shared_ptr<DirectiveModel> DirectiveModel::load(const std::string& path) {
       throw ModelError(path + ": the vocabulary does not match the network shape");
     model = std::make_shared<DirectiveModel>(config, std::move(tokenizer));
   } catch (const json::exception& e) {
-    throw ModelError(path + ": bad model header: " + e.what());
+    throw ModelError(path + ": bad model header: " + std::string(e.what()).substr(0, 160));
   } catch (const ModelError&) {
     throw;
   } catch (const std::exception& e) {

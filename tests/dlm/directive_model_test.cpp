@@ -1,6 +1,7 @@
 #include "dlm/directive_model.h"
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <thread>
 
@@ -109,7 +110,7 @@ TEST(DirectiveModel, FileRoundTripsAndBadFilesAreRefused) {
 
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto refused = [&](const std::string& content, const std::string& why) {
+  auto refused = [&](const std::string& content, const std::string& why, const std::string& says = "") {
     const std::string bad = testing::TempDir() + "bad.dlm";
     std::ofstream(bad, std::ios::binary) << content;
     try {
@@ -117,16 +118,26 @@ TEST(DirectiveModel, FileRoundTripsAndBadFilesAreRefused) {
       ADD_FAILURE() << "accepted a model file that is " << why;
     } catch (const ModelError& e) {
       EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
     }
   };
-  refused(bytes.substr(0, bytes.size() / 2), "truncated");
+  refused(bytes.substr(0, bytes.size() / 2), "truncated", "checksum");
   std::string flipped = bytes;
   flipped[bytes.size() / 2] ^= 0x40;
   refused(flipped, "corrupt");
   std::string version = bytes;
   version[8] = 9;
-  refused(version, "of another version");
-  refused("not a model at all", "not a model");
+  refused(version, "of another version", "version 9");
+  refused("not a model at all", "not a model", "wrong magic");
+  // A header that promises another shape, with a valid checksum: the tensors do not fit.
+  std::string reshaped = bytes;
+  const std::size_t at = reshaped.find("\"width\":32");
+  ASSERT_NE(at, std::string::npos);
+  reshaped.replace(at, 10, "\"width\":48");
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t i = 0; i + 8 < reshaped.size(); ++i) h = (h ^ static_cast<unsigned char>(reshaped[i])) * 1099511628211ull;
+  std::memcpy(&reshaped[reshaped.size() - 8], &h, 8);
+  refused(reshaped, "of the wrong shape", "wrong shape");
   EXPECT_THROW(DirectiveModel::load("/nonexistent/model.dlm"), ModelError);
 }
 
