@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Measures every table of docs/RESULTS.md for the DLM (issue: the Directive
+# Language Model): held-out test metrics, the ATLD ablation, the robustness
+# table, the trained ablations (short budget), the consistency figure and the
+# inference benchmark. Writes JSON and text under out/results/. Long: about an
+# hour on a 2-core CPU, most of it training the four ablation variants.
+#   bash scripts/dlm_results.sh [--skip-ablations]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export OPENBLAS_NUM_THREADS=1
+bash scripts/build.sh
+bin=build/examples
+out=out/results
+mkdir -p "$out" data
+[ -f data/test.s2td ] && [ -f data/train.s2td ] || "$bin/dlm-dataset" generate --seed 1 --out data
+
+echo "== held-out test set, shipped model"
+"$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --json "$out/test.json"
+echo "== without ATLD (the same model, samples not cut)"
+"$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --no-atld --json "$out/test_no_atld.json"
+for c in dropout truncation mixed; do
+  echo "== robustness: $c, 925 commands"
+  "$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --corrupt "$c" --limit 925 --stride 7 \
+    --json "$out/corrupt_$c.json"
+done
+echo "== consistency figure"
+"$bin/dlm-consistency" --model models/dlm.model --out docs | tee "$out/consistency.md"
+echo "== inference latency"
+build/benchmarks/bench_dlm --benchmark_repetitions=3 --benchmark_report_aggregates_only=true | tee "$out/bench_dlm.txt"
+
+if [ "${1:-}" != "--skip-ablations" ]; then
+  for v in full no_standardization no_augmentation bag_of_words; do
+    echo "== ablation $v (1,500 steps)"
+    "$bin/dlm-train" --config "models/ablations/$v.json" --out "models/ablations/$v.model" --dataset data/train.s2td
+    "$bin/dlm-eval" --model "models/ablations/$v.model" --test data/test.s2td --limit 500 --stride 13 \
+      --json "$out/ablation_$v.json"
+    "$bin/dlm-eval" --model "models/ablations/$v.model" --test data/test.s2td --limit 500 --stride 13 --no-atld \
+      --json "$out/ablation_${v}_no_atld.json"
+  done
+fi
+echo "results in $out"
