@@ -50,6 +50,7 @@ add_subdirectory(maps)
 add_subdirectory(constraints)
 add_subdirectory(render)
 add_subdirectory(dlm)
+add_subdirectory(planning)
 
 if(S2T_BUILD_EXAMPLES)
   find_package(CLI11 REQUIRED)

@@ -24,6 +24,13 @@ if(TARGET s2t_dlm)
   endforeach()
 endif()
 
+if(TARGET s2t_planning)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planning/*_test.cpp)
+  foreach(t ${tests})
+    s2t_add_test(${t} s2t::planning nlohmann_json::nlohmann_json)
+  endforeach()
+endif()
+
 # The exported CMake package: install to a scratch prefix, then build and run
 # a consumer project against it.
 add_test(NAME Package.FindPackageBuildsAConsumer

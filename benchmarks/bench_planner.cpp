@@ -1,0 +1,354 @@
+// The DLM planner against OMPL's RRTConnect, RRT* and PRM* with uniform
+// sampling, side by side in one run on the five bundled scenarios.
+//
+// Each scenario gets one command per target, from the start to the target
+// ("move forward 5 meters", "turn left 37 degrees then move forward 3.6
+// meters", or the implicit "I am on your left, 3 meters away"), and "move
+// forward 4 meters"; each command's reference
+// human demonstration is a test driver's demonstration of that directive.
+// The DLM planner plans the command end to end (plan()). The baselines plan to
+// the same goal (the DLM planner's, adjusted or not) with uniform sampling,
+// stop at their first solution, and get the same Ipopt smoothing (the
+// projection with their own path as the reference) and the same FCL check.
+// Reported per scenario and planner: success, time to a valid path (median,
+// p95; the DLM's includes sampling the model), stray of the final path from
+// the DLM prior and from the human demonstration (RMSE of positions at equal
+// arc-length fractions, m), and the latency breakdown (medians).
+//
+// Run: build/benchmarks/bench_planner [--model models/dlm.model] [--runs 10] [--png-dir DIR]
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "constraints/trajectory_projection.h"
+#include "dlm/demonstrator.h"
+#include "dlm/directive.h"
+#include "dlm/directive_model.h"
+#include "dlm/driver.h"
+#include "maps/scenario.h"
+#include "planning/dlm_planner.h"
+#include "planning/planner_plugin.h"
+#include "render/map_picture.h"
+
+namespace {
+
+using namespace s2t;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Case {
+  std::string scenario;
+  std::string command;
+  dlm::Directive directive;
+};
+
+std::string number(double v, int decimals) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  std::string s = b;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return s;
+}
+
+// A command from the start to a target, and the directive it means.
+Case caseFor(const maps::Scenario& s, const Eigen::Vector2d& target) {
+  const maps::Pose2 local = maps::relative(s.start, {target.x(), target.y(), 0.0});
+  const double d = std::round(std::hypot(local.x, local.y) * 10) / 10;
+  const double deg = std::round(std::atan2(local.y, local.x) * 180 / M_PI);
+  Case c{s.name, "", {}};
+  if (s.trial == maps::TrialKind::kSingleTargetImplicit && std::abs(std::abs(deg) - 90) < 1) {
+    c.command = std::string("I am on your ") + (deg > 0 ? "left" : "right") + ", " + number(d, 1) + " meters away";
+    c.directive = dlm::Directive(dlm::Step::goal(d, deg * M_PI / 180));
+  } else if (std::abs(deg) < 2) {
+    c.command = "move forward " + number(d, 1) + " meters";
+    c.directive = dlm::Directive(dlm::Step::forward(d));
+  } else {
+    c.command = std::string("turn ") + (deg > 0 ? "left " : "right ") + number(std::abs(deg), 0) +
+                " degrees then move forward " + number(d, 1) + " meters";
+    c.directive = dlm::Directive(std::vector<dlm::Step>{dlm::Step::turn(deg * M_PI / 180), dlm::Step::forward(d)});
+  }
+  return c;
+}
+
+// Positions at m equal arc-length fractions.
+std::vector<Eigen::Vector2d> resample(const maps::Path2& path, int m) {
+  std::vector<double> s(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + maps::distance(path[i - 1], path[i]);
+  std::vector<Eigen::Vector2d> out;
+  std::size_t j = 0;
+  for (int k = 0; k < m; ++k) {
+    const double at = s.back() * k / (m - 1);
+    while (j + 2 < path.size() && s[j + 1] < at) ++j;
+    const double span = j + 1 < path.size() ? s[j + 1] - s[j] : 0.0;
+    const double t = span > 0 ? std::clamp((at - s[j]) / span, 0.0, 1.0) : 0.0;
+    const maps::Pose2 p = j + 1 < path.size() ? maps::interpolate(path[j], path[j + 1], t) : path[j];
+    out.emplace_back(p.x, p.y);
+  }
+  return out;
+}
+
+double rmse(const maps::Path2& a, const maps::Path2& b) {
+  if (a.empty() || b.empty()) return NAN;
+  const auto pa = resample(a, 200), pb = resample(b, 200);
+  double sum = 0;
+  for (int k = 0; k < 200; ++k) sum += (pa[k] - pb[k]).squaredNorm();
+  return std::sqrt(sum / 200);
+}
+
+struct Run {
+  bool success = false;
+  double time_ms = 0, dlm_ms = 0, ompl_ms = 0, ipopt_ms = 0, verify_ms = 0;
+  double stray_prior = NAN, stray_demo = NAN;
+  maps::Path2 path;  // the verified final path, empty on failure
+};
+
+// A uniform-sampling baseline to `goal`, first solution, then the same Ipopt
+// smoothing and FCL verification.
+Run baseline(const std::string& name, const std::shared_ptr<const planning::World>& world, const maps::Pose2& start,
+             const maps::Pose2& goal, double timeout) {
+  Run run;
+  const ob::SpaceInformationPtr si = planning::makeSpaceInformation(world);
+  og::SimpleSetup ss(si);
+  ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace()), g(si->getStateSpace());
+  s->setXY(start.x, start.y);
+  s->setYaw(maps::wrapAngle(start.theta));
+  g->setXY(goal.x, goal.y);
+  g->setYaw(maps::wrapAngle(goal.theta));
+  ss.setStartAndGoalStates(s, g, 1e-6);
+  ob::PlannerPtr planner;
+  if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
+  if (name == "RRT*") planner = std::make_shared<og::RRTstar>(si);
+  if (name == "PRM*") planner = std::make_shared<og::PRMstar>(si);
+  ss.setPlanner(planner);
+  // Any path satisfies this objective, so RRT* and PRM* stop at their first
+  // solution instead of refining it until the time limit: time to a valid path.
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  ss.setOptimizationObjective(objective);
+  ss.setup();
+  const auto t0 = Clock::now();
+  const ob::PlannerStatus status = ss.solve(ob::timedPlannerTerminationCondition(timeout));
+  run.ompl_ms = msSince(t0);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    run.time_ms = run.ompl_ms;
+    return run;
+  }
+  maps::Path2 path = planning::toPath(ss.getSolutionPath().getStates());
+  const double offset = start.theta - path.front().theta;
+  for (auto& p : path) p.theta += offset;
+  const constraints::TrajectoryProjection projection(world->clearance());
+  const maps::Path2 reference = maps::densify(path, 0.05, world->robot().boundingRadius());
+  constraints::ProjectionOptions o;
+  o.bounds = world->area();
+  o.margin = std::max(o.margin, world->resolution());
+  auto t1 = Clock::now();
+  const constraints::ProjectionResult r = projection.project(reference, path, o);
+  run.ipopt_ms = msSince(t1);
+  t1 = Clock::now();
+  maps::Path2 final_path = path;
+  if (r.ok() && world->checker().checkPath(r.path).collision_free) final_path = r.path;
+  run.success = world->checker().checkPath(final_path).collision_free;
+  run.verify_ms = msSince(t1);
+  run.time_ms = run.ompl_ms + run.ipopt_ms + run.verify_ms;
+  if (run.success) run.path = final_path;
+  return run;
+}
+
+double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double percentile(std::vector<double> v, double q) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * v.size())) - 1)];
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  int n = 0;
+  for (double x : v)
+    if (!std::isnan(x)) s += x, ++n;
+  return n ? s / n : NAN;
+}
+
+void writePng(const maps::Scenario& s, const planning::PlanResult& r,
+              const std::vector<std::pair<std::string, maps::Path2>>& others, const maps::Path2& demo,
+              const std::string& file) {
+  render::MapPicture pic = render::pictureOf(s);
+  pic.title = s.name + ": \"" + r.command + "\"";
+  for (const auto& sample : r.samples) pic.paths.push_back({sample, "DLM samples", render::PathStyle::kFaint, {}, ""});
+  pic.paths.push_back({demo, "human demonstration", render::PathStyle::kNormal, render::Color{0.2, 0.6, 0.2}, ""});
+  pic.paths.push_back({r.prior, "DLM prior", render::PathStyle::kNormal, {}, ""});
+  for (const auto& [name, path] : others)
+    if (!path.empty()) pic.paths.push_back({path, name, render::PathStyle::kNormal, render::Color{0.8, 0.5, 0.1}, ""});
+  if (!r.path.empty()) pic.paths.push_back({r.path, "DLM planner", render::PathStyle::kBold, {}, ""});
+  render::writePng(pic, file);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setenv("OPENBLAS_NUM_THREADS", "1", 0);
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+  std::string model_path = "models/dlm.model", scenario_dir = std::string(S2T_SOURCE_DIR) + "/scenarios", png_dir;
+  int runs = 10;
+  double timeout = 2.0;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string flag = argv[i], value = argv[i + 1];
+    if (flag == "--model")
+      model_path = value;
+    else if (flag == "--runs")
+      runs = std::max(1, std::atoi(value.c_str()));
+    else if (flag == "--scenarios")
+      scenario_dir = value;
+    else if (flag == "--timeout")
+      timeout = std::atof(value.c_str());
+    else if (flag == "--png-dir")
+      png_dir = value;
+    else {
+      std::cerr << "usage: bench_planner [--model FILE] [--runs N] [--scenarios DIR] [--timeout S] [--png-dir DIR]\n";
+      return 2;
+    }
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ompl::RNG::setSeed(1);
+  utsname u{};
+  uname(&u);
+  std::cout << "command: " << command_line << "\nmachine: " << u.nodename << " " << u.sysname << " " << u.release << " "
+            << u.machine << "\nmodel: " << model_path << ", runs per command: " << runs << "\n\n";
+
+  std::shared_ptr<const dlm::DirectiveModel> model;
+  try {
+    model = dlm::DirectiveModel::load(model_path);
+  } catch (const std::exception& e) {
+    std::cerr << "bench_planner: " << e.what() << "\n";
+    return 1;
+  }
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(scenario_dir))
+    if (entry.path().extension() == ".json") files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+
+  const std::vector<std::string> planners{"DLM planner", "RRTConnect", "RRT*", "PRM*"};
+  std::map<std::string, std::map<std::string, std::vector<Run>>> results;  // scenario -> planner -> runs
+  std::vector<double> dlm_totals;
+  const dlm::DriverStyle driver = dlm::testDrivers().front();
+  for (const std::string& file : files) {
+    const maps::Scenario scenario = maps::loadScenario(file);
+    const auto world = planning::World::fromScenario(scenario);
+    // One command per target, and a fixed in-distribution one ("move forward 4
+    // meters") that runs into the obstacles of the obstacle scenarios.
+    std::vector<Case> cases;
+    for (const Eigen::Vector2d& target : scenario.targets) cases.push_back(caseFor(scenario, target));
+    cases.push_back({scenario.name, "move forward 4 meters", dlm::Directive(dlm::Step::forward(4.0))});
+    for (const Case& c : cases) {
+      maps::Path2 demo{scenario.start};
+      for (const auto& p : maps::compose(scenario.start, dlm::demonstrate(c.directive, driver, 1).poses))
+        demo.push_back(p);
+      std::cout << scenario.name << ": \"" << c.command << "\"\n";
+      for (int k = 0; k < runs; ++k) {
+        planning::PlanRequest request;
+        request.command = c.command;
+        request.start = scenario.start;
+        request.map = world;
+        request.model = model;
+        request.seed = static_cast<std::uint64_t>(k);
+        request.timeout_s = timeout;
+        const planning::PlanResult r = planning::plan(request);
+        Run d;
+        d.success = r.ok();
+        d.time_ms = r.timings.total_ms;
+        d.dlm_ms = r.timings.dlm_ms;
+        d.ompl_ms = r.timings.planning_ms;
+        d.ipopt_ms = r.timings.optimization_ms;
+        d.verify_ms = r.timings.verification_ms;
+        if (r.ok()) {
+          d.stray_prior = rmse(r.path, r.prior);
+          d.stray_demo = rmse(r.path, demo);
+        }
+        results[scenario.name]["DLM planner"].push_back(d);
+        dlm_totals.push_back(r.timings.total_ms);
+        if (r.prior.empty()) continue;
+        std::vector<std::pair<std::string, maps::Path2>> others;
+        for (std::size_t p = 1; p < planners.size(); ++p) {
+          Run b = baseline(planners[p], world, scenario.start, r.goal, timeout);
+          if (b.success) {
+            b.stray_prior = rmse(b.path, r.prior);
+            b.stray_demo = rmse(b.path, demo);
+          }
+          others.emplace_back(planners[p], b.path);
+          results[scenario.name][planners[p]].push_back(std::move(b));
+        }
+        if (k == 0 && !png_dir.empty()) {
+          std::filesystem::create_directories(png_dir);
+          writePng(scenario, r, others, demo,
+                   png_dir + "/" + scenario.name + "_" + std::to_string(&c - cases.data()) + ".png");
+        }
+      }
+    }
+  }
+
+  std::cout << "\n| scenario | planner | success | time to valid path median / p95 (ms) | stray from DLM prior (m) | "
+               "stray from human demo (m) | DLM / OMPL / Ipopt / verify median (ms) |\n"
+               "|---|---|---|---|---|---|---|\n";
+  std::map<std::string, std::vector<double>> all_prior, all_demo;
+  for (const auto& [scenario, by_planner] : results)
+    for (const std::string& name : planners) {
+      const auto it = by_planner.find(name);
+      if (it == by_planner.end()) continue;
+      const std::vector<Run>& rs = it->second;
+      std::vector<double> t, dl, om, ip, ve, sp, sd;
+      int ok = 0;
+      for (const Run& r : rs) {
+        ok += r.success;
+        if (r.success) t.push_back(r.time_ms);
+        dl.push_back(r.dlm_ms), om.push_back(r.ompl_ms), ip.push_back(r.ipopt_ms), ve.push_back(r.verify_ms);
+        sp.push_back(r.stray_prior), sd.push_back(r.stray_demo);
+        all_prior[name].push_back(r.stray_prior), all_demo[name].push_back(r.stray_demo);
+      }
+      std::printf("| %s | %s | %d/%zu | %.1f / %.1f | %.3f | %.3f | %.1f / %.1f / %.1f / %.1f |\n", scenario.c_str(),
+                  name.c_str(), ok, rs.size(), median(t), percentile(t, 0.95), mean(sp), mean(sd), median(dl),
+                  median(om), median(ip), median(ve));
+    }
+  std::cout << "\nall scenarios, mean stray from the DLM prior / from the human demonstration (m):\n";
+  for (const std::string& name : planners)
+    std::printf("  %-12s %.3f / %.3f\n", name.c_str(), mean(all_prior[name]), mean(all_demo[name]));
+  std::printf("DLM planner end to end over %zu plans: median %.1f ms, p95 %.1f ms (targets 150 / 300 ms)\n",
+              dlm_totals.size(), median(dlm_totals), percentile(dlm_totals, 0.95));
+  return 0;
+}

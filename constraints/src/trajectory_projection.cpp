@@ -1,0 +1,445 @@
+#include "constraints/trajectory_projection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <coin/IpIpoptApplication.hpp>
+#include <coin/IpJournalist.hpp>
+#include <coin/IpSolveStatistics.hpp>
+#include <coin/IpTNLP.hpp>
+#include <cstdarg>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+namespace s2t::constraints {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// MUMPS keeps global state: one solve at a time in the whole process.
+std::mutex& solveMutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Combined length fractions (translation + body_radius * rotation) of a path.
+std::vector<double> lengthFractions(const maps::Path2& path, double body_radius) {
+  std::vector<double> s(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i)
+    s[i] = s[i - 1] + maps::distance(path[i - 1], path[i]) + body_radius * std::abs(path[i].theta - path[i - 1].theta);
+  const double total = s.empty() ? 0.0 : s.back();
+  for (std::size_t i = 0; i < s.size(); ++i)
+    s[i] = total > 0 ? s[i] / total : (s.size() > 1 ? double(i) / double(s.size() - 1) : 0.0);
+  return s;
+}
+
+// Collects Ipopt's output, to read the derivative checker's verdict.
+class StringJournal : public Ipopt::Journal {
+ public:
+  StringJournal() : Ipopt::Journal("s2t-string", Ipopt::J_ITERSUMMARY) {}
+  std::string text;
+
+ protected:
+  void PrintImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* str) override { text += str; }
+  void PrintfImpl(Ipopt::EJournalCategory, Ipopt::EJournalLevel, const char* fmt, va_list ap) override {
+    char buffer[1024];
+    std::vsnprintf(buffer, sizeof buffer, fmt, ap);
+    text += buffer;
+  }
+  void FlushBufferImpl() override {}
+};
+
+// Variables: (x, y, theta) of each of the N poses; poses 0 and N-1 are fixed
+// by their bounds. Constraints: for each free pose, one per footprint circle
+// (clearance >= margin); then, for differential drive, one per segment
+// (lateral displacement in the mid-heading frame = 0).
+class ProjectionNlp : public Ipopt::TNLP {
+ public:
+  ProjectionNlp(const FootprintClearance& clearance, const maps::Path2& prior, const maps::Path2& guess,
+                const ProjectionOptions& options)
+      : clearance_(clearance),
+        prior_(prior),
+        guess_(guess),
+        o_(options),
+        n_(static_cast<Index>(prior.size())),
+        circles_(static_cast<Index>(clearance.footprint().circles().size())),
+        started_(std::chrono::steady_clock::now()) {}
+
+  maps::Path2 solution;
+  double objective = 0.0;
+  bool stopped_by_time = false, stopped_by_cancel = false;
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
+    n = 3 * n_;
+    m = clearanceRows() + lateralRows();
+    nnz_jac = 3 * clearanceRows() + 6 * lateralRows();
+    buildHessianStructure();
+    nnz_h = static_cast<Index>(hess_rows_.size());
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
+    const double inf = 2e19;
+    for (Index i = 0; i < n / 3; ++i) {
+      const bool fixed = i == 0 || i == n_ - 1;
+      const maps::Pose2& p = prior_[i];
+      const double v[3] = {p.x, p.y, p.theta};
+      for (int k = 0; k < 3; ++k) {
+        xl[3 * i + k] = fixed ? v[k] : -inf;
+        xu[3 * i + k] = fixed ? v[k] : inf;
+      }
+      if (!fixed && o_.bounds) {
+        xl[3 * i] = o_.bounds->min.x();
+        xu[3 * i] = o_.bounds->max.x();
+        xl[3 * i + 1] = o_.bounds->min.y();
+        xu[3 * i + 1] = o_.bounds->max.y();
+      }
+    }
+    for (Index r = 0; r < m; ++r) {
+      const bool clearance_row = r < clearanceRows();
+      gl[r] = clearance_row ? o_.margin : 0.0;
+      gu[r] = clearance_row ? inf : 0.0;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    if (!init_x) return false;
+    for (Index i = 0; i < n / 3; ++i) {
+      // The fixed ends come from the prior whatever the guess says.
+      const maps::Pose2& p = (i == 0 || i == n_ - 1) ? prior_[i] : guess_[i];
+      x[3 * i] = p.x;
+      x[3 * i + 1] = p.y;
+      x[3 * i + 2] = p.theta;
+    }
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    f = 0.0;
+    const double wh = o_.heading_weight;
+    for (Index i = 0; i < n / 3; ++i) {
+      const double dx = x[3 * i] - prior_[i].x, dy = x[3 * i + 1] - prior_[i].y, dt = x[3 * i + 2] - prior_[i].theta;
+      f += o_.prior_weight * (dx * dx + dy * dy + wh * dt * dt);
+    }
+    for (Index i = 1; i + 1 < n / 3; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const double a = x[3 * (i + 1) + k] - 2 * x[3 * i + k] + x[3 * (i - 1) + k];
+        f += o_.smoothness_weight * (k == 2 ? wh : 1.0) * a * a;
+      }
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
+    const double wh = o_.heading_weight;
+    for (Index i = 0; i < n / 3; ++i) {
+      g[3 * i] = 2 * o_.prior_weight * (x[3 * i] - prior_[i].x);
+      g[3 * i + 1] = 2 * o_.prior_weight * (x[3 * i + 1] - prior_[i].y);
+      g[3 * i + 2] = 2 * o_.prior_weight * wh * (x[3 * i + 2] - prior_[i].theta);
+    }
+    for (Index i = 1; i + 1 < n / 3; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const double w = o_.smoothness_weight * (k == 2 ? wh : 1.0);
+        const double a = x[3 * (i + 1) + k] - 2 * x[3 * i + k] + x[3 * (i - 1) + k];
+        g[3 * (i + 1) + k] += 2 * w * a;
+        g[3 * i + k] -= 4 * w * a;
+        g[3 * (i - 1) + k] += 2 * w * a;
+      }
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    std::vector<double> values;
+    for (Index i = 1; i + 1 < n_; ++i) {
+      clearance_.circleClearances(poseAt(x, i), values);
+      for (Index c = 0; c < circles_; ++c) g[(i - 1) * circles_ + c] = values[c];
+    }
+    for (Index j = 0; j < lateralRows(); ++j) {
+      const double dx = x[3 * (j + 1)] - x[3 * j], dy = x[3 * (j + 1) + 1] - x[3 * j + 1];
+      const double mid = 0.5 * (x[3 * j + 2] + x[3 * (j + 1) + 2]);
+      g[clearanceRows() + j] = -dx * std::sin(mid) + dy * std::cos(mid);
+    }
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols, Number* values) override {
+    if (!values) {
+      Index e = 0;
+      for (Index r = 0; r < clearanceRows(); ++r) {
+        const Index pose = 1 + r / circles_;
+        for (int k = 0; k < 3; ++k, ++e) {
+          rows[e] = r;
+          cols[e] = 3 * pose + k;
+        }
+      }
+      for (Index j = 0; j < lateralRows(); ++j)
+        for (int k = 0; k < 6; ++k, ++e) {
+          rows[e] = clearanceRows() + j;
+          cols[e] = 3 * j + k;  // x_j, y_j, theta_j, x_j+1, y_j+1, theta_j+1
+        }
+      return true;
+    }
+    std::vector<double> clear;
+    std::vector<Eigen::Vector3d> grads;
+    Index e = 0;
+    for (Index i = 1; i + 1 < n_; ++i) {
+      clearance_.circleClearances(poseAt(x, i), clear, &grads);
+      for (Index c = 0; c < circles_; ++c)
+        for (int k = 0; k < 3; ++k) values[e++] = grads[c][k];
+    }
+    for (Index j = 0; j < lateralRows(); ++j) {
+      const double dx = x[3 * (j + 1)] - x[3 * j], dy = x[3 * (j + 1) + 1] - x[3 * j + 1];
+      const double mid = 0.5 * (x[3 * j + 2] + x[3 * (j + 1) + 2]);
+      const double s = std::sin(mid), c = std::cos(mid);
+      const double dmid = 0.5 * (-dx * c - dy * s);
+      const double d[6] = {s, -c, dmid, -s, c, dmid};
+      for (int k = 0; k < 6; ++k) values[e++] = d[k];
+    }
+    return true;
+  }
+
+  // The objective's Hessian is exact (it is quadratic) and so is the
+  // nonholonomic constraints'; the clearance constraints' curvature (second
+  // derivatives of the distance field) is left out, a Gauss-Newton-like
+  // approximation that converges far faster here than L-BFGS on the stiff
+  // smoothness term.
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index, Index* rows,
+              Index* cols, Number* values) override {
+    if (!values) {
+      std::copy(hess_rows_.begin(), hess_rows_.end(), rows);
+      std::copy(hess_cols_.begin(), hess_cols_.end(), cols);
+      return true;
+    }
+    std::fill(values, values + hess_rows_.size(), 0.0);
+    const double wh = o_.heading_weight;
+    for (Index i = 0; i < n_; ++i)
+      for (int k = 0; k < 3; ++k)
+        values[entry(3 * i + k, 3 * i + k)] += obj_factor * 2 * o_.prior_weight * (k == 2 ? wh : 1.0);
+    const double c[3] = {1.0, -2.0, 1.0};
+    for (Index j = 1; j + 1 < n_; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const double w = obj_factor * 2 * o_.smoothness_weight * (k == 2 ? wh : 1.0);
+        for (int p = 0; p < 3; ++p)
+          for (int q = 0; q <= p; ++q) values[entry(3 * (j - 1 + p) + k, 3 * (j - 1 + q) + k)] += w * c[p] * c[q];
+      }
+    if (!lambda) return true;
+    for (Index j = 0; j < lateralRows(); ++j) {
+      const double l = lambda[clearanceRows() + j];
+      const double dx = x[3 * (j + 1)] - x[3 * j], dy = x[3 * (j + 1) + 1] - x[3 * j + 1];
+      const double mid = 0.5 * (x[3 * j + 2] + x[3 * (j + 1) + 2]);
+      const double s = std::sin(mid), co = std::cos(mid), h = -dx * s + dy * co;
+      const Index xj = 3 * j, yj = xj + 1, tj = xj + 2, xk = xj + 3, yk = xj + 4, tk = xj + 5;
+      for (Index t : {tj, tk}) {
+        values[entry(std::max(t, xj), std::min(t, xj))] += l * 0.5 * co;
+        values[entry(std::max(t, yj), std::min(t, yj))] += l * 0.5 * s;
+        values[entry(std::max(t, xk), std::min(t, xk))] -= l * 0.5 * co;
+        values[entry(std::max(t, yk), std::min(t, yk))] -= l * 0.5 * s;
+      }
+      values[entry(tj, tj)] -= l * 0.25 * h;
+      values[entry(tk, tk)] -= l * 0.25 * h;
+      values[entry(tk, tj)] -= l * 0.25 * h;
+    }
+    return true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
+                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    const auto now = std::chrono::steady_clock::now();
+    if ((o_.cancel && o_.cancel->load()) || (o_.should_stop && o_.should_stop())) return !(stopped_by_cancel = true);
+    if (std::chrono::duration<double>(now - started_).count() > o_.time_limit_s) return !(stopped_by_time = true);
+    if (o_.deadline && now > *o_.deadline) return !(stopped_by_time = true);
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    solution.resize(n / 3);
+    for (Index i = 0; i < n / 3; ++i) solution[i] = poseAt(x, i);
+    objective = obj;
+  }
+
+ private:
+  Index clearanceRows() const { return (n_ - 2) * circles_; }
+  Index lateralRows() const { return o_.kinematics == Kinematics::kDifferentialDrive ? n_ - 1 : 0; }
+  static maps::Pose2 poseAt(const Number* x, Index i) { return {x[3 * i], x[3 * i + 1], x[3 * i + 2]}; }
+
+  // Lower-triangle entries: the smoothness band (same coordinate, poses up to
+  // two apart) and, for differential drive, each heading with its segment's
+  // positions.
+  void buildHessianStructure() {
+    hess_rows_.clear();
+    hess_cols_.clear();
+    index_.clear();
+    auto add = [&](Index r, Index c) {
+      if (index_.emplace(key(r, c), static_cast<Index>(hess_rows_.size())).second) {
+        hess_rows_.push_back(r);
+        hess_cols_.push_back(c);
+      }
+    };
+    for (Index i = 0; i < n_; ++i)
+      for (int k = 0; k < 3; ++k)
+        for (Index d = 0; d <= 2 && d <= i; ++d) add(3 * i + k, 3 * (i - d) + k);
+    for (Index j = 0; j < lateralRows(); ++j)
+      for (Index t : {3 * j + 2, 3 * j + 5})
+        for (Index v : {3 * j, 3 * j + 1, 3 * j + 3, 3 * j + 4, 3 * j + 2, 3 * j + 5})
+          add(std::max(t, v), std::min(t, v));
+  }
+  static long long key(Index r, Index c) { return (static_cast<long long>(r) << 32) | static_cast<unsigned>(c); }
+  Index entry(Index r, Index c) const { return index_.at(key(r, c)); }
+
+  std::vector<Index> hess_rows_, hess_cols_;
+  std::unordered_map<long long, Index> index_;
+
+  const FootprintClearance& clearance_;
+  const maps::Path2& prior_;
+  const maps::Path2& guess_;
+  const ProjectionOptions& o_;
+  const Index n_, circles_;
+  const std::chrono::steady_clock::time_point started_;
+};
+
+bool allFinite(const maps::Path2& path) {
+  for (const auto& p : path)
+    if (!maps::isFinite(p)) return false;
+  return true;
+}
+
+ProjectionStatus statusOf(Ipopt::ApplicationReturnStatus s, const ProjectionNlp& nlp) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+      return ProjectionStatus::kSolved;
+    case Ipopt::Solved_To_Acceptable_Level:
+      return ProjectionStatus::kAcceptable;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return ProjectionStatus::kMaxIterations;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return ProjectionStatus::kTimedOut;
+    case Ipopt::Infeasible_Problem_Detected:
+      return ProjectionStatus::kInfeasible;
+    case Ipopt::User_Requested_Stop:
+      return nlp.stopped_by_cancel ? ProjectionStatus::kCancelled : ProjectionStatus::kTimedOut;
+    default:
+      return ProjectionStatus::kFailed;
+  }
+}
+
+}  // namespace
+
+TrajectoryProjection::TrajectoryProjection(std::shared_ptr<const FootprintClearance> clearance)
+    : clearance_(std::move(clearance)) {
+  if (!clearance_) throw std::invalid_argument("trajectory projection: no clearance");
+}
+
+ProjectionResult TrajectoryProjection::project(const maps::Path2& wrapped_prior, const maps::Path2& initial_guess,
+                                               const ProjectionOptions& options) const {
+  ProjectionResult result;
+  const maps::Path2 prior = unwrapHeadings(wrapped_prior);
+  if (prior.size() < 2 || !allFinite(prior) || !allFinite(initial_guess)) {
+    result.status = ProjectionStatus::kBadInput;
+    result.message = "the prior needs at least 2 finite poses and the guess finite poses";
+    return result;
+  }
+  const double radius = clearance_->footprint().boundingRadius();
+  const maps::Path2 guess = initial_guess.size() >= 2 ? alignToPrior(initial_guess, prior, radius) : prior;
+
+  Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(*clearance_, prior, guess, options);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(/*create_console_out=*/false);
+  if (options.limited_memory_hessian) app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
+  app->Options()->SetNumericValue("tol", options.tolerance);
+  app->Options()->SetNumericValue("acceptable_tol", 1e-4);
+  app->Options()->SetNumericValue("constr_viol_tol", 1e-5);
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  Ipopt::SmartPtr<StringJournal> journal;
+  if (options.derivative_test) {
+    app->Options()->SetStringValue("derivative_test", "first-order");
+    app->Options()->SetNumericValue("derivative_test_perturbation", 1e-7);
+    journal = new StringJournal();
+    app->Jnlst()->AddJournal(Ipopt::GetRawPtr(journal));
+  }
+
+  std::lock_guard<std::mutex> lock(solveMutex());
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    result.message = "Ipopt failed to initialise";
+    return result;
+  }
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+  result.status = statusOf(status, *nlp);
+  result.message = toString(result.status);
+  if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
+  result.path = nlp->solution.empty() ? guess : nlp->solution;
+  result.objective = nlp->objective;
+  if (Ipopt::IsValid(journal))
+    result.derivative_test_passed = journal->text.find("No errors detected by derivative checker") != std::string::npos;
+
+  result.min_clearance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i + 1 < result.path.size(); ++i)
+    result.min_clearance = std::min(result.min_clearance, clearance_->clearance(result.path[i]));
+  for (std::size_t i = 0; i + 1 < result.path.size(); ++i) {
+    const maps::Pose2 &a = result.path[i], &b = result.path[i + 1];
+    const double mid = 0.5 * (a.theta + b.theta);
+    result.max_lateral =
+        std::max(result.max_lateral, std::abs(-(b.x - a.x) * std::sin(mid) + (b.y - a.y) * std::cos(mid)));
+  }
+  return result;
+}
+
+maps::Path2 unwrapHeadings(const maps::Path2& path) {
+  maps::Path2 out = path;
+  for (std::size_t i = 1; i < out.size(); ++i)
+    if (std::isfinite(out[i].theta) && std::isfinite(out[i - 1].theta))
+      out[i].theta = out[i - 1].theta + maps::wrapAngle(out[i].theta - out[i - 1].theta);
+  return out;
+}
+
+maps::Path2 alignToPrior(const maps::Path2& guess, const maps::Path2& prior, double body_radius) {
+  if (guess.empty()) return prior;
+  const std::vector<double> sp = lengthFractions(prior, body_radius), sg = lengthFractions(guess, body_radius);
+  maps::Path2 out(prior.size());
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < prior.size(); ++i) {
+    while (j + 2 < guess.size() && sg[j + 1] < sp[i]) ++j;
+    maps::Pose2 p = guess[j];
+    if (j + 1 < guess.size()) {
+      const double span = sg[j + 1] - sg[j];
+      const double t = span > 0 ? std::clamp((sp[i] - sg[j]) / span, 0.0, 1.0) : 0.0;
+      p = maps::interpolate(guess[j], guess[j + 1], t);
+    }
+    // OMPL wraps headings; the prior's are continuous: take the branch nearest the prior.
+    p.theta = prior[i].theta + maps::wrapAngle(p.theta - prior[i].theta);
+    out[i] = p;
+  }
+  return out;
+}
+
+std::string toString(ProjectionStatus status) {
+  switch (status) {
+    case ProjectionStatus::kSolved:
+      return "solved";
+    case ProjectionStatus::kAcceptable:
+      return "acceptable";
+    case ProjectionStatus::kMaxIterations:
+      return "max iterations";
+    case ProjectionStatus::kTimedOut:
+      return "timed out";
+    case ProjectionStatus::kCancelled:
+      return "cancelled";
+    case ProjectionStatus::kInfeasible:
+      return "infeasible";
+    case ProjectionStatus::kBadInput:
+      return "bad input";
+    case ProjectionStatus::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+}  // namespace s2t::constraints

@@ -1,0 +1,254 @@
+// dlm-plan: a spoken command (as text) and a map in, a collision-free SE(2)
+// path out, as JSON and/or a PNG. A thin shell over planning/planner_plugin.h.
+
+#include <ompl/util/Console.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "dlm/directive_model.h"
+#include "maps/map_error.h"
+#include "maps/occupancy_grid.h"
+#include "maps/scenario.h"
+#include "planning/planner_plugin.h"
+#include "render/map_picture.h"
+
+namespace {
+
+using namespace s2t;
+using nlohmann::json;
+
+constexpr int kExitPath = 0, kExitBadInput = 1, kExitUsage = 2, kExitNotAMotion = 3, kExitNoPath = 4;
+
+int exitCodeOf(planning::PlanStatus s) {
+  switch (s) {
+    case planning::PlanStatus::kOk:
+    case planning::PlanStatus::kGoalAdjusted:
+      return kExitPath;
+    case planning::PlanStatus::kNotAMotion:
+      return kExitNotAMotion;
+    case planning::PlanStatus::kBadMap:
+    case planning::PlanStatus::kBadModel:
+    case planning::PlanStatus::kBadRequest:
+      return kExitBadInput;
+    default:
+      return kExitNoPath;
+  }
+}
+
+json poseJson(const maps::Pose2& p) {
+  return json::array({p.x, p.y, p.theta});
+}
+
+json pathJson(const maps::Path2& path) {
+  json a = json::array();
+  for (const auto& p : path) a.push_back(poseJson(p));
+  return a;
+}
+
+json resultJson(const planning::PlanResult& r) {
+  json j;
+  j["status"] = planning::toString(r.status);
+  j["command"] = r.command;
+  j["standardized"] = r.standardized;
+  j["start"] = poseJson(r.start);
+  j["goal"] = r.prior.empty() ? json(nullptr) : poseJson(r.goal);
+  j["command_goal"] = r.prior.empty() ? json(nullptr) : poseJson(r.command_goal);
+  j["goal_adjusted"] = r.goal_adjusted;
+  j["path"] = pathJson(r.path);
+  j["prior"] = pathJson(r.prior);
+  j["samples"] = r.samples.size();
+  j["prior_was_free"] = r.prior_was_free;
+  j["optimizer_iterations"] = r.optimizer_iterations;
+  j["min_clearance_m"] = r.ok() ? json(r.min_clearance) : json(nullptr);
+  j["timing_ms"] = {{"dlm", r.timings.dlm_ms},
+                    {"planning", r.timings.planning_ms},
+                    {"optimization", r.timings.optimization_ms},
+                    {"verification", r.timings.verification_ms},
+                    {"total", r.timings.total_ms}};
+  if (!r.ok()) j["error"] = r.error;
+  return j;
+}
+
+void writePicture(const planning::PlanResult& r, const planning::World* world, const std::string& map_name,
+                  const std::string& file) {
+  render::MapPicture pic;
+  if (world && world->scenario() && !world->isFreeSpace()) {
+    pic = render::pictureOf(*world->scenario());
+  } else if (world && !world->isFreeSpace()) {
+    pic.robot = world->robot();
+    pic.occupancy = maps::sliceOcTree(*world->tree(), pic.robot.groundClearance(), pic.robot.height(), world->area());
+    pic.area = world->area();
+  }
+  pic.title = "\"" + r.command + "\": " + planning::toString(r.status) + (map_name.empty() ? "" : " on " + map_name);
+  pic.start = r.start;
+  pic.targets.clear();
+  if (!r.prior.empty()) pic.targets.push_back({r.goal.x, r.goal.y});
+  for (const auto& s : r.samples) pic.paths.push_back({s, "DLM samples", render::PathStyle::kFaint, {}, ""});
+  if (!r.prior.empty()) pic.paths.push_back({r.prior, "DLM prior (consensus)", render::PathStyle::kNormal, {}, ""});
+  if (!r.path.empty()) pic.paths.push_back({r.path, "planned path", render::PathStyle::kBold, {}, ""});
+  if (!world) pic.area = render::areaAround(pic.paths);
+  render::writePng(pic, file);
+}
+
+void emit(const json& j, const std::string& json_out, std::ostream* file) {
+  if (json_out == "-")
+    std::cout << j.dump() << "\n" << std::flush;
+  else if (file)
+    *file << j.dump() << "\n";
+}
+
+void printSummary(const planning::PlanResult& r) {
+  std::cout << "\"" << r.command << "\" -> " << planning::toString(r.status);
+  if (!r.standardized.empty()) std::cout << " (standardized: \"" << r.standardized << "\")";
+  std::cout << "\n";
+  if (r.ok()) {
+    std::cout << "  goal " << r.goal.x << ", " << r.goal.y << ", " << r.goal.theta
+              << (r.goal_adjusted ? " (adjusted: the command's goal is inside an obstacle)" : "") << "\n"
+              << "  path " << r.path.size() << " poses, " << maps::pathLength(r.path) << " m, min clearance "
+              << r.min_clearance << " m, " << (r.prior_was_free ? "the DLM prior as it is" : "planned and projected")
+              << "\n";
+  } else {
+    std::cout << "  " << r.error << "\n";
+  }
+  std::cout << "  time " << r.timings.total_ms << " ms (DLM " << r.timings.dlm_ms << ", OMPL " << r.timings.planning_ms
+            << ", Ipopt " << r.timings.optimization_ms << ", verification " << r.timings.verification_ms << ")\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setenv("OPENBLAS_NUM_THREADS", "1", 0);  // before LibTorch's first call (DESIGN.md)
+  CLI::App app{
+      "Plan a spoken command (as text) on a map: the DLM samples human-like motions, the planner\n"
+      "keeps its consensus when it is collision-free, else plans around the obstacles with OMPL and\n"
+      "projects the prior with Ipopt; the path is verified by FCL. Metres and radians.\n\n"
+      "JSON (one object per command): status, command, standardized, start, goal, command_goal,\n"
+      "goal_adjusted, path [[x, y, theta], ...], prior, samples (count), prior_was_free,\n"
+      "optimizer_iterations, min_clearance_m, timing_ms {dlm, planning, optimization, verification,\n"
+      "total}, and error when it failed. Status: ok, goal adjusted, not a motion, start in collision,\n"
+      "no path, timed out, cancelled, bad map, bad model, bad request.\n\n"
+      "Exit codes: 0 a path (ok or goal adjusted; with --batch: every line was answered),\n"
+      "1 bad input (map, model, start or batch file; the message says which), 2 usage,\n"
+      "3 not a motion, 4 no path (start in collision, no path, timed out)."};
+  std::string command, map_path, scenario_path, start_text, png_path, json_out, batch_path;
+  std::string model_path = "models/dlm.model", kinematics = "holonomic";
+  int samples = 16;
+  std::uint64_t seed = 0;
+  double timeout = 2.0;
+  auto* command_opt = app.add_option("--command", command, "the command, e.g. \"move forward two meters\"");
+  auto* map_opt = app.add_option("--map", map_path, "OctoMap .bt or .ot file (none: free space)");
+  app.add_option("--scenario", scenario_path, "scenario JSON file (its map and start)")->excludes(map_opt);
+  app.add_option("--start", start_text, "start pose x,y,theta (m, rad; default the scenario's start or 0,0,0)");
+  app.add_option("--samples", samples, "DLM samples K")->check(CLI::Range(1, 256));
+  app.add_option("--seed", seed, "random seed: the same seed gives the same path");
+  app.add_option("--png", png_path, "write a picture: samples faint, prior, path bold, goal, start");
+  app.add_option("--json", json_out, "write the JSON answer to FILE, or - for standard output");
+  app.add_option("--batch", batch_path, "plan every line of FILE (one command a line; one JSON object a line out)")
+      ->excludes(command_opt);
+  app.add_option("--model", model_path, "DLM model file")->capture_default_str();
+  app.add_option("--timeout", timeout, "seconds allowed per plan")
+      ->check(CLI::Range(0.01, 600.0))
+      ->capture_default_str();
+  app.add_option("--kinematics", kinematics, "holonomic (a quadruped) or differential")
+      ->check(CLI::IsMember({"holonomic", "differential"}))
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
+  if (command.empty() && batch_path.empty()) {
+    std::cerr << "dlm-plan: give --command TEXT or --batch FILE (see --help)\n";
+    return kExitUsage;
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+  planning::PlanRequest request;
+  request.samples = samples;
+  request.seed = seed;
+  request.timeout_s = timeout;
+  request.model_file = model_path;
+  if (kinematics == "differential") request.options.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
+  std::string map_name;
+  try {
+    if (!scenario_path.empty()) {
+      const maps::Scenario s = maps::loadScenario(scenario_path);
+      request.map = planning::World::fromScenario(s);
+      request.start = s.start;
+      map_name = s.name;
+    } else if (!map_path.empty()) {
+      request.map = planning::World::load(map_path);
+      map_name = map_path;
+    }
+    if (!start_text.empty()) request.start = maps::parsePose(start_text);
+  } catch (const std::exception& e) {
+    std::cerr << "dlm-plan: " << e.what() << "\n";
+    planning::PlanResult r;
+    r.command = command;
+    r.status =
+        dynamic_cast<const maps::MapError*>(&e) ? planning::PlanStatus::kBadMap : planning::PlanStatus::kBadRequest;
+    r.error = e.what();
+    if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
+    return kExitBadInput;
+  }
+  try {
+    request.model = dlm::DirectiveModel::load(model_path);  // once, also for a batch
+  } catch (const std::exception& e) {
+    std::cerr << "dlm-plan: " << e.what() << "\n";
+    planning::PlanResult r;
+    r.command = command;
+    r.start = request.start;
+    r.status = planning::PlanStatus::kBadModel;
+    r.error = e.what();
+    if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
+    return kExitBadInput;
+  }
+
+  std::ofstream json_file;
+  if (!json_out.empty() && json_out != "-") {
+    json_file.open(json_out);
+    if (!json_file) {
+      std::cerr << "dlm-plan: cannot write " << json_out << "\n";
+      return kExitBadInput;
+    }
+  }
+  std::ostream* json_stream = json_file.is_open() ? &json_file : nullptr;
+  const bool quiet = json_out == "-";
+
+  if (!batch_path.empty()) {
+    std::ifstream in(batch_path);
+    if (!in) {
+      std::cerr << "dlm-plan: cannot read " << batch_path << "\n";
+      return kExitBadInput;
+    }
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      request.command = line;
+      const planning::PlanResult r = planning::plan(request);
+      emit(resultJson(r), json_out, json_stream);
+      if (!quiet) printSummary(r);
+    }
+    return kExitPath;
+  }
+
+  request.command = command;
+  const planning::PlanResult r = planning::plan(request);
+  emit(resultJson(r), json_out, json_stream);
+  if (!quiet) printSummary(r);
+  if (!png_path.empty()) {
+    try {
+      writePicture(r, request.map.get(), map_name, png_path);
+      if (!quiet) std::cout << "wrote " << png_path << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "dlm-plan: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
+  return exitCodeOf(r.status);
+}

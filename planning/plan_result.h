@@ -1,0 +1,67 @@
+#pragma once
+// What a plan call answers: a status a caller can branch on, the path, and
+// everything that explains it (the DLM's prior and samples, the goal and
+// whether it moved, the clearance, the timings).
+//
+// Frames and units: world frame of the map, metres and radians; headings are
+// continuous along a path (not wrapped). Plain data.
+
+#include <string>
+#include <vector>
+
+#include "constraints/trajectory_projection.h"
+#include "maps/pose.h"
+
+namespace s2t::planning {
+
+/// How a plan ended. Only kOk and kGoalAdjusted carry a path.
+enum class PlanStatus {
+  kOk,                ///< a verified collision-free path to the command's goal
+  kGoalAdjusted,      ///< a verified path to the nearest free pose: the goal was inside an obstacle
+  kNotAMotion,        ///< the command has no motion meaning (or is empty): nothing moves
+  kStartInCollision,  ///< the robot's body at the start overlaps an obstacle
+  kNoPath,            ///< no collision-free path to the goal (unreachable, or no free pose near it)
+  kTimedOut,          ///< the deadline passed before a verified path was found
+  kCancelled,         ///< the caller's cancel flag was raised
+  kBadMap,            ///< the map file is missing, corrupt or empty
+  kBadModel,          ///< the model file is missing, corrupt or of another version
+  kBadRequest,        ///< a non-finite start, a start outside the map, a non-positive sample count
+};
+
+/// Wall-clock milliseconds of each stage of one plan.
+struct PlanTimings {
+  double dlm_ms = 0;           ///< sampling the DLM (0 when the prior was given)
+  double planning_ms = 0;      ///< OMPL (0 when the prior was free as it was)
+  double optimization_ms = 0;  ///< Ipopt
+  double verification_ms = 0;  ///< dense FCL checks
+  double total_ms = 0;         ///< the whole call, map and model loading included
+};
+
+/// The answer of plan().
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::string error;         ///< why, when not ok (empty when ok)
+  std::string command;       ///< the text asked
+  std::string standardized;  ///< the canonical text the model saw
+  maps::Pose2 start;
+  maps::Pose2 goal;                  ///< where the path ends (the adjusted goal when goal_adjusted)
+  maps::Pose2 command_goal;          ///< where the DLM's consensus ends
+  bool goal_adjusted = false;        ///< true when goal != command_goal because of an obstacle
+  maps::Path2 path;                  ///< the answer, start first; empty unless ok()
+  maps::Path2 prior;                 ///< the DLM's consensus in the world frame, start first
+  std::vector<maps::Path2> samples;  ///< the DLM's samples in the world frame, start first
+  double min_clearance = 0;          ///< least footprint clearance along the path (distance field), m
+  bool prior_was_free = false;       ///< the consensus itself was the answer (no OMPL, no Ipopt)
+  constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;  ///< when Ipopt ran
+  int optimizer_iterations = 0;  ///< Ipopt iterations (0 when it did not run)
+  PlanTimings timings;
+
+  /// True for kOk and kGoalAdjusted: `path` is verified collision-free.
+  bool ok() const { return status == PlanStatus::kOk || status == PlanStatus::kGoalAdjusted; }
+};
+
+/// "ok", "goal adjusted", "not a motion", "start in collision", "no path",
+/// "timed out", "cancelled", "bad map", "bad model", "bad request".
+std::string toString(PlanStatus status);
+
+}  // namespace s2t::planning

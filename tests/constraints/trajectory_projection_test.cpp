@@ -1,0 +1,131 @@
+#include "constraints/trajectory_projection.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "constraints/collision_checker.h"
+#include "maps/distance_field.h"
+#include "maps/scenario.h"
+
+namespace s2t::constraints {
+namespace {
+
+using maps::Pose2;
+
+// A 6 m x 4 m room with a 0.4 m box on the straight line from (0.5, 2) to (5.5, 2).
+struct BoxWorld {
+  maps::Scenario scenario = maps::parseScenario(R"({"format": "s2t-scenario", "version": 1,
+      "area": {"min": [0, 0], "max": [6, 4]},
+      "obstacles": [{"type": "box", "center": [3, 2], "size": [0.4, 0.4], "height": 1.0}]})");
+  std::shared_ptr<octomap::OcTree> tree = maps::buildOcTree(scenario);
+  std::shared_ptr<const FootprintClearance> clearance = std::make_shared<FootprintClearance>(
+      std::make_shared<maps::DistanceField>(
+          maps::sliceOcTree(*tree, scenario.robot.groundClearance(), scenario.robot.height(), scenario.area)),
+      scenario.robot);
+};
+
+const BoxWorld& boxWorld() {
+  static const BoxWorld w;
+  return w;
+}
+
+maps::Path2 straightPrior(double y = 2.0) {
+  return maps::densify({{0.5, y, 0.0}, {5.5, y, 0.0}}, 0.05, 0.4);
+}
+
+TEST(TrajectoryProjection, JacobianPassesIpoptsDerivativeTest) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  for (Kinematics k : {Kinematics::kHolonomic, Kinematics::kDifferentialDrive}) {
+    // Start off the prior and turned, so every term of the Jacobian is non-trivial.
+    maps::Path2 prior = straightPrior(), guess = prior;
+    for (std::size_t i = 0; i < guess.size(); ++i) {
+      guess[i].y += 0.3 * std::sin(0.2 * double(i));
+      guess[i].theta += 0.4 * std::cos(0.3 * double(i));
+    }
+    ProjectionOptions o;
+    o.kinematics = k;
+    o.derivative_test = true;
+    o.max_iterations = 1;
+    const ProjectionResult r = projection.project(prior, guess, o);
+    EXPECT_TRUE(r.derivative_test_passed) << "kinematics " << int(k);
+  }
+}
+
+TEST(TrajectoryProjection, APriorThroughABoxIsPushedOutAndStaysNearTheRestOfThePrior) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  const maps::Path2 prior = straightPrior();
+  // Seed with a guess that passes above the box, as an OMPL path would.
+  const maps::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.0}, {3.0, 2.8, 0.0}, {3.7, 2.0, 0.0}, {5.5, 2.0, 0.0}};
+  const ProjectionResult r = projection.project(prior, guess);
+  ASSERT_TRUE(r.ok()) << r.message << " after " << r.iterations << " iterations, clearance " << r.min_clearance;
+  ASSERT_EQ(r.path.size(), prior.size());
+  EXPECT_GE(r.min_clearance, ProjectionOptions{}.margin - 1e-3);
+  const CollisionChecker checker(boxWorld().tree, boxWorld().scenario.robot);
+  EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free);
+  EXPECT_EQ(r.path.front(), prior.front());
+  EXPECT_EQ(r.path.back(), prior.back());
+  for (std::size_t i = 0; i < prior.size(); ++i)
+    if (std::abs(prior[i].x - 3.0) > 1.5) EXPECT_LT(maps::distance(r.path[i], prior[i]), 0.10) << i;
+  EXPECT_GT(r.iterations, 0);
+}
+
+TEST(TrajectoryProjection, DifferentialDriveHasNoSidewaysMotion) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  const maps::Path2 prior = straightPrior();
+  const maps::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.5}, {3.0, 2.8, 0.0}, {3.7, 2.0, -0.5}, {5.5, 2.0, 0.0}};
+  ProjectionOptions o;
+  o.kinematics = Kinematics::kDifferentialDrive;
+  const ProjectionResult r = projection.project(prior, guess, o);
+  ASSERT_TRUE(r.ok()) << r.message << " after " << r.iterations << " iterations, clearance " << r.min_clearance;
+  EXPECT_LT(r.max_lateral, 1e-4);
+  EXPECT_GE(r.min_clearance, o.margin - 1e-3);
+  // The holonomic answer to the same problem slides sideways.
+  const ProjectionResult h = projection.project(prior, guess);
+  EXPECT_GT(h.max_lateral, 1e-3);
+}
+
+TEST(TrajectoryProjection, WrappedHeadingsAreUnwrappedNotSpunRound) {
+  // Facing -x and crossing the +-pi seam: as wrapped poses the heading jumps by 2 pi.
+  maps::Path2 prior;
+  for (int i = 0; i <= 40; ++i) prior.push_back({1.0 + 0.1 * i, 1.0, maps::wrapAngle(M_PI - 0.1 + 0.005 * i)});
+  const ProjectionResult r = TrajectoryProjection(boxWorld().clearance).project(prior, {});
+  ASSERT_TRUE(r.ok()) << r.message;
+  for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_LT(std::abs(r.path[i].theta - r.path[i - 1].theta), 0.05) << i;
+  for (std::size_t i = 0; i < r.path.size(); ++i) EXPECT_LT(maps::angularDistance(r.path[i], prior[i]), 1e-3) << i;
+}
+
+TEST(TrajectoryProjection, BadInputIsAStatus) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  EXPECT_EQ(projection.project({{1, 1, 0}}, {}).status, ProjectionStatus::kBadInput);
+  EXPECT_EQ(projection.project({{1, 1, 0}, {std::nan(""), 1, 0}}, {}).status, ProjectionStatus::kBadInput);
+  EXPECT_THROW(TrajectoryProjection(nullptr), std::invalid_argument);
+}
+
+TEST(TrajectoryProjection, CancelAndDeadlineStopTheSolve) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  std::atomic<bool> cancel{true};
+  ProjectionOptions o;
+  o.cancel = &cancel;
+  EXPECT_EQ(projection.project(straightPrior(), {}, o).status, ProjectionStatus::kCancelled);
+  ProjectionOptions d;
+  d.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  EXPECT_EQ(projection.project(straightPrior(), {}, d).status, ProjectionStatus::kTimedOut);
+}
+
+TEST(TrajectoryProjection, ConcurrentSolvesAreSerialisedAndAgree) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  const maps::Path2 guess{{0.5, 2.0, 0.0}, {3.0, 2.8, 0.0}, {5.5, 2.0, 0.0}};
+  ProjectionResult a, b;
+  std::thread t1([&] { a = projection.project(straightPrior(), guess); });
+  std::thread t2([&] { b = projection.project(straightPrior(), guess); });
+  t1.join();
+  t2.join();
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(b.ok());
+  EXPECT_EQ(a.path, b.path);
+}
+
+}  // namespace
+}  // namespace s2t::constraints
