@@ -51,6 +51,7 @@ add_subdirectory(constraints)
 add_subdirectory(render)
 add_subdirectory(dlm)
 add_subdirectory(planning)
+add_subdirectory(guidance)
 
 if(S2T_BUILD_EXAMPLES)
   find_package(CLI11 REQUIRED)

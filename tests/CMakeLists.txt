@@ -31,6 +31,13 @@ if(TARGET s2t_planning)
   endforeach()
 endif()
 
+if(TARGET s2t_guidance)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/guidance/*_test.cpp)
+  foreach(t ${tests})
+    s2t_add_test(${t} s2t::guidance nlohmann_json::nlohmann_json)
+  endforeach()
+endif()
+
 # The exported CMake package: install to a scratch prefix, then build and run
 # a consumer project against it.
 add_test(NAME Package.FindPackageBuildsAConsumer

@@ -1,0 +1,151 @@
+// dlm-guide: you are the leader. Type one command after another at the
+// prompt; the robot plans each with the planner plugin from where it stands,
+// drives it, and says where it is and how far the target is; the session's
+// PNG is rewritten after every command. EOF or "quit" ends. Reads standard
+// input line by line, so commands may also come from a pipe or a file.
+// A thin shell over guidance/session.h.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <ompl/util/Console.h>
+
+#include "dlm/directive_model.h"
+#include "guidance/session.h"
+#include "guidance/session_picture.h"
+#include "guidance/trial.h"
+#include "maps/scenario.h"
+#include "render/map_picture.h"
+
+namespace {
+
+using namespace s2t;
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kExitOk = 0, kExitBadInput = 1, kExitUsage = 2;
+
+// Where the target is, as a person standing by the robot would put it.
+std::string whereIs(const maps::Pose2& robot, const Eigen::Vector2d& t) {
+  const maps::Pose2 rel = maps::relative(robot, {t.x(), t.y(), 0});
+  const double deg = std::atan2(rel.y, rel.x) * 180 / kPi;
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(2) << std::hypot(rel.x, rel.y) << " m away, "
+    << std::setprecision(0) << std::abs(deg) << " deg " << (deg >= 0 ? "to the left" : "to the right")
+    << " (ahead " << std::setprecision(2) << rel.x << " m, left " << rel.y << " m)";
+  return s.str();
+}
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r\n") - a + 1);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setenv("OPENBLAS_NUM_THREADS", "1", 0);  // before LibTorch's first call (DESIGN.md)
+  CLI::App app{
+      "Guide the robot yourself: type one command after another (\"turn left 30 degrees\", \"go\n"
+      "forward two meters\", \"I'm behind you, three meters\"). The robot plans each from where it\n"
+      "stands and drives it; it prints where it is and how far the target is, and rewrites the PNG.\n"
+      "EOF or \"quit\" ends; stdin may be a pipe. Exit codes: 0 ended, 1 bad input, 2 usage."};
+  std::string scenario_path = "scenarios/single_target_clear.json", model_path = "models/dlm.model";
+  std::string png_path = "guide.png";
+  std::uint64_t seed = 0;
+  std::int64_t layout_seed = -1;
+  double radius = 0.5, noise = 0.0;
+  app.add_option("--scenario", scenario_path, "scenario JSON file (its map, start and targets)")->capture_default_str();
+  app.add_option("--model", model_path, "DLM model file")->capture_default_str();
+  app.add_option("--png", png_path, "the session's picture, rewritten after every command")->capture_default_str();
+  app.add_option("--seed", seed, "random seed of the plans")->capture_default_str();
+  app.add_option("--layout-seed", layout_seed, "place robot and targets at random with this seed (default: as the file)");
+  app.add_option("--radius", radius, "a target counts as reached within this distance, m")->capture_default_str();
+  app.add_option("--tracking-noise", noise, "drift per metre driven, 1 sigma (0: perfect tracking)")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+
+  maps::Scenario layout;
+  std::shared_ptr<const dlm::DirectiveModel> model;
+  try {
+    layout = maps::loadScenario(scenario_path);
+    if (layout_seed >= 0) layout = guidance::layOut(layout, std::uint64_t(layout_seed));
+    model = dlm::DirectiveModel::load(model_path);
+  } catch (const std::exception& e) {
+    std::cerr << "dlm-guide: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (layout.targets.empty()) {
+    std::cerr << "dlm-guide: " << scenario_path << " has no target\n";
+    return kExitBadInput;
+  }
+  guidance::SessionOptions options;
+  options.seed = seed;
+  options.tracking_noise = noise;
+  guidance::GuidedSession session(planning::World::fromScenario(layout), model, layout.start, options);
+
+  const bool tty = isatty(STDIN_FILENO);
+  std::size_t target = 0;
+  auto report = [&] {
+    const maps::Pose2& p = session.pose();
+    std::cout << std::fixed << std::setprecision(2) << "robot at " << p.x << ", " << p.y << ", heading "
+              << std::setprecision(0) << p.theta * 180 / kPi << " deg; target " << target + 1 << " of "
+              << layout.targets.size() << " is " << whereIs(p, layout.targets[target]) << "\n";
+  };
+  auto picture = [&] {
+    const double err = (layout.targets[target] - Eigen::Vector2d(session.pose().x, session.pose().y)).norm();
+    char title[256];
+    std::snprintf(title, sizeof title, "%s: %zu commands, target %zu at %.2f m", layout.name.c_str(),
+                  session.legs().size(), target + 1, err);
+    try {
+      render::writePng(guidance::pictureOfSession(layout, session.legs(), title), png_path);
+    } catch (const std::exception& e) {
+      std::cerr << "dlm-guide: " << e.what() << "\n";
+    }
+  };
+  std::cout << "Guide the robot to target 1 (radius " << radius << " m). Type commands; \"quit\" ends.\n";
+  report();
+  picture();
+  std::string line;
+  while (true) {
+    if (tty) std::cout << "> " << std::flush;
+    if (!std::getline(std::cin, line)) break;
+    const std::string text = trim(line);
+    if (text.empty()) continue;
+    if (text == "quit" || text == "exit") break;
+    if (!tty) std::cout << "> " << text << "\n";
+    const guidance::Leg& leg = session.command(text, target);
+    std::cout << "  " << planning::toString(leg.status);
+    if (!leg.standardized.empty()) std::cout << " (read as \"" << leg.standardized << "\")";
+    std::cout << std::fixed << std::setprecision(2) << ", planned in " << leg.planning_s << " s, drove "
+              << maps::pathLength(leg.executed) << " m in " << std::setprecision(1) << leg.driving_s << " s\n";
+    if (leg.collision) {
+      std::cout << "  COLLISION: the robot hit an obstacle; the session is over.\n";
+      picture();
+      break;
+    }
+    const double err = (layout.targets[target] - Eigen::Vector2d(session.pose().x, session.pose().y)).norm();
+    if (err <= radius) {
+      std::cout << std::setprecision(2) << "  target " << target + 1 << " reached, " << err << " m off.\n";
+      if (++target == layout.targets.size()) {
+        --target;
+        picture();
+        std::cout << "All targets reached in " << session.legs().size() << " commands.\n";
+        break;
+      }
+    }
+    report();
+    picture();
+  }
+  std::cout << "wrote " << png_path << "\n";
+  return kExitOk;
+}

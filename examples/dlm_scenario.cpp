@@ -1,0 +1,185 @@
+// dlm-scenario: the paper's real-robot trials, closed loop, in simulation. A
+// simulated person (a held-out test leader) guides the robot to undisclosed
+// targets one command at a time; the planner plugin plans each command; the
+// robot drives it; FCL checks what it drove. Prints the paper's table
+// (error, directives, time) as Markdown and JSON. A thin shell over guidance/.
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <ompl/util/Console.h>
+
+#include "dlm/directive_model.h"
+#include "guidance/report.h"
+#include "guidance/session_picture.h"
+#include "guidance/trial.h"
+#include "maps/scenario.h"
+#include "render/map_picture.h"
+
+namespace {
+
+using namespace s2t;
+namespace fs = std::filesystem;
+
+constexpr int kExitAllReached = 0, kExitBadInput = 1, kExitUsage = 2, kExitSomeFailed = 3;
+
+std::vector<std::string> bundledScenarios(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// One picture per scenario: "{scenario}" in the name is replaced, else the
+// scenario's name is appended to the stem when there are several.
+std::string pictureName(const std::string& pattern, const std::string& scenario, bool several) {
+  std::string out = pattern;
+  const auto at = out.find("{scenario}");
+  if (at != std::string::npos) return out.replace(at, 10, scenario);
+  if (!several) return out;
+  const fs::path p(pattern);
+  return (p.parent_path() / (p.stem().string() + "_" + scenario + p.extension().string())).string();
+}
+
+void printSession(const guidance::TrialSession& run, int index) {
+  const guidance::SessionResult& s = run.result;
+  std::cerr << "  session " << index << " (" << run.leader << "): " << (s.success ? "reached" : "NOT reached")
+            << (s.collision ? ", COLLISION" : "") << ", error " << s.meanError() << " m, " << s.directives()
+            << " directives\n";
+  for (const guidance::Leg& l : s.legs)
+    std::cerr << "    \"" << l.command << "\" -> " << planning::toString(l.status) << ", at " << l.end.x << ", "
+              << l.end.y << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setenv("OPENBLAS_NUM_THREADS", "1", 0);  // before LibTorch's first call (DESIGN.md)
+  CLI::App app{
+      "Run the paper's guidance trials in simulation: for each scenario, N sessions with the robot\n"
+      "and targets placed at random, a simulated person (held-out test leader) saying one command\n"
+      "at a time, the planner planning each, the robot driving it, FCL checking every executed path.\n"
+      "Prints a Markdown table (error m, directives, planning and driving time s, success, collisions)\n"
+      "beside the paper's real-robot table.\n\n"
+      "JSON: a list, one object per scenario: scenario, trial, sessions, successes, success_rate,\n"
+      "collisions, failed_plans, success_radius_m, mean_error_m, median_error_m, max_error_m,\n"
+      "mean_directives, mean_planning_s, mean_driving_s, paper_error_m, paper_directives,\n"
+      "paper_time_s, model, seed.\n\n"
+      "Exit codes: 0 every session reached its targets without collision, 1 bad input (scenario or\n"
+      "model), 2 usage, 3 some session failed."};
+  std::vector<std::string> scenario_files;
+  std::string scenarios_dir = "scenarios", model_path = "models/dlm.model", png_path, json_out, markdown_out;
+  int sessions = 20, png_session = 0, max_directives = 15, samples = 16;
+  std::uint64_t seed = 0;
+  double radius = 0.5, noise = 0.0, speed = 0.8;
+  bool all = false, verbose = false;
+  auto* scen = app.add_option("--scenario", scenario_files, "scenario JSON file (repeatable)");
+  app.add_flag("--all", all, "every bundled scenario (*.json in --scenarios-dir)")->excludes(scen);
+  app.add_option("--scenarios-dir", scenarios_dir, "where --all looks")->capture_default_str();
+  app.add_option("--sessions", sessions, "sessions per scenario")->check(CLI::Range(1, 10000))->capture_default_str();
+  app.add_option("--seed", seed, "random seed: layouts, leaders, plans")->capture_default_str();
+  app.add_option("--model", model_path, "DLM model file")->capture_default_str();
+  app.add_option("--png", png_path,
+                 "picture of one session per scenario; with several scenarios FILE gets _<scenario> (or "
+                 "replaces {scenario})");
+  app.add_option("--png-session", png_session, "which session the picture shows (0-based)")->capture_default_str();
+  app.add_option("--json", json_out, "write the JSON list to FILE, or - for standard output");
+  app.add_option("--markdown", markdown_out, "also write the Markdown table to FILE");
+  app.add_option("--radius", radius, "success radius, m (the paper's simulation used 1)")
+      ->check(CLI::Range(0.05, 5.0))
+      ->capture_default_str();
+  app.add_option("--max-directives", max_directives, "the person gives up after this many per target")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  app.add_option("--tracking-noise", noise, "drift per metre driven, 1 sigma (0: perfect tracking)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--speed", speed, "robot speed for the driving time, m/s")->check(CLI::Range(0.05, 5.0))->capture_default_str();
+  app.add_option("--samples", samples, "DLM samples K per plan")->check(CLI::Range(1, 256))->capture_default_str();
+  app.add_flag("-v,--verbose", verbose, "print every session's commands (standard error)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
+  if (!all && scenario_files.empty()) {
+    std::cerr << "dlm-scenario: give --scenario FILE or --all (see --help)\n";
+    return kExitUsage;
+  }
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+
+  std::vector<maps::Scenario> scenarios;
+  std::shared_ptr<const dlm::DirectiveModel> model;
+  try {
+    if (all) scenario_files = bundledScenarios(scenarios_dir);
+    if (scenario_files.empty()) throw std::runtime_error("no scenario in " + scenarios_dir);
+    for (const auto& f : scenario_files) scenarios.push_back(maps::loadScenario(f));
+    model = dlm::DirectiveModel::load(model_path);
+  } catch (const std::exception& e) {
+    std::cerr << "dlm-scenario: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  guidance::TrialOptions options;
+  options.sessions = sessions;
+  options.seed = seed;
+  options.leader.success_radius = radius;
+  options.leader.max_directives = max_directives;
+  options.session.tracking_noise = noise;
+  options.session.speed = speed;
+  options.session.samples = samples;
+
+  std::vector<guidance::TrialStats> trials;
+  bool all_reached = true;
+  for (const maps::Scenario& s : scenarios) {
+    std::cerr << "dlm-scenario: " << s.name << ", " << sessions << " sessions...\n";
+    trials.push_back(guidance::runTrial(s, model, options));
+    const guidance::TrialStats& t = trials.back();
+    all_reached = all_reached && t.successes == t.sessions;
+    if (verbose)
+      for (std::size_t i = 0; i < t.runs.size(); ++i) printSession(t.runs[i], int(i));
+    if (!png_path.empty()) {
+      const std::size_t k = std::min<std::size_t>(std::size_t(std::max(png_session, 0)), t.runs.size() - 1);
+      const guidance::TrialSession& run = t.runs[k];
+      char title[256];
+      std::snprintf(title, sizeof title, "%s, session %zu (%s): %d directives, error %.2f m%s", s.name.c_str(), k,
+                    run.leader.c_str(), run.result.directives(), run.result.meanError(),
+                    run.result.collision ? ", COLLISION" : "");
+      const std::string file = pictureName(png_path, s.name, scenarios.size() > 1);
+      try {
+        render::writePng(guidance::pictureOfSession(run.layout, run.result.legs, title), file);
+        std::cerr << "dlm-scenario: wrote " << file << "\n";
+      } catch (const std::exception& e) {
+        std::cerr << "dlm-scenario: " << e.what() << "\n";
+        return kExitBadInput;
+      }
+    }
+  }
+
+  const std::string table = guidance::markdownTable(trials);
+  (json_out == "-" ? std::cerr : std::cout) << table;
+  if (!markdown_out.empty()) std::ofstream(markdown_out) << table;
+  if (!json_out.empty()) {
+    nlohmann::json list = nlohmann::json::parse(guidance::jsonReport(trials));
+    for (auto& o : list) {
+      o["model"] = model_path;
+      o["seed"] = seed;
+    }
+    if (json_out == "-") {
+      std::cout << list.dump(2) << "\n";
+    } else {
+      std::ofstream f(json_out);
+      if (!(f << list.dump(2) << "\n")) {
+        std::cerr << "dlm-scenario: cannot write " << json_out << "\n";
+        return kExitBadInput;
+      }
+    }
+  }
+  return all_reached ? kExitAllReached : kExitSomeFailed;
+}

@@ -1,0 +1,128 @@
+#pragma once
+// One guided session: a person gives one command after another, the planner
+// plugin (planning/planner_plugin.h) plans each from where the robot ended,
+// the robot drives the path, and the executed path is checked by FCL.
+//
+// Contract: GuidedSession::command() takes the text a person said, plans it
+// from the robot's current pose on the session's world (no model: the leg's
+// status is kBadModel and nothing moves), then follow()s the plan: "drives" the
+// path (exactly by default; with `tracking_noise` > 0 the robot drifts away
+// from it, seeded), checks the executed path against the world with FCL at
+// `check_step` (1 cm), and moves the robot to the executed path's end. A
+// command the planner cannot answer moves nothing. A collision ends the
+// session: later commands are refused (they return a leg with status of the
+// collision and no motion). runGuidedSession() is the same loop with a
+// SimulatedLeader (simulated_leader.h) speaking, one target after another.
+//
+// Units and frames: world frame of the map, metres, radians, seconds; the
+// planning time is wall-clock compute, the driving time is simulated at the
+// robot's speed and turn rate. Ownership: the world and the model are shared,
+// never copied. Thread-safety: one GuidedSession per thread; sessions may run
+// in parallel over shared worlds and models. Determinism: the same seed and
+// inputs give the same legs (plans run without a binding deadline by default).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "maps/pose.h"
+#include "planning/plan_request.h"
+#include "planning/plan_result.h"
+#include "planning/world.h"
+#include "guidance/simulated_leader.h"
+
+namespace s2t::dlm {
+class DirectiveModel;
+}
+
+namespace s2t::guidance {
+
+/// How the robot plans and drives.
+struct SessionOptions {
+  double speed = 0.8;           ///< m/s, the robot's cruising speed
+  double turn_rate = 1.0;       ///< rad/s, its turning speed in place
+  double tracking_noise = 0.0;  ///< drift per metre travelled, 1 sigma (m/m and rad/m); 0: perfect tracking
+  double check_step = 0.01;     ///< m, FCL check resolution of the executed path
+  int samples = 16;             ///< K, DLM samples per plan
+  double plan_timeout_s = 60.0;  ///< generous, so that timing never changes a plan
+  planning::PlanOptions plan;   ///< the planner's stage options
+  std::uint64_t seed = 0;       ///< plans and tracking noise
+};
+
+/// One command and what came of it.
+struct Leg {
+  std::string command;       ///< as said
+  std::string standardized;  ///< as the model read it
+  planning::PlanStatus status = planning::PlanStatus::kNoPath;
+  std::size_t target = 0;    ///< which target the person was guiding to
+  maps::Pose2 start, end;    ///< the robot before and after
+  maps::Path2 planned;       ///< the planner's path (empty when it had none)
+  maps::Path2 executed;      ///< what the robot drove (empty when it did not move)
+  bool collision = false;    ///< the executed path hit an obstacle (FCL)
+  double planning_s = 0;     ///< wall-clock compute of the plan call
+  double driving_s = 0;      ///< simulated time to drive `executed`
+};
+
+/// A finished session.
+struct SessionResult {
+  std::vector<Leg> legs;
+  std::vector<double> target_errors;  ///< m, robot centre to each target when guidance to it ended
+  std::vector<bool> reached;          ///< per target: within the success radius
+  bool collision = false;             ///< some leg collided
+  bool success = false;               ///< every target reached and no collision
+  maps::Pose2 final_pose;
+
+  int directives() const { return static_cast<int>(legs.size()); }  ///< commands said
+  double meanError() const;   ///< m, mean of target_errors
+  double planningSeconds() const;  ///< s, sum over legs
+  double drivingSeconds() const;   ///< s, sum over legs
+};
+
+/// A session driven by commands given one at a time (a person at a prompt, or the loop below).
+class GuidedSession {
+ public:
+  /// Throws std::invalid_argument for a null world. A null model answers every command with kBadModel.
+  GuidedSession(std::shared_ptr<const planning::World> world, std::shared_ptr<const dlm::DirectiveModel> model,
+                const maps::Pose2& start, SessionOptions options = {});
+
+  /// Plans, drives and checks one command (see the contract above).
+  const Leg& command(const std::string& text, std::size_t target = 0);
+
+  /// Drives and checks a path planned elsewhere (a replay, another planner),
+  /// starting wherever it starts; `label` is recorded as the leg's command.
+  const Leg& follow(const maps::Path2& planned, const std::string& label, std::size_t target = 0);
+
+  /// The session so far, scored against `targets`: each target's error is the
+  /// robot's distance to it when the first leg for a later target began, or now.
+  SessionResult result(const std::vector<Eigen::Vector2d>& targets, double success_radius) const;
+
+  const maps::Pose2& pose() const { return pose_; }       ///< where the robot is now
+  bool collided() const { return collided_; }             ///< a leg hit an obstacle: the session is over
+  const std::vector<Leg>& legs() const { return legs_; }  ///< every command so far
+  const planning::World& world() const { return *world_; }
+
+ private:
+  const Leg& record(Leg leg, const maps::Path2& planned);
+  maps::Path2 drive(const maps::Path2& planned, std::uint64_t seed) const;
+  double drivingTime(const maps::Path2& path) const;
+
+  std::shared_ptr<const planning::World> world_;
+  std::shared_ptr<const dlm::DirectiveModel> model_;
+  SessionOptions options_;
+  maps::Pose2 pose_;
+  bool collided_ = false;
+  std::vector<Leg> legs_;
+};
+
+/// The closed loop: a simulated leader (its options, the seed mixed per
+/// target) guides the robot from `start` to each target in turn, with its
+/// own directive budget per target; a collision ends the session.
+SessionResult runGuidedSession(std::shared_ptr<const planning::World> world,
+                               std::shared_ptr<const dlm::DirectiveModel> model, const maps::Pose2& start,
+                               const std::vector<Eigen::Vector2d>& targets, const LeaderOptions& leader,
+                               const SessionOptions& options = {});
+
+}  // namespace s2t::guidance

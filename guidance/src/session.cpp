@@ -1,0 +1,162 @@
+#include "guidance/session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "dlm/directive_model.h"
+#include "dlm/random.h"
+#include "planning/planner_plugin.h"
+
+namespace s2t::guidance {
+namespace {
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  return dlm::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x2545F4914F6CDD1Dull)).next();
+}
+
+double errorTo(const maps::Pose2& p, const Eigen::Vector2d& t) { return std::hypot(t.x() - p.x, t.y() - p.y); }
+
+}  // namespace
+
+double SessionResult::meanError() const {
+  if (target_errors.empty()) return 0.0;
+  return std::accumulate(target_errors.begin(), target_errors.end(), 0.0) / double(target_errors.size());
+}
+
+double SessionResult::planningSeconds() const {
+  double s = 0;
+  for (const Leg& l : legs) s += l.planning_s;
+  return s;
+}
+
+double SessionResult::drivingSeconds() const {
+  double s = 0;
+  for (const Leg& l : legs) s += l.driving_s;
+  return s;
+}
+
+GuidedSession::GuidedSession(std::shared_ptr<const planning::World> world,
+                             std::shared_ptr<const dlm::DirectiveModel> model, const maps::Pose2& start,
+                             SessionOptions options)
+    : world_(std::move(world)), model_(std::move(model)), options_(std::move(options)), pose_(start) {
+  if (!world_) throw std::invalid_argument("guidance::GuidedSession: null world");
+}
+
+const Leg& GuidedSession::command(const std::string& text, std::size_t target) {
+  Leg leg;
+  leg.command = text;
+  leg.target = target;
+  if (collided_ || !model_) {
+    leg.status = collided_ ? planning::PlanStatus::kNoPath : planning::PlanStatus::kBadModel;
+    return record(std::move(leg), {});
+  }
+  planning::PlanRequest request;
+  request.command = text;
+  request.start = pose_;
+  request.map = world_;
+  request.model = model_;
+  request.timeout_s = options_.plan_timeout_s;
+  request.samples = options_.samples;
+  request.options = options_.plan;
+  request.seed = mix(options_.seed, legs_.size());
+  const planning::PlanResult r = planning::plan(request);
+  leg.status = r.status;
+  leg.standardized = r.standardized;
+  leg.planning_s = r.timings.total_ms / 1000.0;
+  return record(std::move(leg), r.ok() ? r.path : maps::Path2{});
+}
+
+const Leg& GuidedSession::follow(const maps::Path2& planned, const std::string& label, std::size_t target) {
+  Leg leg;
+  leg.command = label;
+  leg.target = target;
+  leg.status = planning::PlanStatus::kOk;
+  return record(std::move(leg), planned);
+}
+
+// The one place the robot moves: drive, check, advance.
+const Leg& GuidedSession::record(Leg leg, const maps::Path2& planned) {
+  leg.start = leg.end = pose_;
+  if (collided_) {  // a robot that hit something is stopped for good
+    leg.collision = true;
+  } else if (!planned.empty()) {
+    leg.planned = planned;
+    leg.executed = drive(planned, mix(options_.seed ^ 0x5bd1e995ull, legs_.size()));
+    leg.collision = !world_->checker().checkPath(leg.executed, options_.check_step).collision_free;
+    leg.driving_s = drivingTime(leg.executed);
+    leg.end = leg.executed.back();
+    leg.end.theta = maps::wrapAngle(leg.end.theta);
+    pose_ = leg.end;
+    collided_ = leg.collision;
+  }
+  legs_.push_back(std::move(leg));
+  return legs_.back();
+}
+
+SessionResult GuidedSession::result(const std::vector<Eigen::Vector2d>& targets, double success_radius) const {
+  SessionResult out;
+  out.legs = legs_;
+  out.collision = collided_;
+  out.final_pose = pose_;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    // Where the robot stood when the person moved on to the next target, or now.
+    const auto next = std::find_if(legs_.begin(), legs_.end(), [&](const Leg& l) { return l.target > t; });
+    const maps::Pose2 at = next == legs_.end() ? pose_ : next->start;
+    out.target_errors.push_back(errorTo(at, targets[t]));
+    out.reached.push_back(!collided_ && out.target_errors.back() <= success_radius);
+  }
+  out.success = !collided_ && !targets.empty() &&
+                std::all_of(out.reached.begin(), out.reached.end(), [](bool b) { return b; });
+  return out;
+}
+
+// The executed path drifts from the plan by an offset that grows with the
+// distance travelled, so the end error scales with the leg as a real gait's does.
+maps::Path2 GuidedSession::drive(const maps::Path2& planned, std::uint64_t seed) const {
+  if (options_.tracking_noise <= 0 || planned.size() < 2) return planned;
+  const double length = maps::pathLength(planned);
+  if (length <= 0) return planned;
+  dlm::SplitMix64 r(seed);
+  const double sigma = options_.tracking_noise * length;
+  const double ex = sigma * r.normal(), ey = sigma * r.normal(), et = sigma * r.normal();
+  maps::Path2 out = planned;
+  double s = 0;
+  for (std::size_t i = 1; i < out.size(); ++i) {
+    s += maps::distance(planned[i - 1], planned[i]);
+    const double f = s / length;
+    out[i].x += f * ex;
+    out[i].y += f * ey;
+    out[i].theta += f * et;
+  }
+  return out;
+}
+
+double GuidedSession::drivingTime(const maps::Path2& path) const {
+  double t = 0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    t += std::max(maps::distance(path[i - 1], path[i]) / options_.speed,
+                  std::abs(path[i].theta - path[i - 1].theta) / options_.turn_rate);
+  return t;
+}
+
+SessionResult runGuidedSession(std::shared_ptr<const planning::World> world,
+                               std::shared_ptr<const dlm::DirectiveModel> model, const maps::Pose2& start,
+                               const std::vector<Eigen::Vector2d>& targets, const LeaderOptions& leader,
+                               const SessionOptions& options) {
+  GuidedSession session(std::move(world), std::move(model), start, options);
+  for (std::size_t t = 0; t < targets.size() && !session.collided(); ++t) {
+    LeaderOptions lo = leader;
+    lo.seed = mix(leader.seed, t);
+    const SimulatedLeader person(lo);
+    for (int said = 0; !session.collided(); ++said) {
+      const std::optional<Utterance> u = person.next(session.pose(), targets[t], said);
+      if (!u) break;
+      session.command(u->text, t);
+    }
+  }
+  return session.result(targets, leader.success_radius);
+}
+
+}  // namespace s2t::guidance

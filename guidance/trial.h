@@ -1,0 +1,76 @@
+#pragma once
+// A scenario's trials, as in the paper's real-robot table: many guided
+// sessions, each with the robot and its targets placed at random in the
+// scenario's area, and the statistics over them.
+//
+// Contract: layOut() turns a bundled scenario into one session's layout: a
+// random start pose and random targets inside the area (away from its edges);
+// where the scenario's trial has obstacles between the robot and the target,
+// they are moved (shapes kept) so that the straight line from the start to the
+// target crosses them. runTrial() runs `sessions` sessions of
+// runGuidedSession() (session.h) on such layouts, each with a simulated
+// leader of a held-out test style (implicit speech in the implicit scenario),
+// and averages. Units: metres, radians, seconds. Determinism: the same
+// scenario, model, options and seed give the same statistics (wall-clock
+// planning times aside). Thread-safety: pure functions over shared inputs.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "guidance/session.h"
+#include "guidance/simulated_leader.h"
+#include "maps/scenario.h"
+
+namespace s2t::dlm {
+class DirectiveModel;
+}
+
+namespace s2t::guidance {
+
+/// What a trial runs.
+struct TrialOptions {
+  int sessions = 20;             ///< sessions per scenario (the paper had 3)
+  std::uint64_t seed = 0;        ///< layouts, leaders, plans
+  LeaderOptions leader;          ///< the person's habits; style and mode are set per session
+  SessionOptions session;        ///< the robot's planning and driving
+};
+
+/// One session of a trial.
+struct TrialSession {
+  maps::Scenario layout;  ///< where the robot, targets and obstacles were
+  std::string leader;     ///< the leader style's name
+  SessionResult result;
+};
+
+/// A trial's statistics (means over sessions).
+struct TrialStats {
+  std::string scenario;  ///< the scenario's name
+  maps::TrialKind kind = maps::TrialKind::kFree;
+  int sessions = 0;
+  int successes = 0;        ///< every target within the success radius, no collision
+  int collisions = 0;       ///< sessions with a collision
+  int failed_plans = 0;     ///< commands the planner could not answer (the robot stayed)
+  double success_radius = 0.5;  ///< m
+  double mean_error_m = 0, median_error_m = 0, max_error_m = 0;
+  double mean_directives = 0;
+  double mean_planning_s = 0;  ///< wall-clock compute per session
+  double mean_driving_s = 0;   ///< simulated driving per session
+  std::vector<TrialSession> runs;
+
+  double successRate() const { return sessions ? double(successes) / sessions : 0.0; }
+};
+
+/// The leader's way of speaking for a scenario: implicit for the implicit trial.
+LeaderMode modeFor(maps::TrialKind kind);
+
+/// One session's layout of `scenario` (see the contract above). Throws
+/// std::runtime_error when no layout fits the area (a scenario far smaller than 8 m x 8 m).
+maps::Scenario layOut(const maps::Scenario& scenario, std::uint64_t seed);
+
+/// Runs the trial (see the contract above). Throws std::invalid_argument for a null model.
+TrialStats runTrial(const maps::Scenario& scenario, std::shared_ptr<const dlm::DirectiveModel> model,
+                    const TrialOptions& options = {});
+
+}  // namespace s2t::guidance

@@ -1,0 +1,107 @@
+// One guided session: executing a path, the FCL check of what was driven, and
+// how a collision ends the session; no model needed.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "guidance/session.h"
+#include "maps/scenario.h"
+#include "planning/world.h"
+
+namespace s2t::guidance {
+namespace {
+
+// An 8 m x 8 m floor with one box at (4, 4), 0.6 m x 1.2 m.
+std::shared_ptr<const planning::World> boxWorld() {
+  maps::Scenario s;
+  s.name = "box";
+  s.start = {1.5, 4.0, 0.0};
+  s.targets = {{6.5, 4.0}};
+  maps::Obstacle o;
+  o.pose = {4.0, 4.0, 0.0};
+  o.size = {0.6, 1.2};
+  o.height = 0.8;
+  s.obstacles = {o};
+  return planning::World::fromScenario(s);
+}
+
+maps::Path2 line(const maps::Pose2& a, const maps::Pose2& b, int n = 50) {
+  maps::Path2 p;
+  for (int i = 0; i <= n; ++i) p.push_back(maps::interpolate(a, b, double(i) / n));
+  return p;
+}
+
+TEST(GuidedSession, APathThroughAnObstacleIsACollisionAndFailsTheSession) {
+  GuidedSession session(boxWorld(), nullptr, {1.5, 4.0, 0.0});
+  const Leg& leg = session.follow(line({1.5, 4.0, 0}, {6.5, 4.0, 0}), "straight through the box");
+  EXPECT_TRUE(leg.collision);
+  EXPECT_TRUE(session.collided());
+  const SessionResult r = session.result({{6.5, 4.0}}, 0.5);
+  EXPECT_NEAR(r.target_errors.at(0), 0.0, 1e-9);  // it did arrive...
+  EXPECT_TRUE(r.collision);
+  EXPECT_FALSE(r.success);  // ...but through the obstacle
+  // Once collided, the robot moves no more.
+  const Leg& after = session.follow(line({6.5, 4.0, 0}, {6.5, 6.0, 0}), "again");
+  EXPECT_TRUE(after.executed.empty());
+  EXPECT_NEAR(session.pose().x, 6.5, 1e-9);
+}
+
+TEST(GuidedSession, APathAroundTheObstacleIsFreeAndReachesTheTarget) {
+  GuidedSession session(boxWorld(), nullptr, {1.5, 4.0, 0.0});
+  maps::Path2 around = line({1.5, 4.0, 0}, {4.0, 2.5, 0});
+  const maps::Path2 rest = line({4.0, 2.5, 0}, {6.5, 4.0, 0});
+  around.insert(around.end(), rest.begin() + 1, rest.end());
+  const Leg& leg = session.follow(around, "around the box");
+  EXPECT_FALSE(leg.collision);
+  EXPECT_NEAR(leg.driving_s, maps::pathLength(around) / SessionOptions{}.speed, 1e-6);
+  const SessionResult r = session.result({{6.5, 4.0}}, 0.5);
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(r.directives(), 1);
+}
+
+// An obstacle between two waypoints that are both free is still caught:
+// the check interpolates at 1 cm.
+TEST(GuidedSession, AnObstacleBetweenTwoFreeWaypointsIsACollision) {
+  GuidedSession session(boxWorld(), nullptr, {3.0, 3.0, 0.0});
+  const Leg& leg = session.follow({{3.0, 3.0, 0.0}, {5.0, 5.0, 0.0}}, "diagonal over the box");
+  EXPECT_TRUE(leg.collision);
+}
+
+TEST(GuidedSession, WithoutAModelACommandMovesNothing) {
+  GuidedSession session(boxWorld(), nullptr, {1.5, 4.0, 0.0});
+  const Leg& leg = session.command("move forward two meters");
+  EXPECT_EQ(leg.status, planning::PlanStatus::kBadModel);
+  EXPECT_TRUE(leg.executed.empty());
+  EXPECT_EQ(session.pose(), (maps::Pose2{1.5, 4.0, 0.0}));
+}
+
+TEST(GuidedSession, TrackingNoiseIsSeededAndGrowsWithTheDistance) {
+  SessionOptions noisy;
+  noisy.tracking_noise = 0.05;
+  noisy.seed = 4;
+  const maps::Path2 path = line({1.0, 1.0, 0}, {1.0, 7.0, 0});
+  GuidedSession a(boxWorld(), nullptr, {1.0, 1.0, 0}, noisy), b(boxWorld(), nullptr, {1.0, 1.0, 0}, noisy);
+  const Leg& la = a.follow(path, "north");
+  const Leg& lb = b.follow(path, "north");
+  EXPECT_EQ(la.end, lb.end);
+  EXPECT_GT(maps::distance(la.end, path.back()), 1e-4);
+  EXPECT_EQ(la.executed.front(), path.front());  // drift starts at zero
+  GuidedSession exact(boxWorld(), nullptr, {1.0, 1.0, 0});
+  EXPECT_EQ(exact.follow(path, "north").end, path.back());
+}
+
+TEST(GuidedSession, TwoTargetsAreScoredWhereTheGuidanceMovedOn) {
+  GuidedSession session(boxWorld(), nullptr, {1.0, 1.0, 0});
+  session.follow(line({1.0, 1.0, 0}, {1.0, 3.0, 0}), "to the first", 0);
+  session.follow(line({1.0, 3.0, 0}, {2.0, 6.0, 0}), "to the second", 1);
+  const SessionResult r = session.result({{1.2, 3.0}, {2.0, 6.3}}, 0.5);
+  ASSERT_EQ(r.target_errors.size(), 2u);
+  EXPECT_NEAR(r.target_errors[0], 0.2, 1e-9);
+  EXPECT_NEAR(r.target_errors[1], 0.3, 1e-9);
+  EXPECT_NEAR(r.meanError(), 0.25, 1e-9);
+  EXPECT_TRUE(r.success);
+}
+
+}  // namespace
+}  // namespace s2t::guidance
