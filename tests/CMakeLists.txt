@@ -17,26 +17,15 @@ foreach(module maps constraints render)
   endforeach()
 endforeach()
 
-if(TARGET s2t_dlm)
-  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dlm/*_test.cpp)
-  foreach(t ${tests})
-    s2t_add_test(${t} s2t::dlm nlohmann_json::nlohmann_json)
-  endforeach()
-endif()
-
-if(TARGET s2t_planning)
-  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planning/*_test.cpp)
-  foreach(t ${tests})
-    s2t_add_test(${t} s2t::planning nlohmann_json::nlohmann_json)
-  endforeach()
-endif()
-
-if(TARGET s2t_guidance)
-  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/guidance/*_test.cpp)
-  foreach(t ${tests})
-    s2t_add_test(${t} s2t::guidance nlohmann_json::nlohmann_json)
-  endforeach()
-endif()
+# Modules that may be absent from a partial build.
+foreach(module dlm planning guidance)
+  if(TARGET s2t_${module})
+    file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+    foreach(t ${tests})
+      s2t_add_test(${t} s2t::${module} nlohmann_json::nlohmann_json)
+    endforeach()
+  endif()
+endforeach()
 
 # The exported CMake package: install to a scratch prefix, then build and run
 # a consumer project against it.
