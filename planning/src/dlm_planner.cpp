@@ -1,5 +1,7 @@
 #include "planning/dlm_planner.h"
 
+#include "planning/src/stopwatch.h"
+
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -17,11 +19,8 @@ namespace og = ompl::geometric;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using detail::Clock;
+using detail::msSince;
 
 maps::Pose2 poseOf(const ob::State* s) {
   const auto* se2 = s->as<ob::SE2StateSpace::StateType>();

@@ -15,6 +15,7 @@
 #include "dlm/directive_model.h"
 #include "maps/map_error.h"
 #include "planning/dlm_planner.h"
+#include "planning/src/stopwatch.h"
 
 namespace s2t::planning {
 
@@ -23,11 +24,8 @@ namespace og = ompl::geometric;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using detail::Clock;
+using detail::msSince;
 
 PlanResult failure(PlanResult r, PlanStatus status, std::string error) {
   r.status = status;
