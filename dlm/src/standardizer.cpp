@@ -11,6 +11,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "dlm/src/direction_phrases.h"
 #include "dlm/wordnet.h"
 
 namespace s2t::dlm {
@@ -227,6 +228,18 @@ const std::vector<Rewrite>& phraseRewrites() {
       {{"back", "up"}, {"move", "back"}},
       {{"a", "tad"}, {"a", "bit"}},
       {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
+      {{"straight", "on"}, {"forward"}},
+      {{"at", "your", "back"}, {"behind", "you"}},
+      // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a
+      // slight turn like "slightly left", "nudge forward" a small move.
+      {{"nudge"}, {"slightly"}},
+      // Where the person is: one wording for the goal phrases.
+      {{"my", "position", "is"}, {"i", "am"}},
+      {{"you", "will", "find", "me"}, {"i", "am"}},
+      {{"you", "can", "find", "me"}, {"i", "am"}},
+      {{"object", "sit"}, {"object", "is"}},
+      {{"object", "stand"}, {"object", "is"}},
+      {{"object", "lie"}, {"object", "is"}},
   };
   return r;
 }
@@ -1088,6 +1101,21 @@ struct Standardizer::Impl {
     slots.swap(kept_slots);
   }
 
+  // One wording per direction (dlm/src/direction_phrases.h), segment by segment.
+  static void canonicalizeSegments(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
+    std::vector<NumericSlot> all;
+    std::size_t slot = 0;
+    for (auto& s : segments) {
+      const auto n = static_cast<std::size_t>(std::count(s.begin(), s.end(), Standardizer::kNumberToken));
+      std::vector<NumericSlot> own(slots.begin() + static_cast<std::ptrdiff_t>(slot),
+                                   slots.begin() + static_cast<std::ptrdiff_t>(slot + n));
+      detail::canonicalizeDirections(s, own);
+      all.insert(all.end(), own.begin(), own.end());
+      slot += n;
+    }
+    slots.swap(all);
+  }
+
   static std::string join(const Words& w) {
     std::string s;
     for (const auto& x : w) s += (s.empty() ? "" : " ") + x;
@@ -1161,6 +1189,7 @@ struct Standardizer::Impl {
     words = extractNumbers(words, out.slots);
     auto segments = splitSegments(words);
     dropTalk(segments, out.slots);
+    canonicalizeSegments(segments, out.slots);
     finish(segments, out);
     return out;
   }

@@ -63,7 +63,7 @@ const std::vector<Phrasing>& phrasings() {
       {"forward 2 m then left 2 m", "forward <num> m then left <num> m", {{2, "m"}, {2, "m"}}},
       {"forwrd", "forward", {}},
       {"go back three meters", "move back <num> m", {{3, "m"}}},
-      {"go forward-left 2 m", "move forward left <num> m", {{2, "m"}}},
+      {"go forward-left 2 m", "move diagonally forward left <num> m", {{2, "m"}}},
       {"go left", "move left", {}},
       {"go right five meters", "move right <num> m", {{5, "m"}}},
       {"hold your position", "hold your position", {}},
@@ -213,7 +213,7 @@ const std::vector<Phrasing>& phrasings() {
       {"go forward nineteen feet", "move forward <num> m", {{19, "ft"}}},
       {"go forward ninety nine centimeters", "move forward <num> m", {{99, "cm"}}},
       {"go forward one thousand millimeters", "move forward <num> m", {{1000, "mm"}}},
-      {"go forward right 3 m", "move forward right <num> m", {{3, "m"}}},
+      {"go forward right 3 m", "move diagonally forward right <num> m", {{3, "m"}}},
       {"go forward then turn right after that stop", "move forward then turn right then stop", {}},
       {"go forward thirty centimeters", "move forward <num> m", {{30, "cm"}}},
       {"go forward three point five meters", "move forward <num> m", {{3.5, "m"}}},
@@ -291,7 +291,7 @@ const std::vector<Phrasing>& phrasings() {
       {"travel forward", "move forward", {}},
       {"turn -30 degrees", "turn <num> deg", {{-30, "deg"}}},
       {"turn 90° left", "turn <num> deg left", {{90, "deg"}}},
-      {"turn a little to the left", "turn a little to the left", {}},
+      {"turn a little to the left", "turn a little left", {}},
       {"turn a tiny bit right", "turn a bit right", {}},
       {"turn anticlockwise 45 degrees", "turn counterclockwise <num> deg", {{45, "deg"}}},
       {"turn around and come back", "turn around then come back", {}},
@@ -515,7 +515,7 @@ TEST(Standardizer, UnrelatedWordsAreNotForcedOntoMotions) {
 
 TEST(Standardizer, WordNetClassesAndIdioms) {
   // Held-out nouns keep the shape of an implicit goal through their hypernyms.
-  EXPECT_EQ(standardizer().standardize("the crate sits 3 m to your left").text, "the object sit <num> m to your left");
+  EXPECT_EQ(standardizer().standardize("the crate sits 3 m to your left").text, "the object is <num> m to your left");
   EXPECT_EQ(standardizer().standardize("my friend is 2 m ahead").text, "my person is <num> m ahead");
   EXPECT_EQ(standardizer().standardize("move a smidge to the left").text, "move a bit to the left");
   // A two-word WordNet verb with an unknown second word.
@@ -525,6 +525,49 @@ TEST(Standardizer, WordNetClassesAndIdioms) {
   EXPECT_EQ(standardizer().standardize("rightwards").text, "right");
   // The second word of a pair is known: no pair mapping ("spin around" keeps "around").
   EXPECT_EQ(standardizer().standardize("spin around").text, "turn around");
+}
+
+// One wording per direction: the network sees each meaning in one form.
+TEST(Standardizer, DiagonalsHaveOneWording) {
+  for (const char* said : {"go 2 m back and to the left diagonally", "go 2 m diagonally back to the left",
+                           "go back-left 2 m", "go 2 m to the back left", "go diagonally back left 2 m",
+                           "go 2 m back and left"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_TRUE(r.text == "move <num> m diagonally back left" || r.text == "move diagonally back left <num> m")
+        << said << " -> " << r.text;
+    ASSERT_EQ(r.slots.size(), 1u) << said;
+    EXPECT_DOUBLE_EQ(r.slots[0].value, 2.0);
+  }
+  // 45 degrees to the front restates the diagonal: its number goes, the distance stays.
+  const auto at = standardizer().standardize("roll 75 cm at forty five degrees to the front right");
+  EXPECT_EQ(at.text, "move <num> m diagonally forward right");
+  ASSERT_EQ(at.slots.size(), 1u);
+  EXPECT_NEAR(at.slots[0].value, 0.75, 1e-12);
+  // Another angle is not a diagonal: it stays said.
+  const auto thirty = standardizer().standardize("go 1 m at 30 degrees to the front right");
+  EXPECT_EQ(thirty.slots.size(), 2u) << thirty.text;
+  // "in front of you" is a place, not a diagonal; a sequence keeps its parts.
+  EXPECT_EQ(standardizer().standardize("I'm 2 m in front of you").text, "i am <num> m in front of you");
+  EXPECT_EQ(standardizer().standardize("go back 1 m then left 2 m").text, "move back <num> m then left <num> m");
+}
+
+TEST(Standardizer, TurnsAndHoldsHaveOneWording) {
+  EXPECT_EQ(standardizer().standardize("pivot to your left").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("turn to the right").text, "turn right");
+  EXPECT_EQ(standardizer().standardize("hang a left").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("take a right").text, "turn right");
+  EXPECT_EQ(standardizer().standardize("make a left turn").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("swivel counterclockwise by 30 degrees").text, "turn counterclockwise <num> deg");
+  EXPECT_EQ(standardizer().standardize("halt right now").text, "stop");
+  EXPECT_EQ(standardizer().standardize("stop right there").text, "stop there");
+  // "right" of a turn is a side, never the intensifier.
+  EXPECT_EQ(standardizer().standardize("turn right now").text, "turn right");
+  // Lateral moves and goal phrases.
+  EXPECT_EQ(standardizer().standardize("scoot 1.5 m over to the right").text, "move <num> m to the right");
+  EXPECT_EQ(standardizer().standardize("advance three meters straight on").text, "move <num> m forward");
+  EXPECT_EQ(standardizer().standardize("my position is 2 m to your right").text, "i am <num> m to your right");
+  EXPECT_EQ(standardizer().standardize("you'll find me 3 m at your back").text, "i am <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("nudge left").text, "slightly left");
 }
 
 TEST(Standardizer, TalkAroundTheMotionIsDropped) {
