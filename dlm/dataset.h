@@ -45,7 +45,9 @@ namespace s2t::dlm {
 
 constexpr std::uint32_t kDatasetVersion = 1;
 
-enum class Split : std::uint32_t { Train = 0, Test = 1 };
+/// Train: the training leaders and drivers, with paraphrases. Test: the held-out test set.
+/// Blind: the test set's directives and drivers spoken by blindLeaders() (dlm/leader.h).
+enum class Split : std::uint32_t { Train = 0, Test = 1, Blind = 2 };
 
 /// What to generate. Use training() / testSet() for the paper-sized sets.
 struct DatasetConfig {
@@ -63,6 +65,8 @@ struct DatasetConfig {
   static DatasetConfig training(std::uint64_t seed);
   /// 240 sessions, 6,720 pairs from 10 unseen leaders and 10 unseen drivers.
   static DatasetConfig testSet(std::uint64_t seed);
+  /// testSet() spoken by the blind leaders: a check of phrasings no rule was written for.
+  static DatasetConfig blindSet(std::uint64_t seed);
 };
 
 /// Sizes a config will produce, computed without generating.

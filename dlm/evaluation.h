@@ -32,6 +32,16 @@ struct EvaluationOptions {
   std::optional<CorruptionKind> corruption;  ///< corrupt each command first (seeded by its index)
 };
 
+/// One command whose consensus missed the success radius.
+struct EvaluationFailure {
+  std::size_t utterance = 0;   ///< index in the test set
+  std::string text;            ///< as given to the model (after corruption, if any)
+  std::string standardized;    ///< what the model saw ("" when refused)
+  maps::Pose2 expected;        ///< COMMANDS.md final pose
+  maps::Pose2 reached;         ///< final pose of the consensus
+  double final_error = 0;      ///< m
+};
+
 struct EvaluationResult {
   std::size_t commands = 0;
   std::size_t refused = 0;        ///< not a motion, or empty, by the model's standardization
@@ -41,6 +51,7 @@ struct EvaluationResult {
   double median_final_error_cm = 0;
   double median_inference_ms = 0;
   double p95_inference_ms = 0;
+  std::vector<EvaluationFailure> failures;  ///< every command that missed, in test order
 };
 
 /// Evaluates the model on utterances of `test`. `progress` gets the fraction done.

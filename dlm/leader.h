@@ -9,7 +9,8 @@
 // in whole or half feet: use chooseDistance()), numbers in digits or words,
 // filler and politeness carry no motion. 14 styles are for training and 10
 // for the test set; test styles also use templates and words that no training
-// style ever produces (heldOutWords()). Units in: metres; angles: radians.
+// style ever produces (heldOutWords()); blindLeaders() are the test styles with
+// yet another set (blindWords()). Units in: metres; angles: radians.
 // Plain data and pure functions, thread-safe.
 
 #include <cstdint>
@@ -35,6 +36,7 @@ struct LeaderStyle {
   double vague = 0.1;                     ///< probability of "a little", "a couple", no magnitude, ...
   double sequence = 0.1;                  ///< probability of a two-part command
   bool held_out = false;                  ///< a test style: also speaks the held-out templates and words
+  bool blind = false;                     ///< with held_out: the blind set's templates and words instead
 };
 
 constexpr int kTrainingLeaders = 14;
@@ -44,8 +46,17 @@ constexpr int kTestLeaders = 10;
 std::vector<LeaderStyle> trainingLeaders();
 std::vector<LeaderStyle> testLeaders();
 
+/// The test styles speaking a third set of templates and words (blindWords()), kept for a
+/// blind check: written before any model or standardizer rule saw them and never tuned
+/// against, unlike the test set, whose failures the standardizer's direction grammar was
+/// written from. Same habits (register, units, ...) as testLeaders().
+std::vector<LeaderStyle> blindLeaders();
+
 /// Words (lower case, whole tokens) that only test-set leaders say.
 const std::vector<std::string>& heldOutWords();
+
+/// Words (lower case, whole tokens) that only the blind leaders say.
+const std::vector<std::string>& blindWords();
 
 /// One utterance of `directive` by `style`. Throws std::invalid_argument for
 /// an empty directive.

@@ -28,10 +28,12 @@ void printPlan(const char* what, const DatasetPlan& p) {
 
 int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool quiet) {
   std::filesystem::create_directories(dir);
-  for (int i = 0; i < 2; ++i) {
-    DatasetConfig cfg = i == 0 ? DatasetConfig::training(seed) : DatasetConfig::testSet(seed);
+  for (int i = 0; i < 3; ++i) {
+    DatasetConfig cfg = i == 0   ? DatasetConfig::training(seed)
+                        : i == 1 ? DatasetConfig::testSet(seed)
+                                 : DatasetConfig::blindSet(seed);
     cfg.sessions = std::max(1, int(std::lround(cfg.sessions * scale)));
-    const char* name = i == 0 ? "train" : "test";
+    const char* name = i == 0 ? "train" : i == 1 ? "test" : "blind";
     printPlan(name, plan(cfg));
     const auto t0 = std::chrono::steady_clock::now();
     int last = -1;
@@ -86,7 +88,7 @@ int show(const std::string& path, int records) {
   std::printf(
       "%s: %s set, seed %ju, H = %d, dt = %.2f s, %zu leaders, %zu drivers, %zu sessions, %zu trajectories, "
       "%zu utterances\n",
-      path.c_str(), ds.split == Split::Train ? "training" : "test", std::uintmax_t(ds.seed), ds.horizon,
+      path.c_str(), ds.split == Split::Train ? "training" : ds.split == Split::Test ? "test" : "blind", std::uintmax_t(ds.seed), ds.horizon,
       double(ds.time_step), ds.leaders.size(), ds.drivers.size(), ds.sessions.size(), ds.trajectories.size(),
       ds.utterances.size());
   std::map<std::string, int> kinds;  // what the leaders asked for, by first step
@@ -124,7 +126,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 done, 1 bad input or file (the message says what), 2 usage."};
   app.require_subcommand(1);
 
-  auto* gen = app.add_subcommand("generate", "write train.s2td and test.s2td to a folder and print the counts");
+  auto* gen = app.add_subcommand("generate", "write train.s2td, test.s2td and blind.s2td to a folder and print the counts");
   std::string dir = "data";
   std::uint64_t seed = 1;
   double scale = 1.0;

@@ -16,12 +16,18 @@ int main(int argc, char** argv) {
       "within 10 cm of the COMMANDS.md pose), RMSE (cm) and MAOE (deg) against the demonstration,\n"
       "and the median inference time of one command (K samples).\n\n"
       "Exit codes: 0 done, 1 bad model or dataset, 2 usage."};
-  std::string model_path = "models/dlm.model", test_path, corruption, json_out;
+  std::string model_path = "models/dlm.model", test_path, corruption, json_out, failures_out;
   s2t::dlm::EvaluationOptions o;
   int threads = 0;
   std::uint64_t dataset_seed = 1;
   app.add_option("--model", model_path, "model file")->capture_default_str();
-  app.add_option("--test", test_path, "test set (.s2td); default: generate it from --dataset-seed");
+  std::string set = "test";
+  app.add_option("--test", test_path, "test set (.s2td); default: generate --set from --dataset-seed");
+  app.add_option("--set", set,
+                 "which set to generate without --test: 'test' (held-out leaders) or 'blind' (the test set's "
+                 "directives in phrasings no standardizer rule was written for)")
+      ->check(CLI::IsMember({"test", "blind"}))
+      ->capture_default_str();
   app.add_option("--dataset-seed", dataset_seed, "seed of the generated test set")->capture_default_str();
   app.add_option("--limit", o.limit, "evaluate only this many commands (0: all)")->capture_default_str();
   app.add_option("--stride", o.stride, "take every n-th command")->capture_default_str();
@@ -33,6 +39,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"dropout", "truncation", "mixed"}));
   app.add_option("--threads", threads, "LibTorch threads (default: all cores)");
   app.add_option("--json", json_out, "write the result as JSON to this file ('-' for standard output)");
+  app.add_option("--failures", failures_out,
+                 "write every missed command (text, standardized text, expected and reached final pose) "
+                 "as tab-separated lines to this file");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -45,13 +54,17 @@ int main(int argc, char** argv) {
   try {
     const auto model = s2t::dlm::DirectiveModel::load(model_path);
     const s2t::dlm::Dataset test = test_path.empty()
-                                       ? s2t::dlm::generate(s2t::dlm::DatasetConfig::testSet(dataset_seed))
+                                       ? s2t::dlm::generate(set == "blind"
+                                                                ? s2t::dlm::DatasetConfig::blindSet(dataset_seed)
+                                                                : s2t::dlm::DatasetConfig::testSet(dataset_seed))
                                        : s2t::dlm::readDataset(test_path);
     const auto r = s2t::dlm::evaluate(*model, test, o, [](double f) {
       std::fprintf(stderr, "\revaluating %5.1f %%", 100 * f);
     });
     std::cerr << "\n";
     const nlohmann::json j = {{"model", model_path},
+                              {"test", test_path.empty() ? "generated " + set + " set, seed " + std::to_string(dataset_seed)
+                                                         : test_path},
                               {"commands", r.commands},
                               {"refused", r.refused},
                               {"corruption", corruption.empty() ? "none" : corruption},
@@ -68,6 +81,16 @@ int main(int argc, char** argv) {
                 "inference median %.1f ms (p95 %.1f)\n",
                 r.commands, r.refused, 100 * r.success_rate, r.rmse_cm, r.maoe_deg, r.median_final_error_cm,
                 r.median_inference_ms, r.p95_inference_ms);
+    if (!failures_out.empty()) {
+      std::ofstream f(failures_out);
+      f << "utterance\terror_m\texpected_x\texpected_y\texpected_theta\treached_x\treached_y\treached_theta"
+           "\ttext\tstandardized\n";
+      for (const auto& e : r.failures)
+        f << e.utterance << '\t' << e.final_error << '\t' << e.expected.x << '\t' << e.expected.y << '\t'
+          << e.expected.theta << '\t' << e.reached.x << '\t' << e.reached.y << '\t' << e.reached.theta << '\t'
+          << e.text << '\t' << e.standardized << '\n';
+      if (!f) throw std::runtime_error(failures_out + ": cannot write the failures");
+    }
     if (json_out == "-") std::cout << j.dump(2) << "\n";
     else if (!json_out.empty()) std::ofstream(json_out) << j.dump(2) << "\n";
   } catch (const std::exception& e) {

@@ -231,6 +231,12 @@ DatasetConfig DatasetConfig::testSet(std::uint64_t seed) {
   return c;
 }
 
+DatasetConfig DatasetConfig::blindSet(std::uint64_t seed) {
+  DatasetConfig c = testSet(seed);
+  c.split = Split::Blind;
+  return c;
+}
+
 DatasetPlan plan(const DatasetConfig& c) {
   DatasetPlan p;
   p.sessions = c.sessions;
@@ -249,11 +255,14 @@ Dataset generate(const DatasetConfig& cfg, const std::function<void(double)>& pr
     throw std::invalid_argument("dlm::generate: distance bounds or area do not fit together");
   if (cfg.demo.horizon > 255) throw std::invalid_argument("dlm::generate: horizon above 255 poses");
   const bool train = cfg.split == Split::Train;
-  const auto leaders = train ? trainingLeaders() : testLeaders();
+  const auto leaders = train ? trainingLeaders() : cfg.split == Split::Blind ? blindLeaders() : testLeaders();
   const auto drivers = train ? trainingDrivers() : testDrivers();
   ParaphraseConfig pc;
   pc.count = cfg.paraphrases;
-  if (train) pc.forbidden_words = heldOutWords();  // augmentation must not leak the test words
+  if (train) {  // augmentation must not leak the test words
+    pc.forbidden_words = heldOutWords();
+    pc.forbidden_words.insert(pc.forbidden_words.end(), blindWords().begin(), blindWords().end());
+  }
   const Paraphraser paraphraser(pc);
 
   Dataset ds;
@@ -355,7 +364,9 @@ Dataset deserialize(const std::vector<std::uint8_t>& b) {
   Reader r(b, body);
   r.uint(12, "magic and version");
   Dataset ds;
-  ds.split = Split(r.uint(4, "split"));
+  const auto split = r.uint(4, "split");
+  if (split > std::uint64_t(Split::Blind)) throw DatasetError("dlm dataset: corrupt file: unknown split " + std::to_string(split));
+  ds.split = Split(split);
   ds.seed = r.uint(8, "seed");
   ds.horizon = int(r.uint(4, "horizon"));
   ds.time_step = r.f32("time step");

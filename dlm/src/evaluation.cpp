@@ -49,7 +49,8 @@ EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, cons
     const maps::Pose2 goal = finalPose(truth.directive);
     const double final_error = maps::distance(ours.back(), goal);
     finals.push_back(final_error);
-    successes += final_error <= o.success_radius;
+    if (final_error <= o.success_radius) ++successes;
+    else r.failures.push_back({picks[n], text, m.standardized, goal, ours.back(), final_error});
     double se = 0, ae = 0;
     for (std::size_t i = 0; i < ours.size(); ++i) {
       se += std::pow(maps::distance(ours[i], truth.poses[i]), 2);

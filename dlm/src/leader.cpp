@@ -27,6 +27,10 @@ const Words kObjects = {"dock", "door", "box", "chair", "charger", "table", "mar
 const Words kHeldObjects = {"cone", "crate", "ladder"};
 const Words kFillers = {"um", "uh", "okay", "hey robot", "so", "now", "well", "robot"};
 const Words kHeldFillers = {"hmm", "er", "alrighty", "yo robot"};
+const Words kBlindVerbs = {"shift", "glide", "cruise", "trundle"};
+const Words kBlindTurnVerbs = {"twist", "swing", "wheel"};
+const Words kBlindObjects = {"bin", "pallet", "bucket"};
+const Words kBlindFillers = {"erm", "ah", "listen", "hey there"};
 
 // Templates: {v} verb, {tv} turn verb, {d} distance, {a} angle, {n} bare degrees,
 // {s} left/right, {clock} clockwise word, {o} object, {dir} a direction phrase.
@@ -85,6 +89,39 @@ const Templates kHeld = {
     {"the {o} sits {d} ahead", "my position is {d} in front of you"},
     {"you'll find me {d} at your back", "the {o} sits {d} behind you"},
 };
+
+// The blind set's: written once, before any model or standardizer rule saw them, and never
+// tuned against (see blindLeaders()).
+const Templates kBlind = {
+    {"{v} {d} dead ahead", "keep going forward {d}", "{v} {d} in a straight line"},
+    {"{v} {d} in reverse", "{v} back by {d}", "back off {d}"},
+    {"{v} {d} to the {s} side", "sidestep {d} to the {s}", "{v} {s} by {d}"},
+    {"{v} {d} ahead and to the {s}", "{v} {d} toward the front {s} corner"},
+    {"{v} {d} toward the back {s} corner", "{v} {d} behind and to your {s}"},
+    {"face to your {s}", "{tv} toward the {s}", "{tv} round to the {s}"},
+    {"{tv} {a} toward the {s}", "{tv} {clock} through {a}", "{tv} {s} through {a}"},
+    {"face the other way", "turn round", "face the opposite way"},
+    {"{tv} {s} just a hair", "a fraction to the {s}", "ease {s} a little"},
+    {"inch forward", "{v} forward a fraction"},
+    {"inch back", "{v} back a fraction"},
+    {"inch to the {s}", "{v} a fraction to the {s}"},
+    {"{v} {dir} {q}", "{q} {dir} please"},
+    {"{v} {dir}"},
+    {"{v} {d}", "cover {d}"},
+    {"stop moving", "stand still", "don't go anywhere", "hold it"},
+    {"the {o} is placed {d} to your {s}", "I'm over on your {s}, {d} out", "I stand {d} to your {s}"},
+    {"the {o} is located {d} ahead", "I'm waiting {d} ahead of you"},
+    {"the {o} is located {d} behind you", "I'm {d} to your rear"},
+};
+
+const Words& blindList() {
+  static const Words w = {"shift",     "glide",  "cruise", "trundle", "twist",    "swing",   "wheel",
+                          "bin",       "pallet", "bucket", "listen",  "dead",     "line",    "side",
+                          "sidestep",  "corner", "round",  "opposite", "hair",    "fraction", "inch",
+                          "ease",      "still",  "anywhere", "cover", "located",  "placed",  "rear",
+                          "waiting",   "out",    "through", "keep",    "going",    "favour"};
+  return w;
+}
 
 const Words& heldOutList() {
   static const Words w = {"proceed", "travel",   "advance", "scoot",    "roll",       "pivot",    "swivel",
@@ -202,9 +239,10 @@ struct Ctx {
 
 std::string fill(std::string t, const Ctx& c, const Step& s, const std::string& side) {
   SplitMix64& r = c.r;
-  const auto& verbs = c.held && r.chance(0.7) ? kHeldVerbs : kVerbs;
-  const auto& tverbs = c.held ? kHeldTurnVerbs : kTurnVerbs;
-  const auto& objs = c.held ? kHeldObjects : kObjects;
+  const bool blind = c.held && c.st.blind;
+  const auto& verbs = c.held && r.chance(0.7) ? (blind ? kBlindVerbs : kHeldVerbs) : kVerbs;
+  const auto& tverbs = c.held ? (blind ? kBlindTurnVerbs : kHeldTurnVerbs) : kTurnVerbs;
+  const auto& objs = c.held ? (blind ? kBlindObjects : kHeldObjects) : kObjects;
   replaceAll(t, "{v}", r.pick(verbs));
   replaceAll(t, "{tv}", r.pick(tverbs));
   replaceAll(t, "{o}", r.pick(objs));
@@ -310,7 +348,8 @@ std::string wrap(std::string body, bool imper, const LeaderStyle& st, SplitMix64
       if (!imper)
         body = r.pick(Words{"excuse me, ", "sorry, ", ""}) + body;
       else if (held)
-        body = r.pick(Words{"kindly ", "be so kind and "}) + body;
+        body = r.pick(st.blind ? Words{"if you would, ", "do me a favour and "} : Words{"kindly ", "be so kind and "}) +
+               body;
       else if (startsWithVerb(body))
         body = r.pick(Words{"please ", "could you ", "can you ", "would you please "}) + body +
                r.pick(Words{"", " please", ", thank you", ", thanks"});
@@ -323,7 +362,8 @@ std::string wrap(std::string body, bool imper, const LeaderStyle& st, SplitMix64
       break;
   }
   if (r.chance(st.filler)) {
-    const std::string f = r.pick(held || (st.held_out && r.chance(0.5)) ? kHeldFillers : kFillers);
+    const bool other = held || (st.held_out && r.chance(0.5));
+    const std::string f = r.pick(other ? (st.blind ? kBlindFillers : kHeldFillers) : kFillers);
     body = r.chance(0.7) ? f + ", " + body : body + ", " + f;
   }
   return body;
@@ -392,8 +432,21 @@ std::vector<LeaderStyle> testLeaders() {
   };
 }
 
+std::vector<LeaderStyle> blindLeaders() {
+  std::vector<LeaderStyle> leaders = testLeaders();
+  for (auto& l : leaders) {
+    l.name.replace(0, 4, "blind");  // "test-leader-03-chatty" -> "blind-leader-03-chatty"
+    l.blind = true;
+  }
+  return leaders;
+}
+
 const std::vector<std::string>& heldOutWords() {
   return heldOutList();
+}
+
+const std::vector<std::string>& blindWords() {
+  return blindList();
 }
 
 std::string numberInDigits(double v) {
@@ -422,7 +475,7 @@ std::string speak(const Directive& d, const LeaderStyle& st, std::uint64_t seed)
   std::string body;
   for (std::size_t i = 0; i < d.steps.size(); ++i) {
     const bool held = st.held_out && r.chance(0.6);
-    const Ctx c{st, r, held ? kHeld : kTrain, held};
+    const Ctx c{st, r, held ? (st.blind ? kBlind : kHeld) : kTrain, held};
     if (i > 0) body += r.pick(Words{" then ", " and then ", ", then ", " after that ", ", after that, ", " and "});
     body += stepPhrase(d.steps[i], c);
   }

@@ -76,7 +76,8 @@ TEST(Dataset, SplitsUseDisjointStylesAndTrainingNeverSaysHeldOutWords) {
   const Dataset test = generate(small(5, Split::Test));
   for (const auto& n : train.leaders) EXPECT_EQ(n.rfind("train-", 0), 0u);
   for (const auto& n : test.drivers) EXPECT_EQ(n.rfind("test-", 0), 0u);
-  const std::set<std::string> held(heldOutWords().begin(), heldOutWords().end());
+  std::set<std::string> held(heldOutWords().begin(), heldOutWords().end());
+  held.insert(blindWords().begin(), blindWords().end());
   for (const auto& u : train.utterances) {
     std::string w;
     for (char ch : u.text + " ") {
@@ -92,6 +93,23 @@ TEST(Dataset, SplitsUseDisjointStylesAndTrainingNeverSaysHeldOutWords) {
   int paraphrases = 0;
   for (const auto& u : train.utterances) paraphrases += u.paraphrase;
   EXPECT_EQ(paraphrases, 6 * 10 * 5);
+}
+
+TEST(Dataset, BlindSetIsTheTestSetInOtherWords) {
+  DatasetConfig c = DatasetConfig::blindSet(5);
+  c.sessions = 6;
+  c.pairs_per_session = 10;
+  const Dataset blind = generate(c);
+  const Dataset test = generate(small(5, Split::Test));
+  EXPECT_EQ(blind.split, Split::Blind);
+  ASSERT_EQ(blind.trajectories.size(), test.trajectories.size());
+  int same_words = 0;
+  for (std::size_t i = 0; i < test.trajectories.size(); ++i) {
+    EXPECT_EQ(describe(blind.trajectories[i].directive), describe(test.trajectories[i].directive));
+    same_words += blind.utterances[i].text == test.utterances[i].text;
+  }
+  EXPECT_LT(same_words, int(test.trajectories.size())) << "the blind leaders speak like the test leaders";
+  for (const auto& n : blind.leaders) EXPECT_EQ(n.rfind("blind-", 0), 0u) << n;
 }
 
 TEST(Dataset, RefusesWrongMagicVersionTruncationAndCorruption) {

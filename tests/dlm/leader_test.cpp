@@ -118,6 +118,30 @@ TEST(Leader, HeldOutWordsNeverInTrainingButInTest) {
   EXPECT_GT(with_held, total / 5) << with_held << " of " << total;
 }
 
+// The blind set's words are its own: no training or test leader says them, and the blind
+// leaders never fall back on the test set's held-out words.
+TEST(Leader, BlindWordsOnlyInTheBlindSet) {
+  const std::set<std::string> blind(blindWords().begin(), blindWords().end());
+  const std::set<std::string> held(heldOutWords().begin(), heldOutWords().end());
+  ASSERT_GE(blind.size(), 20u);
+  for (const auto& w : blind) EXPECT_FALSE(held.count(w)) << w;
+  for (const auto& leaders : {trainingLeaders(), testLeaders()})
+    for (const auto& text : said(leaders, 30))
+      for (const auto& w : tokens(text)) ASSERT_FALSE(blind.count(w)) << "said blind '" << w << "': " << text;
+  int with_blind = 0, total = 0;
+  for (const auto& text : said(blindLeaders(), 10)) {
+    ++total;
+    bool hit = false;
+    for (const auto& w : tokens(text)) {
+      ASSERT_FALSE(held.count(w)) << "blind leader said held-out '" << w << "': " << text;
+      hit = hit || blind.count(w) > 0;
+    }
+    with_blind += hit;
+  }
+  EXPECT_GT(with_blind, total / 5) << with_blind << " of " << total;
+  for (const auto& l : blindLeaders()) EXPECT_EQ(l.name.rfind("blind-leader-", 0), 0u) << l.name;
+}
+
 TEST(Leader, EveryUnitAndNumberFormIsSpoken) {
   std::string all;
   for (const auto& text : said(trainingLeaders(), 30)) all += " " + text + " ";
