@@ -37,6 +37,11 @@ struct TrainingConfig {
   NetworkShape shape;              ///< vocabulary and max_tokens come from the tokenizer
   std::size_t max_tokens = 32;
   double position_scale = 6.0;
+  /// Masked-language-model pretraining of the encoder on the training commands before the
+  /// diffusion steps (BERT's recipe: mask_fraction of the words to [MASK], predict them);
+  /// 0 = none. Written to the config JSON only when used.
+  int mlm_steps = 0;
+  double mlm_mask_fraction = 0.15;
 
   /// Parses the config JSON; unknown keys and wrong types are refused
   /// (std::runtime_error naming `source` and the key).
@@ -53,6 +58,7 @@ struct TrainingProgress {
   double learning_rate = 0;
   double steps_per_second = 0;
   double elapsed_s = 0;
+  bool pretraining = false;  ///< a masked-LM step (loss: cross-entropy) rather than a diffusion step
 };
 
 class Trainer {
@@ -63,7 +69,7 @@ class Trainer {
   ~Trainer();
 
   /// Continues from `checkpoint` when the file exists (same config required),
-  /// then trains to config.steps (or the time limit), writing the checkpoint
+  /// then trains to mlm_steps + steps (or the time limit), writing the checkpoint
   /// every checkpoint_every steps and at the end. Returns the final step.
   int run(const std::string& checkpoint, const std::function<void(const TrainingProgress&)>& progress = {});
 

@@ -26,8 +26,9 @@ std::string clock(double seconds) {
 void drawBar(const s2t::dlm::TrainingProgress& p) {
   const int width = 30, filled = static_cast<int>(width * double(p.step) / p.total);
   const double eta = p.steps_per_second > 0 ? (p.total - p.step) / p.steps_per_second : 0;
-  std::fprintf(stderr, "\r[%s%s] %d/%d  loss %.4f  lr %.2e  %.1f steps/s  elapsed %s  ETA %s ",
-               std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), p.step, p.total, p.loss,
+  std::fprintf(stderr, "\r%s[%s%s] %d/%d  loss %.4f  lr %.2e  %.1f steps/s  elapsed %s  ETA %s ",
+               p.pretraining ? "masked LM " : "", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), p.step, p.total, p.loss,
                p.learning_rate, p.steps_per_second, clock(p.elapsed_s).c_str(), clock(eta).c_str());
 }
 

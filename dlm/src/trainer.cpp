@@ -74,6 +74,8 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
     c.shape.feedforward = take(j, "feedforward", c.shape.feedforward, seen);
     c.shape.bag_of_words = take(j, "bag_of_words", c.shape.bag_of_words, seen);
     c.shape.horizon = take(j, "horizon", c.shape.horizon, seen);
+    c.mlm_steps = take(j, "mlm_steps", c.mlm_steps, seen);
+    c.mlm_mask_fraction = take(j, "mlm_mask_fraction", c.mlm_mask_fraction, seen);
     for (const auto& item : j.items())
       if (!seen.count(item.key())) throw std::runtime_error("'" + item.key() + "' is not a known key");
   } catch (const json::exception& e) {
@@ -85,6 +87,10 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
       c.checkpoint_every < 1 || !(c.position_scale > 0))
     throw std::runtime_error(source + ": steps, batch, checkpoint_every must be >= 1, learning_rate and "
                                       "position_scale positive, ema in [0, 1)");
+  if (c.mlm_steps < 0 || !(c.mlm_mask_fraction > 0 && c.mlm_mask_fraction < 1))
+    throw std::runtime_error(source + ": mlm_steps must be >= 0 and mlm_mask_fraction in (0, 1)");
+  if (c.mlm_steps > 0 && c.shape.bag_of_words)
+    throw std::runtime_error(source + ": mlm_steps needs the encoder; the bag-of-words ablation has none");
   return c;
 }
 
@@ -97,7 +103,7 @@ TrainingConfig TrainingConfig::load(const std::string& path) {
 }
 
 std::string TrainingConfig::toJson() const {
-  return json{{"seed", seed},
+  json j{{"seed", seed},
               {"dataset_seed", dataset_seed},
               {"steps", steps},
               {"batch", batch},
@@ -117,8 +123,13 @@ std::string TrainingConfig::toJson() const {
               {"decoder_layers", shape.decoder_layers},
               {"feedforward", shape.feedforward},
               {"bag_of_words", shape.bag_of_words},
-              {"horizon", shape.horizon}}
-      .dump(2);
+              {"horizon", shape.horizon}};
+  // Only when used, so that configs (and checkpoints) from before pretraining existed still match.
+  if (mlm_steps > 0) {
+    j["mlm_steps"] = mlm_steps;
+    j["mlm_mask_fraction"] = mlm_mask_fraction;
+  }
+  return j.dump(2);
 }
 
 struct Trainer::Impl {
@@ -130,23 +141,78 @@ struct Trainer::Impl {
   torch::Tensor features;                             // (trajectories, H, 4)
   std::vector<torch::Tensor> ema;
   std::unique_ptr<torch::optim::AdamW> optimizer;
+  torch::nn::Linear mlm_head{nullptr};  // memory -> token logits; pretraining only, not shipped
+  std::unique_ptr<torch::optim::AdamW> mlm_optimizer;
   at::Generator generator;
   SplitMix64 batch_rng{0};
   int step = 0;
   std::vector<float> losses;  // this run's
 
-  double learningRate(int s) const {
+  int totalSteps() const { return config.mlm_steps + config.steps; }
+  bool pretraining() const { return step < config.mlm_steps; }
+
+  /// Warm-up then cosine decay over `steps`, at step `s` of that phase (a floor of 5 % of the peak).
+  double scheduled(int s, int steps, int warmup) const {
     const double peak = config.learning_rate;
-    if (s < config.warmup) return peak * (s + 1) / config.warmup;
-    const double progress = double(s - config.warmup) / std::max(1, config.steps - config.warmup);
+    if (s < warmup) return peak * (s + 1) / warmup;
+    const double progress = double(s - warmup) / std::max(1, steps - warmup);
     return peak * (0.05 + 0.95 * 0.5 * (1 + std::cos(M_PI * std::min(progress, 1.0))));
+  }
+  double learningRate() const {
+    return pretraining() ? scheduled(step, config.mlm_steps, std::min(config.warmup, config.mlm_steps / 2))
+                         : scheduled(step - config.mlm_steps, config.steps, config.warmup);
+  }
+
+  std::vector<torch::Tensor> encoderParameters() const {
+    std::vector<torch::Tensor> out;
+    for (const auto& item : model->network()->named_parameters()) {
+      const std::string& n = item.key();
+      if (n.rfind("token_", 0) == 0 || n.rfind("numeric_", 0) == 0 || n.rfind("encoder", 0) == 0 ||
+          n.rfind("memory_norm", 0) == 0)
+        out.push_back(item.value());
+    }
+    for (const auto& p : mlm_head->parameters()) out.push_back(p);
+    return out;
+  }
+
+  std::vector<torch::Tensor> mlmHeadParameters() const {
+    return mlm_head ? mlm_head->parameters() : std::vector<torch::Tensor>{};
+  }
+
+  torch::Tensor pickBatch() {
+    std::vector<std::int64_t> pick(static_cast<std::size_t>(config.batch));
+    for (auto& p : pick) p = static_cast<std::int64_t>(batch_rng.below(static_cast<std::size_t>(ids.size(0))));
+    return torch::tensor(pick, torch::kLong);
+  }
+
+  // BERT's masked-LM objective on the encoder: a fraction of the real tokens become [MASK]
+  // (their numeric channel too) and the memory at those places predicts them.
+  float mlmStep() {
+    const torch::Tensor index = pickBatch();
+    const torch::Tensor batch_ids = ids.index_select(0, index);
+    const torch::Tensor batch_attention = attention.index_select(0, index);
+    const torch::Tensor real = batch_attention.eq(1) & batch_ids.gt(Tokenizer::kMask);
+    torch::Tensor masked = real & torch::rand(batch_ids.sizes(), generator).lt(config.mlm_mask_fraction);
+    if (masked.sum().item<std::int64_t>() == 0) masked = real;  // never a step without a target
+    const torch::Tensor input = batch_ids.masked_fill(masked, Tokenizer::kMask);
+    const torch::Tensor input_numeric = numeric.index_select(0, index).masked_fill(masked, 0.0);
+    DlmNetwork net = model->network();
+    const torch::Tensor memory = net->encode(input, input_numeric, batch_attention).first;
+    const torch::Tensor logits = mlm_head(memory.index({masked}));
+    const torch::Tensor loss = torch::cross_entropy_loss(logits, batch_ids.index({masked}));
+    for (auto& group : mlm_optimizer->param_groups())
+      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
+    mlm_optimizer->zero_grad();
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(encoderParameters(), 1.0);
+    mlm_optimizer->step();
+    ++step;
+    return loss.item<float>();
   }
 
   float trainStep() {
-    const std::int64_t B = config.batch, N = ids.size(0);
-    std::vector<std::int64_t> pick(B);
-    for (auto& p : pick) p = static_cast<std::int64_t>(batch_rng.below(static_cast<std::size_t>(N)));
-    const torch::Tensor index = torch::tensor(pick, torch::kLong);
+    const std::int64_t B = config.batch;
+    const torch::Tensor index = pickBatch();
     const torch::Tensor x0 = features.index_select(0, trajectory.index_select(0, index));
     const torch::Tensor t = torch::randint(0, schedule.steps(), {B}, generator, torch::kLong);
     const torch::Tensor eps = torch::randn(x0.sizes(), generator);
@@ -158,7 +224,7 @@ struct Trainer::Impl {
                                       attention.index_select(0, index));
     const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
     for (auto& group : optimizer->param_groups())
-      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate(step));
+      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
     optimizer->zero_grad();
     loss.backward();
     torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
@@ -170,8 +236,10 @@ struct Trainer::Impl {
 
   void updateEma() {
     torch::NoGradGuard no_grad;
-    // A short warm-up of the decay so early EMA weights are not the random init.
-    const double decay = std::min(config.ema, (1.0 + step) / (10.0 + step));
+    // A short warm-up of the decay so early EMA weights are not the random init (nor the
+    // decoder's init during pretraining, which the EMA never sees).
+    const int s = step - config.mlm_steps;
+    const double decay = std::min(config.ema, (1.0 + s) / (10.0 + s));
     const auto params = model->network()->parameters();
     for (std::size_t i = 0; i < params.size(); ++i) ema[i].mul_(decay).add_(params[i].detach(), 1 - decay);
   }
@@ -191,6 +259,13 @@ struct Trainer::Impl {
     torch::serialize::OutputArchive optim;
     optimizer->save(optim);
     archive.write("optimizer", optim);
+    if (mlm_head) {
+      const auto head = mlmHeadParameters();
+      for (std::size_t i = 0; i < head.size(); ++i) archive.write("mlm_head" + std::to_string(i), head[i].detach());
+      torch::serialize::OutputArchive mlm_optim;
+      mlm_optimizer->save(mlm_optim);
+      archive.write("mlm_optimizer", mlm_optim);
+    }
     const std::string tmp = path + ".tmp";
     archive.save_to(tmp);
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": could not write checkpoint");
@@ -224,6 +299,17 @@ struct Trainer::Impl {
     torch::serialize::InputArchive optim;
     archive.read("optimizer", optim);
     optimizer->load(optim);
+    if (mlm_head) {
+      auto head = mlmHeadParameters();
+      for (std::size_t i = 0; i < head.size(); ++i) {
+        torch::Tensor p;
+        archive.read("mlm_head" + std::to_string(i), p);
+        head[i].copy_(p);
+      }
+      torch::serialize::InputArchive mlm_optim;
+      archive.read("mlm_optimizer", mlm_optim);
+      mlm_optimizer->load(mlm_optim);
+    }
   }
 };
 
@@ -298,6 +384,12 @@ Trainer::Trainer(TrainingConfig config, const Dataset& train, const std::functio
   m.optimizer = std::make_unique<torch::optim::AdamW>(
       m.model->network()->parameters(),
       torch::optim::AdamWOptions(m.config.learning_rate).weight_decay(m.config.weight_decay));
+  if (m.config.mlm_steps > 0) {
+    torch::manual_seed(m.config.seed ^ 0x313u);  // the head's initial weights, from the config's seed
+    m.mlm_head = torch::nn::Linear(m.config.shape.width, m.model->tokenizer().size());
+    m.mlm_optimizer = std::make_unique<torch::optim::AdamW>(
+        m.encoderParameters(), torch::optim::AdamWOptions(m.config.learning_rate).weight_decay(m.config.weight_decay));
+  }
   m.generator = at::detail::createCPUGenerator(m.config.seed ^ 0x5eed);
   m.batch_rng = SplitMix64(m.config.seed * 0x9e3779b97f4a7c15ull + 1);
   say("network of " + std::to_string(m.model->parameterCount()) + " parameters");
@@ -312,19 +404,22 @@ int Trainer::run(const std::string& checkpoint, const std::function<void(const T
   const int first = m.step;
   std::deque<float> recent;
   double recent_sum = 0;
-  while (m.step < m.config.steps) {
-    const float loss = m.trainStep();
+  while (m.step < m.totalSteps()) {
+    const bool pretraining = m.pretraining();
+    const float loss = pretraining ? m.mlmStep() : m.trainStep();
     m.losses.push_back(loss);
     recent.push_back(loss);
     recent_sum += loss;
     if (recent.size() > 200) recent_sum -= recent.front(), recent.pop_front();
+    const float shown = float(recent_sum / recent.size());
+    if (pretraining != m.pretraining()) recent.clear(), recent_sum = 0;  // another loss from here on
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const bool out_of_time = m.config.max_minutes > 0 && elapsed > m.config.max_minutes * 60;
-    if (!checkpoint.empty() && (m.step % m.config.checkpoint_every == 0 || m.step == m.config.steps || out_of_time))
+    if (!checkpoint.empty() && (m.step % m.config.checkpoint_every == 0 || m.step == m.totalSteps() || out_of_time))
       m.save(checkpoint);
     if (progress)
-      progress({m.step, m.config.steps, recent_sum / recent.size(), m.learningRate(m.step),
-                (m.step - first) / std::max(elapsed, 1e-9), elapsed});
+      progress({m.step, m.totalSteps(), shown, m.learningRate(), (m.step - first) / std::max(elapsed, 1e-9), elapsed,
+                pretraining});
     if (out_of_time) break;
   }
   return m.step;

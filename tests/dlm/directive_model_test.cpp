@@ -185,5 +185,44 @@ TEST(Trainer, AnInterruptedRunResumesToTheSameWeights) {
   EXPECT_THROW(mismatched.run(checkpoint), std::runtime_error);
 }
 
+TEST(Trainer, MaskedLmPretrainingLearnsAndResumesExactly) {
+  TrainingConfig config = tinyConfig(20);
+  config.mlm_steps = 60;
+  Trainer straight(config, smallDataset());
+  double early = 0, late = 0;
+  int pretraining_steps = 0;
+  EXPECT_EQ(straight.run("",
+                         [&](const TrainingProgress& p) {
+                           pretraining_steps += p.pretraining;
+                           if (p.step == 10) early = p.loss;  // mean of the first 10 masked-LM losses
+                           if (p.step == 60) late = p.loss;   // mean of all 60
+                         }),
+            80);
+  EXPECT_EQ(pretraining_steps, 60);
+  EXPECT_LT(late, early) << "the masked-LM loss does not fall";
+
+  const std::string checkpoint = testing::TempDir() + "tiny_mlm_checkpoint.pt";
+  std::remove(checkpoint.c_str());
+  {
+    Trainer interrupted(config, smallDataset());
+    EXPECT_THROW(interrupted.run(checkpoint,
+                                 [](const TrainingProgress& p) {
+                                   if (p.step == 30) throw std::runtime_error("interrupted");
+                                 }),
+                 std::runtime_error);
+  }
+  Trainer resumed(config, smallDataset());
+  EXPECT_EQ(resumed.run(checkpoint), 80);
+  const auto a = straight.emaModel()->network()->parameters(), b = resumed.emaModel()->network()->parameters();
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(torch::equal(a[i], b[i])) << "parameter " << i;
+}
+
+TEST(TrainingConfig, PretrainingNeedsAnEncoder) {
+  EXPECT_THROW(TrainingConfig::fromJson(R"({"mlm_steps": 10, "bag_of_words": true})", "cfg.json"), std::runtime_error);
+  EXPECT_THROW(TrainingConfig::fromJson(R"({"mlm_steps": -1})", "cfg.json"), std::runtime_error);
+  // Unused, the keys stay out of the JSON, so older configs and checkpoints still match.
+  EXPECT_EQ(TrainingConfig::fromJson("{}", "cfg.json").toJson().find("mlm"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace s2t::dlm
