@@ -2,8 +2,8 @@
 # Measures every table of docs/RESULTS.md for the DLM (issue: the Directive
 # Language Model): held-out test metrics, the ATLD ablation, the robustness
 # table, the trained ablations (short budget), the consistency figure and the
-# inference benchmark. Writes JSON and text under out/results/. Long: about an
-# hour on a 2-core CPU, most of it training the four ablation variants.
+# inference benchmark, and the blind set. Writes JSON and text under out/results/.
+# Long: about 40 minutes on a 2-core CPU, most of it training the five ablation variants.
 #   bash scripts/dlm_results.sh [--skip-ablations]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,10 +12,12 @@ bash scripts/build.sh
 bin=build/examples
 out=out/results
 mkdir -p "$out" data
-[ -f data/test.s2td ] && [ -f data/train.s2td ] || "$bin/dlm-dataset" generate --seed 1 --out data
+[ -f data/test.s2td ] && [ -f data/train.s2td ] && [ -f data/blind.s2td ] || "$bin/dlm-dataset" generate --seed 1 --out data
 
 echo "== held-out test set, shipped model"
-"$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --json "$out/test.json"
+"$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --json "$out/test.json" --failures "$out/test_failures.tsv"
+echo "== blind set (the test directives in phrasings no standardizer rule was written for)"
+"$bin/dlm-eval" --model models/dlm.model --test data/blind.s2td --json "$out/blind.json"
 echo "== without ATLD (the same model, samples not cut)"
 "$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --no-atld --json "$out/test_no_atld.json"
 for c in dropout truncation mixed; do
@@ -29,8 +31,9 @@ echo "== inference latency"
 build/benchmarks/bench_dlm --benchmark_repetitions=3 --benchmark_report_aggregates_only=true | tee "$out/bench_dlm.txt"
 
 if [ "${1:-}" != "--skip-ablations" ]; then
-  for v in full no_standardization no_augmentation bag_of_words; do
-    echo "== ablation $v (1,500 steps)"
+  for v in full no_standardization no_augmentation bag_of_words full_mlm; do
+    echo "== ablation $v (1,500 steps; full_mlm: 1,500 masked-LM steps first)"
+    rm -f "models/ablations/$v.model.ckpt"  # a stale checkpoint of the same config would end the run at once
     "$bin/dlm-train" --config "models/ablations/$v.json" --out "models/ablations/$v.model" --dataset data/train.s2td
     "$bin/dlm-eval" --model "models/ablations/$v.model" --test data/test.s2td --limit 500 --stride 13 \
       --json "$out/ablation_$v.json"

@@ -1,9 +1,8 @@
 // The accuracy gate of the model that ships in the repository: a fixed slice
 // of 300 commands of the held-out test set, where the shipped model must reach
 // the floor and an untrained model of the same shape must not (so the gate can
-// fail). The gate is SR >= 90 %; the shipped model measures 78.3 % on
-// this slice (docs/RESULTS.md), so the floor guards what it does reach, 75 %,
-// until a better model ships and raises it.
+// fail). The gate: SR >= 90 %; the shipped model measures 94.7 % on this
+// slice (docs/RESULTS.md).
 
 #include <gtest/gtest.h>
 
@@ -13,7 +12,7 @@
 namespace s2t::dlm {
 namespace {
 
-constexpr double kFloor = 0.75;
+constexpr double kFloor = 0.90;
 const std::string kModel = std::string(S2T_SOURCE_DIR) + "/models/dlm.model";
 
 const Dataset& testSet() {
