@@ -42,6 +42,14 @@ struct EvaluationFailure {
   double final_error = 0;      ///< m
 };
 
+/// One command's scores, for breaking the means down.
+struct CommandScore {
+  std::size_t utterance = 0;  ///< index in the test set
+  bool success = false;
+  double rmse_cm = 0;
+  double maoe_deg = 0;
+};
+
 struct EvaluationResult {
   std::size_t commands = 0;
   std::size_t refused = 0;        ///< not a motion, or empty, by the model's standardization
@@ -52,6 +60,7 @@ struct EvaluationResult {
   double median_inference_ms = 0;
   double p95_inference_ms = 0;
   std::vector<EvaluationFailure> failures;  ///< every command that missed, in test order
+  std::vector<CommandScore> scores;         ///< every command, in test order
 };
 
 /// Evaluates the model on utterances of `test`. `progress` gets the fraction done.

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       "within 10 cm of the COMMANDS.md pose), RMSE (cm) and MAOE (deg) against the demonstration,\n"
       "and the median inference time of one command (K samples).\n\n"
       "Exit codes: 0 done, 1 bad model or dataset, 2 usage."};
-  std::string model_path = "models/dlm.model", test_path, corruption, json_out, failures_out;
+  std::string model_path = "models/dlm.model", test_path, corruption, json_out, failures_out, scores_out;
   s2t::dlm::EvaluationOptions o;
   int threads = 0;
   std::uint64_t dataset_seed = 1;
@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--failures", failures_out,
                  "write every missed command (text, standardized text, expected and reached final pose) "
                  "as tab-separated lines to this file");
+  app.add_option("--scores", scores_out,
+                 "write every command's success, RMSE (cm) and MAOE (deg) as tab-separated lines to this file");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -90,6 +92,14 @@ int main(int argc, char** argv) {
           << e.expected.theta << '\t' << e.reached.x << '\t' << e.reached.y << '\t' << e.reached.theta << '\t'
           << e.text << '\t' << e.standardized << '\n';
       if (!f) throw std::runtime_error(failures_out + ": cannot write the failures");
+    }
+    if (!scores_out.empty()) {
+      std::ofstream f(scores_out);
+      f << "utterance\tsuccess\trmse_cm\tmaoe_deg\ttext\n";
+      for (const auto& c : r.scores)
+        f << c.utterance << '\t' << c.success << '\t' << c.rmse_cm << '\t' << c.maoe_deg << '\t'
+          << test.utterances[c.utterance].text << '\n';
+      if (!f) throw std::runtime_error(scores_out + ": cannot write the scores");
     }
     if (json_out == "-") std::cout << j.dump(2) << "\n";
     else if (!json_out.empty()) std::ofstream(json_out) << j.dump(2) << "\n";

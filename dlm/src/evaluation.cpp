@@ -58,6 +58,8 @@ EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, cons
     }
     rmse_sum += std::sqrt(se / ours.size());
     maoe_sum += ae / ours.size();
+    r.scores.push_back({picks[n], final_error <= o.success_radius, 100.0 * std::sqrt(se / ours.size()),
+                        ae / ours.size() * 180.0 / M_PI});
     if (progress) progress(double(n + 1) / picks.size());
   }
   r.commands = picks.size();

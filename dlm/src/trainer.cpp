@@ -24,6 +24,13 @@ using nlohmann::json;
 
 namespace {
 
+/// Text stored in a checkpoint as an int64 tensor of its bytes.
+std::string tensorText(const torch::Tensor& t) {
+  const torch::Tensor bytes = t.to(torch::kLong).contiguous();
+  const std::int64_t* p = bytes.data_ptr<std::int64_t>();
+  return std::string(p, p + bytes.numel());
+}
+
 /// Standardizes every text once (many utterances repeat), on all cores.
 std::vector<StandardizedCommand> standardizeAll(const std::vector<std::string>& texts, bool standardize) {
   std::vector<StandardizedCommand> out(texts.size());
@@ -248,6 +255,8 @@ struct Trainer::Impl {
     torch::serialize::OutputArchive archive;
     const std::string cfg = config.toJson();
     archive.write("config", torch::tensor(std::vector<std::int64_t>(cfg.begin(), cfg.end())));
+    const std::string vocabulary = model->tokenizer().serialize();
+    archive.write("tokenizer", torch::tensor(std::vector<std::int64_t>(vocabulary.begin(), vocabulary.end())));
     archive.write("step", torch::tensor(static_cast<std::int64_t>(step)));
     archive.write("batch_state", torch::tensor(static_cast<std::int64_t>(batch_rng.state())));
     archive.write("generator", generator.get_state());
@@ -276,10 +285,16 @@ struct Trainer::Impl {
     archive.load_from(path);
     torch::Tensor cfg;
     archive.read("config", cfg);
-    std::string text;
-    for (std::int64_t i = 0; i < cfg.numel(); ++i) text += static_cast<char>(cfg[i].item<std::int64_t>());
+    const std::string text = tensorText(cfg);
     if (text != config.toJson())
       throw std::runtime_error(path + ": the checkpoint was made with another training config; remove it or use that config");
+    // The same config on other data (or another standardizer) gives another vocabulary, and the
+    // weights would not fit it.
+    torch::Tensor vocabulary;
+    if (!archive.try_read("tokenizer", vocabulary) ||
+        tensorText(vocabulary) != model->tokenizer().serialize())
+      throw std::runtime_error(path + ": the checkpoint was made on other training data (its vocabulary differs); "
+                                      "remove it to train afresh");
     torch::Tensor s, b, g;
     archive.read("step", s);
     archive.read("batch_state", b);

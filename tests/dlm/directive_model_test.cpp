@@ -156,33 +156,55 @@ TEST(Trainer, ATinyRunLowersTheLoss) {
   EXPECT_LT(trainer.meanLossOfLast(10), 0.7 * trainer.meanLossOfFirst(10));
 }
 
+/// Runs `config` into `checkpoint` until an "interruption" at `stop_at`.
+void trainUntilInterrupted(const TrainingConfig& config, const std::string& checkpoint, int stop_at) {
+  std::remove(checkpoint.c_str());
+  Trainer interrupted(config, smallDataset());
+  EXPECT_THROW(interrupted.run(checkpoint,
+                               [stop_at](const TrainingProgress& p) {
+                                 if (p.step == stop_at) throw std::runtime_error("interrupted");
+                               }),
+               std::runtime_error);
+}
+
+void expectSameWeights(const Trainer& a, const Trainer& b) {
+  const auto pa = a.emaModel()->network()->parameters(), pb = b.emaModel()->network()->parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pb[i])) << "parameter " << i;
+}
+
 TEST(Trainer, AnInterruptedRunResumesToTheSameWeights) {
   const TrainingConfig config = tinyConfig(40);
   Trainer straight(config, smallDataset());
   straight.run("");
 
   const std::string checkpoint = testing::TempDir() + "tiny_checkpoint.pt";
-  std::remove(checkpoint.c_str());
-  {
-    Trainer interrupted(config, smallDataset());
-    EXPECT_THROW(interrupted.run(checkpoint,
-                                 [](const TrainingProgress& p) {
-                                   if (p.step == 20) throw std::runtime_error("interrupted");
-                                 }),
-                 std::runtime_error);
-  }
+  trainUntilInterrupted(config, checkpoint, 20);
   Trainer resumed(config, smallDataset());
   int first_step = -1;
   EXPECT_EQ(resumed.run(checkpoint, [&](const TrainingProgress& p) { if (first_step < 0) first_step = p.step; }), 40);
   EXPECT_EQ(first_step, 21);
-  const auto a = straight.emaModel()->network()->parameters(), b = resumed.emaModel()->network()->parameters();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(torch::equal(a[i], b[i])) << "parameter " << i;
+  expectSameWeights(straight, resumed);
 
   TrainingConfig other = config;
   other.learning_rate *= 2;
   Trainer mismatched(other, smallDataset());
   EXPECT_THROW(mismatched.run(checkpoint), std::runtime_error);
+}
+
+TEST(Trainer, ACheckpointOfOtherDataIsRefusedWithAMessage) {
+  const TrainingConfig config = tinyConfig(20);
+  const std::string checkpoint = testing::TempDir() + "tiny_other_data_checkpoint.pt";
+  trainUntilInterrupted(config, checkpoint, 10);
+  Dataset other = smallDataset();
+  other.utterances.front().text = "turn around twice";  // one more word in the vocabulary
+  Trainer mismatched(config, other);
+  try {
+    mismatched.run(checkpoint);
+    FAIL() << "resumed a checkpoint of other data";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("vocabulary differs"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Trainer, MaskedLmPretrainingLearnsAndResumesExactly) {
@@ -202,19 +224,10 @@ TEST(Trainer, MaskedLmPretrainingLearnsAndResumesExactly) {
   EXPECT_LT(late, early) << "the masked-LM loss does not fall";
 
   const std::string checkpoint = testing::TempDir() + "tiny_mlm_checkpoint.pt";
-  std::remove(checkpoint.c_str());
-  {
-    Trainer interrupted(config, smallDataset());
-    EXPECT_THROW(interrupted.run(checkpoint,
-                                 [](const TrainingProgress& p) {
-                                   if (p.step == 30) throw std::runtime_error("interrupted");
-                                 }),
-                 std::runtime_error);
-  }
+  trainUntilInterrupted(config, checkpoint, 30);  // inside the pretraining
   Trainer resumed(config, smallDataset());
   EXPECT_EQ(resumed.run(checkpoint), 80);
-  const auto a = straight.emaModel()->network()->parameters(), b = resumed.emaModel()->network()->parameters();
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(torch::equal(a[i], b[i])) << "parameter " << i;
+  expectSameWeights(straight, resumed);
 }
 
 TEST(TrainingConfig, PretrainingNeedsAnEncoder) {

@@ -41,7 +41,7 @@ std::shared_ptr<const dlm::DirectiveModel> tinyModel() {
     t.shape.decoder_layers = 1;
     t.shape.feedforward = 64;
     dlm::Trainer trainer(t, dlm::generate(c));
-    trainer.run(testing::TempDir() + "/planner_plugin_tiny.ckpt");
+    trainer.run("");  // no checkpoint: one left by an older build would be resumed
     return std::shared_ptr<const dlm::DirectiveModel>(trainer.emaModel());
   }();
   return model;
