@@ -102,7 +102,8 @@ int show(const std::string& path, int records) {
   std::printf(" of which sequences %d\n", sequences);
   const std::size_t stride = std::max<std::size_t>(1, ds.utterances.size() / std::size_t(std::max(records, 1)));
   for (std::size_t n = 0; int(n) < records; ++n) {
-    const std::size_t i = n * stride + n;  // the offset reaches paraphrases too
+    // The offset reaches paraphrases too; with stride 1 (asking for every record) there is none.
+    const std::size_t i = n * stride + (stride > 1 ? n % stride : 0);
     if (i >= ds.utterances.size()) break;
     const Utterance& u = ds.utterances[i];
     const Trajectory& t = ds.trajectories[u.trajectory];
