@@ -32,20 +32,15 @@ struct EvaluationOptions {
   std::optional<CorruptionKind> corruption;  ///< corrupt each command first (seeded by its index)
 };
 
-/// One command whose consensus missed the success radius.
-struct EvaluationFailure {
+/// One evaluated command.
+struct CommandResult {
   std::size_t utterance = 0;   ///< index in the test set
   std::string text;            ///< as given to the model (after corruption, if any)
   std::string standardized;    ///< what the model saw ("" when refused)
   maps::Pose2 expected;        ///< COMMANDS.md final pose
   maps::Pose2 reached;         ///< final pose of the consensus
   double final_error = 0;      ///< m
-};
-
-/// One command's scores, for breaking the means down.
-struct CommandScore {
-  std::size_t utterance = 0;  ///< index in the test set
-  bool success = false;
+  bool success = false;        ///< final_error within the success radius
   double rmse_cm = 0;
   double maoe_deg = 0;
 };
@@ -59,8 +54,7 @@ struct EvaluationResult {
   double median_final_error_cm = 0;
   double median_inference_ms = 0;
   double p95_inference_ms = 0;
-  std::vector<EvaluationFailure> failures;  ///< every command that missed, in test order
-  std::vector<CommandScore> scores;         ///< every command, in test order
+  std::vector<CommandResult> per_command;  ///< every command, in test order
 };
 
 /// Evaluates the model on utterances of `test`. `progress` gets the fraction done.

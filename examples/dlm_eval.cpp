@@ -87,18 +87,19 @@ int main(int argc, char** argv) {
       std::ofstream f(failures_out);
       f << "utterance\terror_m\texpected_x\texpected_y\texpected_theta\treached_x\treached_y\treached_theta"
            "\ttext\tstandardized\n";
-      for (const auto& e : r.failures)
+      for (const auto& e : r.per_command) {
+        if (e.success) continue;
         f << e.utterance << '\t' << e.final_error << '\t' << e.expected.x << '\t' << e.expected.y << '\t'
           << e.expected.theta << '\t' << e.reached.x << '\t' << e.reached.y << '\t' << e.reached.theta << '\t'
           << e.text << '\t' << e.standardized << '\n';
+      }
       if (!f) throw std::runtime_error(failures_out + ": cannot write the failures");
     }
     if (!scores_out.empty()) {
       std::ofstream f(scores_out);
       f << "utterance\tsuccess\trmse_cm\tmaoe_deg\ttext\n";
-      for (const auto& c : r.scores)
-        f << c.utterance << '\t' << c.success << '\t' << c.rmse_cm << '\t' << c.maoe_deg << '\t'
-          << test.utterances[c.utterance].text << '\n';
+      for (const auto& c : r.per_command)
+        f << c.utterance << '\t' << c.success << '\t' << c.rmse_cm << '\t' << c.maoe_deg << '\t' << c.text << '\n';
       if (!f) throw std::runtime_error(scores_out + ": cannot write the scores");
     }
     if (json_out == "-") std::cout << j.dump(2) << "\n";

@@ -103,10 +103,13 @@ void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
     if (angle.kind == QuantityKind::kAngle && std::abs(angle.value - kDiagonal) < 1e-6) first -= 3;
   }
   eraseRange(s, slots, first, w.last);
-  s.insert(s.begin() + static_cast<std::ptrdiff_t>(first), {"diagonally", w.along, w.side});
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == "diagonally" && i != first) s.erase(s.begin() + static_cast<std::ptrdiff_t>(i--));
+  // A "diagonally" elsewhere ("diagonally 2 m back left") says it once more.
+  for (std::size_t i = s.size(); i-- > 0;) {
+    if (s[i] != "diagonally") continue;
+    s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+    if (i < first) --first;
   }
+  s.insert(s.begin() + static_cast<std::ptrdiff_t>(first), {"diagonally", w.along, w.side});
 }
 
 }  // namespace

@@ -49,17 +49,18 @@ EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, cons
     const maps::Pose2 goal = finalPose(truth.directive);
     const double final_error = maps::distance(ours.back(), goal);
     finals.push_back(final_error);
-    if (final_error <= o.success_radius) ++successes;
-    else r.failures.push_back({picks[n], text, m.standardized, goal, ours.back(), final_error});
+    const bool success = final_error <= o.success_radius;
+    successes += success;
     double se = 0, ae = 0;
     for (std::size_t i = 0; i < ours.size(); ++i) {
       se += std::pow(maps::distance(ours[i], truth.poses[i]), 2);
       ae += std::abs(maps::wrapAngle(ours[i].theta - truth.poses[i].theta));
     }
-    rmse_sum += std::sqrt(se / ours.size());
-    maoe_sum += ae / ours.size();
-    r.scores.push_back({picks[n], final_error <= o.success_radius, 100.0 * std::sqrt(se / ours.size()),
-                        ae / ours.size() * 180.0 / M_PI});
+    const double rmse = std::sqrt(se / ours.size()), maoe = ae / ours.size();  // m, rad
+    rmse_sum += rmse;
+    maoe_sum += maoe;
+    r.per_command.push_back(
+        {picks[n], text, m.standardized, goal, ours.back(), final_error, success, 100.0 * rmse, maoe * 180.0 / M_PI});
     if (progress) progress(double(n + 1) / picks.size());
   }
   r.commands = picks.size();

@@ -211,7 +211,7 @@ struct Trainer::Impl {
       static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
     mlm_optimizer->zero_grad();
     loss.backward();
-    torch::nn::utils::clip_grad_norm_(encoderParameters(), 1.0);
+    torch::nn::utils::clip_grad_norm_(mlm_optimizer->param_groups().front().params(), 1.0);
     mlm_optimizer->step();
     ++step;
     return loss.item<float>();

@@ -531,7 +531,7 @@ TEST(Standardizer, WordNetClassesAndIdioms) {
 TEST(Standardizer, DiagonalsHaveOneWording) {
   for (const char* said : {"go 2 m back and to the left diagonally", "go 2 m diagonally back to the left",
                            "go back-left 2 m", "go 2 m to the back left", "go diagonally back left 2 m",
-                           "go 2 m back and left"}) {
+                           "go 2 m back and left", "go diagonally 2 m back left"}) {
     const auto r = standardizer().standardize(said);
     EXPECT_TRUE(r.text == "move <num> m diagonally back left" || r.text == "move diagonally back left <num> m")
         << said << " -> " << r.text;
