@@ -5,7 +5,7 @@
 // Pipeline: standardize (dlm/standardizer.h) -> tokenize with the numeric
 // channel (dlm/tokenizer.h) -> encode -> K DDIM samples of the diffusion policy
 // (dlm/network.h, dlm/diffusion_schedule.h) -> ATLD cut (dlm/atld.h) ->
-// consensus (per-pose median of positions, circular mean of headings) and
+// consensus (per-pose median of positions, median of headings about their circular mean) and
 // spread. Poses are in the robot frame at the pose the command was given
 // (REP-103: x forward, y left, m; theta rad, continuous, not wrapped); the
 // implicit origin (0, 0, 0) is not part of a trajectory.
@@ -119,7 +119,7 @@ class DirectiveModel {
 };
 
 /// The per-pose consensus of equally long trajectories and its spread: median
-/// x and y, circular mean of theta (unwrapped along the result).
+/// x and y, median of theta about its circular mean (unwrapped along the result).
 maps::Path2 consensusOf(const std::vector<maps::Path2>& trajectories, std::vector<double>* spread = nullptr);
 
 /// Text tokens for the "without standardization" ablation: lower case, words

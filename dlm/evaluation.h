@@ -61,6 +61,15 @@ struct EvaluationResult {
 EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, const EvaluationOptions& options = {},
                           const std::function<void(double)>& progress = {});
 
+/// The same metrics for a "model" that reads every command perfectly and knows the training
+/// drivers: its consensus is that of `demos_per_driver` demonstrations of the test pair's true
+/// directive by each training driver (dlm/driver.h), each with its own noise. Against unseen
+/// drivers, its RMSE and MAOE are the floor of a model trained on these drivers: what is left is
+/// the drivers' own timing and subjective error, which no text tells. The time is zero.
+/// Throws std::invalid_argument for demos_per_driver < 1.
+EvaluationResult evaluateDriverFloor(const Dataset& test, const EvaluationOptions& options = {},
+                                     int demos_per_driver = 3, const std::function<void(double)>& progress = {});
+
 /// The consensus trajectory padded (or cut) to `horizon` poses by holding its final pose.
 maps::Path2 holdToHorizon(const maps::Path2& trajectory, std::size_t horizon);
 

@@ -44,6 +44,12 @@ int main(int argc, char** argv) {
                  "as tab-separated lines to this file");
   app.add_option("--scores", scores_out,
                  "write every command's success, RMSE (cm) and MAOE (deg) as tab-separated lines to this file");
+  int floor_demos = 0;
+  app.add_option("--driver-floor", floor_demos,
+                 "score no model but the consensus of N demonstrations per training driver of each test "
+                 "directive: the RMSE and MAOE floor of any model trained on those drivers (--model is "
+                 "not read)")
+      ->check(CLI::Range(1, 100));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -54,17 +60,19 @@ int main(int argc, char** argv) {
   if (corruption == "mixed") o.corruption = s2t::dlm::CorruptionKind::kMixedSpeaker;
   s2t::dlm::configureThreads(threads);
   try {
-    const auto model = s2t::dlm::DirectiveModel::load(model_path);
+    const auto model = floor_demos > 0 ? nullptr : s2t::dlm::DirectiveModel::load(model_path);
     const s2t::dlm::Dataset test = test_path.empty()
                                        ? s2t::dlm::generate(set == "blind"
                                                                 ? s2t::dlm::DatasetConfig::blindSet(dataset_seed)
                                                                 : s2t::dlm::DatasetConfig::testSet(dataset_seed))
                                        : s2t::dlm::readDataset(test_path);
-    const auto r = s2t::dlm::evaluate(*model, test, o, [](double f) {
-      std::fprintf(stderr, "\revaluating %5.1f %%", 100 * f);
-    });
+    const auto show = [](double f) { std::fprintf(stderr, "\revaluating %5.1f %%", 100 * f); };
+    const auto r = floor_demos > 0 ? s2t::dlm::evaluateDriverFloor(test, o, floor_demos, show)
+                                   : s2t::dlm::evaluate(*model, test, o, show);
     std::cerr << "\n";
-    const nlohmann::json j = {{"model", model_path},
+    const nlohmann::json j = {{"model", floor_demos > 0 ? "driver floor, " + std::to_string(floor_demos) +
+                                                            " demonstrations per training driver"
+                                                      : model_path},
                               {"test", test_path.empty() ? "generated " + set + " set, seed " + std::to_string(dataset_seed)
                                                          : test_path},
                               {"commands", r.commands},

@@ -101,6 +101,23 @@ double median(std::vector<double> v) {
   return (v[mid] + *std::max_element(v.begin(), v.begin() + mid)) / 2.0;
 }
 
+/// The median of the samples' headings at pose i, taken as offsets from their
+/// circular mean: a median, like the positions' (the mean heading of a few
+/// early and a few late turners lies between them, where no driver is), and
+/// still right across +-pi, where unwrapped headings of 3.1 and -3.1 would
+/// have a median near 0.
+double circularMedian(const std::vector<maps::Path2>& trajectories, std::size_t i) {
+  double c = 0, s = 0;
+  for (const maps::Path2& t : trajectories) {
+    c += std::cos(t[i].theta);
+    s += std::sin(t[i].theta);
+  }
+  const double mean = std::atan2(s, c);
+  std::vector<double> offsets;
+  for (const maps::Path2& t : trajectories) offsets.push_back(maps::wrapAngle(t[i].theta - mean));
+  return mean + median(offsets);
+}
+
 }  // namespace
 
 StandardizedCommand rawTokens(std::string_view text) {
@@ -220,7 +237,8 @@ MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, con
   const std::vector<int> steps = schedule.samplingSteps(std::clamp(o.ddim_steps, 1, schedule.steps()));
   c10::InferenceMode guard;
   const Encoding& e = command.encoding;
-  const std::int64_t L = static_cast<std::int64_t>(e.ids.size());
+  // Only the real tokens: padding would cost every denoising step's cross-attention.
+  const std::int64_t L = static_cast<std::int64_t>(std::clamp<std::size_t>(e.length, 1, e.ids.size()));
   const torch::Tensor ids = torch::from_blob(const_cast<std::int64_t*>(e.ids.data()), {1, L}, torch::kLong).clone();
   const torch::Tensor numeric = torch::from_blob(const_cast<float*>(e.numeric.data()), {1, L}, torch::kFloat).clone();
   torch::Tensor attention = torch::empty({1, L}, torch::kLong);
@@ -263,14 +281,11 @@ maps::Path2 consensusOf(const std::vector<maps::Path2>& trajectories, std::vecto
   double heading = 0.0;
   for (std::size_t i = 0; i < H; ++i) {
     std::vector<double> xs, ys;
-    double c = 0, s = 0;
     for (const maps::Path2& t : trajectories) {
       xs.push_back(t[i].x);
       ys.push_back(t[i].y);
-      c += std::cos(t[i].theta);
-      s += std::sin(t[i].theta);
     }
-    heading += maps::wrapAngle(std::atan2(s, c) - heading);
+    heading += maps::wrapAngle(circularMedian(trajectories, i) - heading);
     out.push_back({median(xs), median(ys), heading});
   }
   if (spread) {

@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+
+#include "dlm/demonstrator.h"
+#include "dlm/driver.h"
+#include "dlm/random.h"
 
 namespace s2t::dlm {
 
@@ -23,8 +28,18 @@ maps::Path2 holdToHorizon(const maps::Path2& trajectory, std::size_t horizon) {
   return out;
 }
 
-EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, const EvaluationOptions& o,
-                          const std::function<void(double)>& progress) {
+namespace {
+
+/// What one command's answer is: the consensus (or a refusal) and its wall time.
+struct Answer {
+  MotionSamples samples;
+  double ms = 0;
+};
+
+/// The metrics over the picked utterances, whatever produced the answers.
+EvaluationResult score(const Dataset& test, const EvaluationOptions& o,
+                       const std::function<Answer(std::size_t utterance, const std::string& text)>& answer,
+                       const std::function<void(double)>& progress) {
   std::vector<std::size_t> picks;
   for (std::size_t i = 0; i < test.utterances.size(); i += std::max<std::size_t>(o.stride, 1)) {
     if (o.limit && picks.size() >= o.limit) break;
@@ -38,11 +53,9 @@ EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, cons
     const Utterance& u = test.utterances[picks[n]];
     const Trajectory& truth = test.trajectories[u.trajectory];
     const std::string text = o.corruption ? corrupt(u.text, *o.corruption, o.seed + picks[n]).text : u.text;
-    SampleOptions sampling = o.sampling;
-    sampling.seed = o.seed + picks[n];
-    const auto start = std::chrono::steady_clock::now();
-    const MotionSamples m = model.sample(text, sampling);
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    const Answer a = answer(picks[n], text);
+    const MotionSamples& m = a.samples;
+    times.push_back(a.ms);
     if (!m.ok()) ++r.refused;
 
     const maps::Path2 ours = holdToHorizon(m.consensus, truth.poses.size());
@@ -72,6 +85,47 @@ EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, cons
   r.median_inference_ms = percentile(times, 0.5);
   r.p95_inference_ms = percentile(times, 0.95);
   return r;
+}
+
+}  // namespace
+
+EvaluationResult evaluate(const DirectiveModel& model, const Dataset& test, const EvaluationOptions& o,
+                          const std::function<void(double)>& progress) {
+  return score(
+      test, o,
+      [&](std::size_t utterance, const std::string& text) {
+        SampleOptions sampling = o.sampling;
+        sampling.seed = o.seed + utterance;
+        const auto start = std::chrono::steady_clock::now();
+        Answer a{model.sample(text, sampling)};
+        a.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        return a;
+      },
+      progress);
+}
+
+EvaluationResult evaluateDriverFloor(const Dataset& test, const EvaluationOptions& o, int demos_per_driver,
+                                     const std::function<void(double)>& progress) {
+  if (demos_per_driver < 1) throw std::invalid_argument("evaluateDriverFloor: demos_per_driver must be >= 1");
+  const std::vector<DriverStyle> drivers = trainingDrivers();
+  DemoConfig demo;
+  demo.horizon = test.horizon;
+  demo.time_step = test.time_step;
+  return score(
+      test, o,
+      [&](std::size_t utterance, const std::string&) {
+        const Directive& directive = test.trajectories[test.utterances[utterance].trajectory].directive;
+        std::vector<maps::Path2> demos;
+        SplitMix64 seeds(o.seed + utterance);
+        for (const DriverStyle& driver : drivers)
+          for (int k = 0; k < demos_per_driver; ++k) demos.push_back(demonstrate(directive, driver, seeds.next(), demo).poses);
+        Answer a;
+        a.samples.status = MotionSamples::Status::kOk;
+        a.samples.standardized = describe(directive);
+        a.samples.consensus = consensusOf(demos);
+        return a;
+      },
+      progress);
 }
 
 }  // namespace s2t::dlm

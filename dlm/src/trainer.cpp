@@ -192,17 +192,30 @@ struct Trainer::Impl {
     return torch::tensor(pick, torch::kLong);
   }
 
+  /// The batch's token rows, cut after its longest command. Encodings pad every command to
+  /// max_tokens, and padding costs the encoder and the cross-attention as much as words do
+  /// while the key mask makes it inert: most commands are far shorter than the limit.
+  struct TextBatch {
+    torch::Tensor ids, numeric, attention;
+  };
+  TextBatch textOf(const torch::Tensor& index) const {
+    const torch::Tensor a = attention.index_select(0, index);
+    const std::int64_t length = std::max<std::int64_t>(1, a.sum(1).max().item<std::int64_t>());
+    return {ids.index_select(0, index).narrow(1, 0, length), numeric.index_select(0, index).narrow(1, 0, length),
+            a.narrow(1, 0, length)};
+  }
+
   // BERT's masked-LM objective on the encoder: a fraction of the real tokens become [MASK]
   // (their numeric channel too) and the memory at those places predicts them.
   float mlmStep() {
-    const torch::Tensor index = pickBatch();
-    const torch::Tensor batch_ids = ids.index_select(0, index);
-    const torch::Tensor batch_attention = attention.index_select(0, index);
+    const TextBatch text = textOf(pickBatch());
+    const torch::Tensor& batch_ids = text.ids;
+    const torch::Tensor& batch_attention = text.attention;
     const torch::Tensor real = batch_attention.eq(1) & batch_ids.gt(Tokenizer::kMask);
     torch::Tensor masked = real & torch::rand(batch_ids.sizes(), generator).lt(config.mlm_mask_fraction);
     if (masked.sum().item<std::int64_t>() == 0) masked = real;  // never a step without a target
     const torch::Tensor input = batch_ids.masked_fill(masked, Tokenizer::kMask);
-    const torch::Tensor input_numeric = numeric.index_select(0, index).masked_fill(masked, 0.0);
+    const torch::Tensor input_numeric = text.numeric.masked_fill(masked, 0.0);
     DlmNetwork net = model->network();
     const torch::Tensor memory = net->encode(input, input_numeric, batch_attention).first;
     const torch::Tensor logits = mlm_head(memory.index({masked}));
@@ -227,8 +240,8 @@ struct Trainer::Impl {
     const torch::Tensor noisy = ab.sqrt() * x0 + (1 - ab).sqrt() * eps;
 
     DlmNetwork net = model->network();
-    auto [memory, mask] = net->encode(ids.index_select(0, index), numeric.index_select(0, index),
-                                      attention.index_select(0, index));
+    const TextBatch text = textOf(index);
+    auto [memory, mask] = net->encode(text.ids, text.numeric, text.attention);
     const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
     for (auto& group : optimizer->param_groups())
       static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());

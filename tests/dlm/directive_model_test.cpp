@@ -141,13 +141,32 @@ TEST(DirectiveModel, FileRoundTripsAndBadFilesAreRefused) {
   EXPECT_THROW(DirectiveModel::load("/nonexistent/model.dlm"), ModelError);
 }
 
-TEST(DirectiveModel, ConsensusIsTheMedianAndTheCircularMean) {
+TEST(DirectiveModel, ConsensusIsTheMedianOfPositionsAndOfHeadings) {
   const std::vector<maps::Path2> t = {{{0, 0, 3.0}}, {{1, 0, -3.0}}, {{5, 0, 3.1}}};
   std::vector<double> spread;
   const maps::Path2 c = consensusOf(t, &spread);
   EXPECT_DOUBLE_EQ(c[0].x, 1.0);
-  EXPECT_GT(std::abs(c[0].theta), 3.0);  // near pi, not the arithmetic mean near 1
+  EXPECT_NEAR(c[0].theta, 3.1, 1e-9);  // across +-pi, not the median of 3.0, -3.0, 3.1
   EXPECT_GT(spread[0], 1.0);
+  // Three samples have not started turning, one has: the median heading is where three
+  // are, the circular mean (about 0.37) where none is.
+  const maps::Path2 late = consensusOf({{{0, 0, 0.0}}, {{0, 0, 0.0}}, {{0, 0, 0.0}}, {{0, 0, 1.5}}});
+  EXPECT_NEAR(late[0].theta, 0.0, 1e-9);
+}
+
+TEST(DirectiveModel, PaddingTokensDoNotChangeTheMemoryOfRealOnes) {
+  const auto model = untrainedModel();
+  const Encoding e = model->tokenizer().encode(Standardizer().standardize("move forward 2 m"));
+  ASSERT_LT(e.length, e.ids.size());
+  const auto row = [&](std::int64_t n) {
+    torch::Tensor ids = torch::tensor(std::vector<std::int64_t>(e.ids.begin(), e.ids.begin() + n)).unsqueeze(0);
+    torch::Tensor numeric = torch::tensor(std::vector<float>(e.numeric.begin(), e.numeric.begin() + n)).unsqueeze(0);
+    torch::Tensor attention = torch::tensor(std::vector<std::int64_t>(e.attention.begin(), e.attention.begin() + n)).unsqueeze(0);
+    return model->network()->encode(ids, numeric, attention).first;
+  };
+  const std::int64_t real = static_cast<std::int64_t>(e.length);
+  const torch::Tensor padded = row(static_cast<std::int64_t>(e.ids.size())).narrow(1, 0, real);
+  EXPECT_TRUE(torch::allclose(padded, row(real), 1e-5, 1e-6));
 }
 
 TEST(Trainer, ATinyRunLowersTheLoss) {
