@@ -86,7 +86,7 @@ const Words& otherKnownWords() {
       // filler (known so it is recognised, then removed)
       "um", "umm", "uh", "uhh", "er", "erm", "hmm", "ah", "eh", "oh", "please", "pls", "plz", "kindly", "okay", "ok",
       "alright", "hey", "hi", "hello", "robot", "thanks", "thank", "could", "would", "can", "will", "want", "like",
-      "need", "so", "well", "just", "now", "yeah", "yes", "sure", "actually", "basically", "buddy", "let", "if", "when",
+      "need", "so", "well", "just", "only", "now", "yeah", "yes", "sure", "actually", "basically", "buddy", "let", "if", "when",
       "ready", "mind", "good", "great", "sorry", "excuse"};
   return w;
 }
@@ -204,7 +204,7 @@ const std::vector<Rewrite>& fillerRewrites() {
     };
     for (const char* w : {"um",  "umm",    "uh",       "uhh",       "er",     "erm",  "hmm",  "ah",      "eh",
                           "oh",  "please", "pls",      "plz",       "kindly", "okay", "ok",   "alright", "hey",
-                          "hi",  "hello",  "robot",    "thanks",    "so",     "well", "just", "now",     "yeah",
+                          "hi",  "hello",  "robot",    "thanks",    "so",     "well", "just", "only", "now",     "yeah",
                           "yes", "sure",   "actually", "basically", "buddy",  "like", "good", "great",   "sorry"}) {
       v.push_back({{w}, {}});
     }
@@ -773,10 +773,12 @@ struct Standardizer::Impl {
     return m;
   }
 
+  // Motion adverbs, and "slightly": our paraphraser offers its WordNet synonym "somewhat",
+  // which used to be dropped, leaving "turn left" (90 degrees) for a slight turn.
   static bool isAdverbTarget(const std::string& w) {
     static const std::unordered_set<std::string> adverbs = {"forward",   "forwards", "ahead",     "backward",
                                                             "backwards", "around",   "clockwise", "counterclockwise",
-                                                            "straight",  "sideways"};
+                                                            "straight",  "sideways", "slightly"};
     return adverbs.count(w) > 0;
   }
 

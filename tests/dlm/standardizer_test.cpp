@@ -444,6 +444,13 @@ TEST(Standardizer, VagueQuantitiesStayWords) {
   }
 }
 
+// The paraphraser's synonyms of "slightly" and "just" ("somewhat", "only") keep their meaning.
+TEST(Standardizer, ParaphrasesOfSlightlyAndJustAreNotDropped) {
+  EXPECT_EQ(standardizer().standardize("turn left somewhat").text, standardizer().standardize("turn left slightly").text);
+  EXPECT_EQ(standardizer().standardize("move only 2 m forward").text, standardizer().standardize("move 2 m forward").text);
+  EXPECT_TRUE(standardizer().standardize("move only 2 m forward").unknown_words.empty());
+}
+
 TEST(Standardizer, SequencesAreSplitIntoSegments) {
   const auto r = standardizer().standardize("turn left and go forward two meters");
   ASSERT_EQ(r.segments.size(), 2u);
