@@ -69,6 +69,9 @@ struct MotionSamples {
   Status status = Status::kEmpty;
   std::string message;       ///< why, when not kOk
   std::string standardized;  ///< the canonical text the model saw
+  /// Words of the command the standardizer could not map and dropped ("turn left marginally"
+  /// is read as "turn left"): a caller may tell the user what was not understood.
+  std::vector<std::string> ignored_words;
   std::vector<maps::Path2> samples;  ///< K trajectories, each cut by ATLD when asked
   maps::Path2 consensus;             ///< the typical trajectory, cut by ATLD when asked
   std::vector<double> spread;        ///< per consensus pose: RMS distance of the samples from it, m
@@ -80,6 +83,7 @@ struct PreparedCommand {
   MotionSamples::Status status = MotionSamples::Status::kEmpty;
   std::string message;
   std::string canonical;
+  std::vector<std::string> ignored_words;  ///< see MotionSamples
   Encoding encoding;
 };
 

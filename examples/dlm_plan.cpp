@@ -55,6 +55,7 @@ json resultJson(const planning::PlanResult& r) {
   j["status"] = planning::toString(r.status);
   j["command"] = r.command;
   j["standardized"] = r.standardized;
+  j["ignored_words"] = r.ignored_words;
   j["start"] = poseJson(r.start);
   j["goal"] = r.prior.empty() ? json(nullptr) : poseJson(r.goal);
   j["command_goal"] = r.prior.empty() ? json(nullptr) : poseJson(r.command_goal);
@@ -102,9 +103,16 @@ void emit(const json& j, const std::string& json_out, std::ostream* file) {
     *file << j.dump() << "\n";
 }
 
+std::string joined(const std::vector<std::string>& words) {
+  std::string s;
+  for (const auto& w : words) s += (s.empty() ? "" : ", ") + w;
+  return s;
+}
+
 void printSummary(const planning::PlanResult& r) {
   std::cout << "\"" << r.command << "\" -> " << planning::toString(r.status);
   if (!r.standardized.empty()) std::cout << " (standardized: \"" << r.standardized << "\")";
+  if (!r.ignored_words.empty()) std::cout << " (not understood, ignored: " << joined(r.ignored_words) << ")";
   std::cout << "\n";
   if (r.ok()) {
     std::cout << "  goal " << r.goal.x << ", " << r.goal.y << ", " << r.goal.theta
@@ -127,7 +135,8 @@ int main(int argc, char** argv) {
       "Plan a spoken command (as text) on a map: the DLM samples human-like motions, the planner\n"
       "keeps its consensus when it is collision-free, else plans around the obstacles with OMPL and\n"
       "projects the prior with Ipopt; the path is verified by FCL. Metres and radians.\n\n"
-      "JSON (one object per command): status, command, standardized, start, goal, command_goal,\n"
+      "JSON (one object per command): status, command, standardized, ignored_words (words not\n"
+      "understood and dropped), start, goal, command_goal,\n"
       "goal_adjusted, path [[x, y, theta], ...], prior, samples (count), prior_was_free,\n"
       "optimizer_iterations, min_clearance_m, timing_ms {dlm, planning, optimization, verification,\n"
       "total}, and error when it failed. Status: ok, goal adjusted, not a motion, start in collision,\n"

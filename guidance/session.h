@@ -56,6 +56,7 @@ struct SessionOptions {
 struct Leg {
   std::string command;       ///< as said
   std::string standardized;  ///< as the model read it
+  std::vector<std::string> ignored_words;  ///< words of the command the model did not understand
   planning::PlanStatus status = planning::PlanStatus::kNoPath;
   std::size_t target = 0;    ///< which target the person was guiding to
   maps::Pose2 start, end;    ///< the robot before and after

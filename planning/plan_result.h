@@ -43,6 +43,7 @@ struct PlanResult {
   std::string error;         ///< why, when not ok (empty when ok)
   std::string command;       ///< the text asked
   std::string standardized;  ///< the canonical text the model saw
+  std::vector<std::string> ignored_words;  ///< words of the command the model did not understand (dropped)
   maps::Pose2 start;
   maps::Pose2 goal;                  ///< where the path ends (the adjusted goal when goal_adjusted)
   maps::Pose2 command_goal;          ///< where the DLM's consensus ends

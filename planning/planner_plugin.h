@@ -35,6 +35,7 @@ struct RobotFramePrior {
   std::vector<maps::Path2> samples;
   maps::Path2 consensus;
   std::string standardized;  ///< the canonical command, for the result
+  std::vector<std::string> ignored_words;  ///< words the model dropped, for the result
 };
 
 /// Plans a command (see the contract above).

@@ -175,6 +175,7 @@ PreparedCommand DirectiveModel::prepare(std::string_view command) const {
   const StandardizedCommand s = config_.standardize ? standardizer_.standardize(command) : rawTokens(command);
   out.canonical = s.text;
   out.message = s.message;
+  out.ignored_words = s.unknown_words;
   switch (s.status) {
     case StandardizeStatus::kOk: out.status = MotionSamples::Status::kOk; break;
     case StandardizeStatus::kNotAMotion: out.status = MotionSamples::Status::kNotAMotion; break;
@@ -225,6 +226,7 @@ MotionSamples DirectiveModel::sample(std::string_view command, const SampleOptio
     out.status = prepared.status;
     out.message = prepared.message.empty() ? "the command has no motion meaning" : prepared.message;
     out.standardized = prepared.canonical;
+    out.ignored_words = prepared.ignored_words;
     return out;
   }
   return samplePrepared(prepared, options);
@@ -264,6 +266,7 @@ MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, con
   MotionSamples out;
   out.status = MotionSamples::Status::kOk;
   out.standardized = command.canonical;
+  out.ignored_words = command.ignored_words;
   const std::vector<maps::Path2> full = fromFeatures(x);
   out.consensus = consensusOf(full, &out.spread);
   for (const maps::Path2& s : full) out.samples.push_back(o.atld ? atldCut(s, o.atld_options) : s);

@@ -64,6 +64,7 @@ const Leg& GuidedSession::command(const std::string& text, std::size_t target) {
   const planning::PlanResult r = planning::plan(request);
   leg.status = r.status;
   leg.standardized = r.standardized;
+  leg.ignored_words = r.ignored_words;
   leg.planning_s = r.timings.total_ms / 1000.0;
   return record(std::move(leg), r.ok() ? r.path : maps::Path2{});
 }

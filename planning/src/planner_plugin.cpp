@@ -104,6 +104,7 @@ PlanResult planWithPrior(const PlanRequest& request, const RobotFramePrior& prio
   PlanResult r;
   r.command = request.command;
   r.standardized = prior.standardized;
+  r.ignored_words = prior.ignored_words;
   r.start = request.start;
   if (!maps::isFinite(request.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
 
@@ -215,6 +216,7 @@ PlanResult plan(const PlanRequest& request) {
   }
   const double dlm_ms = msSince(t0);
   r.standardized = m.standardized;
+  r.ignored_words = m.ignored_words;
   if (!m.ok()) {
     r.timings.dlm_ms = dlm_ms;
     r.timings.total_ms = msSince(started);
@@ -222,7 +224,7 @@ PlanResult plan(const PlanRequest& request) {
   }
   PlanRequest rest = request;
   if (!rest.deadline) rest.deadline = deadlineOf(request, started);
-  r = planWithPrior(rest, {m.samples, m.consensus, m.standardized});
+  r = planWithPrior(rest, {m.samples, m.consensus, m.standardized, m.ignored_words});
   r.timings.dlm_ms = dlm_ms;
   r.timings.total_ms = msSince(started);
   return r;

@@ -84,6 +84,14 @@ TEST(DirectiveModel, NonsenseAndEmptyTextAreNotMotions) {
   EXPECT_TRUE(model->sample(std::string(10000, 'x')).samples.empty());
 }
 
+TEST(DirectiveModel, WordsItCouldNotReadAreNamed) {
+  const auto model = untrainedModel();
+  const MotionSamples m = model->sample("turn left zorblingly");
+  ASSERT_TRUE(m.ok());
+  EXPECT_EQ(m.ignored_words, std::vector<std::string>{"zorblingly"});
+  EXPECT_TRUE(model->sample("turn left slightly").ignored_words.empty());
+}
+
 TEST(DirectiveModel, TwoThreadsSampleAtOnceAndAgreeWithOne) {
   const auto model = untrainedModel();
   SampleOptions o;

@@ -114,7 +114,10 @@ TEST(PlannerPlugin, OnAnEmptyMapAStraightCommandsPathIsThePrior) {
   EXPECT_LT(maps::distance(r.path.back(), r.prior.back()), 0.02);
   EXPECT_EQ(r.samples.size(), 16u);
   EXPECT_FALSE(r.standardized.empty());
+  EXPECT_TRUE(r.ignored_words.empty());
   EXPECT_GT(r.timings.dlm_ms, 0.0);
+  request.command = "move forward two meters zorblingly";
+  EXPECT_EQ(plan(request).ignored_words, std::vector<std::string>{"zorblingly"});
 }
 
 TEST(PlannerPlugin, ABoxInTheWayIsAvoidedAndThePathStaysOnThePriorAwayFromIt) {
