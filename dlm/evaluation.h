@@ -8,6 +8,10 @@
 //         ATLD holds its final pose for the rest of the horizon);
 //   MAOE  mean absolute orientation error (deg), pose by pose, likewise;
 //   time  median wall time of one sample() call (ms), K samples.
+// Beside the paper's SR, a pose success rate: the final position within the
+// radius *and* the final heading within `heading_tolerance` of the COMMANDS.md
+// pose. SR alone cannot see a turn's angle (a turn in place always ends where
+// it started), so a 15-degree turn made as 90 counts as a success there.
 // A command the model refuses counts as a failure that never moved.
 // Pure reporting; the model is only read.
 
@@ -29,6 +33,7 @@ struct EvaluationOptions {
   std::size_t limit = 0;          ///< first N utterances (0: all)
   std::size_t stride = 1;         ///< every n-th utterance, for spread-out slices
   double success_radius = 0.10;   ///< m
+  double heading_tolerance = 10.0 * 3.14159265358979323846 / 180.0;  ///< rad, for the pose success rate only
   std::optional<CorruptionKind> corruption;  ///< corrupt each command first (seeded by its index)
 };
 
@@ -41,6 +46,8 @@ struct CommandResult {
   maps::Pose2 reached;         ///< final pose of the consensus
   double final_error = 0;      ///< m
   bool success = false;        ///< final_error within the success radius
+  double final_heading_error = 0;  ///< rad, |wrapped| difference of the final headings
+  bool pose_success = false;       ///< success, and the final heading within the tolerance
   double rmse_cm = 0;
   double maoe_deg = 0;
 };
@@ -49,6 +56,7 @@ struct EvaluationResult {
   std::size_t commands = 0;
   std::size_t refused = 0;        ///< not a motion, or empty, by the model's standardization
   double success_rate = 0;        ///< fraction in [0, 1]
+  double pose_success_rate = 0;   ///< fraction in [0, 1]: position and heading
   double rmse_cm = 0;             ///< mean over commands of the per-trajectory RMSE
   double maoe_deg = 0;            ///< mean over commands of the per-trajectory MAOE
   double median_final_error_cm = 0;

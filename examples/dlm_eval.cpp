@@ -1,5 +1,6 @@
 // dlm-eval: the paper's metrics for a trained model on the held-out test set.
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -82,15 +83,17 @@ int main(int argc, char** argv) {
                               {"ddim_steps", o.sampling.ddim_steps},
                               {"atld", o.sampling.atld},
                               {"success_rate", r.success_rate},
+                              {"pose_success_rate", r.pose_success_rate},
                               {"rmse_cm", r.rmse_cm},
                               {"maoe_deg", r.maoe_deg},
                               {"median_final_error_cm", r.median_final_error_cm},
                               {"median_inference_ms", r.median_inference_ms},
                               {"p95_inference_ms", r.p95_inference_ms}};
     std::printf("commands %zu (refused %zu)  SR %.1f %%  RMSE %.1f cm  MAOE %.2f deg  median final error %.1f cm  "
-                "inference median %.1f ms (p95 %.1f)\n",
+                "inference median %.1f ms (p95 %.1f)  pose SR (heading within %.0f deg too) %.1f %%\n",
                 r.commands, r.refused, 100 * r.success_rate, r.rmse_cm, r.maoe_deg, r.median_final_error_cm,
-                r.median_inference_ms, r.p95_inference_ms);
+                r.median_inference_ms, r.p95_inference_ms, o.heading_tolerance * 180.0 / M_PI,
+                100 * r.pose_success_rate);
     if (!failures_out.empty()) {
       std::ofstream f(failures_out);
       f << "utterance\terror_m\texpected_x\texpected_y\texpected_theta\treached_x\treached_y\treached_theta"
@@ -105,9 +108,10 @@ int main(int argc, char** argv) {
     }
     if (!scores_out.empty()) {
       std::ofstream f(scores_out);
-      f << "utterance\tsuccess\trmse_cm\tmaoe_deg\ttext\n";
+      f << "utterance\tsuccess\trmse_cm\tmaoe_deg\ttext\tpose_success\n";
       for (const auto& c : r.per_command)
-        f << c.utterance << '\t' << c.success << '\t' << c.rmse_cm << '\t' << c.maoe_deg << '\t' << c.text << '\n';
+        f << c.utterance << '\t' << c.success << '\t' << c.rmse_cm << '\t' << c.maoe_deg << '\t' << c.text << '\t'
+          << c.pose_success << '\n';
       if (!f) throw std::runtime_error(scores_out + ": cannot write the scores");
     }
     if (json_out == "-") std::cout << j.dump(2) << "\n";

@@ -48,7 +48,7 @@ EvaluationResult score(const Dataset& test, const EvaluationOptions& o,
   EvaluationResult r;
   std::vector<double> times, finals;
   double rmse_sum = 0, maoe_sum = 0;
-  std::size_t successes = 0;
+  std::size_t successes = 0, pose_successes = 0;
   for (std::size_t n = 0; n < picks.size(); ++n) {
     const Utterance& u = test.utterances[picks[n]];
     const Trajectory& truth = test.trajectories[u.trajectory];
@@ -64,6 +64,9 @@ EvaluationResult score(const Dataset& test, const EvaluationOptions& o,
     finals.push_back(final_error);
     const bool success = final_error <= o.success_radius;
     successes += success;
+    const double heading_error = std::abs(maps::wrapAngle(ours.back().theta - goal.theta));
+    const bool pose_success = success && heading_error <= o.heading_tolerance;
+    pose_successes += pose_success;
     double se = 0, ae = 0;
     for (std::size_t i = 0; i < ours.size(); ++i) {
       se += std::pow(maps::distance(ours[i], truth.poses[i]), 2);
@@ -73,12 +76,14 @@ EvaluationResult score(const Dataset& test, const EvaluationOptions& o,
     rmse_sum += rmse;
     maoe_sum += maoe;
     r.per_command.push_back(
-        {picks[n], text, m.standardized, goal, ours.back(), final_error, success, 100.0 * rmse, maoe * 180.0 / M_PI});
+        {picks[n], text, m.standardized, goal, ours.back(), final_error, success, heading_error, pose_success,
+         100.0 * rmse, maoe * 180.0 / M_PI});
     if (progress) progress(double(n + 1) / picks.size());
   }
   r.commands = picks.size();
   if (r.commands == 0) return r;
   r.success_rate = double(successes) / r.commands;
+  r.pose_success_rate = double(pose_successes) / r.commands;
   r.rmse_cm = 100.0 * rmse_sum / r.commands;
   r.maoe_deg = maoe_sum / r.commands * 180.0 / M_PI;
   r.median_final_error_cm = 100.0 * percentile(finals, 0.5);

@@ -42,6 +42,18 @@ TEST(DriverFloor, SameSeedSameFloorAndMoreDemonstrationsChangeIt) {
   EXPECT_NE(evaluateDriverFloor(smallTestSet(), o, 1).maoe_deg, a.maoe_deg);
 }
 
+TEST(DriverFloor, PoseSuccessAlsoAsksForTheHeading) {
+  EvaluationOptions o;
+  o.limit = 60;
+  const EvaluationResult r = evaluateDriverFloor(smallTestSet(), o);
+  EXPECT_GE(r.pose_success_rate, 0.95);
+  EXPECT_LE(r.pose_success_rate, r.success_rate);
+  o.heading_tolerance = 0.0;  // no consensus ends on the exact heading
+  const EvaluationResult strict = evaluateDriverFloor(smallTestSet(), o);
+  EXPECT_EQ(strict.success_rate, r.success_rate);
+  EXPECT_LT(strict.pose_success_rate, 0.2);
+}
+
 TEST(DriverFloor, NeedsADemonstration) {
   EXPECT_THROW(evaluateDriverFloor(smallTestSet(), {}, 0), std::invalid_argument);
 }
