@@ -15,9 +15,17 @@ mkdir -p "$out" data
 [ -f data/test.s2td ] && [ -f data/train.s2td ] && [ -f data/blind.s2td ] || "$bin/dlm-dataset" generate --seed 1 --out data
 
 echo "== held-out test set, shipped model"
-"$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --json "$out/test.json" --failures "$out/test_failures.tsv"
+"$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --json "$out/test.json" --failures "$out/test_failures.tsv" \
+  --scores "$out/test_scores.tsv"
 echo "== blind set (the test directives in phrasings no standardizer rule was written for)"
 "$bin/dlm-eval" --model models/dlm.model --test data/blind.s2td --json "$out/blind.json"
+echo "== 1,000 training-set utterances, shipped model"
+"$bin/dlm-eval" --model models/dlm.model --test data/train.s2td --limit 1000 --stride 590 --json "$out/train_slice.json"
+echo "== driver floor (no model: the training drivers' own consensus of each true directive)"
+"$bin/dlm-eval" --driver-floor 3 --test data/test.s2td --json "$out/floor_test.json"
+"$bin/dlm-eval" --driver-floor 3 --test data/train.s2td --limit 1000 --stride 590 --json "$out/floor_train.json"
+echo "== the shipped-model test's gate slice (300 commands)"
+"$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --limit 300 --stride 22 --json "$out/gate_slice.json"
 echo "== without ATLD (the same model, samples not cut)"
 "$bin/dlm-eval" --model models/dlm.model --test data/test.s2td --no-atld --json "$out/test_no_atld.json"
 for c in dropout truncation mixed; do

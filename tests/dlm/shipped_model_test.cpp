@@ -1,7 +1,7 @@
 // The accuracy gate of the model that ships in the repository: a fixed slice
 // of 300 commands of the held-out test set, where the shipped model must reach
 // the floor and an untrained model of the same shape must not (so the gate can
-// fail). The gate: SR >= 90 %; the shipped model measures 94.7 % on this
+// fail). The gate: SR >= 90 %; the shipped model measures 95.3 % on this
 // slice (docs/RESULTS.md).
 
 #include <gtest/gtest.h>
