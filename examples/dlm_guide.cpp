@@ -126,8 +126,11 @@ int main(int argc, char** argv) {
     const guidance::Leg& leg = session.command(text, target);
     std::cout << "  " << planning::toString(leg.status);
     if (!leg.standardized.empty()) std::cout << " (read as \"" << leg.standardized << "\")";
-    for (std::size_t i = 0; i < leg.ignored_words.size(); ++i)
-      std::cout << (i ? ", " : " (did not understand: ") << leg.ignored_words[i] << (i + 1 == leg.ignored_words.size() ? ")" : "");
+    if (!leg.ignored_words.empty()) {
+      std::cout << " (not understood, ignored:";
+      for (const std::string& w : leg.ignored_words) std::cout << " " << w;
+      std::cout << ")";
+    }
     std::cout << std::fixed << std::setprecision(2) << ", planned in " << leg.planning_s << " s, drove "
               << maps::pathLength(leg.executed) << " m in " << std::setprecision(1) << leg.driving_s << " s\n";
     if (leg.collision) {
