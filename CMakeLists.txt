@@ -32,7 +32,13 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # source root while building and from include/s2t once installed.
 set(S2T_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/s2t)
 
+# s2t_module(name [folder]): target s2t_<name> becomes s2t::<name>, with the
+# public headers of <folder> (default: <name>) installed under include/s2t.
 function(s2t_module name)
+  set(folder ${name})
+  if(ARGC GREATER 1)
+    set(folder ${ARGV1})
+  endif()
   target_include_directories(s2t_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${S2T_INSTALL_INCLUDEDIR}>)
@@ -42,10 +48,12 @@ function(s2t_module name)
   install(TARGETS s2t_${name} EXPORT s2tTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  file(GLOB headers ${PROJECT_SOURCE_DIR}/${name}/*.h)
-  install(FILES ${headers} DESTINATION ${S2T_INSTALL_INCLUDEDIR}/${name})
+  file(GLOB headers ${PROJECT_SOURCE_DIR}/${folder}/*.h)
+  install(FILES ${headers} DESTINATION ${S2T_INSTALL_INCLUDEDIR}/${folder})
 endfunction()
 
+add_subdirectory(core)
+add_subdirectory(geometry)
 add_subdirectory(maps)
 add_subdirectory(constraints)
 add_subdirectory(render)

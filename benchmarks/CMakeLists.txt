@@ -3,10 +3,10 @@ target_link_libraries(bench_world PRIVATE benchmark::benchmark s2t::constraints 
 target_compile_definitions(bench_world PRIVATE S2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_dlm bench_dlm.cpp)
-target_link_libraries(bench_dlm PRIVATE benchmark::benchmark s2t::dlm)
+target_link_libraries(bench_dlm PRIVATE benchmark::benchmark s2t::dlm_model)
 target_compile_definitions(bench_dlm PRIVATE S2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TARGET s2t_planning)
   add_executable(bench_planner bench_planner.cpp)
-  target_link_libraries(bench_planner PRIVATE s2t::planning s2t::render)
+  target_link_libraries(bench_planner PRIVATE s2t::planning s2t::dlm_synthetic s2t::render)
   target_compile_definitions(bench_planner PRIVATE S2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

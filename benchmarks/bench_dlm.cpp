@@ -9,15 +9,15 @@
 
 #include <benchmark/benchmark.h>
 
-#include "dlm/directive_model.h"
-#include "dlm/threads.h"
+#include "dlm/model/directive_model.h"
+#include "dlm/model/threads.h"
 
 namespace {
 
-std::shared_ptr<s2t::dlm::DirectiveModel> g_model;
+std::shared_ptr<s2t::dlm::model::DirectiveModel> g_model;
 
 void BM_Sample(benchmark::State& state) {
-  s2t::dlm::SampleOptions o;
+  s2t::dlm::model::SampleOptions o;
   o.samples = static_cast<int>(state.range(0));
   o.ddim_steps = static_cast<int>(state.range(1));
   const char* commands[] = {"move forward five meters", "turn slightly right", "go 4 meters to the left",
@@ -47,8 +47,8 @@ int main(int argc, char** argv) {
       argc -= 2;
       break;
     }
-  s2t::dlm::configureThreads(0);
-  g_model = s2t::dlm::DirectiveModel::load(model);
+  s2t::dlm::model::configureThreads(0);
+  g_model = s2t::dlm::model::DirectiveModel::load(model);
   utsname u{};
   uname(&u);
   benchmark::AddCustomContext("command", command);

@@ -42,10 +42,10 @@
 #include <vector>
 
 #include "constraints/trajectory_projection.h"
-#include "dlm/demonstrator.h"
-#include "dlm/directive.h"
-#include "dlm/directive_model.h"
-#include "dlm/driver.h"
+#include "dlm/synthetic/demonstrator.h"
+#include "dlm/synthetic/directive.h"
+#include "dlm/model/directive_model.h"
+#include "dlm/synthetic/driver.h"
 #include "maps/scenario.h"
 #include "planning/dlm_planner.h"
 #include "planning/planner_plugin.h"
@@ -65,7 +65,7 @@ double msSince(Clock::time_point t0) {
 struct Case {
   std::string scenario;
   std::string command;
-  dlm::Directive directive;
+  dlm::synthetic::Directive directive;
 };
 
 std::string number(double v, int decimals) {
@@ -81,28 +81,28 @@ std::string number(double v, int decimals) {
 
 // A command from the start to a target, and the directive it means.
 Case caseFor(const maps::Scenario& s, const Eigen::Vector2d& target) {
-  const maps::Pose2 local = maps::relative(s.start, {target.x(), target.y(), 0.0});
+  const geometry::Pose2 local = geometry::relative(s.start, {target.x(), target.y(), 0.0});
   const double d = std::round(std::hypot(local.x, local.y) * 10) / 10;
   const double deg = std::round(std::atan2(local.y, local.x) * 180 / M_PI);
   Case c{s.name, "", {}};
   if (s.trial == maps::TrialKind::kSingleTargetImplicit && std::abs(std::abs(deg) - 90) < 1) {
     c.command = std::string("I am on your ") + (deg > 0 ? "left" : "right") + ", " + number(d, 1) + " meters away";
-    c.directive = dlm::Directive(dlm::Step::goal(d, deg * M_PI / 180));
+    c.directive = dlm::synthetic::Directive(dlm::synthetic::Step::goal(d, deg * M_PI / 180));
   } else if (std::abs(deg) < 2) {
     c.command = "move forward " + number(d, 1) + " meters";
-    c.directive = dlm::Directive(dlm::Step::forward(d));
+    c.directive = dlm::synthetic::Directive(dlm::synthetic::Step::forward(d));
   } else {
     c.command = std::string("turn ") + (deg > 0 ? "left " : "right ") + number(std::abs(deg), 0) +
                 " degrees then move forward " + number(d, 1) + " meters";
-    c.directive = dlm::Directive(std::vector<dlm::Step>{dlm::Step::turn(deg * M_PI / 180), dlm::Step::forward(d)});
+    c.directive = dlm::synthetic::Directive(std::vector<dlm::synthetic::Step>{dlm::synthetic::Step::turn(deg * M_PI / 180), dlm::synthetic::Step::forward(d)});
   }
   return c;
 }
 
 // Positions at m equal arc-length fractions.
-std::vector<Eigen::Vector2d> resample(const maps::Path2& path, int m) {
+std::vector<Eigen::Vector2d> resample(const geometry::Path2& path, int m) {
   std::vector<double> s(path.size(), 0.0);
-  for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + maps::distance(path[i - 1], path[i]);
+  for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + geometry::distance(path[i - 1], path[i]);
   std::vector<Eigen::Vector2d> out;
   std::size_t j = 0;
   for (int k = 0; k < m; ++k) {
@@ -110,13 +110,13 @@ std::vector<Eigen::Vector2d> resample(const maps::Path2& path, int m) {
     while (j + 2 < path.size() && s[j + 1] < at) ++j;
     const double span = j + 1 < path.size() ? s[j + 1] - s[j] : 0.0;
     const double t = span > 0 ? std::clamp((at - s[j]) / span, 0.0, 1.0) : 0.0;
-    const maps::Pose2 p = j + 1 < path.size() ? maps::interpolate(path[j], path[j + 1], t) : path[j];
+    const geometry::Pose2 p = j + 1 < path.size() ? geometry::interpolate(path[j], path[j + 1], t) : path[j];
     out.emplace_back(p.x, p.y);
   }
   return out;
 }
 
-double rmse(const maps::Path2& a, const maps::Path2& b) {
+double rmse(const geometry::Path2& a, const geometry::Path2& b) {
   if (a.empty() || b.empty()) return NAN;
   const auto pa = resample(a, 200), pb = resample(b, 200);
   double sum = 0;
@@ -128,21 +128,21 @@ struct Run {
   bool success = false;
   double time_ms = 0, dlm_ms = 0, ompl_ms = 0, ipopt_ms = 0, verify_ms = 0;
   double stray_prior = NAN, stray_demo = NAN;
-  maps::Path2 path;  // the verified final path, empty on failure
+  geometry::Path2 path;  // the verified final path, empty on failure
 };
 
 // A uniform-sampling baseline to `goal`, first solution, then the same Ipopt
 // smoothing and FCL verification.
-Run baseline(const std::string& name, const std::shared_ptr<const planning::World>& world, const maps::Pose2& start,
-             const maps::Pose2& goal, double timeout) {
+Run baseline(const std::string& name, const std::shared_ptr<const planning::World>& world, const geometry::Pose2& start,
+             const geometry::Pose2& goal, double timeout) {
   Run run;
   const ob::SpaceInformationPtr si = planning::makeSpaceInformation(world);
   og::SimpleSetup ss(si);
   ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace()), g(si->getStateSpace());
   s->setXY(start.x, start.y);
-  s->setYaw(maps::wrapAngle(start.theta));
+  s->setYaw(geometry::wrapAngle(start.theta));
   g->setXY(goal.x, goal.y);
-  g->setYaw(maps::wrapAngle(goal.theta));
+  g->setYaw(geometry::wrapAngle(goal.theta));
   ss.setStartAndGoalStates(s, g, 1e-6);
   ob::PlannerPtr planner;
   if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
@@ -162,11 +162,11 @@ Run baseline(const std::string& name, const std::shared_ptr<const planning::Worl
     run.time_ms = run.ompl_ms;
     return run;
   }
-  maps::Path2 path = planning::toPath(ss.getSolutionPath().getStates());
+  geometry::Path2 path = planning::toPath(ss.getSolutionPath().getStates());
   const double offset = start.theta - path.front().theta;
   for (auto& p : path) p.theta += offset;
   const constraints::TrajectoryProjection projection(world->clearance());
-  const maps::Path2 reference = maps::densify(path, 0.05, world->robot().boundingRadius());
+  const geometry::Path2 reference = geometry::densify(path, 0.05, world->robot().boundingRadius());
   constraints::ProjectionOptions o;
   o.bounds = world->area();
   o.margin = std::max(o.margin, world->resolution());
@@ -174,7 +174,7 @@ Run baseline(const std::string& name, const std::shared_ptr<const planning::Worl
   const constraints::ProjectionResult r = projection.project(reference, path, o);
   run.ipopt_ms = msSince(t1);
   t1 = Clock::now();
-  maps::Path2 final_path = path;
+  geometry::Path2 final_path = path;
   if (r.ok() && world->checker().checkPath(r.path).collision_free) final_path = r.path;
   run.success = world->checker().checkPath(final_path).collision_free;
   run.verify_ms = msSince(t1);
@@ -206,7 +206,7 @@ double mean(const std::vector<double>& v) {
 }
 
 void writePng(const maps::Scenario& s, const planning::PlanResult& r,
-              const std::vector<std::pair<std::string, maps::Path2>>& others, const maps::Path2& demo,
+              const std::vector<std::pair<std::string, geometry::Path2>>& others, const geometry::Path2& demo,
               const std::string& file) {
   render::MapPicture pic = render::pictureOf(s);
   pic.title = s.name + ": \"" + r.command + "\"";
@@ -252,9 +252,9 @@ int main(int argc, char** argv) {
   std::cout << "command: " << command_line << "\nmachine: " << u.nodename << " " << u.sysname << " " << u.release << " "
             << u.machine << "\nmodel: " << model_path << ", runs per command: " << runs << "\n\n";
 
-  std::shared_ptr<const dlm::DirectiveModel> model;
+  std::shared_ptr<const dlm::model::DirectiveModel> model;
   try {
-    model = dlm::DirectiveModel::load(model_path);
+    model = dlm::model::DirectiveModel::load(model_path);
   } catch (const std::exception& e) {
     std::cerr << "bench_planner: " << e.what() << "\n";
     return 1;
@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string> planners{"DLM planner", "RRTConnect", "RRT*", "PRM*"};
   std::map<std::string, std::map<std::string, std::vector<Run>>> results;  // scenario -> planner -> runs
   std::vector<double> dlm_totals;
-  const dlm::DriverStyle driver = dlm::testDrivers().front();
+  const dlm::synthetic::DriverStyle driver = dlm::synthetic::testDrivers().front();
   for (const std::string& file : files) {
     const maps::Scenario scenario = maps::loadScenario(file);
     const auto world = planning::World::fromScenario(scenario);
@@ -275,10 +275,10 @@ int main(int argc, char** argv) {
     // meters") that runs into the obstacles of the obstacle scenarios.
     std::vector<Case> cases;
     for (const Eigen::Vector2d& target : scenario.targets) cases.push_back(caseFor(scenario, target));
-    cases.push_back({scenario.name, "move forward 4 meters", dlm::Directive(dlm::Step::forward(4.0))});
+    cases.push_back({scenario.name, "move forward 4 meters", dlm::synthetic::Directive(dlm::synthetic::Step::forward(4.0))});
     for (const Case& c : cases) {
-      maps::Path2 demo{scenario.start};
-      for (const auto& p : maps::compose(scenario.start, dlm::demonstrate(c.directive, driver, 1).poses))
+      geometry::Path2 demo{scenario.start};
+      for (const auto& p : geometry::compose(scenario.start, dlm::synthetic::demonstrate(c.directive, driver, 1).poses))
         demo.push_back(p);
       std::cout << scenario.name << ": \"" << c.command << "\"\n";
       for (int k = 0; k < runs; ++k) {
@@ -304,7 +304,7 @@ int main(int argc, char** argv) {
         results[scenario.name]["DLM planner"].push_back(d);
         dlm_totals.push_back(r.timings.total_ms);
         if (r.prior.empty()) continue;
-        std::vector<std::pair<std::string, maps::Path2>> others;
+        std::vector<std::pair<std::string, geometry::Path2>> others;
         for (std::size_t p = 1; p < planners.size(); ++p) {
           Run b = baseline(planners[p], world, scenario.start, r.goal, timeout);
           if (b.success) {

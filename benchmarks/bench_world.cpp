@@ -22,10 +22,10 @@ const maps::Scenario& scenario() {
   return s;
 }
 
-std::vector<maps::Pose2> randomPoses(std::size_t n) {
+std::vector<geometry::Pose2> randomPoses(std::size_t n) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(0.5, 7.5), a(-M_PI, M_PI);
-  std::vector<maps::Pose2> poses(n);
+  std::vector<geometry::Pose2> poses(n);
   for (auto& p : poses) p = {u(rng), u(rng), a(rng)};
   return poses;
 }

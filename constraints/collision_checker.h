@@ -17,7 +17,7 @@
 #include <octomap/OcTree.h>
 
 #include "maps/footprint.h"
-#include "maps/pose.h"
+#include "geometry/pose.h"
 
 namespace fcl {
 template <typename S>
@@ -30,7 +30,7 @@ namespace s2t::constraints {
 struct PathCheck {
   bool collision_free = true;
   std::size_t segment = 0;  ///< index i of the first segment [i, i+1] that collides
-  maps::Pose2 first_collision;  ///< the first colliding interpolated pose
+  geometry::Pose2 first_collision;  ///< the first colliding interpolated pose
   std::size_t poses_checked = 0;  ///< interpolated poses checked (all, when free)
 };
 
@@ -42,13 +42,13 @@ class CollisionChecker {
 
   /// True when the body at `pose` overlaps an occupied voxel. A pose with NaN
   /// or infinity counts as colliding: it is never a safe place to be.
-  bool inCollision(const maps::Pose2& pose) const;
+  bool inCollision(const geometry::Pose2& pose) const;
 
   /// Checks the path with poses interpolated so that no point of the body moves
   /// more than `max_step` (m, default 2 cm) between checks, so a path that
   /// clips a corner between two valid waypoints is caught. A single pose is
   /// checked alone; an empty path is free.
-  PathCheck checkPath(const maps::Path2& path, double max_step = 0.02) const;
+  PathCheck checkPath(const geometry::Path2& path, double max_step = 0.02) const;
 
   const maps::Footprint& footprint() const { return footprint_; }
   const std::shared_ptr<const octomap::OcTree>& tree() const { return tree_; }

@@ -15,7 +15,7 @@
 
 #include "maps/distance_field.h"
 #include "maps/footprint.h"
-#include "maps/pose.h"
+#include "geometry/pose.h"
 
 namespace s2t::constraints {
 
@@ -25,13 +25,13 @@ class FootprintClearance {
   FootprintClearance(std::shared_ptr<const maps::DistanceField> field, maps::Footprint footprint);
 
   /// The smallest circle clearance at `pose` (m).
-  double clearance(const maps::Pose2& pose) const;
+  double clearance(const geometry::Pose2& pose) const;
   /// The smallest circle clearance and its gradient d/d(x, y, theta) (the
   /// gradient of the active circle; the minimum is only piecewise smooth).
-  double clearance(const maps::Pose2& pose, Eigen::Vector3d& gradient) const;
+  double clearance(const geometry::Pose2& pose, Eigen::Vector3d& gradient) const;
   /// Every circle's clearance, and when `gradients` is given each one's
   /// gradient d/d(x, y, theta): one smooth constraint per circle for Ipopt.
-  void circleClearances(const maps::Pose2& pose, std::vector<double>& values,
+  void circleClearances(const geometry::Pose2& pose, std::vector<double>& values,
                         std::vector<Eigen::Vector3d>* gradients = nullptr) const;
 
   const maps::Footprint& footprint() const { return footprint_; }

@@ -13,7 +13,7 @@
 // lateral velocity between consecutive poses is zero (the nonholonomic
 // constraint); the holonomic default (a quadruped) leaves it free.
 //
-// The prior should be dense (see maps::densify): clearance is constrained at
+// The prior should be dense (see geometry::densify): clearance is constrained at
 // the poses only, so the margin must cover the motion between two of them;
 // a final dense FCL check of the result is the caller's job.
 //
@@ -33,7 +33,7 @@
 #include <string>
 
 #include "constraints/footprint_clearance.h"
-#include "maps/pose.h"
+#include "geometry/pose.h"
 #include "maps/scenario.h"
 
 namespace s2t::constraints {
@@ -55,7 +55,7 @@ struct ProjectionOptions {
   double time_limit_s = 1.0;  ///< wall-clock limit of the solve itself
   double tolerance = 1e-6;    ///< Ipopt's convergence tolerance
   /// Keep x, y inside this rectangle (the map's area); none: unbounded.
-  std::optional<maps::Area> bounds;
+  std::optional<geometry::Area> bounds;
   /// Stop early when this is reached (a caller's deadline), as a time limit.
   std::optional<std::chrono::steady_clock::time_point> deadline;
   /// Stop early when this becomes true (cancellation); not owned.
@@ -84,7 +84,7 @@ enum class ProjectionStatus {
 /// The answer of project().
 struct ProjectionResult {
   ProjectionStatus status = ProjectionStatus::kFailed;
-  maps::Path2 path;            ///< N poses (the last iterate when not converged; empty for kBadInput)
+  geometry::Path2 path;            ///< N poses (the last iterate when not converged; empty for kBadInput)
   int iterations = 0;          ///< Ipopt iterations taken
   double objective = 0.0;      ///< final objective value
   double min_clearance = 0.0;  ///< least circle clearance over the free poses, m
@@ -104,7 +104,7 @@ class TrajectoryProjection {
 
   /// Solves the projection (see the contract at the top). An empty guess
   /// means "start from the prior".
-  ProjectionResult project(const maps::Path2& prior, const maps::Path2& initial_guess,
+  ProjectionResult project(const geometry::Path2& prior, const geometry::Path2& initial_guess,
                            const ProjectionOptions& options = {}) const;
 
   const FootprintClearance& clearance() const { return *clearance_; }
@@ -117,12 +117,7 @@ class TrajectoryProjection {
 /// of the prior's combined length (translation + body_radius * rotation),
 /// gets the guess's pose at fraction s of its own; each heading is unwrapped
 /// to within pi of the prior's. How an OMPL path seeds the projection.
-maps::Path2 alignToPrior(const maps::Path2& guess, const maps::Path2& prior, double body_radius);
-
-/// The path with each heading moved by a multiple of 2 pi to within pi of the
-/// previous one (the first kept): continuous headings, as the objective needs
-/// (maps::compose and maps::interpolate wrap them).
-maps::Path2 unwrapHeadings(const maps::Path2& path);
+geometry::Path2 alignToPrior(const geometry::Path2& guess, const geometry::Path2& prior, double body_radius);
 
 /// "solved", "acceptable", "max iterations", ...
 std::string toString(ProjectionStatus status);

@@ -9,8 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "dlm/directive_model.h"
-#include "dlm/threads.h"
+#include "dlm/model/directive_model.h"
+#include "dlm/model/threads.h"
 #include "render/map_picture.h"
 
 namespace {
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
       "every paraphrase's consensus (faint) and their mean (bold, heading arrows); print the mean and\n"
       "standard deviation of the final poses.\n\nExit codes: 0 done, 1 bad model or I/O, 2 usage."};
   std::string model_path = "models/dlm.model", out_dir = "docs";
-  dlm::SampleOptions o;
+  dlm::model::SampleOptions o;
   app.add_option("--model", model_path, "model file")->capture_default_str();
   app.add_option("--out", out_dir, "folder for consistency_<command>.png")->capture_default_str();
   app.add_option("--samples", o.samples, "K samples per paraphrase")->capture_default_str();
@@ -58,26 +58,26 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  dlm::configureThreads(0);
+  dlm::model::configureThreads(0);
   try {
-    const auto model = dlm::DirectiveModel::load(model_path);
+    const auto model = dlm::model::DirectiveModel::load(model_path);
     std::printf("| command | paraphrases understood | final x (m) | final y (m) | final heading (deg) |\n");
     std::printf("|---|---|---|---|---|\n");
     for (const CommandGroup& g : kGroups) {
-      std::vector<maps::Path2> consensus;
+      std::vector<geometry::Path2> consensus;
       render::MapPicture pic;
       for (std::size_t i = 0; i < g.texts.size(); ++i) {
         o.seed = i;
-        const dlm::MotionSamples m = model->sample(g.texts[i], o);
+        const dlm::model::MotionSamples m = model->sample(g.texts[i], o);
         if (!m.ok()) continue;
         // Hold each consensus to the horizon so that they can be averaged pose by pose.
-        maps::Path2 c = m.consensus;
+        geometry::Path2 c = m.consensus;
         c.resize(model->config().shape.horizon, c.back());
-        c.insert(c.begin(), maps::Pose2{});
+        c.insert(c.begin(), geometry::Pose2{});
         consensus.push_back(c);
         pic.paths.push_back({c, "paraphrase consensus", render::PathStyle::kFaint, std::nullopt, ""});
       }
-      maps::Path2 mean(consensus.empty() ? 0 : consensus[0].size());
+      geometry::Path2 mean(consensus.empty() ? 0 : consensus[0].size());
       for (std::size_t i = 0; i < mean.size(); ++i) {
         double c = 0, s = 0;
         for (const auto& t : consensus) {
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       for (const auto& t : consensus) {
         sx += std::pow(t.back().x - mean.back().x, 2);
         sy += std::pow(t.back().y - mean.back().y, 2);
-        st += std::pow(maps::wrapAngle(t.back().theta - mean.back().theta), 2);
+        st += std::pow(geometry::wrapAngle(t.back().theta - mean.back().theta), 2);
       }
       const double n = std::max<std::size_t>(consensus.size(), 1);
       std::printf("| %s | %zu / %zu | %.3f ± %.3f | %.3f ± %.3f | %.1f ± %.1f |\n", g.texts[0].c_str(),
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
                   mean.empty() ? 0 : mean.back().theta * 180 / M_PI, std::sqrt(st / n) * 180 / M_PI);
       pic.paths.push_back({mean, "mean over paraphrases", render::PathStyle::kBold, std::nullopt, ""});
       pic.title = "'" + g.texts[0] + "' and " + std::to_string(g.texts.size() - 1) + " paraphrases";
-      pic.start = maps::Pose2{};
+      pic.start = geometry::Pose2{};
       pic.area = render::areaAround(pic.paths, 1.0);
       const std::string file = out_dir + "/consistency_" + g.name + ".png";
       render::writePng(pic, file, {90.0});

@@ -12,14 +12,15 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "dlm/dataset.h"
-#include "dlm/demonstrator.h"
-#include "dlm/directive.h"
-#include "dlm/driver.h"
+#include "dlm/synthetic/dataset.h"
+#include "dlm/synthetic/demonstrator.h"
+#include "dlm/synthetic/directive.h"
+#include "dlm/synthetic/driver.h"
 
 namespace {
 
-using namespace s2t::dlm;
+using namespace s2t::dlm::synthetic;
+namespace dlm = s2t::dlm;
 
 void printPlan(const char* what, const DatasetPlan& p) {
   std::printf("%s: %d sessions, %d leader styles, %d driver styles, %d base pairs, %d pairs\n", what, p.sessions,
@@ -29,12 +30,12 @@ void printPlan(const char* what, const DatasetPlan& p) {
 int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool quiet) {
   std::filesystem::create_directories(dir);
   for (int i = 0; i < 3; ++i) {
-    DatasetConfig cfg = i == 0   ? DatasetConfig::training(seed)
+    dlm::synthetic::DatasetConfig cfg = i == 0   ? DatasetConfig::training(seed)
                         : i == 1 ? DatasetConfig::testSet(seed)
                                  : DatasetConfig::blindSet(seed);
     cfg.sessions = std::max(1, int(std::lround(cfg.sessions * scale)));
     const char* name = i == 0 ? "train" : i == 1 ? "test" : "blind";
-    printPlan(name, plan(cfg));
+    printPlan(name, dlm::synthetic::plan(cfg));
     const auto t0 = std::chrono::steady_clock::now();
     int last = -1;
     const Dataset ds = generate(cfg, [&](double f) {
@@ -42,7 +43,7 @@ int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool 
       if (!quiet && pct / 10 != last / 10) std::fprintf(stderr, "  %s: %3d %%\n", name, pct), last = pct;
     });
     const std::string path = dir + "/" + name + ".s2td";
-    writeDataset(ds, path);
+    dlm::synthetic::writeDataset(ds, path);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("wrote %s: %zu sessions, %zu trajectories, %zu utterances, %ju bytes, %.1f s\n", path.c_str(),
                 ds.sessions.size(), ds.trajectories.size(), ds.utterances.size(),
@@ -54,12 +55,12 @@ int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool 
 int demos(const std::string& spec, const std::string& command, int count, const std::string& out, std::uint64_t seed) {
   const Directive d = directiveFromSpec(spec);
   const std::string title =
-      (command.empty() ? describe(d) : "\"" + command + "\"") + ": " + std::to_string(count) + " synthetic drivers";
+      (command.empty() ? dlm::synthetic::describe(d) : "\"" + command + "\"") + ": " + std::to_string(count) + " synthetic drivers";
   nlohmann::json paths = nlohmann::json::array();
-  std::vector<s2t::maps::Path2> all;
+  std::vector<s2t::geometry::Path2> all;
   for (int i = 0; i < count; ++i) {
     const Demonstration demo = demonstrate(d, randomDriver(seed + std::uint64_t(i)), seed * 7919 + std::uint64_t(i));
-    s2t::maps::Path2 p{s2t::maps::Pose2{}};  // the implicit origin, so the drawing starts at the robot
+    s2t::geometry::Path2 p{s2t::geometry::Pose2{}};  // the implicit origin, so the drawing starts at the robot
     p.insert(p.end(), demo.poses.begin(), demo.poses.end());
     all.push_back(p);
     nlohmann::json poses = nlohmann::json::array();
@@ -74,12 +75,12 @@ int demos(const std::string& spec, const std::string& command, int count, const 
   }
   paths.push_back({{"label", "mean"}, {"style", "bold"}, {"poses", mean}});
   nlohmann::json goal = nlohmann::json::array({{0.0, 0.0, 0.0}});
-  for (const auto& q : poseChain(d)) goal.push_back({q.x, q.y, q.theta});
+  for (const auto& q : dlm::synthetic::poseChain(d)) goal.push_back({q.x, q.y, q.theta});
   paths.push_back({{"label", "COMMANDS.md pose chain"}, {"style", "normal"}, {"poses", goal}});
   std::ofstream f(out);
   if (!f) throw std::runtime_error("cannot write '" + out + "'");
   f << nlohmann::json{{"title", title}, {"paths", paths}}.dump() << "\n";
-  std::printf("wrote %s: %d demonstrations of %s\n", out.c_str(), count, describe(d).c_str());
+  std::printf("wrote %s: %d demonstrations of %s\n", out.c_str(), count, dlm::synthetic::describe(d).c_str());
   return 0;
 }
 
@@ -109,7 +110,7 @@ int show(const std::string& path, int records) {
     const Trajectory& t = ds.trajectories[u.trajectory];
     const auto& end = t.poses.back();
     std::printf("[%zu] %s \"%s\"\n     label: %s | driver %s | %d moving poses, end (%.2f, %.2f, %.1f deg)\n", i,
-                u.paraphrase ? "paraphrase" : "leader    ", u.text.c_str(), describe(t.directive).c_str(),
+                u.paraphrase ? "paraphrase" : "leader    ", u.text.c_str(), dlm::synthetic::describe(t.directive).c_str(),
                 ds.drivers[ds.sessions[t.session].driver].c_str(), t.moving_poses, end.x, end.y,
                 end.theta * 180.0 / 3.14159265358979);
   }

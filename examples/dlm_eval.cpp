@@ -8,8 +8,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "dlm/evaluation.h"
-#include "dlm/threads.h"
+#include "dlm/training/evaluation.h"
+#include "dlm/model/threads.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
       "and the median inference time of one command (K samples).\n\n"
       "Exit codes: 0 done, 1 bad model or dataset, 2 usage."};
   std::string model_path = "models/dlm.model", test_path, corruption, json_out, failures_out, scores_out;
-  s2t::dlm::EvaluationOptions o;
+  s2t::dlm::training::EvaluationOptions o;
   int threads = 0;
   std::uint64_t dataset_seed = 1;
   app.add_option("--model", model_path, "model file")->capture_default_str();
@@ -56,20 +56,20 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (corruption == "dropout") o.corruption = s2t::dlm::CorruptionKind::kWordDropout;
-  if (corruption == "truncation") o.corruption = s2t::dlm::CorruptionKind::kTruncation;
-  if (corruption == "mixed") o.corruption = s2t::dlm::CorruptionKind::kMixedSpeaker;
-  s2t::dlm::configureThreads(threads);
+  if (corruption == "dropout") o.corruption = s2t::dlm::synthetic::CorruptionKind::kWordDropout;
+  if (corruption == "truncation") o.corruption = s2t::dlm::synthetic::CorruptionKind::kTruncation;
+  if (corruption == "mixed") o.corruption = s2t::dlm::synthetic::CorruptionKind::kMixedSpeaker;
+  s2t::dlm::model::configureThreads(threads);
   try {
-    const auto model = floor_demos > 0 ? nullptr : s2t::dlm::DirectiveModel::load(model_path);
-    const s2t::dlm::Dataset test = test_path.empty()
-                                       ? s2t::dlm::generate(set == "blind"
-                                                                ? s2t::dlm::DatasetConfig::blindSet(dataset_seed)
-                                                                : s2t::dlm::DatasetConfig::testSet(dataset_seed))
-                                       : s2t::dlm::readDataset(test_path);
+    const auto model = floor_demos > 0 ? nullptr : s2t::dlm::model::DirectiveModel::load(model_path);
+    const s2t::dlm::synthetic::Dataset test = test_path.empty()
+                                       ? s2t::dlm::synthetic::generate(set == "blind"
+                                                                ? s2t::dlm::synthetic::DatasetConfig::blindSet(dataset_seed)
+                                                                : s2t::dlm::synthetic::DatasetConfig::testSet(dataset_seed))
+                                       : s2t::dlm::synthetic::readDataset(test_path);
     const auto show = [](double f) { std::fprintf(stderr, "\revaluating %5.1f %%", 100 * f); };
-    const auto r = floor_demos > 0 ? s2t::dlm::evaluateDriverFloor(test, o, floor_demos, show)
-                                   : s2t::dlm::evaluate(*model, test, o, show);
+    const auto r = floor_demos > 0 ? s2t::dlm::training::evaluateDriverFloor(test, o, floor_demos, show)
+                                   : s2t::dlm::training::evaluate(*model, test, o, show);
     std::cerr << "\n";
     const nlohmann::json j = {{"model", floor_demos > 0 ? "driver floor, " + std::to_string(floor_demos) +
                                                             " demonstrations per training driver"

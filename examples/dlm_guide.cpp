@@ -16,7 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <ompl/util/Console.h>
 
-#include "dlm/directive_model.h"
+#include "dlm/model/directive_model.h"
 #include "guidance/session.h"
 #include "guidance/session_picture.h"
 #include "guidance/trial.h"
@@ -30,8 +30,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kExitOk = 0, kExitBadInput = 1, kExitUsage = 2;
 
 // Where the target is, as a person standing by the robot would put it.
-std::string whereIs(const maps::Pose2& robot, const Eigen::Vector2d& t) {
-  const maps::Pose2 rel = maps::relative(robot, {t.x(), t.y(), 0});
+std::string whereIs(const geometry::Pose2& robot, const Eigen::Vector2d& t) {
+  const geometry::Pose2 rel = geometry::relative(robot, {t.x(), t.y(), 0});
   const double deg = std::atan2(rel.y, rel.x) * 180 / kPi;
   std::ostringstream s;
   s << std::fixed << std::setprecision(2) << std::hypot(rel.x, rel.y) << " m away, "
@@ -75,11 +75,11 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
   maps::Scenario layout;
-  std::shared_ptr<const dlm::DirectiveModel> model;
+  std::shared_ptr<const dlm::model::DirectiveModel> model;
   try {
     layout = maps::loadScenario(scenario_path);
     if (layout_seed >= 0) layout = guidance::layOut(layout, std::uint64_t(layout_seed));
-    model = dlm::DirectiveModel::load(model_path);
+    model = dlm::model::DirectiveModel::load(model_path);
   } catch (const std::exception& e) {
     std::cerr << "dlm-guide: " << e.what() << "\n";
     return kExitBadInput;
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   const bool tty = isatty(STDIN_FILENO);
   std::size_t target = 0;
   auto report = [&] {
-    const maps::Pose2& p = session.pose();
+    const geometry::Pose2& p = session.pose();
     std::cout << std::fixed << std::setprecision(2) << "robot at " << p.x << ", " << p.y << ", heading "
               << std::setprecision(0) << p.theta * 180 / kPi << " deg; target " << target + 1 << " of "
               << layout.targets.size() << " is " << whereIs(p, layout.targets[target]) << "\n";
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
       std::cout << ")";
     }
     std::cout << std::fixed << std::setprecision(2) << ", planned in " << leg.planning_s << " s, drove "
-              << maps::pathLength(leg.executed) << " m in " << std::setprecision(1) << leg.driving_s << " s\n";
+              << geometry::pathLength(leg.executed) << " m in " << std::setprecision(1) << leg.driving_s << " s\n";
     if (leg.collision) {
       std::cout << "  COLLISION: the robot hit an obstacle; the session is over.\n";
       picture();

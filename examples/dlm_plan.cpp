@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "dlm/directive_model.h"
+#include "dlm/model/directive_model.h"
 #include "maps/map_error.h"
 #include "maps/occupancy_grid.h"
 #include "maps/scenario.h"
@@ -40,11 +40,11 @@ int exitCodeOf(planning::PlanStatus s) {
   }
 }
 
-json poseJson(const maps::Pose2& p) {
+json poseJson(const geometry::Pose2& p) {
   return json::array({p.x, p.y, p.theta});
 }
 
-json pathJson(const maps::Path2& path) {
+json pathJson(const geometry::Path2& path) {
   json a = json::array();
   for (const auto& p : path) a.push_back(poseJson(p));
   return a;
@@ -117,7 +117,7 @@ void printSummary(const planning::PlanResult& r) {
   if (r.ok()) {
     std::cout << "  goal " << r.goal.x << ", " << r.goal.y << ", " << r.goal.theta
               << (r.goal_adjusted ? " (adjusted: the command's goal is inside an obstacle)" : "") << "\n"
-              << "  path " << r.path.size() << " poses, " << maps::pathLength(r.path) << " m, min clearance "
+              << "  path " << r.path.size() << " poses, " << geometry::pathLength(r.path) << " m, min clearance "
               << r.min_clearance << " m, " << (r.prior_was_free ? "the DLM prior as it is" : "planned and projected")
               << "\n";
   } else {
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
       request.map = planning::World::load(map_path);
       map_name = map_path;
     }
-    if (!start_text.empty()) request.start = maps::parsePose(start_text);
+    if (!start_text.empty()) request.start = geometry::parsePose(start_text);
   } catch (const std::exception& e) {
     std::cerr << "dlm-plan: " << e.what() << "\n";
     planning::PlanResult r;
@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   try {
-    request.model = dlm::DirectiveModel::load(model_path);  // once, also for a batch
+    request.model = dlm::model::DirectiveModel::load(model_path);  // once, also for a batch
   } catch (const std::exception& e) {
     std::cerr << "dlm-plan: " << e.what() << "\n";
     planning::PlanResult r;

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <ompl/util/Console.h>
 
-#include "dlm/directive_model.h"
+#include "dlm/model/directive_model.h"
 #include "guidance/report.h"
 #include "guidance/session_picture.h"
 #include "guidance/trial.h"
@@ -115,12 +115,12 @@ int main(int argc, char** argv) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
   std::vector<maps::Scenario> scenarios;
-  std::shared_ptr<const dlm::DirectiveModel> model;
+  std::shared_ptr<const dlm::model::DirectiveModel> model;
   try {
     if (all) scenario_files = bundledScenarios(scenarios_dir);
     if (scenario_files.empty()) throw std::runtime_error("no scenario in " + scenarios_dir);
     for (const auto& f : scenario_files) scenarios.push_back(maps::loadScenario(f));
-    model = dlm::DirectiveModel::load(model_path);
+    model = dlm::model::DirectiveModel::load(model_path);
   } catch (const std::exception& e) {
     std::cerr << "dlm-scenario: " << e.what() << "\n";
     return kExitBadInput;

@@ -8,9 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "dlm/dataset.h"
-#include "dlm/threads.h"
-#include "dlm/trainer.h"
+#include "dlm/synthetic/dataset.h"
+#include "dlm/model/threads.h"
+#include "dlm/training/trainer.h"
 
 namespace {
 
@@ -23,7 +23,7 @@ std::string clock(double seconds) {
   return buf;
 }
 
-void drawBar(const s2t::dlm::TrainingProgress& p) {
+void drawBar(const s2t::dlm::training::TrainingProgress& p) {
   const int width = 30, filled = static_cast<int>(width * double(p.step) / p.total);
   const double eta = p.steps_per_second > 0 ? (p.total - p.step) / p.steps_per_second : 0;
   std::fprintf(stderr, "\r%s[%s%s] %d/%d  loss %.4f  lr %.2e  %.1f steps/s  elapsed %s  ETA %s ",
@@ -56,20 +56,20 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   if (checkpoint.empty()) checkpoint = out + ".ckpt";
-  s2t::dlm::configureThreads(threads);
+  s2t::dlm::model::configureThreads(threads);
   std::signal(SIGINT, [](int) { g_interrupted = true; });
   try {
-    const s2t::dlm::TrainingConfig config = s2t::dlm::TrainingConfig::load(config_path);
-    s2t::dlm::Dataset train;
+    const s2t::dlm::training::TrainingConfig config = s2t::dlm::training::TrainingConfig::load(config_path);
+    s2t::dlm::synthetic::Dataset train;
     if (!dataset_path.empty()) {
-      train = s2t::dlm::readDataset(dataset_path);
-      if (train.split != s2t::dlm::Split::Train) throw std::runtime_error(dataset_path + ": not a training set");
+      train = s2t::dlm::synthetic::readDataset(dataset_path);
+      if (train.split != s2t::dlm::synthetic::Split::Train) throw std::runtime_error(dataset_path + ": not a training set");
     } else {
       std::cerr << "generating the training set from dataset seed " << config.dataset_seed << "\n";
-      train = s2t::dlm::generate(s2t::dlm::DatasetConfig::training(config.dataset_seed));
+      train = s2t::dlm::synthetic::generate(s2t::dlm::synthetic::DatasetConfig::training(config.dataset_seed));
     }
-    s2t::dlm::Trainer trainer(config, train, [](const std::string& line) { std::cerr << line << "\n"; });
-    const int step = trainer.run(checkpoint, [](const s2t::dlm::TrainingProgress& p) {
+    s2t::dlm::training::Trainer trainer(config, train, [](const std::string& line) { std::cerr << line << "\n"; });
+    const int step = trainer.run(checkpoint, [](const s2t::dlm::training::TrainingProgress& p) {
       if (p.step % 10 == 0 || p.step == p.total) drawBar(p);
       if (g_interrupted) throw std::runtime_error("interrupted");
     });

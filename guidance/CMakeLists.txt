@@ -9,6 +9,6 @@ add_library(s2t_guidance
   src/report.cpp
   src/session_picture.cpp)
 target_link_libraries(s2t_guidance
-  PUBLIC s2t::planning s2t::render s2t::maps s2t::dlm
+  PUBLIC s2t::planning s2t::render s2t::maps s2t::dlm_synthetic
   PRIVATE nlohmann_json::nlohmann_json)
 s2t_module(guidance)

@@ -28,13 +28,13 @@
 
 #include <Eigen/Core>
 
-#include "maps/pose.h"
+#include "geometry/pose.h"
 #include "planning/plan_request.h"
 #include "planning/plan_result.h"
 #include "planning/world.h"
 #include "guidance/simulated_leader.h"
 
-namespace s2t::dlm {
+namespace s2t::dlm::model {
 class DirectiveModel;
 }
 
@@ -59,9 +59,9 @@ struct Leg {
   std::vector<std::string> ignored_words;  ///< words of the command the model did not understand
   planning::PlanStatus status = planning::PlanStatus::kNoPath;
   std::size_t target = 0;    ///< which target the person was guiding to
-  maps::Pose2 start, end;    ///< the robot before and after
-  maps::Path2 planned;       ///< the planner's path (empty when it had none)
-  maps::Path2 executed;      ///< what the robot drove (empty when it did not move)
+  geometry::Pose2 start, end;    ///< the robot before and after
+  geometry::Path2 planned;       ///< the planner's path (empty when it had none)
+  geometry::Path2 executed;      ///< what the robot drove (empty when it did not move)
   bool collision = false;    ///< the executed path hit an obstacle (FCL)
   double planning_s = 0;     ///< wall-clock compute of the plan call
   double driving_s = 0;      ///< simulated time to drive `executed`
@@ -74,7 +74,7 @@ struct SessionResult {
   std::vector<bool> reached;          ///< per target: within the success radius
   bool collision = false;             ///< some leg collided
   bool success = false;               ///< every target reached and no collision
-  maps::Pose2 final_pose;
+  geometry::Pose2 final_pose;
 
   int directives() const { return static_cast<int>(legs.size()); }  ///< commands said
   double meanError() const;   ///< m, mean of target_errors
@@ -86,34 +86,34 @@ struct SessionResult {
 class GuidedSession {
  public:
   /// Throws std::invalid_argument for a null world. A null model answers every command with kBadModel.
-  GuidedSession(std::shared_ptr<const planning::World> world, std::shared_ptr<const dlm::DirectiveModel> model,
-                const maps::Pose2& start, SessionOptions options = {});
+  GuidedSession(std::shared_ptr<const planning::World> world, std::shared_ptr<const dlm::model::DirectiveModel> model,
+                const geometry::Pose2& start, SessionOptions options = {});
 
   /// Plans, drives and checks one command (see the contract above).
   const Leg& command(const std::string& text, std::size_t target = 0);
 
   /// Drives and checks a path planned elsewhere (a replay, another planner),
   /// starting wherever it starts; `label` is recorded as the leg's command.
-  const Leg& follow(const maps::Path2& planned, const std::string& label, std::size_t target = 0);
+  const Leg& follow(const geometry::Path2& planned, const std::string& label, std::size_t target = 0);
 
   /// The session so far, scored against `targets`: each target's error is the
   /// robot's distance to it when the first leg for a later target began, or now.
   SessionResult result(const std::vector<Eigen::Vector2d>& targets, double success_radius) const;
 
-  const maps::Pose2& pose() const { return pose_; }       ///< where the robot is now
+  const geometry::Pose2& pose() const { return pose_; }       ///< where the robot is now
   bool collided() const { return collided_; }             ///< a leg hit an obstacle: the session is over
   const std::vector<Leg>& legs() const { return legs_; }  ///< every command so far
   const planning::World& world() const { return *world_; }
 
  private:
-  const Leg& record(Leg leg, const maps::Path2& planned);
-  maps::Path2 drive(const maps::Path2& planned, std::uint64_t seed) const;
-  double drivingTime(const maps::Path2& path) const;
+  const Leg& record(Leg leg, const geometry::Path2& planned);
+  geometry::Path2 drive(const geometry::Path2& planned, std::uint64_t seed) const;
+  double drivingTime(const geometry::Path2& path) const;
 
   std::shared_ptr<const planning::World> world_;
-  std::shared_ptr<const dlm::DirectiveModel> model_;
+  std::shared_ptr<const dlm::model::DirectiveModel> model_;
   SessionOptions options_;
-  maps::Pose2 pose_;
+  geometry::Pose2 pose_;
   bool collided_ = false;
   std::vector<Leg> legs_;
 };
@@ -122,7 +122,7 @@ class GuidedSession {
 /// target) guides the robot from `start` to each target in turn, with its
 /// own directive budget per target; a collision ends the session.
 SessionResult runGuidedSession(std::shared_ptr<const planning::World> world,
-                               std::shared_ptr<const dlm::DirectiveModel> model, const maps::Pose2& start,
+                               std::shared_ptr<const dlm::model::DirectiveModel> model, const geometry::Pose2& start,
                                const std::vector<Eigen::Vector2d>& targets, const LeaderOptions& leader,
                                const SessionOptions& options = {});
 

@@ -5,13 +5,13 @@
 // frame, metres, radians) and returns the one directive this person would say
 // now, as text and as the Directive it means (dlm/directive.h), or nothing
 // when the robot is within the success radius or the directive budget is
-// spent. The person rounds like a person (dlm::chooseDistance /
+// spent. The person rounds like a person (dlm::synthetic::chooseDistance /
 // chooseAngle), turns the robot first when the bearing is off by more than a
 // miss they would accept, moves sideways or back for small corrections, never
 // asks the robot to stop on or beside an obstacle they can see, and in
 // the implicit mode says where they stand ("I'm on your left, three meters")
 // instead of what to do. Words come from a leader style, by default one of the
-// test leaders held out of training (dlm::testLeaders()).
+// test leaders held out of training (dlm::synthetic::testLeaders()).
 //
 // Determinism: the words depend only on (style, seed, pose, target, number of
 // directives said so far). Plain value; next() is const and thread-safe.
@@ -25,9 +25,9 @@
 
 #include <Eigen/Core>
 
-#include "dlm/directive.h"
-#include "dlm/leader.h"
-#include "maps/pose.h"
+#include "dlm/synthetic/directive.h"
+#include "dlm/synthetic/leader.h"
+#include "geometry/pose.h"
 #include "maps/scenario.h"
 
 namespace s2t::guidance {
@@ -38,7 +38,7 @@ enum class LeaderMode { kExplicit, kImplicit };
 
 /// The person's habits.
 struct LeaderOptions {
-  dlm::LeaderStyle style = dlm::testLeaders().front();  ///< phrasing and rounding
+  dlm::synthetic::LeaderStyle style = dlm::synthetic::testLeaders().front();  ///< phrasing and rounding
   LeaderMode mode = LeaderMode::kExplicit;
   double success_radius = 0.5;  ///< m: the person is satisfied within this distance of the target
   int max_directives = 15;      ///< the person gives up after this many directives
@@ -65,7 +65,7 @@ struct LeaderOptions {
 /// One thing the person says.
 struct Utterance {
   std::string text;         ///< what the robot hears
-  dlm::Directive directive;  ///< what the person means (ground truth, never shown to the planner)
+  dlm::synthetic::Directive directive;  ///< what the person means (ground truth, never shown to the planner)
 };
 
 class SimulatedLeader {
@@ -74,13 +74,13 @@ class SimulatedLeader {
 
   /// The next directive for a robot at `robot` seeking `target`, after
   /// `said_so_far` directives; nothing when satisfied or out of budget.
-  std::optional<Utterance> next(const maps::Pose2& robot, const Eigen::Vector2d& target, int said_so_far) const;
+  std::optional<Utterance> next(const geometry::Pose2& robot, const Eigen::Vector2d& target, int said_so_far) const;
 
   /// True when the robot is within the success radius of the target.
-  bool satisfied(const maps::Pose2& robot, const Eigen::Vector2d& target) const;
+  bool satisfied(const geometry::Pose2& robot, const Eigen::Vector2d& target) const;
 
   /// The directive alone (no words), for tests and tools.
-  std::optional<dlm::Directive> decide(const maps::Pose2& robot, const Eigen::Vector2d& target, int said_so_far) const;
+  std::optional<dlm::synthetic::Directive> decide(const geometry::Pose2& robot, const Eigen::Vector2d& target, int said_so_far) const;
 
   const LeaderOptions& options() const { return options_; }
 

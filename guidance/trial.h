@@ -23,7 +23,7 @@
 #include "guidance/simulated_leader.h"
 #include "maps/scenario.h"
 
-namespace s2t::dlm {
+namespace s2t::dlm::model {
 class DirectiveModel;
 }
 
@@ -70,7 +70,7 @@ LeaderMode modeFor(maps::TrialKind kind);
 maps::Scenario layOut(const maps::Scenario& scenario, std::uint64_t seed);
 
 /// Runs the trial (see the contract above). Throws std::invalid_argument for a null model.
-TrialStats runTrial(const maps::Scenario& scenario, std::shared_ptr<const dlm::DirectiveModel> model,
+TrialStats runTrial(const maps::Scenario& scenario, std::shared_ptr<const dlm::model::DirectiveModel> model,
                     const TrialOptions& options = {});
 
 }  // namespace s2t::guidance

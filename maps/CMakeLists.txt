@@ -1,5 +1,4 @@
 add_library(s2t_maps
-  src/pose.cpp
   src/footprint.cpp
   src/map_error.cpp
   src/octomap_io.cpp
@@ -7,6 +6,6 @@ add_library(s2t_maps
   src/occupancy_grid.cpp
   src/distance_field.cpp)
 target_link_libraries(s2t_maps
-  PUBLIC Eigen3::Eigen octomap
+  PUBLIC s2t::geometry s2t::core Eigen3::Eigen octomap
   PRIVATE nlohmann_json::nlohmann_json)
 s2t_module(maps)

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "maps/pose.h"
+#include "geometry/pose.h"
 
 namespace s2t::maps {
 
@@ -40,9 +40,9 @@ class Footprint {
   /// The circle cover in the robot frame, ordered back to front.
   const std::vector<FootprintCircle>& circles() const { return circles_; }
   /// The circle centres moved to the world frame at `pose`.
-  std::vector<Eigen::Vector2d> circleCentersAt(const Pose2& pose) const;
+  std::vector<Eigen::Vector2d> circleCentersAt(const geometry::Pose2& pose) const;
   /// The four box corners in the world frame at `pose`, counter-clockwise.
-  std::vector<Eigen::Vector2d> cornersAt(const Pose2& pose) const;
+  std::vector<Eigen::Vector2d> cornersAt(const geometry::Pose2& pose) const;
 
  private:
   double length_, width_, height_, ground_clearance_;

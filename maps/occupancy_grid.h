@@ -29,7 +29,7 @@ class OccupancyGrid {
   int width() const { return width_; }                       ///< cells along x
   int height() const { return height_; }                     ///< cells along y
   /// The floor rectangle the grid covers.
-  Area bounds() const;
+  geometry::Area bounds() const;
 
   Cell at(int ix, int iy) const { return cells_[index(ix, iy)]; }
   void set(int ix, int iy, Cell c) { cells_[index(ix, iy)] = c; }
@@ -54,6 +54,6 @@ class OccupancyGrid {
 /// free voxels do, unknown when none. `bounds` defaults to the tree's metric
 /// bounding box. Throws MapError ("<OcTree>") for an empty tree or an empty band.
 OccupancyGrid sliceOcTree(const octomap::OcTree& tree, double z_low, double z_high,
-                          const std::optional<Area>& bounds = std::nullopt);
+                          const std::optional<geometry::Area>& bounds = std::nullopt);
 
 }  // namespace s2t::maps

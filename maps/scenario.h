@@ -15,26 +15,16 @@
 #include <octomap/OcTree.h>
 
 #include "maps/footprint.h"
-#include "maps/pose.h"
+#include "geometry/area.h"
+#include "geometry/pose.h"
 
 namespace s2t::maps {
-
-/// An axis-aligned rectangle of the floor, metres.
-struct Area {
-  Eigen::Vector2d min{0.0, 0.0};
-  Eigen::Vector2d max{8.0, 8.0};
-
-  bool contains(const Eigen::Vector2d& p) const {
-    return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
-  }
-  Eigen::Vector2d size() const { return max - min; }
-};
 
 /// A box or an upright cylinder standing on the floor.
 struct Obstacle {
   enum class Shape { kBox, kCylinder };
   Shape shape = Shape::kBox;
-  Pose2 pose;                        ///< centre on the floor and yaw (yaw unused by cylinders)
+  geometry::Pose2 pose;                        ///< centre on the floor and yaw (yaw unused by cylinders)
   Eigen::Vector2d size{0.5, 0.5};    ///< box: extent along its own x and y, m
   double radius = 0.25;              ///< cylinder radius, m
   double height = 1.0;               ///< m above the floor
@@ -60,10 +50,10 @@ struct Scenario {
   std::string name;
   std::string description;
   TrialKind trial = TrialKind::kFree;
-  Area area;
+  geometry::Area area;
   double resolution = 0.05;  ///< OcTree voxel edge, m
   Footprint robot;
-  Pose2 start;
+  geometry::Pose2 start;
   std::vector<Eigen::Vector2d> targets;
   std::vector<Obstacle> obstacles;
 };

@@ -13,5 +13,5 @@ add_library(s2t_planning
   src/planner_plugin.cpp)
 target_include_directories(s2t_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIR})
 target_link_libraries(s2t_planning
-  PUBLIC s2t::constraints s2t::maps s2t::dlm ${S2T_OMPL_LIBRARY})
+  PUBLIC s2t::constraints s2t::maps s2t::geometry s2t::dlm_text s2t::dlm_model ${S2T_OMPL_LIBRARY})
 s2t_module(planning)

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "constraints/trajectory_projection.h"
-#include "maps/pose.h"
+#include "geometry/pose.h"
 #include "planning/prior_sampler.h"
 #include "planning/world.h"
 
@@ -50,8 +50,8 @@ struct DlmPlannerReport {
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;
   int iterations = 0;  ///< Ipopt iterations, all tries
   double planning_ms = 0, optimization_ms = 0, verification_ms = 0;
-  maps::Path2 ompl_path;  ///< step 2's path (headings continuous), empty if it did not run
-  maps::Path2 path;       ///< the verified answer, empty on failure
+  geometry::Path2 ompl_path;  ///< step 2's path (headings continuous), empty if it did not run
+  geometry::Path2 path;       ///< the verified answer, empty on failure
 };
 
 class DlmPlanner : public ompl::base::Planner {
@@ -62,7 +62,7 @@ class DlmPlanner : public ompl::base::Planner {
 
   /// The consensus (the projection's reference) and the samples (the tube);
   /// world frame, start first. An empty prior: plan and smooth only.
-  void setPrior(maps::Path2 prior, std::vector<maps::Path2> samples = {});
+  void setPrior(geometry::Path2 prior, std::vector<geometry::Path2> samples = {});
   void setOptions(const DlmPlannerOptions& options) { options_ = options; }
   const DlmPlannerOptions& options() const { return options_; }
 
@@ -73,15 +73,15 @@ class DlmPlanner : public ompl::base::Planner {
   const DlmPlannerReport& report() const { return report_; }
 
  private:
-  maps::Path2 runOmpl(const maps::Pose2& start, const maps::Pose2& goal,
+  geometry::Path2 runOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
                       const ompl::base::PlannerTerminationCondition& ptc);
-  maps::Path2 project(const maps::Path2& reference, const maps::Path2& guess,
+  geometry::Path2 project(const geometry::Path2& reference, const geometry::Path2& guess,
                       const ompl::base::PlannerTerminationCondition& ptc);
 
   std::shared_ptr<const World> world_;
   DlmPlannerOptions options_;
-  maps::Path2 prior_;
-  std::vector<maps::Path2> samples_;
+  geometry::Path2 prior_;
+  std::vector<geometry::Path2> samples_;
   DlmPlannerReport report_;
 };
 
@@ -91,6 +91,6 @@ class DlmPlanner : public ompl::base::Planner {
 ompl::base::SpaceInformationPtr makeSpaceInformation(const std::shared_ptr<const World>& world, double step = 0.02);
 
 /// OMPL's SE(2) path as poses, headings unwrapped to be continuous.
-maps::Path2 toPath(const std::vector<ompl::base::State*>& states);
+geometry::Path2 toPath(const std::vector<ompl::base::State*>& states);
 
 }  // namespace s2t::planning

@@ -15,11 +15,11 @@
 #include <string>
 
 #include "constraints/trajectory_projection.h"
-#include "maps/pose.h"
+#include "geometry/pose.h"
 #include "planning/prior_sampler.h"
 #include "planning/world.h"
 
-namespace s2t::dlm {
+namespace s2t::dlm::model {
 class DirectiveModel;
 }
 
@@ -39,13 +39,13 @@ struct PlanOptions {
 /// One plan.
 struct PlanRequest {
   std::string command;  ///< what the person said, as text
-  maps::Pose2 start;    ///< the robot's pose, world frame
+  geometry::Pose2 start;    ///< the robot's pose, world frame
   /// The map. Null: `map_file` is loaded; when that is empty too, free space around the start
   /// (at least 24 m square, larger when a sample reaches farther).
   std::shared_ptr<const World> map;
   std::string map_file;  ///< a .bt/.ot OctoMap or a .json scenario
   /// The DLM. Null: `model_file` is loaded.
-  std::shared_ptr<const dlm::DirectiveModel> model;
+  std::shared_ptr<const dlm::model::DirectiveModel> model;
   std::string model_file = "models/dlm.model";
   /// When the answer is due; unset: `timeout_s` after the call starts.
   std::optional<std::chrono::steady_clock::time_point> deadline;

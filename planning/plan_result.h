@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "constraints/trajectory_projection.h"
-#include "maps/pose.h"
+#include "geometry/pose.h"
 
 namespace s2t::planning {
 
@@ -44,13 +44,13 @@ struct PlanResult {
   std::string command;       ///< the text asked
   std::string standardized;  ///< the canonical text the model saw
   std::vector<std::string> ignored_words;  ///< words of the command the model did not understand (dropped)
-  maps::Pose2 start;
-  maps::Pose2 goal;                  ///< where the path ends (the adjusted goal when goal_adjusted)
-  maps::Pose2 command_goal;          ///< where the DLM's consensus ends
+  geometry::Pose2 start;
+  geometry::Pose2 goal;                  ///< where the path ends (the adjusted goal when goal_adjusted)
+  geometry::Pose2 command_goal;          ///< where the DLM's consensus ends
   bool goal_adjusted = false;        ///< true when goal != command_goal because of an obstacle
-  maps::Path2 path;                  ///< the answer, start first; empty unless ok()
-  maps::Path2 prior;                 ///< the DLM's consensus in the world frame, start first
-  std::vector<maps::Path2> samples;  ///< the DLM's samples in the world frame, start first
+  geometry::Path2 path;                  ///< the answer, start first; empty unless ok()
+  geometry::Path2 prior;                 ///< the DLM's consensus in the world frame, start first
+  std::vector<geometry::Path2> samples;  ///< the DLM's samples in the world frame, start first
   double min_clearance = 0;          ///< least footprint clearance along the path (distance field), m
   bool prior_was_free = false;       ///< the consensus itself was the answer (no OMPL, no Ipopt)
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;  ///< when Ipopt ran

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "maps/pose.h"
+#include "geometry/pose.h"
 #include "planning/plan_request.h"
 #include "planning/plan_result.h"
 
@@ -32,8 +32,8 @@ namespace s2t::planning {
 /// A DLM prior in the robot frame at the start (the origin implicit, as the
 /// DLM gives it): the K samples and their consensus. Empty consensus: "stop".
 struct RobotFramePrior {
-  std::vector<maps::Path2> samples;
-  maps::Path2 consensus;
+  std::vector<geometry::Path2> samples;
+  geometry::Path2 consensus;
   std::string standardized;  ///< the canonical command, for the result
   std::vector<std::string> ignored_words;  ///< words the model dropped, for the result
 };
@@ -48,7 +48,7 @@ PlanResult planWithPrior(const PlanRequest& request, const RobotFramePrior& prio
 /// The nearest pose to `goal` (position first, then heading) where the body is
 /// free by FCL and its clearance is at least `margin`, searched outwards up to
 /// `max_distance` m, preferring the side facing `towards`; none if there is none.
-std::optional<maps::Pose2> nearestFreePose(const World& world, const maps::Pose2& goal, const maps::Pose2& towards,
+std::optional<geometry::Pose2> nearestFreePose(const World& world, const geometry::Pose2& goal, const geometry::Pose2& towards,
                                            double margin, double max_distance);
 
 }  // namespace s2t::planning

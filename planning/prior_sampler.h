@@ -26,7 +26,7 @@
 #include <random>
 #include <vector>
 
-#include "maps/pose.h"
+#include "geometry/pose.h"
 
 namespace s2t::planning {
 
@@ -41,7 +41,7 @@ struct PriorSamplerOptions {
 class PriorStateSampler : public ompl::base::StateSampler {
  public:
   /// `space` must be an SE2StateSpace. An empty prior makes every draw uniform.
-  PriorStateSampler(const ompl::base::StateSpace* space, std::shared_ptr<const std::vector<maps::Path2>> prior,
+  PriorStateSampler(const ompl::base::StateSpace* space, std::shared_ptr<const std::vector<geometry::Path2>> prior,
                     const PriorSamplerOptions& options);
 
   /// A draw from the tube with probability `weight`, else uniform.
@@ -60,7 +60,7 @@ class PriorStateSampler : public ompl::base::StateSampler {
   void sampleTube(ompl::base::State* state);
   void sampleBox(ompl::base::State* state);
 
-  std::shared_ptr<const std::vector<maps::Path2>> prior_;
+  std::shared_ptr<const std::vector<geometry::Path2>> prior_;
   std::vector<std::vector<double>> cumulative_;  // arc length along each prior path
   PriorSamplerOptions options_;
   std::mt19937_64 rng_;
@@ -69,7 +69,7 @@ class PriorStateSampler : public ompl::base::StateSampler {
 
 /// An allocator for StateSpace::setStateSamplerAllocator. The k-th sampler it
 /// makes is seeded with options.seed + k.
-ompl::base::StateSamplerAllocator priorSamplerAllocator(std::shared_ptr<const std::vector<maps::Path2>> prior,
+ompl::base::StateSamplerAllocator priorSamplerAllocator(std::shared_ptr<const std::vector<geometry::Path2>> prior,
                                                         const PriorSamplerOptions& options);
 
 }  // namespace s2t::planning

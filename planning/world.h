@@ -20,7 +20,7 @@
 #include "constraints/footprint_clearance.h"
 #include "maps/distance_field.h"
 #include "maps/footprint.h"
-#include "maps/pose.h"
+#include "geometry/pose.h"
 #include "maps/scenario.h"
 
 namespace s2t::planning {
@@ -36,13 +36,13 @@ class World {
   /// Throws maps::MapError for a null or empty tree.
   static std::shared_ptr<const World> fromOcTree(std::shared_ptr<const octomap::OcTree> tree,
                                                  const maps::Footprint& robot = {},
-                                                 const std::optional<maps::Area>& area = std::nullopt,
+                                                 const std::optional<geometry::Area>& area = std::nullopt,
                                                  std::optional<maps::Scenario> scenario = std::nullopt);
   /// No map: obstacle-free space, `size` m square centred on `center`.
-  static std::shared_ptr<const World> freeSpace(const maps::Pose2& center, double size = 24.0,
+  static std::shared_ptr<const World> freeSpace(const geometry::Pose2& center, double size = 24.0,
                                                 const maps::Footprint& robot = {});
 
-  const maps::Area& area() const { return area_; }                        ///< floor a plan may use, m
+  const geometry::Area& area() const { return area_; }                        ///< floor a plan may use, m
   const maps::Footprint& robot() const { return checker_->footprint(); }  ///< the body
   double resolution() const { return tree_->getResolution(); }            ///< voxel edge, m
   const std::shared_ptr<const octomap::OcTree>& tree() const { return tree_; }
@@ -54,14 +54,14 @@ class World {
   bool isFreeSpace() const { return free_space_; }
 
   /// True when the body at `pose` is inside the area and collides with nothing (FCL).
-  bool isFree(const maps::Pose2& pose) const;
+  bool isFree(const geometry::Pose2& pose) const;
 
  private:
   World() = default;
   std::shared_ptr<const octomap::OcTree> tree_;
   std::unique_ptr<constraints::CollisionChecker> checker_;
   std::shared_ptr<const constraints::FootprintClearance> clearance_;
-  maps::Area area_;
+  geometry::Area area_;
   std::optional<maps::Scenario> scenario_;
   bool free_space_ = false;
 };

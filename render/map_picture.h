@@ -15,7 +15,7 @@
 
 #include "maps/footprint.h"
 #include "maps/occupancy_grid.h"
-#include "maps/pose.h"
+#include "geometry/pose.h"
 #include "maps/scenario.h"
 
 namespace s2t::render {
@@ -34,7 +34,7 @@ struct Color {
 
 /// One path to draw.
 struct StyledPath {
-  maps::Path2 poses;
+  geometry::Path2 poses;
   std::string label;  ///< shown in the legend (faint paths share one entry per label)
   PathStyle style = PathStyle::kNormal;
   std::optional<Color> color;  ///< default: by style
@@ -45,11 +45,11 @@ struct StyledPath {
 /// Everything one picture shows.
 struct MapPicture {
   std::string title;
-  maps::Area area;  ///< the floor rectangle to show
+  geometry::Area area;  ///< the floor rectangle to show
   std::optional<maps::OccupancyGrid> occupancy;
   std::vector<maps::Obstacle> obstacles;
   maps::Footprint robot;
-  std::optional<maps::Pose2> start;
+  std::optional<geometry::Pose2> start;
   std::vector<Eigen::Vector2d> targets;
   std::vector<StyledPath> paths;
 };
@@ -60,7 +60,7 @@ MapPicture pictureOf(const maps::Scenario& scenario);
 
 /// The smallest area that holds all paths, with a margin (m); for pictures
 /// without a map.
-maps::Area areaAround(const std::vector<StyledPath>& paths, double margin = 1.0);
+geometry::Area areaAround(const std::vector<StyledPath>& paths, double margin = 1.0);
 
 /// Layout options.
 struct PngOptions {

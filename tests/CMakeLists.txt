@@ -7,22 +7,26 @@ function(s2t_add_test file)
   add_executable(${name} ${file})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE S2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endfunction()
 
-foreach(module maps constraints render)
+foreach(module core geometry maps constraints render)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   foreach(t ${tests})
     s2t_add_test(${t} s2t::${module} s2t::maps nlohmann_json::nlohmann_json PkgConfig::CAIRO)
   endforeach()
 endforeach()
 
-# Modules that may be absent from a partial build.
-foreach(module dlm planning guidance)
-  if(TARGET s2t_${module})
+# Modules that may be absent from a partial build. A test links the library of
+# its folder (tests/dlm/text -> s2t::dlm_text) and the synthetic people and
+# trainer that make its data.
+foreach(module dlm/text dlm/synthetic dlm/model dlm/training planning guidance)
+  string(REPLACE "/" "_" target ${module})
+  if(TARGET s2t_${target})
     file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
     foreach(t ${tests})
-      s2t_add_test(${t} s2t::${module} nlohmann_json::nlohmann_json)
+      s2t_add_test(${t} s2t::${target} s2t::dlm_training nlohmann_json::nlohmann_json)
     endforeach()
   endif()
 endforeach()

@@ -19,8 +19,8 @@ CollisionChecker::CollisionChecker(std::shared_ptr<const octomap::OcTree> tree, 
 
 CollisionChecker::~CollisionChecker() = default;
 
-bool CollisionChecker::inCollision(const maps::Pose2& pose) const {
-  if (!maps::isFinite(pose)) return true;
+bool CollisionChecker::inCollision(const geometry::Pose2& pose) const {
+  if (!geometry::isFinite(pose)) return true;
   const double z_low = footprint_.groundClearance(), z_high = footprint_.height();
   auto box = std::make_shared<fcl::Box<double>>(footprint_.length(), footprint_.width(), z_high - z_low);
   fcl::Transform3d placement = fcl::Transform3d::Identity();
@@ -34,7 +34,7 @@ bool CollisionChecker::inCollision(const maps::Pose2& pose) const {
   return result.isCollision();
 }
 
-PathCheck CollisionChecker::checkPath(const maps::Path2& path, double max_step) const {
+PathCheck CollisionChecker::checkPath(const geometry::Path2& path, double max_step) const {
   PathCheck out;
   if (path.empty()) return out;
   if (inCollision(path.front())) {
@@ -45,7 +45,7 @@ PathCheck CollisionChecker::checkPath(const maps::Path2& path, double max_step) 
   }
   ++out.poses_checked;
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const maps::Path2 segment = maps::densify({path[i - 1], path[i]}, max_step, footprint_.boundingRadius());
+    const geometry::Path2 segment = geometry::densify({path[i - 1], path[i]}, max_step, footprint_.boundingRadius());
     for (std::size_t k = 1; k < segment.size(); ++k) {
       ++out.poses_checked;
       if (inCollision(segment[k])) {

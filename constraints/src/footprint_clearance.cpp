@@ -11,7 +11,7 @@ FootprintClearance::FootprintClearance(std::shared_ptr<const maps::DistanceField
   if (!field_) throw std::invalid_argument("footprint clearance: no distance field");
 }
 
-void FootprintClearance::circleClearances(const maps::Pose2& pose, std::vector<double>& values,
+void FootprintClearance::circleClearances(const geometry::Pose2& pose, std::vector<double>& values,
                                           std::vector<Eigen::Vector3d>* gradients) const {
   const auto& circles = footprint_.circles();
   values.resize(circles.size());
@@ -29,12 +29,12 @@ void FootprintClearance::circleClearances(const maps::Pose2& pose, std::vector<d
   }
 }
 
-double FootprintClearance::clearance(const maps::Pose2& pose) const {
+double FootprintClearance::clearance(const geometry::Pose2& pose) const {
   Eigen::Vector3d unused;
   return clearance(pose, unused);
 }
 
-double FootprintClearance::clearance(const maps::Pose2& pose, Eigen::Vector3d& gradient) const {
+double FootprintClearance::clearance(const geometry::Pose2& pose, Eigen::Vector3d& gradient) const {
   std::vector<double> values;
   std::vector<Eigen::Vector3d> gradients;
   circleClearances(pose, values, &gradients);

@@ -27,10 +27,10 @@ std::mutex& solveMutex() {
 }
 
 // Combined length fractions (translation + body_radius * rotation) of a path.
-std::vector<double> lengthFractions(const maps::Path2& path, double body_radius) {
+std::vector<double> lengthFractions(const geometry::Path2& path, double body_radius) {
   std::vector<double> s(path.size(), 0.0);
   for (std::size_t i = 1; i < path.size(); ++i)
-    s[i] = s[i - 1] + maps::distance(path[i - 1], path[i]) + body_radius * std::abs(path[i].theta - path[i - 1].theta);
+    s[i] = s[i - 1] + geometry::distance(path[i - 1], path[i]) + body_radius * std::abs(path[i].theta - path[i - 1].theta);
   const double total = s.empty() ? 0.0 : s.back();
   for (std::size_t i = 0; i < s.size(); ++i)
     s[i] = total > 0 ? s[i] / total : (s.size() > 1 ? double(i) / double(s.size() - 1) : 0.0);
@@ -59,7 +59,7 @@ class StringJournal : public Ipopt::Journal {
 // (lateral displacement in the mid-heading frame = 0).
 class ProjectionNlp : public Ipopt::TNLP {
  public:
-  ProjectionNlp(const FootprintClearance& clearance, const maps::Path2& prior, const maps::Path2& guess,
+  ProjectionNlp(const FootprintClearance& clearance, const geometry::Path2& prior, const geometry::Path2& guess,
                 const ProjectionOptions& options)
       : clearance_(clearance),
         prior_(prior),
@@ -69,7 +69,7 @@ class ProjectionNlp : public Ipopt::TNLP {
         circles_(static_cast<Index>(clearance.footprint().circles().size())),
         started_(std::chrono::steady_clock::now()) {}
 
-  maps::Path2 solution;
+  geometry::Path2 solution;
   double objective = 0.0;
   bool stopped_by_time = false, stopped_by_cancel = false;
 
@@ -87,7 +87,7 @@ class ProjectionNlp : public Ipopt::TNLP {
     const double inf = 2e19;
     for (Index i = 0; i < n / 3; ++i) {
       const bool fixed = i == 0 || i == n_ - 1;
-      const maps::Pose2& p = prior_[i];
+      const geometry::Pose2& p = prior_[i];
       const double v[3] = {p.x, p.y, p.theta};
       for (int k = 0; k < 3; ++k) {
         xl[3 * i + k] = fixed ? v[k] : -inf;
@@ -112,7 +112,7 @@ class ProjectionNlp : public Ipopt::TNLP {
     if (!init_x) return false;
     for (Index i = 0; i < n / 3; ++i) {
       // The fixed ends come from the prior whatever the guess says.
-      const maps::Pose2& p = (i == 0 || i == n_ - 1) ? prior_[i] : guess_[i];
+      const geometry::Pose2& p = (i == 0 || i == n_ - 1) ? prior_[i] : guess_[i];
       x[3 * i] = p.x;
       x[3 * i + 1] = p.y;
       x[3 * i + 2] = p.theta;
@@ -267,7 +267,7 @@ class ProjectionNlp : public Ipopt::TNLP {
  private:
   Index clearanceRows() const { return (n_ - 2) * circles_; }
   Index lateralRows() const { return o_.kinematics == Kinematics::kDifferentialDrive ? n_ - 1 : 0; }
-  static maps::Pose2 poseAt(const Number* x, Index i) { return {x[3 * i], x[3 * i + 1], x[3 * i + 2]}; }
+  static geometry::Pose2 poseAt(const Number* x, Index i) { return {x[3 * i], x[3 * i + 1], x[3 * i + 2]}; }
 
   // Lower-triangle entries: the smoothness band (same coordinate, poses up to
   // two apart) and, for differential drive, each heading with its segment's
@@ -297,16 +297,16 @@ class ProjectionNlp : public Ipopt::TNLP {
   std::unordered_map<long long, Index> index_;
 
   const FootprintClearance& clearance_;
-  const maps::Path2& prior_;
-  const maps::Path2& guess_;
+  const geometry::Path2& prior_;
+  const geometry::Path2& guess_;
   const ProjectionOptions& o_;
   const Index n_, circles_;
   const std::chrono::steady_clock::time_point started_;
 };
 
-bool allFinite(const maps::Path2& path) {
+bool allFinite(const geometry::Path2& path) {
   for (const auto& p : path)
-    if (!maps::isFinite(p)) return false;
+    if (!geometry::isFinite(p)) return false;
   return true;
 }
 
@@ -336,17 +336,17 @@ TrajectoryProjection::TrajectoryProjection(std::shared_ptr<const FootprintCleara
   if (!clearance_) throw std::invalid_argument("trajectory projection: no clearance");
 }
 
-ProjectionResult TrajectoryProjection::project(const maps::Path2& wrapped_prior, const maps::Path2& initial_guess,
+ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_prior, const geometry::Path2& initial_guess,
                                                const ProjectionOptions& options) const {
   ProjectionResult result;
-  const maps::Path2 prior = unwrapHeadings(wrapped_prior);
+  const geometry::Path2 prior = unwrapHeadings(wrapped_prior);
   if (prior.size() < 2 || !allFinite(prior) || !allFinite(initial_guess)) {
     result.status = ProjectionStatus::kBadInput;
     result.message = "the prior needs at least 2 finite poses and the guess finite poses";
     return result;
   }
   const double radius = clearance_->footprint().boundingRadius();
-  const maps::Path2 guess = initial_guess.size() >= 2 ? alignToPrior(initial_guess, prior, radius) : prior;
+  const geometry::Path2 guess = initial_guess.size() >= 2 ? alignToPrior(initial_guess, prior, radius) : prior;
 
   Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(*clearance_, prior, guess, options);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(/*create_console_out=*/false);
@@ -384,7 +384,7 @@ ProjectionResult TrajectoryProjection::project(const maps::Path2& wrapped_prior,
   for (std::size_t i = 1; i + 1 < result.path.size(); ++i)
     result.min_clearance = std::min(result.min_clearance, clearance_->clearance(result.path[i]));
   for (std::size_t i = 0; i + 1 < result.path.size(); ++i) {
-    const maps::Pose2 &a = result.path[i], &b = result.path[i + 1];
+    const geometry::Pose2 &a = result.path[i], &b = result.path[i + 1];
     const double mid = 0.5 * (a.theta + b.theta);
     result.max_lateral =
         std::max(result.max_lateral, std::abs(-(b.x - a.x) * std::sin(mid) + (b.y - a.y) * std::cos(mid)));
@@ -392,29 +392,21 @@ ProjectionResult TrajectoryProjection::project(const maps::Path2& wrapped_prior,
   return result;
 }
 
-maps::Path2 unwrapHeadings(const maps::Path2& path) {
-  maps::Path2 out = path;
-  for (std::size_t i = 1; i < out.size(); ++i)
-    if (std::isfinite(out[i].theta) && std::isfinite(out[i - 1].theta))
-      out[i].theta = out[i - 1].theta + maps::wrapAngle(out[i].theta - out[i - 1].theta);
-  return out;
-}
-
-maps::Path2 alignToPrior(const maps::Path2& guess, const maps::Path2& prior, double body_radius) {
+geometry::Path2 alignToPrior(const geometry::Path2& guess, const geometry::Path2& prior, double body_radius) {
   if (guess.empty()) return prior;
   const std::vector<double> sp = lengthFractions(prior, body_radius), sg = lengthFractions(guess, body_radius);
-  maps::Path2 out(prior.size());
+  geometry::Path2 out(prior.size());
   std::size_t j = 0;
   for (std::size_t i = 0; i < prior.size(); ++i) {
     while (j + 2 < guess.size() && sg[j + 1] < sp[i]) ++j;
-    maps::Pose2 p = guess[j];
+    geometry::Pose2 p = guess[j];
     if (j + 1 < guess.size()) {
       const double span = sg[j + 1] - sg[j];
       const double t = span > 0 ? std::clamp((sp[i] - sg[j]) / span, 0.0, 1.0) : 0.0;
-      p = maps::interpolate(guess[j], guess[j + 1], t);
+      p = geometry::interpolate(guess[j], guess[j + 1], t);
     }
     // OMPL wraps headings; the prior's are continuous: take the branch nearest the prior.
-    p.theta = prior[i].theta + maps::wrapAngle(p.theta - prior[i].theta);
+    p.theta = prior[i].theta + geometry::wrapAngle(p.theta - prior[i].theta);
     out[i] = p;
   }
   return out;

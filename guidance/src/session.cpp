@@ -5,18 +5,18 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "dlm/directive_model.h"
-#include "dlm/random.h"
+#include "dlm/model/directive_model.h"
+#include "core/random.h"
 #include "planning/planner_plugin.h"
 
 namespace s2t::guidance {
 namespace {
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  return dlm::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x2545F4914F6CDD1Dull)).next();
+  return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x2545F4914F6CDD1Dull)).next();
 }
 
-double errorTo(const maps::Pose2& p, const Eigen::Vector2d& t) { return std::hypot(t.x() - p.x, t.y() - p.y); }
+double errorTo(const geometry::Pose2& p, const Eigen::Vector2d& t) { return std::hypot(t.x() - p.x, t.y() - p.y); }
 
 }  // namespace
 
@@ -38,7 +38,7 @@ double SessionResult::drivingSeconds() const {
 }
 
 GuidedSession::GuidedSession(std::shared_ptr<const planning::World> world,
-                             std::shared_ptr<const dlm::DirectiveModel> model, const maps::Pose2& start,
+                             std::shared_ptr<const dlm::model::DirectiveModel> model, const geometry::Pose2& start,
                              SessionOptions options)
     : world_(std::move(world)), model_(std::move(model)), options_(std::move(options)), pose_(start) {
   if (!world_) throw std::invalid_argument("guidance::GuidedSession: null world");
@@ -66,10 +66,10 @@ const Leg& GuidedSession::command(const std::string& text, std::size_t target) {
   leg.standardized = r.standardized;
   leg.ignored_words = r.ignored_words;
   leg.planning_s = r.timings.total_ms / 1000.0;
-  return record(std::move(leg), r.ok() ? r.path : maps::Path2{});
+  return record(std::move(leg), r.ok() ? r.path : geometry::Path2{});
 }
 
-const Leg& GuidedSession::follow(const maps::Path2& planned, const std::string& label, std::size_t target) {
+const Leg& GuidedSession::follow(const geometry::Path2& planned, const std::string& label, std::size_t target) {
   Leg leg;
   leg.command = label;
   leg.target = target;
@@ -78,7 +78,7 @@ const Leg& GuidedSession::follow(const maps::Path2& planned, const std::string& 
 }
 
 // The one place the robot moves: drive, check, advance.
-const Leg& GuidedSession::record(Leg leg, const maps::Path2& planned) {
+const Leg& GuidedSession::record(Leg leg, const geometry::Path2& planned) {
   leg.start = leg.end = pose_;
   if (collided_) {  // a robot that hit something is stopped for good
     leg.collision = true;
@@ -88,7 +88,7 @@ const Leg& GuidedSession::record(Leg leg, const maps::Path2& planned) {
     leg.collision = !world_->checker().checkPath(leg.executed, options_.check_step).collision_free;
     leg.driving_s = drivingTime(leg.executed);
     leg.end = leg.executed.back();
-    leg.end.theta = maps::wrapAngle(leg.end.theta);
+    leg.end.theta = geometry::wrapAngle(leg.end.theta);
     pose_ = leg.end;
     collided_ = leg.collision;
   }
@@ -104,7 +104,7 @@ SessionResult GuidedSession::result(const std::vector<Eigen::Vector2d>& targets,
   for (std::size_t t = 0; t < targets.size(); ++t) {
     // Where the robot stood when the person moved on to the next target, or now.
     const auto next = std::find_if(legs_.begin(), legs_.end(), [&](const Leg& l) { return l.target > t; });
-    const maps::Pose2 at = next == legs_.end() ? pose_ : next->start;
+    const geometry::Pose2 at = next == legs_.end() ? pose_ : next->start;
     out.target_errors.push_back(errorTo(at, targets[t]));
     out.reached.push_back(!collided_ && out.target_errors.back() <= success_radius);
   }
@@ -115,17 +115,17 @@ SessionResult GuidedSession::result(const std::vector<Eigen::Vector2d>& targets,
 
 // The executed path drifts from the plan by an offset that grows with the
 // distance travelled, so the end error scales with the leg as a real gait's does.
-maps::Path2 GuidedSession::drive(const maps::Path2& planned, std::uint64_t seed) const {
+geometry::Path2 GuidedSession::drive(const geometry::Path2& planned, std::uint64_t seed) const {
   if (options_.tracking_noise <= 0 || planned.size() < 2) return planned;
-  const double length = maps::pathLength(planned);
+  const double length = geometry::pathLength(planned);
   if (length <= 0) return planned;
-  dlm::SplitMix64 r(seed);
+  core::SplitMix64 r(seed);
   const double sigma = options_.tracking_noise * length;
   const double ex = sigma * r.normal(), ey = sigma * r.normal(), et = sigma * r.normal();
-  maps::Path2 out = planned;
+  geometry::Path2 out = planned;
   double s = 0;
   for (std::size_t i = 1; i < out.size(); ++i) {
-    s += maps::distance(planned[i - 1], planned[i]);
+    s += geometry::distance(planned[i - 1], planned[i]);
     const double f = s / length;
     out[i].x += f * ex;
     out[i].y += f * ey;
@@ -134,16 +134,16 @@ maps::Path2 GuidedSession::drive(const maps::Path2& planned, std::uint64_t seed)
   return out;
 }
 
-double GuidedSession::drivingTime(const maps::Path2& path) const {
+double GuidedSession::drivingTime(const geometry::Path2& path) const {
   double t = 0;
   for (std::size_t i = 1; i < path.size(); ++i)
-    t += std::max(maps::distance(path[i - 1], path[i]) / options_.speed,
+    t += std::max(geometry::distance(path[i - 1], path[i]) / options_.speed,
                   std::abs(path[i].theta - path[i - 1].theta) / options_.turn_rate);
   return t;
 }
 
 SessionResult runGuidedSession(std::shared_ptr<const planning::World> world,
-                               std::shared_ptr<const dlm::DirectiveModel> model, const maps::Pose2& start,
+                               std::shared_ptr<const dlm::model::DirectiveModel> model, const geometry::Pose2& start,
                                const std::vector<Eigen::Vector2d>& targets, const LeaderOptions& leader,
                                const SessionOptions& options) {
   GuidedSession session(std::move(world), std::move(model), start, options);

@@ -28,10 +28,10 @@ render::MapPicture pictureOfSession(const maps::Scenario& layout, const std::vec
     p.label = leg.collision ? "collision" : i == last ? "last leg" : i == 0 ? "legs, each with its command" : "";
     p.style = i == last ? render::PathStyle::kBold : render::PathStyle::kNormal;
     p.color = color;
-    p.poses = leg.executed.empty() ? maps::Path2{leg.start} : leg.executed;
+    p.poses = leg.executed.empty() ? geometry::Path2{leg.start} : leg.executed;
     // A turn in place is labelled where it happened; a move beside its middle, so that the words of
     // a turn and of the move after it do not overlap.
-    const bool moved = maps::pathLength(p.poses) > 0.3;
+    const bool moved = geometry::pathLength(p.poses) > 0.3;
     if (!moved) p.annotation = said;
     pic.paths.push_back(p);
     if (moved) {

@@ -3,17 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dlm/random.h"
+#include "core/random.h"
 
 namespace s2t::guidance {
 namespace {
 
-using dlm::Directive;
-using dlm::Step;
+using dlm::synthetic::Directive;
+using dlm::synthetic::Step;
 constexpr double kPi = 3.14159265358979323846;
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  return dlm::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull)).next();
+  return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull)).next();
 }
 
 // What the person sees: the target in the robot's frame.
@@ -21,27 +21,27 @@ struct Seen {
   double dist, bearing, along, lateral;
 };
 
-Seen look(const maps::Pose2& robot, const Eigen::Vector2d& target, double noise, dlm::SplitMix64& r) {
-  const maps::Pose2 rel = maps::relative(robot, {target.x(), target.y(), 0.0});
+Seen look(const geometry::Pose2& robot, const Eigen::Vector2d& target, double noise, core::SplitMix64& r) {
+  const geometry::Pose2 rel = geometry::relative(robot, {target.x(), target.y(), 0.0});
   double dist = std::hypot(rel.x, rel.y), bearing = std::atan2(rel.y, rel.x);
   if (noise > 0) {  // a person misjudges both a little, without bias
     dist *= std::max(0.0, 1.0 + noise * r.normal());
-    bearing = maps::wrapAngle(bearing + noise * r.normal());
+    bearing = geometry::wrapAngle(bearing + noise * r.normal());
   }
   return {dist, bearing, dist * std::cos(bearing), dist * std::sin(bearing)};
 }
 
 // The four places people name: ahead, left, behind, right.
 double nearestCardinal(double bearing) {
-  return maps::wrapAngle(std::round(bearing / (kPi / 2)) * (kPi / 2));
+  return geometry::wrapAngle(std::round(bearing / (kPi / 2)) * (kPi / 2));
 }
 
 class Chooser {
  public:
-  Chooser(const LeaderOptions& o, dlm::SplitMix64& r) : o_(o), r_(r) {}
+  Chooser(const LeaderOptions& o, core::SplitMix64& r) : o_(o), r_(r) {}
 
   double distance(double rough) const {
-    return dlm::chooseDistance(std::min(rough, o_.max_step), o_.style, r_.next());
+    return dlm::synthetic::chooseDistance(std::min(rough, o_.max_step), o_.style, r_.next());
   }
   // A move towards a target `rough` m away: a far one is approached in stages.
   double approach(double rough) const {
@@ -52,19 +52,19 @@ class Chooser {
   std::optional<Step> turnToward(double bearing) const {
     if (std::abs(bearing) > 7 * kPi / 8) return Step::turnAround();
     if (std::abs(bearing) < o_.min_turn) return std::nullopt;
-    const double a = dlm::chooseAngle(std::abs(bearing), o_.style, r_.next());
+    const double a = dlm::synthetic::chooseAngle(std::abs(bearing), o_.style, r_.next());
     if (std::abs(a - std::abs(bearing)) >= std::abs(bearing)) return std::nullopt;
     return Step::turn(std::copysign(a, bearing));
   }
 
  private:
   const LeaderOptions& o_;
-  dlm::SplitMix64& r_;
+  core::SplitMix64& r_;
 };
 
 std::optional<Step> implicitStep(const Seen& s, const Chooser& c) {
   const double place = nearestCardinal(s.bearing);
-  if (std::abs(maps::wrapAngle(s.bearing - place)) < kPi / 8) return Step::goal(c.distance(s.dist), place);
+  if (std::abs(geometry::wrapAngle(s.bearing - place)) < kPi / 8) return Step::goal(c.distance(s.dist), place);
   return c.turnToward(s.bearing);  // not at a place people name: face the person first
 }
 
@@ -87,12 +87,12 @@ Step nudge(const Seen& s, const Chooser& c) {
   return s.lateral > 0 ? Step::left(c.distance(s.lateral)) : Step::right(c.distance(-s.lateral));
 }
 
-Directive explicitDirective(const Seen& s, const Chooser& c, const LeaderOptions& o, dlm::SplitMix64& r) {
+Directive explicitDirective(const Seen& s, const Chooser& c, const LeaderOptions& o, core::SplitMix64& r) {
   if (auto m = directMove(s, c, o.lateral_tolerance)) return Directive(*m);
   if (s.dist < 1.0) return Directive(nudge(s, c));
   const std::optional<Step> turn = c.turnToward(s.bearing);
   if (!turn) return Directive(Step::forward(c.approach(std::max(s.along, 0.25))));
-  if (o.sequences && turn->action == dlm::Action::Turn && r.chance(o.style.sequence))
+  if (o.sequences && turn->action == dlm::synthetic::Action::Turn && r.chance(o.style.sequence))
     return Directive({*turn, Step::forward(c.approach(s.dist))});
   return Directive(*turn);
 }
@@ -101,13 +101,13 @@ Directive explicitDirective(const Seen& s, const Chooser& c, const LeaderOptions
 
 SimulatedLeader::SimulatedLeader(LeaderOptions options) : options_(std::move(options)) {}
 
-bool SimulatedLeader::satisfied(const maps::Pose2& robot, const Eigen::Vector2d& target) const {
+bool SimulatedLeader::satisfied(const geometry::Pose2& robot, const Eigen::Vector2d& target) const {
   return std::hypot(target.x() - robot.x, target.y() - robot.y) <= options_.success_radius;
 }
 
 namespace {
 
-Directive directiveFor(const Seen& s, const LeaderOptions& o, dlm::SplitMix64& r) {
+Directive directiveFor(const Seen& s, const LeaderOptions& o, core::SplitMix64& r) {
   const Chooser c(o, r);
   if (o.mode == LeaderMode::kImplicit) {
     if (auto step = implicitStep(s, c)) return Directive(*step);
@@ -116,8 +116,8 @@ Directive directiveFor(const Seen& s, const LeaderOptions& o, dlm::SplitMix64& r
   return explicitDirective(s, c, o, r);
 }
 
-bool endsClear(const maps::Pose2& robot, const Directive& d, const LeaderOptions& o) {
-  const maps::Pose2 end = maps::compose(robot, dlm::finalPose(d));
+bool endsClear(const geometry::Pose2& robot, const Directive& d, const LeaderOptions& o) {
+  const geometry::Pose2 end = geometry::compose(robot, dlm::synthetic::finalPose(d));
   return std::none_of(o.obstacles.begin(), o.obstacles.end(), [&](const maps::Obstacle& ob) {
     return ob.signedDistanceXY({end.x, end.y}) < o.keep_clear;
   });
@@ -125,11 +125,11 @@ bool endsClear(const maps::Pose2& robot, const Directive& d, const LeaderOptions
 
 }  // namespace
 
-std::optional<Directive> SimulatedLeader::decide(const maps::Pose2& robot, const Eigen::Vector2d& target,
+std::optional<Directive> SimulatedLeader::decide(const geometry::Pose2& robot, const Eigen::Vector2d& target,
                                                  int said_so_far) const {
   if (satisfied(robot, target) || said_so_far >= options_.max_directives) return std::nullopt;
   const std::uint64_t seed = mix(options_.seed, static_cast<std::uint64_t>(said_so_far));
-  dlm::SplitMix64 eye(seed);
+  core::SplitMix64 eye(seed);
   const Seen s = look(robot, target, options_.perception_noise, eye);
   // The first of the person's choices that does not end at an obstacle: as planned, all the way,
   // then ever shorter stages. Each choice draws its roundings from the same seed.
@@ -138,7 +138,7 @@ std::optional<Directive> SimulatedLeader::decide(const maps::Pose2& robot, const
     LeaderOptions o = options_;
     o.stage_short = short_by;
     if (short_by == 0.0) o.stage_distance = 1e9;
-    dlm::SplitMix64 r(seed ^ 0xD1B54A32D192ED03ull);
+    core::SplitMix64 r(seed ^ 0xD1B54A32D192ED03ull);
     const Directive d = directiveFor(s, o, r);
     if (first.steps.empty()) first = d;
     if (endsClear(robot, d, options_)) return d;
@@ -146,12 +146,12 @@ std::optional<Directive> SimulatedLeader::decide(const maps::Pose2& robot, const
   return first;  // nothing clear: the planner will move the goal
 }
 
-std::optional<Utterance> SimulatedLeader::next(const maps::Pose2& robot, const Eigen::Vector2d& target,
+std::optional<Utterance> SimulatedLeader::next(const geometry::Pose2& robot, const Eigen::Vector2d& target,
                                                int said_so_far) const {
   std::optional<Directive> d = decide(robot, target, said_so_far);
   if (!d) return std::nullopt;
   const std::uint64_t words_seed = mix(options_.seed ^ 0xA5A5A5A5ull, static_cast<std::uint64_t>(said_so_far));
-  return Utterance{dlm::speak(*d, options_.style, words_seed), *d};
+  return Utterance{dlm::synthetic::speak(*d, options_.style, words_seed), *d};
 }
 
 }  // namespace s2t::guidance

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "dlm/leader.h"
-#include "dlm/random.h"
+#include "dlm/synthetic/leader.h"
+#include "core/random.h"
 #include "planning/world.h"
 
 namespace s2t::guidance {
@@ -23,20 +23,20 @@ constexpr double kImplicitSpread = 0.1;  // rad
 constexpr double kImplicitSlack = 0.15;  // m
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  return dlm::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x9FB21C651E98DF25ull)).next();
+  return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x9FB21C651E98DF25ull)).next();
 }
 
-Vec pointIn(const maps::Area& a, dlm::SplitMix64& r) {
+Vec pointIn(const geometry::Area& a, core::SplitMix64& r) {
   return {r.uniform(a.min.x() + kEdge, a.max.x() - kEdge), r.uniform(a.min.y() + kEdge, a.max.y() - kEdge)};
 }
 
-bool inside(const maps::Area& a, const Vec& p, double margin) {
+bool inside(const geometry::Area& a, const Vec& p, double margin) {
   return p.x() >= a.min.x() + margin && p.x() <= a.max.x() - margin && p.y() >= a.min.y() + margin &&
          p.y() <= a.max.y() - margin;
 }
 
 // A point `lo`..`hi` m from `from`, inside the area, in a random direction.
-bool pointNear(const maps::Area& a, const Vec& from, double lo, double hi, dlm::SplitMix64& r, Vec* out) {
+bool pointNear(const geometry::Area& a, const Vec& from, double lo, double hi, core::SplitMix64& r, Vec* out) {
   const double d = r.uniform(lo, hi), b = r.uniform(-kPi, kPi);
   *out = from + d * Vec(std::cos(b), std::sin(b));
   return inside(a, *out, kEdge);
@@ -56,7 +56,7 @@ bool crosses(const Obstacle& o, const Vec& a, const Vec& b) {
 // Obstacles moved along the start-target line, at `fractions` of it, offset
 // sideways by up to `offsets` m, the long side across the line; shapes kept.
 bool placeBetween(Scenario& s, const Vec& a, const Vec& b, const std::vector<double>& fractions,
-                  const std::vector<double>& offsets, bool random_yaw, dlm::SplitMix64& r) {
+                  const std::vector<double>& offsets, bool random_yaw, core::SplitMix64& r) {
   const Vec along = (b - a).normalized(), across(-along.y(), along.x());
   const double line_yaw = std::atan2(along.y(), along.x());
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
@@ -75,7 +75,7 @@ bool placeBetween(Scenario& s, const Vec& a, const Vec& b, const std::vector<dou
   return std::any_of(s.obstacles.begin(), s.obstacles.end(), [&](const Obstacle& o) { return crosses(o, a, b); });
 }
 
-bool tryLayout(Scenario& s, dlm::SplitMix64& r) {
+bool tryLayout(Scenario& s, core::SplitMix64& r) {
   const Vec start = pointIn(s.area, r);
   s.start = {start.x(), start.y(), r.uniform(-kPi, kPi)};
   Vec t1, t2;
@@ -147,7 +147,7 @@ LeaderMode modeFor(TrialKind kind) {
 }
 
 Scenario layOut(const Scenario& scenario, std::uint64_t seed) {
-  dlm::SplitMix64 r(mix(seed, 0));
+  core::SplitMix64 r(mix(seed, 0));
   for (int i = 0; i < kAttempts; ++i) {
     Scenario s = scenario;
     if (tryLayout(s, r)) return s;
@@ -155,10 +155,10 @@ Scenario layOut(const Scenario& scenario, std::uint64_t seed) {
   throw std::runtime_error("guidance::layOut: no layout of '" + scenario.name + "' fits its area");
 }
 
-TrialStats runTrial(const Scenario& scenario, std::shared_ptr<const dlm::DirectiveModel> model,
+TrialStats runTrial(const Scenario& scenario, std::shared_ptr<const dlm::model::DirectiveModel> model,
                     const TrialOptions& options) {
   if (!model) throw std::invalid_argument("guidance::runTrial: null model");
-  const std::vector<dlm::LeaderStyle> styles = dlm::testLeaders();
+  const std::vector<dlm::synthetic::LeaderStyle> styles = dlm::synthetic::testLeaders();
   TrialStats st;
   st.scenario = scenario.name;
   st.kind = scenario.trial;

@@ -28,22 +28,22 @@ Footprint::Footprint(double length, double width, double height, int circles, do
 
 double Footprint::boundingRadius() const { return std::hypot(length_ / 2.0, width_ / 2.0); }
 
-std::vector<Eigen::Vector2d> Footprint::circleCentersAt(const Pose2& pose) const {
+std::vector<Eigen::Vector2d> Footprint::circleCentersAt(const geometry::Pose2& pose) const {
   std::vector<Eigen::Vector2d> out;
   out.reserve(circles_.size());
   for (const FootprintCircle& c : circles_) {
-    const Pose2 w = compose(pose, Pose2{c.center.x(), c.center.y(), 0.0});
+    const geometry::Pose2 w = compose(pose, geometry::Pose2{c.center.x(), c.center.y(), 0.0});
     out.emplace_back(w.x, w.y);
   }
   return out;
 }
 
-std::vector<Eigen::Vector2d> Footprint::cornersAt(const Pose2& pose) const {
+std::vector<Eigen::Vector2d> Footprint::cornersAt(const geometry::Pose2& pose) const {
   const double hx = length_ / 2.0, hy = width_ / 2.0;
   std::vector<Eigen::Vector2d> out;
   const double local[4][2] = {{hx, -hy}, {hx, hy}, {-hx, hy}, {-hx, -hy}};
   for (const auto& corner : local) {
-    const Pose2 w = compose(pose, Pose2{corner[0], corner[1], 0.0});
+    const geometry::Pose2 w = compose(pose, geometry::Pose2{corner[0], corner[1], 0.0});
     out.emplace_back(w.x, w.y);
   }
   return out;

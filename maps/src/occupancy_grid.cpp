@@ -15,7 +15,7 @@ OccupancyGrid::OccupancyGrid(const Eigen::Vector2d& origin, double resolution, i
   cells_.assign(static_cast<std::size_t>(width) * height, Cell::kUnknown);
 }
 
-Area OccupancyGrid::bounds() const {
+geometry::Area OccupancyGrid::bounds() const {
   return {origin_, origin_ + Eigen::Vector2d(width_, height_) * resolution_};
 }
 
@@ -32,11 +32,11 @@ Eigen::Vector2d OccupancyGrid::center(int ix, int iy) const {
 std::size_t OccupancyGrid::count(Cell c) const { return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), c)); }
 
 OccupancyGrid sliceOcTree(const octomap::OcTree& tree, double z_low, double z_high,
-                          const std::optional<Area>& bounds) {
+                          const std::optional<geometry::Area>& bounds) {
   if (tree.size() == 0) throw MapError("<OcTree>", "the map is empty (0 nodes)");
   if (!(z_high > z_low)) throw MapError("<OcTree>", "the height band is empty (z_high <= z_low)");
   const double res = tree.getResolution();
-  Area area;
+  geometry::Area area;
   if (bounds) {
     area = *bounds;
   } else {

@@ -109,11 +109,11 @@ TrialKind parseTrial(const std::string& name, FieldReader& r) {
   r.fail("trial", "is not a known trial kind ('" + name + "')");
 }
 
-Area parseArea(const json& j, const std::string& source) {
+geometry::Area parseArea(const json& j, const std::string& source) {
   FieldReader r(j, "area", source);
   const auto lo = r.numbers("min", 2), hi = r.numbers("max", 2);
   r.rejectUnknownKeys();
-  Area a{{lo[0], lo[1]}, {hi[0], hi[1]}};
+  geometry::Area a{{lo[0], lo[1]}, {hi[0], hi[1]}};
   if (!(a.max.x() > a.min.x() && a.max.y() > a.min.y()))
     r.fail("area", "must have max greater than min in x and y (a positive size)");
   return a;
@@ -171,7 +171,7 @@ bool Obstacle::containsXY(const Eigen::Vector2d& p) const { return signedDistanc
 
 double Obstacle::signedDistanceXY(const Eigen::Vector2d& p) const {
   if (shape == Shape::kCylinder) return std::hypot(p.x() - pose.x, p.y() - pose.y) - radius;
-  const Pose2 local = relative(pose, Pose2{p.x(), p.y(), 0.0});
+  const geometry::Pose2 local = relative(pose, geometry::Pose2{p.x(), p.y(), 0.0});
   const double qx = std::abs(local.x) - size.x() / 2.0, qy = std::abs(local.y) - size.y() / 2.0;
   const double outside = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0));
   return outside + std::min(std::max(qx, qy), 0.0);
@@ -201,7 +201,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   s.start = {centre.x(), centre.y(), 0.0};
   if (r.has("start")) {
     const auto p = r.numbers("start", 3);
-    s.start = {p[0], p[1], wrapAngle(p[2])};
+    s.start = {p[0], p[1], geometry::wrapAngle(p[2])};
   }
   if (!s.area.contains({s.start.x, s.start.y})) r.fail("start", "lies outside the area");
 

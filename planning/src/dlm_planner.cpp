@@ -22,33 +22,33 @@ namespace {
 using detail::Clock;
 using detail::msSince;
 
-maps::Pose2 poseOf(const ob::State* s) {
+geometry::Pose2 poseOf(const ob::State* s) {
   const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
   return {se2->getX(), se2->getY(), se2->getYaw()};
 }
 
 // Consecutive (near-)duplicates add variables and nothing else.
-maps::Path2 withoutDuplicates(const maps::Path2& path) {
-  maps::Path2 out;
+geometry::Path2 withoutDuplicates(const geometry::Path2& path) {
+  geometry::Path2 out;
   for (const auto& p : path)
-    if (out.empty() || maps::distance(out.back(), p) > 1e-4 || maps::angularDistance(out.back(), p) > 1e-4)
+    if (out.empty() || geometry::distance(out.back(), p) > 1e-4 || geometry::angularDistance(out.back(), p) > 1e-4)
       out.push_back(p);
   return out;
 }
 
-bool sameGoal(const maps::Pose2& a, const maps::Pose2& b) {
-  return maps::distance(a, b) < 1e-6 && maps::angularDistance(a, b) < 1e-6;
+bool sameGoal(const geometry::Pose2& a, const geometry::Pose2& b) {
+  return geometry::distance(a, b) < 1e-6 && geometry::angularDistance(a, b) < 1e-6;
 }
 
 // The prior bent to end at `goal` (an adjusted goal): the end's offset is
 // blended in smoothly along the arc length, so the reference keeps the prior's
 // shape instead of running into the obstacle and jumping to the goal.
-maps::Path2 bendToGoal(const maps::Path2& prior, const maps::Pose2& goal) {
+geometry::Path2 bendToGoal(const geometry::Path2& prior, const geometry::Pose2& goal) {
   std::vector<double> s(prior.size(), 0.0);
-  for (std::size_t i = 1; i < prior.size(); ++i) s[i] = s[i - 1] + maps::distance(prior[i - 1], prior[i]);
-  const maps::Pose2& end = prior.back();
+  for (std::size_t i = 1; i < prior.size(); ++i) s[i] = s[i - 1] + geometry::distance(prior[i - 1], prior[i]);
+  const geometry::Pose2& end = prior.back();
   const double dx = goal.x - end.x, dy = goal.y - end.y, dtheta = goal.theta - end.theta;
-  maps::Path2 out = prior;
+  geometry::Path2 out = prior;
   for (std::size_t i = 1; i < out.size(); ++i) {
     const double t = s.back() > 0 ? s[i] / s.back() : double(i) / double(out.size() - 1);
     const double w = t * t * (3 - 2 * t);
@@ -77,11 +77,11 @@ ob::SpaceInformationPtr makeSpaceInformation(const std::shared_ptr<const World>&
   return si;
 }
 
-maps::Path2 toPath(const std::vector<ob::State*>& states) {
-  maps::Path2 out;
+geometry::Path2 toPath(const std::vector<ob::State*>& states) {
+  geometry::Path2 out;
   for (const ob::State* s : states) {
-    maps::Pose2 p = poseOf(s);
-    if (!out.empty()) p.theta = out.back().theta + maps::wrapAngle(p.theta - out.back().theta);
+    geometry::Pose2 p = poseOf(s);
+    if (!out.empty()) p.theta = out.back().theta + geometry::wrapAngle(p.theta - out.back().theta);
     out.push_back(p);
   }
   return out;
@@ -95,8 +95,8 @@ DlmPlanner::DlmPlanner(const ob::SpaceInformationPtr& si, std::shared_ptr<const 
 
 DlmPlanner::~DlmPlanner() = default;
 
-void DlmPlanner::setPrior(maps::Path2 prior, std::vector<maps::Path2> samples) {
-  prior_ = constraints::unwrapHeadings(prior);
+void DlmPlanner::setPrior(geometry::Path2 prior, std::vector<geometry::Path2> samples) {
+  prior_ = geometry::unwrapHeadings(prior);
   samples_ = std::move(samples);
 }
 
@@ -105,14 +105,14 @@ void DlmPlanner::clear() {
   report_ = {};
 }
 
-maps::Path2 DlmPlanner::runOmpl(const maps::Pose2& start, const maps::Pose2& goal,
+geometry::Path2 DlmPlanner::runOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
                                 const ob::PlannerTerminationCondition& ptc) {
   // An inner space, so the prior sampler never leaks into the caller's problem.
   const ob::SpaceInformationPtr outer = si_;
   auto space = std::make_shared<ob::SE2StateSpace>();
   space->setBounds(outer->getStateSpace()->as<ob::SE2StateSpace>()->getBounds());
   if (options_.use_prior_sampler) {
-    auto tube = std::make_shared<std::vector<maps::Path2>>(samples_);
+    auto tube = std::make_shared<std::vector<geometry::Path2>>(samples_);
     if (!prior_.empty()) tube->push_back(prior_);
     space->setStateSamplerAllocator(priorSamplerAllocator(tube, options_.sampler));
   }
@@ -122,9 +122,9 @@ maps::Path2 DlmPlanner::runOmpl(const maps::Pose2& start, const maps::Pose2& goa
   si->setup();
   ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
   s->setXY(start.x, start.y);
-  s->setYaw(maps::wrapAngle(start.theta));
+  s->setYaw(geometry::wrapAngle(start.theta));
   g->setXY(goal.x, goal.y);
-  g->setYaw(maps::wrapAngle(goal.theta));
+  g->setYaw(geometry::wrapAngle(goal.theta));
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(s, g, 1e-6);
   og::RRTConnect rrt(si);
@@ -132,24 +132,24 @@ maps::Path2 DlmPlanner::runOmpl(const maps::Pose2& start, const maps::Pose2& goa
   rrt.setup();
   if (rrt.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return {};
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-  maps::Path2 out = toPath(path->getStates());
+  geometry::Path2 out = toPath(path->getStates());
   // Continue the headings from the start's own (continuous) value.
   const double offset = start.theta - out.front().theta;
   for (auto& p : out) p.theta += offset;
   return out;
 }
 
-maps::Path2 DlmPlanner::project(const maps::Path2& reference, const maps::Path2& guess,
+geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geometry::Path2& guess,
                                 const ob::PlannerTerminationCondition& ptc) {
   const constraints::TrajectoryProjection projection(world_->clearance());
   const double radius = world_->robot().boundingRadius();
-  const maps::Path2 dense =
-      constraints::unwrapHeadings(maps::densify(withoutDuplicates(reference), options_.waypoint_step, radius));
+  const geometry::Path2 dense =
+      geometry::unwrapHeadings(geometry::densify(withoutDuplicates(reference), options_.waypoint_step, radius));
   constraints::ProjectionOptions o = options_.projection;
   o.bounds = world_->area();
   o.should_stop = [&ptc] { return static_cast<bool>(ptc); };
   o.margin = std::max(o.margin, world_->resolution());
-  maps::Path2 seed = guess;
+  geometry::Path2 seed = guess;
   for (int attempt = 0; attempt < 2 && !ptc; ++attempt) {
     auto t0 = Clock::now();
     const constraints::ProjectionResult r = projection.project(dense, seed, o);
@@ -175,19 +175,19 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
   const ob::State* goal_state = pis_.nextGoal(ptc);
   if (!start_state) return ob::PlannerStatus::INVALID_START;
   if (!goal_state) return ob::PlannerStatus::INVALID_GOAL;
-  maps::Pose2 start = poseOf(start_state), goal = poseOf(goal_state);
+  geometry::Pose2 start = poseOf(start_state), goal = poseOf(goal_state);
   if (!prior_.empty()) {
     // The prior's headings are continuous; keep the ends on the prior's branch.
-    start.theta = prior_.front().theta + maps::wrapAngle(start.theta - prior_.front().theta);
-    goal.theta = prior_.back().theta + maps::wrapAngle(goal.theta - prior_.back().theta);
+    start.theta = prior_.front().theta + geometry::wrapAngle(start.theta - prior_.front().theta);
+    goal.theta = prior_.back().theta + geometry::wrapAngle(goal.theta - prior_.back().theta);
   }
 
-  maps::Path2 answer;
+  geometry::Path2 answer;
   if (options_.accept_free_prior && !prior_.empty() && sameGoal(prior_.back(), goal) &&
       sameGoal(prior_.front(), start)) {
     const auto t0 = Clock::now();
     // Inside the area as well: outside it the map knows nothing, and OMPL's bounds are the area.
-    const bool inside = std::all_of(prior_.begin(), prior_.end(), [&](const maps::Pose2& p) {
+    const bool inside = std::all_of(prior_.begin(), prior_.end(), [&](const geometry::Pose2& p) {
       return world_->area().contains({p.x, p.y});
     });
     const bool free = inside && world_->checker().checkPath(prior_, options_.verify_step).collision_free;
@@ -202,7 +202,7 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
     report_.ompl_path = runOmpl(start, goal, ptc);
     report_.planning_ms = msSince(t0);
     if (report_.ompl_path.empty()) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-    maps::Path2 reference = prior_;
+    geometry::Path2 reference = prior_;
     if (reference.empty()) {
       reference = report_.ompl_path;
     } else {
@@ -225,7 +225,7 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
   for (const auto& p : answer) {
     ob::ScopedState<ob::SE2StateSpace> s(si_->getStateSpace());
     s->setXY(p.x, p.y);
-    s->setYaw(maps::wrapAngle(p.theta));
+    s->setYaw(geometry::wrapAngle(p.theta));
     path->append(s.get());
   }
   pdef_->addSolutionPath(path, false, 0.0, getName());

@@ -12,7 +12,7 @@
 #include <exception>
 #include <limits>
 
-#include "dlm/directive_model.h"
+#include "dlm/model/directive_model.h"
 #include "maps/map_error.h"
 #include "planning/dlm_planner.h"
 #include "planning/src/stopwatch.h"
@@ -40,44 +40,44 @@ Clock::time_point deadlineOf(const PlanRequest& request, Clock::time_point start
 }
 
 // Robot frame (origin implicit) -> world frame at the start, start first.
-maps::Path2 toWorld(const maps::Pose2& start, const maps::Path2& local) {
-  maps::Path2 out{start};
-  const maps::Path2 w = maps::compose(start, local);
+geometry::Path2 toWorld(const geometry::Pose2& start, const geometry::Path2& local) {
+  geometry::Path2 out{start};
+  const geometry::Path2 w = geometry::compose(start, local);
   out.insert(out.end(), w.begin(), w.end());
-  return constraints::unwrapHeadings(out);  // compose wraps; the contract is continuous headings
+  return geometry::unwrapHeadings(out);  // compose wraps; the contract is continuous headings
 }
 
 // No map: free space around the start, large enough for every sample.
-std::shared_ptr<const World> worldOf(const PlanRequest& request, const std::vector<maps::Path2>& reach) {
+std::shared_ptr<const World> worldOf(const PlanRequest& request, const std::vector<geometry::Path2>& reach) {
   if (request.map) return request.map;
   if (!request.map_file.empty()) return World::load(request.map_file);
   double half = 12.0;
   for (const auto& path : reach)
     for (const auto& p : path)
-      if (maps::isFinite(p))
+      if (geometry::isFinite(p))
         half = std::max({half, std::abs(p.x - request.start.x) + 2.0, std::abs(p.y - request.start.y) + 2.0});
   return World::freeSpace(request.start, 2.0 * std::min(half, 100.0));
 }
 
-ob::ScopedState<ob::SE2StateSpace> stateOf(const ob::StateSpacePtr& space, const maps::Pose2& p) {
+ob::ScopedState<ob::SE2StateSpace> stateOf(const ob::StateSpacePtr& space, const geometry::Pose2& p) {
   ob::ScopedState<ob::SE2StateSpace> s(space);
   s->setXY(p.x, p.y);
-  s->setYaw(maps::wrapAngle(p.theta));
+  s->setYaw(geometry::wrapAngle(p.theta));
   return s;
 }
 
 }  // namespace
 
-std::optional<maps::Pose2> nearestFreePose(const World& world, const maps::Pose2& goal, const maps::Pose2& towards,
+std::optional<geometry::Pose2> nearestFreePose(const World& world, const geometry::Pose2& goal, const geometry::Pose2& towards,
                                            double margin, double max_distance) {
   // The distance field first: it is cheap, and rules out most candidates before FCL.
-  auto good = [&](const maps::Pose2& p) { return world.clearance()->clearance(p) >= margin && world.isFree(p); };
+  auto good = [&](const geometry::Pose2& p) { return world.clearance()->clearance(p) >= margin && world.isFree(p); };
   // SE(2) distance: the position's plus the heading's, weighted by the body's
   // radius, so a small turn is not traded for a long way round (or the reverse).
   const double radius = world.robot().boundingRadius();
   const double step = world.resolution();
   const double facing = std::atan2(towards.y - goal.y, towards.x - goal.x);
-  std::optional<maps::Pose2> best;
+  std::optional<geometry::Pose2> best;
   double best_cost = std::numeric_limits<double>::infinity();
   for (double r = 0.0; r <= max_distance + 1e-9 && r < best_cost; r += step) {
     // Around the ring, the direction facing `towards` first, then alternately either side.
@@ -87,7 +87,7 @@ std::optional<maps::Pose2> nearestFreePose(const World& world, const maps::Pose2
       for (double turn : {0.0, 0.26, -0.26, 0.52, -0.52, 0.79, -0.79, 1.57, -1.57, 3.14}) {
         const double cost = r + radius * std::abs(turn);
         if (cost >= best_cost) continue;
-        const maps::Pose2 p{goal.x + r * std::cos(a), goal.y + r * std::sin(a), goal.theta + turn};
+        const geometry::Pose2 p{goal.x + r * std::cos(a), goal.y + r * std::sin(a), goal.theta + turn};
         if (good(p)) {
           best = p;
           best_cost = cost;
@@ -106,17 +106,17 @@ PlanResult planWithPrior(const PlanRequest& request, const RobotFramePrior& prio
   r.standardized = prior.standardized;
   r.ignored_words = prior.ignored_words;
   r.start = request.start;
-  if (!maps::isFinite(request.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
+  if (!geometry::isFinite(request.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
 
   r.prior = toWorld(request.start, prior.consensus);
   for (const auto& s : prior.samples) r.samples.push_back(toWorld(request.start, s));
   r.command_goal = r.goal = r.prior.back();
   for (const auto& p : r.prior)
-    if (!maps::isFinite(p)) return failure(r, PlanStatus::kBadModel, "the model produced a non-finite pose");
+    if (!geometry::isFinite(p)) return failure(r, PlanStatus::kBadModel, "the model produced a non-finite pose");
 
   std::shared_ptr<const World> world;
   try {
-    std::vector<maps::Path2> reach = r.samples;
+    std::vector<geometry::Path2> reach = r.samples;
     reach.push_back(r.prior);
     world = worldOf(request, reach);
   } catch (const maps::MapError& e) {
@@ -181,7 +181,7 @@ PlanResult planWithPrior(const PlanRequest& request, const RobotFramePrior& prio
     r.path = report.path;
   }
   r.min_clearance = std::numeric_limits<double>::infinity();
-  for (const auto& p : maps::densify(r.path, request.options.verify_step, world->robot().boundingRadius()))
+  for (const auto& p : geometry::densify(r.path, request.options.verify_step, world->robot().boundingRadius()))
     r.min_clearance = std::min(r.min_clearance, world->clearance()->clearance(p));
   r.status = r.goal_adjusted ? PlanStatus::kGoalAdjusted : PlanStatus::kOk;
   r.timings.total_ms = msSince(started);
@@ -194,21 +194,21 @@ PlanResult plan(const PlanRequest& request) {
   r.command = request.command;
   r.start = request.start;
   if (request.samples < 1) return failure(r, PlanStatus::kBadRequest, "the sample count must be positive");
-  if (!maps::isFinite(request.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
-  std::shared_ptr<const dlm::DirectiveModel> model = request.model;
+  if (!geometry::isFinite(request.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
+  std::shared_ptr<const dlm::model::DirectiveModel> model = request.model;
   if (!model) {
     try {
-      model = dlm::DirectiveModel::load(request.model_file);
+      model = dlm::model::DirectiveModel::load(request.model_file);
     } catch (const std::exception& e) {
       return failure(r, PlanStatus::kBadModel, e.what());
     }
   }
-  dlm::SampleOptions so;
+  dlm::model::SampleOptions so;
   so.samples = request.samples;
   so.seed = request.seed;
   so.ddim_steps = request.options.ddim_steps;
   const auto t0 = Clock::now();
-  dlm::MotionSamples m;
+  dlm::model::MotionSamples m;
   try {
     m = model->sample(request.command, so);
   } catch (const std::exception& e) {

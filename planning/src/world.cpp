@@ -11,11 +11,11 @@
 namespace s2t::planning {
 namespace {
 
-maps::Area boundsOf(const octomap::OcTree& tree) {
+geometry::Area boundsOf(const octomap::OcTree& tree) {
   double x0, y0, z0, x1, y1, z1;
   tree.getMetricMin(x0, y0, z0);
   tree.getMetricMax(x1, y1, z1);
-  maps::Area a;
+  geometry::Area a;
   a.min = {x0, y0};
   a.max = {x1, y1};
   return a;
@@ -33,7 +33,7 @@ bool looksLikeJson(const std::string& path) {
 }  // namespace
 
 std::shared_ptr<const World> World::fromOcTree(std::shared_ptr<const octomap::OcTree> tree,
-                                               const maps::Footprint& robot, const std::optional<maps::Area>& area,
+                                               const maps::Footprint& robot, const std::optional<geometry::Area>& area,
                                                std::optional<maps::Scenario> scenario) {
   if (!tree || tree->size() == 0) throw maps::MapError("<OcTree>", "the map is empty");
   std::shared_ptr<World> w(new World);
@@ -56,7 +56,7 @@ std::shared_ptr<const World> World::load(const std::string& path, const maps::Fo
   return fromOcTree(maps::loadOcTree(path), robot);
 }
 
-std::shared_ptr<const World> World::freeSpace(const maps::Pose2& center, double size, const maps::Footprint& robot) {
+std::shared_ptr<const World> World::freeSpace(const geometry::Pose2& center, double size, const maps::Footprint& robot) {
   maps::Scenario s;
   s.name = "free space";
   s.robot = robot;
@@ -70,8 +70,8 @@ std::shared_ptr<const World> World::freeSpace(const maps::Pose2& center, double 
   return w;
 }
 
-bool World::isFree(const maps::Pose2& pose) const {
-  return maps::isFinite(pose) && area_.contains({pose.x, pose.y}) && !checker_->inCollision(pose);
+bool World::isFree(const geometry::Pose2& pose) const {
+  return geometry::isFinite(pose) && area_.contains({pose.x, pose.y}) && !checker_->inCollision(pose);
 }
 
 }  // namespace s2t::planning

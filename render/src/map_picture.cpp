@@ -20,14 +20,14 @@ const Color kPalette[] = {{0.80, 0.30, 0.55}, {0.15, 0.55, 0.55}, {0.55, 0.35, 0
 /// World-to-image mapping and the Cairo context, for the drawing helpers.
 class Canvas {
  public:
-  Canvas(cairo_t* cr, const maps::Area& area, double scale) : cr_(cr), area_(area), scale_(scale) {}
+  Canvas(cairo_t* cr, const geometry::Area& area, double scale) : cr_(cr), area_(area), scale_(scale) {}
 
   Eigen::Vector2d px(double x, double y) const {
     return {kLeft + (x - area_.min.x()) * scale_, kTop + (area_.max.y() - y) * scale_};
   }
   double scale() const { return scale_; }
   cairo_t* cr() const { return cr_; }
-  const maps::Area& area() const { return area_; }
+  const geometry::Area& area() const { return area_; }
 
   void color(const Color& c, double alpha = 1.0) const { cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha); }
   void moveTo(double x, double y) const { auto p = px(x, y); cairo_move_to(cr_, p.x(), p.y()); }
@@ -56,7 +56,7 @@ class Canvas {
 
  private:
   cairo_t* cr_;
-  maps::Area area_;
+  geometry::Area area_;
   double scale_;
 };
 
@@ -76,7 +76,7 @@ void drawOccupancy(const Canvas& c, const maps::OccupancyGrid& grid) {
 }
 
 void drawGridLines(const Canvas& c) {
-  const maps::Area& a = c.area();
+  const geometry::Area& a = c.area();
   cairo_set_line_width(c.cr(), 1.0);
   c.color({0.85, 0.85, 0.85});
   for (double x = std::ceil(a.min.x()); x <= a.max.x(); x += 1.0) c.moveTo(x, a.min.y()), c.lineTo(x, a.max.y());
@@ -85,7 +85,7 @@ void drawGridLines(const Canvas& c) {
 }
 
 void drawFrameAndTicks(const Canvas& c) {
-  const maps::Area& a = c.area();
+  const geometry::Area& a = c.area();
   cairo_set_line_width(c.cr(), 1.0);
   c.color({0.2, 0.2, 0.2});
   c.polygon({{a.min.x(), a.min.y()}, {a.max.x(), a.min.y()}, {a.max.x(), a.max.y()}, {a.min.x(), a.max.y()}});
@@ -121,7 +121,7 @@ void drawObstacle(const Canvas& c, const maps::Obstacle& o) {
   cairo_stroke(c.cr());
 }
 
-void drawBody(const Canvas& c, const maps::Footprint& robot, const maps::Pose2& pose, const Color& color,
+void drawBody(const Canvas& c, const maps::Footprint& robot, const geometry::Pose2& pose, const Color& color,
               double fill_alpha) {
   c.polygon(robot.cornersAt(pose));
   c.color(color, fill_alpha);
@@ -132,10 +132,10 @@ void drawBody(const Canvas& c, const maps::Footprint& robot, const maps::Pose2& 
 }
 
 /// A filled triangle at `pose` pointing along its heading, `size` metres long.
-void drawArrow(const Canvas& c, const maps::Pose2& pose, double size) {
-  const auto tip = maps::compose(pose, maps::Pose2{size * 0.6, 0, 0});
-  const auto left = maps::compose(pose, maps::Pose2{-size * 0.4, size * 0.35, 0});
-  const auto right = maps::compose(pose, maps::Pose2{-size * 0.4, -size * 0.35, 0});
+void drawArrow(const Canvas& c, const geometry::Pose2& pose, double size) {
+  const auto tip = geometry::compose(pose, geometry::Pose2{size * 0.6, 0, 0});
+  const auto left = geometry::compose(pose, geometry::Pose2{-size * 0.4, size * 0.35, 0});
+  const auto right = geometry::compose(pose, geometry::Pose2{-size * 0.4, -size * 0.35, 0});
   c.polygon({{tip.x, tip.y}, {left.x, left.y}, {right.x, right.y}});
   cairo_fill(c.cr());
 }
@@ -147,7 +147,7 @@ Color colorOf(const StyledPath& p, int& palette_index) {
   return kPalette[palette_index++ % 4];
 }
 
-void strokePath(const Canvas& c, const maps::Path2& poses, double width, const Color& color, double alpha) {
+void strokePath(const Canvas& c, const geometry::Path2& poses, double width, const Color& color, double alpha) {
   if (poses.empty()) return;
   cairo_set_line_width(c.cr(), width);
   cairo_set_line_join(c.cr(), CAIRO_LINE_JOIN_ROUND);
@@ -160,13 +160,13 @@ void strokePath(const Canvas& c, const maps::Path2& poses, double width, const C
 
 /// Heading arrows every ~0.5 m of travel and wherever the heading turned
 /// by 30 degrees since the last arrow, so turns in place show too.
-void drawHeadings(const Canvas& c, const maps::Path2& poses, const Color& color) {
+void drawHeadings(const Canvas& c, const geometry::Path2& poses, const Color& color) {
   c.color(color);
   double travelled = 0.5;
-  const maps::Pose2* last = nullptr;
+  const geometry::Pose2* last = nullptr;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (i > 0) travelled += maps::distance(poses[i - 1], poses[i]);
-    const bool turned = last && maps::angularDistance(*last, poses[i]) > M_PI / 6;
+    if (i > 0) travelled += geometry::distance(poses[i - 1], poses[i]);
+    const bool turned = last && geometry::angularDistance(*last, poses[i]) > M_PI / 6;
     if (travelled >= 0.5 || turned || i + 1 == poses.size()) {
       drawArrow(c, poses[i], 0.22);
       travelled = 0.0;
@@ -289,10 +289,10 @@ MapPicture pictureOf(const maps::Scenario& scenario) {
   return pic;
 }
 
-maps::Area areaAround(const std::vector<StyledPath>& paths, double margin) {
+geometry::Area areaAround(const std::vector<StyledPath>& paths, double margin) {
   Eigen::Vector2d lo(0, 0), hi(0, 0);
   for (const StyledPath& p : paths)
-    for (const maps::Pose2& q : p.poses) {
+    for (const geometry::Pose2& q : p.poses) {
       lo = lo.cwiseMin(Eigen::Vector2d(q.x, q.y));
       hi = hi.cwiseMax(Eigen::Vector2d(q.x, q.y));
     }
@@ -338,7 +338,7 @@ Eigen::Vector2i writePng(const MapPicture& pic, const std::string& path, const P
   if (pic.start) {
     drawBody(c, pic.robot, *pic.start, kStart, 0.35);
     c.color(kStart);
-    drawArrow(c, maps::compose(*pic.start, maps::Pose2{pic.robot.length() / 2, 0, 0}), 0.3);
+    drawArrow(c, geometry::compose(*pic.start, geometry::Pose2{pic.robot.length() / 2, 0, 0}), 0.3);
     legend.push_back({"start pose", kStart, LegendEntry::kOutline});
   }
   legend.insert(legend.end(), path_entries.begin(), path_entries.end());

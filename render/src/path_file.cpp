@@ -14,16 +14,16 @@ using nlohmann::json;
 
 namespace {
 
-maps::Path2 parsePoses(const json& j, const std::string& where, const std::string& source) {
+geometry::Path2 parsePoses(const json& j, const std::string& where, const std::string& source) {
   if (!j.is_array()) throw maps::MapError(source, "'" + where + "' must be a list of [x, y, theta] poses");
-  maps::Path2 poses;
+  geometry::Path2 poses;
   for (std::size_t i = 0; i < j.size(); ++i) {
     const json& p = j[i];
     const std::string at = where + "[" + std::to_string(i) + "]";
     if (!p.is_array() || p.size() != 3 || !p[0].is_number() || !p[1].is_number() || !p[2].is_number())
       throw maps::MapError(source, "'" + at + "' must be [x, y, theta]");
-    const maps::Pose2 pose{p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
-    if (!maps::isFinite(pose)) throw maps::MapError(source, "'" + at + "' must be finite");
+    const geometry::Pose2 pose{p[0].get<double>(), p[1].get<double>(), p[2].get<double>()};
+    if (!geometry::isFinite(pose)) throw maps::MapError(source, "'" + at + "' must be finite");
     poses.push_back(pose);
   }
   return poses;

@@ -12,7 +12,7 @@
 namespace s2t::constraints {
 namespace {
 
-using maps::Pose2;
+using geometry::Pose2;
 
 const std::string kScenarios = std::string(S2T_SOURCE_DIR) + "/scenarios/";
 
@@ -44,10 +44,10 @@ TEST(CollisionChecker, PathCheckCatchesACornerClippedBetweenValidWaypoints) {
   EXPECT_EQ(clipped.segment, 1u);
   EXPECT_TRUE(checker.inCollision(clipped.first_collision));
   // Around the box instead: free, and checked at least every 2 cm.
-  const maps::Path2 around{a, {3.0, 2.9, 0.0}, {3.0, 2.9, -M_PI / 2}, {3.0, 1.6, -M_PI / 2}};
+  const geometry::Path2 around{a, {3.0, 2.9, 0.0}, {3.0, 2.9, -M_PI / 2}, {3.0, 1.6, -M_PI / 2}};
   const PathCheck ok = checker.checkPath(around);
   EXPECT_TRUE(ok.collision_free);
-  EXPECT_GE(ok.poses_checked, static_cast<std::size_t>(maps::pathLength(around) / 0.02));
+  EXPECT_GE(ok.poses_checked, static_cast<std::size_t>(geometry::pathLength(around) / 0.02));
 }
 
 TEST(CollisionChecker, FclAndTheDistanceFieldAgreeExceptAtTheBoundary) {
@@ -61,7 +61,7 @@ TEST(CollisionChecker, FclAndTheDistanceFieldAgreeExceptAtTheBoundary) {
     const double hl = s.robot.length() / 2, hw = s.robot.width() / 2;
     for (double lx = -hl; lx <= hl + 1e-9; lx += hl / 17.5)
       for (double ly = -hw; ly <= hw + 1e-9; ly += hw / 7.75) {
-        const Pose2 w = maps::compose(p, Pose2{lx, ly, 0.0});
+        const Pose2 w = geometry::compose(p, Pose2{lx, ly, 0.0});
         least = std::min(least, field.distance({w.x, w.y}));
       }
     return least;

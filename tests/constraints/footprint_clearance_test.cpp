@@ -11,7 +11,7 @@
 namespace s2t::constraints {
 namespace {
 
-using maps::Pose2;
+using geometry::Pose2;
 
 class FootprintClearanceOnScenario : public testing::Test {
  protected:

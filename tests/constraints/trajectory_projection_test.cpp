@@ -12,7 +12,7 @@
 namespace s2t::constraints {
 namespace {
 
-using maps::Pose2;
+using geometry::Pose2;
 
 // A 6 m x 4 m room with a 0.4 m box on the straight line from (0.5, 2) to (5.5, 2).
 struct BoxWorld {
@@ -31,15 +31,15 @@ const BoxWorld& boxWorld() {
   return w;
 }
 
-maps::Path2 straightPrior(double y = 2.0) {
-  return maps::densify({{0.5, y, 0.0}, {5.5, y, 0.0}}, 0.05, 0.4);
+geometry::Path2 straightPrior(double y = 2.0) {
+  return geometry::densify({{0.5, y, 0.0}, {5.5, y, 0.0}}, 0.05, 0.4);
 }
 
 TEST(TrajectoryProjection, JacobianPassesIpoptsDerivativeTest) {
   const TrajectoryProjection projection(boxWorld().clearance);
   for (Kinematics k : {Kinematics::kHolonomic, Kinematics::kDifferentialDrive}) {
     // Start off the prior and turned, so every term of the Jacobian is non-trivial.
-    maps::Path2 prior = straightPrior(), guess = prior;
+    geometry::Path2 prior = straightPrior(), guess = prior;
     for (std::size_t i = 0; i < guess.size(); ++i) {
       guess[i].y += 0.3 * std::sin(0.2 * double(i));
       guess[i].theta += 0.4 * std::cos(0.3 * double(i));
@@ -55,9 +55,9 @@ TEST(TrajectoryProjection, JacobianPassesIpoptsDerivativeTest) {
 
 TEST(TrajectoryProjection, APriorThroughABoxIsPushedOutAndStaysNearTheRestOfThePrior) {
   const TrajectoryProjection projection(boxWorld().clearance);
-  const maps::Path2 prior = straightPrior();
+  const geometry::Path2 prior = straightPrior();
   // Seed with a guess that passes above the box, as an OMPL path would.
-  const maps::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.0}, {3.0, 2.8, 0.0}, {3.7, 2.0, 0.0}, {5.5, 2.0, 0.0}};
+  const geometry::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.0}, {3.0, 2.8, 0.0}, {3.7, 2.0, 0.0}, {5.5, 2.0, 0.0}};
   const ProjectionResult r = projection.project(prior, guess);
   ASSERT_TRUE(r.ok()) << r.message << " after " << r.iterations << " iterations, clearance " << r.min_clearance;
   ASSERT_EQ(r.path.size(), prior.size());
@@ -67,14 +67,14 @@ TEST(TrajectoryProjection, APriorThroughABoxIsPushedOutAndStaysNearTheRestOfTheP
   EXPECT_EQ(r.path.front(), prior.front());
   EXPECT_EQ(r.path.back(), prior.back());
   for (std::size_t i = 0; i < prior.size(); ++i)
-    if (std::abs(prior[i].x - 3.0) > 1.5) EXPECT_LT(maps::distance(r.path[i], prior[i]), 0.10) << i;
+    if (std::abs(prior[i].x - 3.0) > 1.5) EXPECT_LT(geometry::distance(r.path[i], prior[i]), 0.10) << i;
   EXPECT_GT(r.iterations, 0);
 }
 
 TEST(TrajectoryProjection, DifferentialDriveHasNoSidewaysMotion) {
   const TrajectoryProjection projection(boxWorld().clearance);
-  const maps::Path2 prior = straightPrior();
-  const maps::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.5}, {3.0, 2.8, 0.0}, {3.7, 2.0, -0.5}, {5.5, 2.0, 0.0}};
+  const geometry::Path2 prior = straightPrior();
+  const geometry::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.5}, {3.0, 2.8, 0.0}, {3.7, 2.0, -0.5}, {5.5, 2.0, 0.0}};
   ProjectionOptions o;
   o.kinematics = Kinematics::kDifferentialDrive;
   const ProjectionResult r = projection.project(prior, guess, o);
@@ -88,12 +88,12 @@ TEST(TrajectoryProjection, DifferentialDriveHasNoSidewaysMotion) {
 
 TEST(TrajectoryProjection, WrappedHeadingsAreUnwrappedNotSpunRound) {
   // Facing -x and crossing the +-pi seam: as wrapped poses the heading jumps by 2 pi.
-  maps::Path2 prior;
-  for (int i = 0; i <= 40; ++i) prior.push_back({1.0 + 0.1 * i, 1.0, maps::wrapAngle(M_PI - 0.1 + 0.005 * i)});
+  geometry::Path2 prior;
+  for (int i = 0; i <= 40; ++i) prior.push_back({1.0 + 0.1 * i, 1.0, geometry::wrapAngle(M_PI - 0.1 + 0.005 * i)});
   const ProjectionResult r = TrajectoryProjection(boxWorld().clearance).project(prior, {});
   ASSERT_TRUE(r.ok()) << r.message;
   for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_LT(std::abs(r.path[i].theta - r.path[i - 1].theta), 0.05) << i;
-  for (std::size_t i = 0; i < r.path.size(); ++i) EXPECT_LT(maps::angularDistance(r.path[i], prior[i]), 1e-3) << i;
+  for (std::size_t i = 0; i < r.path.size(); ++i) EXPECT_LT(geometry::angularDistance(r.path[i], prior[i]), 1e-3) << i;
 }
 
 TEST(TrajectoryProjection, BadInputIsAStatus) {
@@ -116,7 +116,7 @@ TEST(TrajectoryProjection, CancelAndDeadlineStopTheSolve) {
 
 TEST(TrajectoryProjection, ConcurrentSolvesAreSerialisedAndAgree) {
   const TrajectoryProjection projection(boxWorld().clearance);
-  const maps::Path2 guess{{0.5, 2.0, 0.0}, {3.0, 2.8, 0.0}, {5.5, 2.0, 0.0}};
+  const geometry::Path2 guess{{0.5, 2.0, 0.0}, {3.0, 2.8, 0.0}, {5.5, 2.0, 0.0}};
   ProjectionResult a, b;
   std::thread t1([&] { a = projection.project(straightPrior(), guess); });
   std::thread t2([&] { b = projection.project(straightPrior(), guess); });

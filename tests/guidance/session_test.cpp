@@ -26,9 +26,9 @@ std::shared_ptr<const planning::World> boxWorld() {
   return planning::World::fromScenario(s);
 }
 
-maps::Path2 line(const maps::Pose2& a, const maps::Pose2& b, int n = 50) {
-  maps::Path2 p;
-  for (int i = 0; i <= n; ++i) p.push_back(maps::interpolate(a, b, double(i) / n));
+geometry::Path2 line(const geometry::Pose2& a, const geometry::Pose2& b, int n = 50) {
+  geometry::Path2 p;
+  for (int i = 0; i <= n; ++i) p.push_back(geometry::interpolate(a, b, double(i) / n));
   return p;
 }
 
@@ -49,12 +49,12 @@ TEST(GuidedSession, APathThroughAnObstacleIsACollisionAndFailsTheSession) {
 
 TEST(GuidedSession, APathAroundTheObstacleIsFreeAndReachesTheTarget) {
   GuidedSession session(boxWorld(), nullptr, {1.5, 4.0, 0.0});
-  maps::Path2 around = line({1.5, 4.0, 0}, {4.0, 2.5, 0});
-  const maps::Path2 rest = line({4.0, 2.5, 0}, {6.5, 4.0, 0});
+  geometry::Path2 around = line({1.5, 4.0, 0}, {4.0, 2.5, 0});
+  const geometry::Path2 rest = line({4.0, 2.5, 0}, {6.5, 4.0, 0});
   around.insert(around.end(), rest.begin() + 1, rest.end());
   const Leg& leg = session.follow(around, "around the box");
   EXPECT_FALSE(leg.collision);
-  EXPECT_NEAR(leg.driving_s, maps::pathLength(around) / SessionOptions{}.speed, 1e-6);
+  EXPECT_NEAR(leg.driving_s, geometry::pathLength(around) / SessionOptions{}.speed, 1e-6);
   const SessionResult r = session.result({{6.5, 4.0}}, 0.5);
   EXPECT_TRUE(r.success);
   EXPECT_EQ(r.directives(), 1);
@@ -73,19 +73,19 @@ TEST(GuidedSession, WithoutAModelACommandMovesNothing) {
   const Leg& leg = session.command("move forward two meters");
   EXPECT_EQ(leg.status, planning::PlanStatus::kBadModel);
   EXPECT_TRUE(leg.executed.empty());
-  EXPECT_EQ(session.pose(), (maps::Pose2{1.5, 4.0, 0.0}));
+  EXPECT_EQ(session.pose(), (geometry::Pose2{1.5, 4.0, 0.0}));
 }
 
 TEST(GuidedSession, TrackingNoiseIsSeededAndGrowsWithTheDistance) {
   SessionOptions noisy;
   noisy.tracking_noise = 0.05;
   noisy.seed = 4;
-  const maps::Path2 path = line({1.0, 1.0, 0}, {1.0, 7.0, 0});
+  const geometry::Path2 path = line({1.0, 1.0, 0}, {1.0, 7.0, 0});
   GuidedSession a(boxWorld(), nullptr, {1.0, 1.0, 0}, noisy), b(boxWorld(), nullptr, {1.0, 1.0, 0}, noisy);
   const Leg& la = a.follow(path, "north");
   const Leg& lb = b.follow(path, "north");
   EXPECT_EQ(la.end, lb.end);
-  EXPECT_GT(maps::distance(la.end, path.back()), 1e-4);
+  EXPECT_GT(geometry::distance(la.end, path.back()), 1e-4);
   EXPECT_EQ(la.executed.front(), path.front());  // drift starts at zero
   GuidedSession exact(boxWorld(), nullptr, {1.0, 1.0, 0});
   EXPECT_EQ(exact.follow(path, "north").end, path.back());

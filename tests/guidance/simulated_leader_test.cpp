@@ -6,20 +6,20 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dlm/directive.h"
-#include "dlm/leader.h"
-#include "dlm/random.h"
+#include "dlm/synthetic/directive.h"
+#include "dlm/synthetic/leader.h"
+#include "core/random.h"
 #include "guidance/simulated_leader.h"
 
 namespace s2t::guidance {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-using dlm::Action;
+using dlm::synthetic::Action;
 
 LeaderOptions options(LeaderMode mode = LeaderMode::kExplicit, std::uint64_t seed = 7) {
   LeaderOptions o;
-  o.style = dlm::testLeaders()[1];  // test-leader-01-plain-words: thinks in metres
+  o.style = dlm::synthetic::testLeaders()[1];  // test-leader-01-plain-words: thinks in metres
   o.mode = mode;
   o.seed = seed;
   return o;
@@ -69,8 +69,8 @@ TEST(SimulatedLeader, GoesStraightWithARoundedDistanceWhenAligned) {
   EXPECT_NEAR(x, 2.63, 0.26);
   EXPECT_NEAR(std::fmod(x * 4, 1.0), 0.0, 1e-9) << x;  // a quarter or half metre, as people say
   // Seen from a pose that is not the origin, the same target relation gives the same answer.
-  const maps::Pose2 robot{2.0, 1.0, 0.8};
-  const maps::Pose2 t = maps::compose(robot, {2.63 * std::cos(0.02), 2.63 * std::sin(0.02), 0});
+  const geometry::Pose2 robot{2.0, 1.0, 0.8};
+  const geometry::Pose2 t = geometry::compose(robot, {2.63 * std::cos(0.02), 2.63 * std::sin(0.02), 0});
   EXPECT_EQ(leader.decide(robot, {t.x, t.y}, 0)->steps.front().action, Action::Forward);
 }
 
@@ -145,18 +145,18 @@ TEST(SimulatedLeader, DefaultStyleIsAHeldOutTestLeader) {
 // person's strategy (rounding included) must reach any target in the budget.
 TEST(SimulatedLeader, ReachesEveryTargetWhenDirectivesAreExecutedExactly) {
   for (LeaderMode mode : {LeaderMode::kExplicit, LeaderMode::kImplicit}) {
-    dlm::SplitMix64 r(3);
+    core::SplitMix64 r(3);
     int total = 0;
     double error = 0;
     for (int session = 0; session < 200; ++session) {
       LeaderOptions o = options(mode, std::uint64_t(session));
-      o.style = dlm::testLeaders()[std::size_t(session) % dlm::kTestLeaders];
+      o.style = dlm::synthetic::testLeaders()[std::size_t(session) % dlm::synthetic::kTestLeaders];
       const SimulatedLeader leader(o);
-      maps::Pose2 robot{r.uniform(1, 7), r.uniform(1, 7), r.uniform(-kPi, kPi)};
+      geometry::Pose2 robot{r.uniform(1, 7), r.uniform(1, 7), r.uniform(-kPi, kPi)};
       const Eigen::Vector2d target{r.uniform(1, 7), r.uniform(1, 7)};
       int said = 0;
       while (const auto d = leader.decide(robot, target, said)) {
-        robot = maps::compose(robot, dlm::finalPose(*d));
+        robot = geometry::compose(robot, dlm::synthetic::finalPose(*d));
         ++said;
       }
       EXPECT_TRUE(leader.satisfied(robot, target)) << "session " << session << " after " << said;

@@ -9,7 +9,7 @@
 
 #include <ompl/util/Console.h>
 
-#include "dlm/directive_model.h"
+#include "dlm/model/directive_model.h"
 #include "guidance/report.h"
 #include "guidance/trial.h"
 #include "maps/scenario.h"
@@ -27,8 +27,8 @@ maps::Scenario bundled(const std::string& name) {
   return maps::loadScenario(kSource + "/scenarios/" + name + ".json");
 }
 
-std::shared_ptr<const dlm::DirectiveModel> shippedModel() {
-  static const std::shared_ptr<const dlm::DirectiveModel> m = dlm::DirectiveModel::load(kSource + "/models/dlm.model");
+std::shared_ptr<const dlm::model::DirectiveModel> shippedModel() {
+  static const std::shared_ptr<const dlm::model::DirectiveModel> m = dlm::model::DirectiveModel::load(kSource + "/models/dlm.model");
   return m;
 }
 
@@ -64,9 +64,9 @@ TEST(TrialLayout, TheImplicitPersonStandsWherePeopleSayTheyStand) {
   const maps::Scenario base = bundled("single_target_implicit");
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
     const maps::Scenario s = layOut(base, seed);
-    const maps::Pose2 rel = maps::relative(s.start, {s.targets[0].x(), s.targets[0].y(), 0});
+    const geometry::Pose2 rel = geometry::relative(s.start, {s.targets[0].x(), s.targets[0].y(), 0});
     const double b = std::atan2(rel.y, rel.x);
-    const double off = std::abs(maps::wrapAngle(b - std::round(b / (M_PI / 2)) * (M_PI / 2)));
+    const double off = std::abs(geometry::wrapAngle(b - std::round(b / (M_PI / 2)) * (M_PI / 2)));
     EXPECT_LE(off, 0.1 + 1e-9) << "seed " << seed;  // ahead, left, right or behind, roughly
   }
 }

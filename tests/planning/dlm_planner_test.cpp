@@ -25,7 +25,7 @@ const std::string kScenarios = std::string(S2T_SOURCE_DIR) + "/scenarios/";
 struct Problem {
   maps::Scenario scenario = maps::loadScenario(kScenarios + "single_target_one_obstacle.json");
   std::shared_ptr<const World> world = World::fromScenario(scenario);
-  maps::Path2 prior;  // straight through the box, (1.5, 4) to (6.5, 4)
+  geometry::Path2 prior;  // straight through the box, (1.5, 4) to (6.5, 4)
   Problem() {
     for (int i = 0; i <= 50; ++i) prior.push_back({1.5 + 0.1 * i, 4.0, 0.0});
   }
@@ -36,7 +36,7 @@ const Problem& problem() {
   return p;
 }
 
-void setStartGoal(og::SimpleSetup& ss, const maps::Pose2& a, const maps::Pose2& b) {
+void setStartGoal(og::SimpleSetup& ss, const geometry::Pose2& a, const geometry::Pose2& b) {
   ob::ScopedState<ob::SE2StateSpace> s(ss.getStateSpace()), g(ss.getStateSpace());
   s->setXY(a.x, a.y);
   s->setYaw(a.theta);
@@ -66,7 +66,7 @@ TEST(DlmPlanner, SolvesInSimpleSetupAroundTheBox) {
 
 TEST(DlmPlanner, AFreePriorIsTheAnswerAsItIs) {
   const Problem& p = problem();
-  maps::Path2 above;
+  geometry::Path2 above;
   for (const auto& q : p.prior) above.push_back({q.x, 6.5, 0.0});
   og::SimpleSetup ss(makeSpaceInformation(p.world));
   setStartGoal(ss, above.front(), above.back());
@@ -100,7 +100,7 @@ TEST(DlmPlanner, RunsInOmplsBenchmarkBesideRrtConnect) {
 // The prior sampler reaches the planners DESIGN.md says it does: each draws from the tube.
 TEST(PriorStateSampler, ReachesRrtConnectRrtStarAndPrmStar) {
   const Problem& p = problem();
-  auto tube = std::make_shared<std::vector<maps::Path2>>(std::vector<maps::Path2>{p.prior});
+  auto tube = std::make_shared<std::vector<geometry::Path2>>(std::vector<geometry::Path2>{p.prior});
   for (int which = 0; which < 3; ++which) {
     og::SimpleSetup ss(makeSpaceInformation(p.world));
     auto allocated = std::make_shared<std::vector<std::shared_ptr<PriorStateSampler>>>();
@@ -125,7 +125,7 @@ TEST(PriorStateSampler, ReachesRrtConnectRrtStarAndPrmStar) {
 
 TEST(PriorStateSampler, MixesTubeAndUniformDrawsAndRepeatsWithTheSeed) {
   const Problem& p = problem();
-  auto tube = std::make_shared<std::vector<maps::Path2>>(std::vector<maps::Path2>{p.prior});
+  auto tube = std::make_shared<std::vector<geometry::Path2>>(std::vector<geometry::Path2>{p.prior});
   const ob::SpaceInformationPtr si = makeSpaceInformation(p.world);
   PriorSamplerOptions o;
   o.weight = 0.7;

@@ -8,28 +8,28 @@
 #include <thread>
 
 #include "constraints/collision_checker.h"
-#include "dlm/dataset.h"
-#include "dlm/directive_model.h"
-#include "dlm/trainer.h"
+#include "dlm/synthetic/dataset.h"
+#include "dlm/model/directive_model.h"
+#include "dlm/training/trainer.h"
 #include "maps/octomap_io.h"
 #include "maps/scenario.h"
 
 namespace s2t::planning {
 namespace {
 
-using maps::Path2;
-using maps::Pose2;
+using geometry::Path2;
+using geometry::Pose2;
 
 const std::string kScenarios = std::string(S2T_SOURCE_DIR) + "/scenarios/";
 
 // A tiny model (seconds to train): its prior is garbage, so only tests whose
 // behaviour holds for any prior use it.
-std::shared_ptr<const dlm::DirectiveModel> tinyModel() {
-  static const std::shared_ptr<const dlm::DirectiveModel> model = [] {
-    dlm::DatasetConfig c = dlm::DatasetConfig::training(3);
+std::shared_ptr<const dlm::model::DirectiveModel> tinyModel() {
+  static const std::shared_ptr<const dlm::model::DirectiveModel> model = [] {
+    dlm::synthetic::DatasetConfig c = dlm::synthetic::DatasetConfig::training(3);
     c.sessions = 6;
     c.paraphrases = 1;
-    dlm::TrainingConfig t;
+    dlm::training::TrainingConfig t;
     t.steps = 50;
     t.batch = 32;
     t.warmup = 10;
@@ -40,9 +40,9 @@ std::shared_ptr<const dlm::DirectiveModel> tinyModel() {
     t.shape.encoder_layers = 1;
     t.shape.decoder_layers = 1;
     t.shape.feedforward = 64;
-    dlm::Trainer trainer(t, dlm::generate(c));
+    dlm::training::Trainer trainer(t, dlm::synthetic::generate(c));
     trainer.run("");  // no checkpoint: one left by an older build would be resumed
-    return std::shared_ptr<const dlm::DirectiveModel>(trainer.emaModel());
+    return std::shared_ptr<const dlm::model::DirectiveModel>(trainer.emaModel());
   }();
   return model;
 }
@@ -111,7 +111,7 @@ TEST(PlannerPlugin, OnAnEmptyMapAStraightCommandsPathIsThePrior) {
   ASSERT_FALSE(r.path.empty());
   EXPECT_EQ(r.path.front(), request.start);
   for (const auto& p : r.prior) EXPECT_LT(distanceToPath({p.x, p.y}, r.path), 0.02);
-  EXPECT_LT(maps::distance(r.path.back(), r.prior.back()), 0.02);
+  EXPECT_LT(geometry::distance(r.path.back(), r.prior.back()), 0.02);
   EXPECT_EQ(r.samples.size(), 16u);
   EXPECT_FALSE(r.standardized.empty());
   EXPECT_TRUE(r.ignored_words.empty());
@@ -128,7 +128,7 @@ TEST(PlannerPlugin, ABoxInTheWayIsAvoidedAndThePathStaysOnThePriorAwayFromIt) {
   // An independent check: a fresh FCL checker of the scenario's tree, at 1 cm.
   const constraints::CollisionChecker checker(maps::buildOcTree(w.scenario), w.scenario.robot);
   EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free);
-  EXPECT_LT(maps::distance(r.path.back(), {6.5, 4.0, 0.0}), 0.10);
+  EXPECT_LT(geometry::distance(r.path.back(), {6.5, 4.0, 0.0}), 0.10);
   const maps::Obstacle& box = w.scenario.obstacles.front();
   int far = 0;
   for (const auto& p : r.prior)
@@ -149,10 +149,10 @@ TEST(PlannerPlugin, AGoalInsideABoxIsAdjustedAndSaysSo) {
   ASSERT_EQ(r.status, PlanStatus::kGoalAdjusted) << r.error;
   EXPECT_TRUE(r.goal_adjusted);
   EXPECT_TRUE(r.ok());
-  EXPECT_GT(maps::distance(r.goal, r.command_goal), 0.3);
-  EXPECT_LT(maps::distance(r.goal, r.command_goal), 1.0);
+  EXPECT_GT(geometry::distance(r.goal, r.command_goal), 0.3);
+  EXPECT_LT(geometry::distance(r.goal, r.command_goal), 1.0);
   EXPECT_TRUE(w.world->isFree(r.goal));
-  EXPECT_LT(maps::distance(r.path.back(), r.goal), 0.05);
+  EXPECT_LT(geometry::distance(r.path.back(), r.goal), 0.05);
   const constraints::CollisionChecker checker(maps::buildOcTree(w.scenario), w.scenario.robot);
   EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free);
 }

@@ -1,0 +1,134 @@
+#pragma once
+// The Directive Language Model: a spoken command (as text) in, a distribution
+// of human-like SE(2) trajectories out.
+//
+// Pipeline: standardize (dlm/standardizer.h) -> tokenize with the numeric
+// channel (dlm/tokenizer.h) -> encode -> K DDIM samples of the diffusion policy
+// (dlm/network.h, dlm/diffusion_schedule.h) -> ATLD cut (dlm/atld.h) ->
+// consensus (per-pose median of positions, median of headings about their circular mean) and
+// spread. Poses are in the robot frame at the pose the command was given
+// (REP-103: x forward, y left, m; theta rad, continuous, not wrapped); the
+// implicit origin (0, 0, 0) is not part of a trajectory.
+//
+// A command with no motion meaning gives status kNotAMotion (or kEmpty) and
+// no samples; "stop" is a motion (an empty one). sample() is const and safe to
+// call from several threads at once; the same command, options and seed give
+// the same samples.
+//
+// Model files: "S2TDLMMD", a version, a JSON header (shape, tokenizer, scales,
+// provenance), named float32 tensors, an FNV-1a checksum. load() refuses a
+// wrong magic, another version, a shape that does not match the header, a
+// truncated or corrupt file with a ModelError naming the file and the problem.
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "dlm/model/atld.h"
+#include "dlm/model/network.h"
+#include "dlm/text/standardizer.h"
+#include "dlm/text/tokenizer.h"
+#include "geometry/pose.h"
+
+namespace s2t::dlm::model {
+
+/// A model file that cannot be used, or a model that cannot be built.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What a model is beyond its weights; stored in the file's header.
+struct ModelConfig {
+  NetworkShape shape;
+  int diffusion_steps = 100;     ///< T of DDPM training
+  double position_scale = 6.0;   ///< metres mapped to 1 in the network's pose features
+  double time_step = 1.0;        ///< s between poses of a trajectory (from the dataset)
+  bool standardize = true;       ///< false: the "without standardization" ablation
+  std::string provenance;        ///< free text: dataset seed, training config, steps
+};
+
+/// How to sample.
+struct SampleOptions {
+  int samples = 16;        ///< K
+  std::uint64_t seed = 0;  ///< same seed, same samples
+  int ddim_steps = 10;     ///< denoising iterations, in [1, T]
+  double eta = 1.0;        ///< stochasticity of DDIM: 0 deterministic, 1 DDPM-like
+  bool atld = true;        ///< cut each sample where it has converged
+  AtldOptions atld_options;
+};
+
+/// The answer of sample().
+struct MotionSamples {
+  enum class Status { kOk, kNotAMotion, kEmpty };
+  Status status = Status::kEmpty;
+  std::string message;       ///< why, when not kOk
+  std::string standardized;  ///< the canonical text the model saw
+  /// Words of the command the standardizer could not map and dropped ("turn left marginally"
+  /// is read as "turn left"): a caller may tell the user what was not understood.
+  std::vector<std::string> ignored_words;
+  std::vector<geometry::Path2> samples;  ///< K trajectories, each cut by ATLD when asked
+  geometry::Path2 consensus;             ///< the typical trajectory, cut by ATLD when asked
+  std::vector<double> spread;        ///< per consensus pose: RMS distance of the samples from it, m
+  bool ok() const { return status == Status::kOk; }
+};
+
+/// A command prepared for the network.
+struct PreparedCommand {
+  MotionSamples::Status status = MotionSamples::Status::kEmpty;
+  std::string message;
+  std::string canonical;
+  std::vector<std::string> ignored_words;  ///< see MotionSamples
+  text::Encoding encoding;
+};
+
+class DirectiveModel {
+ public:
+  /// A freshly initialised model (random weights from `seed`) around a tokenizer.
+  DirectiveModel(ModelConfig config, text::Tokenizer tokenizer, std::uint64_t seed = 0);
+
+  /// Reads a model file. Throws ModelError.
+  static std::shared_ptr<DirectiveModel> load(const std::string& path);
+  /// Writes the model file. Throws ModelError on an I/O failure.
+  void save(const std::string& path) const;
+
+  /// Samples trajectories for a command (see the contract above).
+  MotionSamples sample(std::string_view command, const SampleOptions& options = {}) const;
+  /// Text -> tokens as sample() does it (standardization or the raw ablation).
+  PreparedCommand prepare(std::string_view command) const;
+  /// Samples for an already prepared command; its status must be kOk.
+  MotionSamples samplePrepared(const PreparedCommand& command, const SampleOptions& options) const;
+
+  /// Poses (B, H) -> network features (B, H, 4), and back.
+  torch::Tensor toFeatures(const std::vector<geometry::Path2>& trajectories) const;
+  std::vector<geometry::Path2> fromFeatures(const torch::Tensor& features) const;
+
+  const ModelConfig& config() const { return config_; }
+  ModelConfig& mutableConfig() { return config_; }
+  const text::Tokenizer& tokenizer() const { return tokenizer_; }
+  DlmNetwork network() const { return network_; }
+  /// Number of trainable scalars.
+  std::int64_t parameterCount() const;
+
+ private:
+  ModelConfig config_;
+  text::Tokenizer tokenizer_;
+  text::Standardizer standardizer_;
+  DlmNetwork network_{nullptr};
+};
+
+/// The per-pose consensus of equally long trajectories and its spread: median
+/// x and y, median of theta about its circular mean (unwrapped along the result).
+geometry::Path2 consensusOf(const std::vector<geometry::Path2>& trajectories, std::vector<double>* spread = nullptr);
+
+/// Text tokens for the "without standardization" ablation: lower case, words
+/// split on anything not a letter, digit or '.', digit strings as numbers
+/// (value unconverted, kind count). It never looks words up.
+text::StandardizedCommand rawTokens(std::string_view text);
+
+}  // namespace s2t::dlm::model

@@ -1,0 +1,134 @@
+#pragma once
+// Datasets of (utterance, trajectory) pairs: sessions of a leader speaking
+// and a driver driving, plus paraphrase augmentation, in a versioned binary file.
+//
+// Contract: generate() is a pure function of its DatasetConfig (seed
+// included): the same config gives the same Dataset and, through
+// serialize(), the same bytes on every platform. A training set uses the 14
+// training leaders and 19 training drivers and adds K paraphrases per leader
+// utterance (never containing a held-out word); a test set uses the 10 test
+// leaders and 10 test drivers and, by default, no paraphrases. Sessions mimic
+// the paper: the robot starts at a random pose in an area x area square, the
+// leader has a hidden target and mixes target-seeking directives with others
+// of every COMMANDS.md kind; every motion keeps the robot's nominal path in the
+// area, lies within [min_distance, max_distance] per step, and ends within the
+// horizon at the slowest driver with a 3-sigma subjective overshoot
+// (worstCaseDuration() <= H dt), so no trajectory is cut.
+// Poses are robot-frame at the pose the command was given (m, rad), H per
+// trajectory, the implicit origin excluded (dlm/demonstrator.h). Each base
+// trajectory is stored once; its utterances reference it by index.
+// File format (little-endian), version kDatasetVersion:
+//   "S2TDLMDS" | u32 version | u32 split | u64 seed | u32 H | f32 dt |
+//   u32 #leaders | u32 #drivers | u32 #sessions | u32 #trajectories | u32 #utterances |
+//   names (u16 length + bytes) of leaders, then drivers |
+//   sessions (u16 leader, u16 driver, f32 x y theta start, u32 first trajectory, u32 count) |
+//   trajectories (u32 session, u8 #steps, steps (u8 action, u8 magnitude, u8 direction stated,
+//                 f32 distance, f32 angle), u8 moving poses, H x (f32 x, y, theta)) |
+//   utterances (u32 trajectory, u8 origin 0 leader / 1 paraphrase, u16 length, bytes) |
+//   u64 FNV-1a checksum of all bytes before it.
+// read() refuses a wrong magic, an unknown version, a truncated or corrupt
+// file with a DatasetError whose message says which and where.
+// generate() is single-threaded; Dataset is plain data.
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dlm/synthetic/demonstrator.h"
+#include "dlm/synthetic/directive.h"
+#include "geometry/pose.h"
+
+namespace s2t::dlm::synthetic {
+
+constexpr std::uint32_t kDatasetVersion = 1;
+
+/// Train: the training leaders and drivers, with paraphrases. Test: the held-out test set.
+/// Blind: the test set's directives and drivers spoken by blindLeaders() (dlm/leader.h).
+enum class Split : std::uint32_t { Train = 0, Test = 1, Blind = 2 };
+
+/// What to generate. Use training() / testSet() for the paper-sized sets.
+struct DatasetConfig {
+  std::uint64_t seed = 1;
+  Split split = Split::Train;
+  int sessions = 680;          ///< sessions (paper: 680 training sessions)
+  int pairs_per_session = 28;  ///< leader utterances per session
+  int paraphrases = 30;        ///< K per leader utterance (0 for the test set)
+  DemoConfig demo;             ///< H and dt
+  double min_distance = 0.25;  ///< m, shortest translation asked for
+  double max_distance = 6.0;   ///< m, longest translation asked for
+  double area = 8.0;           ///< m, side of the square the robot works in
+
+  /// >= 680 sessions, 19,040 base pairs, 590,240 pairs with K = 30.
+  static DatasetConfig training(std::uint64_t seed);
+  /// 240 sessions, 6,720 pairs from 10 unseen leaders and 10 unseen drivers.
+  static DatasetConfig testSet(std::uint64_t seed);
+  /// testSet() spoken by the blind leaders: a check of phrasings no rule was written for.
+  static DatasetConfig blindSet(std::uint64_t seed);
+};
+
+/// Sizes a config will produce, computed without generating.
+struct DatasetPlan {
+  int sessions = 0;
+  int base_pairs = 0;   ///< trajectories, one per leader utterance
+  int total_pairs = 0;  ///< utterances: base pairs x (1 + K)
+  int leader_styles = 0;
+  int driver_styles = 0;
+};
+DatasetPlan plan(const DatasetConfig& config);
+
+struct Session {
+  std::uint16_t leader = 0;  ///< index into Dataset::leaders
+  std::uint16_t driver = 0;  ///< index into Dataset::drivers
+  geometry::Pose2 start;         ///< in the area's frame
+  std::uint32_t first_trajectory = 0;
+  std::uint32_t trajectories = 0;
+};
+
+struct Trajectory {
+  std::uint32_t session = 0;
+  Directive directive;   ///< the label: what was asked (ground truth)
+  int moving_poses = 0;  ///< poses before the padding (see Demonstration)
+  geometry::Path2 poses;     ///< exactly H poses
+};
+
+struct Utterance {
+  std::uint32_t trajectory = 0;  ///< index into Dataset::trajectories
+  bool paraphrase = false;       ///< false: the leader's own words
+  std::string text;
+};
+
+struct Dataset {
+  Split split = Split::Train;
+  std::uint64_t seed = 0;
+  int horizon = 22;
+  float time_step = 1.0f;
+  std::vector<std::string> leaders;  ///< style names
+  std::vector<std::string> drivers;
+  std::vector<Session> sessions;
+  std::vector<Trajectory> trajectories;
+  std::vector<Utterance> utterances;
+};
+
+/// A file that is not a dataset of this version, or is damaged.
+class DatasetError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Generates the dataset; `progress` (if set) is called with the fraction done.
+/// Throws std::invalid_argument for a config that cannot be met.
+Dataset generate(const DatasetConfig& config, const std::function<void(double)>& progress = {});
+
+/// The file's bytes. Poses and values are stored as float32.
+std::vector<std::uint8_t> serialize(const Dataset& dataset);
+/// Parses bytes written by serialize(); throws DatasetError.
+Dataset deserialize(const std::vector<std::uint8_t>& bytes);
+
+/// File versions of the two above; throw DatasetError on I/O failure.
+void writeDataset(const Dataset& dataset, const std::string& path);
+Dataset readDataset(const std::string& path);
+
+}  // namespace s2t::dlm::synthetic

@@ -1,0 +1,436 @@
+#include "core/hash.h"
+#include "core/random.h"
+#include "dlm/synthetic/dataset.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "dlm/synthetic/driver.h"
+#include "dlm/synthetic/leader.h"
+#include "dlm/synthetic/paraphraser.h"
+
+namespace s2t::dlm::synthetic {
+namespace {
+
+using geometry::Pose2;
+constexpr double kPi = 3.14159265358979323846;
+constexpr char kMagic[8] = {'S', '2', 'T', 'D', 'L', 'M', 'D', 'S'};
+constexpr double kOvershoot = 1.15;  // 3 sigma of the widest subjective spread (5 %)
+constexpr double kMargin = 0.3;      // m the nominal path keeps from the area's edge
+constexpr double kReach = 0.5;       // m: a hidden target counts as reached
+
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ b).next();
+}
+
+// ------------------------------------------------------------ the leader's choice of directive
+struct SessionState {
+  const LeaderStyle& leader;
+  const DatasetConfig& cfg;
+  Pose2 pose;    // robot in the area frame
+  Pose2 target;  // hidden from the driver
+};
+
+double roughDistance(core::SplitMix64& r, double lo, double hi) {  // short moves are the common ones
+  const double u = r.uniform();
+  return lo + (hi - lo) * u * u;
+}
+
+Step translationToward(double bearing, double dist, const SessionState& s, core::SplitMix64& r) {
+  const LeaderStyle& L = s.leader;
+  const double d = chooseDistance(dist, L, r.next());
+  const double a = std::abs(bearing);
+  if (r.chance(L.implicit)) {  // said as a place
+    if (a < kPi / 8) return Step::goal(d, 0.0);
+    if (a > 7 * kPi / 8) return Step::goal(d, kPi);
+    if (std::abs(a - kPi / 2) < kPi / 8) return Step::goal(d, std::copysign(kPi / 2, bearing));
+  }
+  if (a < kPi / 8) return Step::forward(d);
+  if (a > 7 * kPi / 8) return Step::backward(d);
+  if (std::abs(a - kPi / 2) < kPi / 8) return bearing > 0 ? Step::left(d) : Step::right(d);
+  return Step::diagonal(d, std::copysign(a < kPi / 2 ? kPi / 4 : 3 * kPi / 4, bearing));
+}
+
+Step vagueStep(core::SplitMix64& r) {
+  static const Action dirs[] = {Action::Forward, Action::Backward, Action::Left, Action::Right};
+  const Action a = dirs[r.below(4)];
+  switch (r.below(6)) {
+    case 0:
+      return Step::vague(a, Magnitude::Small);
+    case 1:
+      return Step::vague(a, Magnitude::Couple);
+    case 2:
+      return Step::vague(a, Magnitude::Few);
+    case 3:
+      return Step::vague(a, Magnitude::Unstated);
+    case 4:
+      return Step::turn(r.chance(0.5) ? 1 : -1, Magnitude::Slight);
+    default:
+      return Step::turn(r.chance(0.5) ? 1 : -1, Magnitude::Unstated);
+  }
+}
+
+Step randomStep(const SessionState& s, core::SplitMix64& r) {
+  const DatasetConfig& c = s.cfg;
+  const double u = r.uniform();
+  if (u < 0.6) {
+    static const double bearings[] = {0, 0, kPi, kPi / 2, -kPi / 2, kPi / 4, -kPi / 4, 3 * kPi / 4, -3 * kPi / 4};
+    return translationToward(bearings[r.below(9)], roughDistance(r, c.min_distance, c.max_distance), s, r);
+  }
+  if (u < 0.84)
+    return Step::turn(std::copysign(chooseAngle(r.uniform(0.17, kPi), s.leader, r.next()), r.uniform() - 0.5));
+  if (u < 0.92) return Step::turnAround();
+  if (u < 0.96) return Step::undirected(chooseDistance(roughDistance(r, c.min_distance, 4.0), s.leader, r.next()));
+  return Step::stop();
+}
+
+// What a person steering to the hidden target says next.
+Step seekingStep(const SessionState& s, core::SplitMix64& r) {
+  const Pose2 rel = geometry::relative(s.pose, s.target);
+  const double dist = std::min(std::hypot(rel.x, rel.y), s.cfg.max_distance);
+  const double bearing = std::atan2(rel.y, rel.x);
+  const double a = std::abs(bearing);
+  if (a < kPi / 10 || std::abs(a - kPi / 2) < kPi / 10 || (a > 9 * kPi / 10 && dist < 3.0))
+    return translationToward(bearing, std::max(dist, s.cfg.min_distance), s, r);
+  if (std::abs(std::abs(a - kPi / 2) - kPi / 4) < kPi / 12 && r.chance(0.5))  // near a diagonal
+    return translationToward(bearing, std::max(dist, s.cfg.min_distance), s, r);
+  if (a > 9 * kPi / 10)
+    return r.chance(0.5) ? Step::turnAround() : Step::goal(chooseDistance(dist, s.leader, r.next()), kPi);
+  return Step::turn(std::copysign(chooseAngle(a, s.leader, r.next()), bearing));
+}
+
+Directive proposal(const SessionState& s, core::SplitMix64& r) {
+  const LeaderStyle& L = s.leader;
+  auto one = [&]() -> Step {
+    if (r.chance(L.vague)) return vagueStep(r);
+    return r.chance(0.5) ? seekingStep(s, r) : randomStep(s, r);
+  };
+  if (r.chance(L.sequence)) {
+    // "turn left and go forward two meters", "forward 2 m then left 2 m"
+    Step first = r.chance(0.5) ? Step::turn(std::copysign(kPi / 2, r.uniform() - 0.5), Magnitude::Unstated) : one();
+    if (first.action == Action::Stop) first = Step::turnAround();
+    Step second = translationToward(r.chance(0.6) ? 0.0 : std::copysign(kPi / 2, r.uniform() - 0.5),
+                                    roughDistance(r, s.cfg.min_distance, 3.0), s, r);
+    if (second.action == Action::Goal) second = Step::forward(second.distance);
+    return Directive({first, second});
+  }
+  return Directive(one());
+}
+
+bool acceptable(const Directive& d, const SessionState& s) {
+  for (const Step& st : d.steps)
+    if (isTranslation(st.action) &&
+        (st.distance < s.cfg.min_distance - 1e-9 || st.distance > s.cfg.max_distance + 1e-9))
+      return false;
+  if (worstCaseDuration(d, slowestDriver(), kOvershoot) > s.cfg.demo.horizon * s.cfg.demo.time_step) return false;
+  const double lo = kMargin, hi = s.cfg.area - kMargin;
+  for (const Pose2& p : poseChain(d)) {
+    const Pose2 w = geometry::compose(s.pose, p);
+    if (w.x < lo || w.x > hi || w.y < lo || w.y > hi) return false;
+  }
+  return true;
+}
+
+Directive nextDirective(const SessionState& s, core::SplitMix64& r) {
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    Directive d = proposal(s, r);
+    if (acceptable(d, s)) return d;
+  }
+  return Directive(Step::turn(kPi / 2, Magnitude::Unstated));  // always fits: turns in place
+}
+
+Pose2 randomPose(core::SplitMix64& r, double area) {
+  return {r.uniform(1.0, area - 1.0), r.uniform(1.0, area - 1.0), r.uniform(-kPi, kPi)};
+}
+
+// ------------------------------------------------------------ bytes
+class Writer {
+ public:
+  std::vector<std::uint8_t> bytes;
+  void u8(std::uint32_t v) { bytes.push_back(std::uint8_t(v)); }
+  void u16(std::uint32_t v) {
+    for (int i = 0; i < 2; ++i) u8((v >> (8 * i)) & 0xFF);
+  }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) u8((v >> (8 * i)) & 0xFF);
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) u8(std::uint32_t((v >> (8 * i)) & 0xFF));
+  }
+  void f32(double v) {
+    const float f = float(v);
+    std::uint32_t u;
+    std::memcpy(&u, &f, 4);
+    u32(u);
+  }
+  void str(const std::string& s) {
+    if (s.size() > 0xFFFF) throw std::invalid_argument("dlm dataset: string longer than 65535 bytes");
+    u16(std::uint32_t(s.size()));
+    bytes.insert(bytes.end(), s.begin(), s.end());
+  }
+};
+
+class Reader {
+ public:
+  Reader(const std::vector<std::uint8_t>& b, std::size_t end) : b_(b), end_(end) {}
+  std::uint64_t uint(int n, const char* what) {
+    need(std::size_t(n), what);
+    std::uint64_t v = 0;
+    for (int i = 0; i < n; ++i) v |= std::uint64_t(b_[pos_ + std::size_t(i)]) << (8 * i);
+    pos_ += std::size_t(n);
+    return v;
+  }
+  float f32(const char* what) {
+    const std::uint32_t u = std::uint32_t(uint(4, what));
+    float f;
+    std::memcpy(&f, &u, 4);
+    return f;
+  }
+  std::string str(const char* what) {
+    const std::size_t n = std::size_t(uint(2, what));
+    need(n, what);
+    std::string s(b_.begin() + long(pos_), b_.begin() + long(pos_ + n));
+    pos_ += n;
+    return s;
+  }
+  std::size_t pos() const { return pos_; }
+
+ private:
+  void need(std::size_t n, const char* what) {
+    if (pos_ + n > end_)
+      throw DatasetError("dlm dataset: truncated file: needs " + std::to_string(n) + " more bytes for " + what +
+                         " at byte " + std::to_string(pos_) + " of " + std::to_string(end_));
+  }
+  const std::vector<std::uint8_t>& b_;
+  std::size_t end_, pos_ = 0;
+};
+
+}  // namespace
+
+DatasetConfig DatasetConfig::training(std::uint64_t seed) {
+  DatasetConfig c;
+  c.seed = seed;
+  return c;
+}
+
+DatasetConfig DatasetConfig::testSet(std::uint64_t seed) {
+  DatasetConfig c;
+  c.seed = seed;
+  c.split = Split::Test;
+  c.sessions = 240;
+  c.paraphrases = 0;
+  return c;
+}
+
+DatasetConfig DatasetConfig::blindSet(std::uint64_t seed) {
+  DatasetConfig c = testSet(seed);
+  c.split = Split::Blind;
+  return c;
+}
+
+DatasetPlan plan(const DatasetConfig& c) {
+  DatasetPlan p;
+  p.sessions = c.sessions;
+  p.base_pairs = c.sessions * c.pairs_per_session;
+  p.total_pairs = p.base_pairs * (1 + c.paraphrases);
+  const bool train = c.split == Split::Train;
+  p.leader_styles = train ? kTrainingLeaders : kTestLeaders;
+  p.driver_styles = train ? kTrainingDrivers : kTestDrivers;
+  return p;
+}
+
+Dataset generate(const DatasetConfig& cfg, const std::function<void(double)>& progress) {
+  if (cfg.sessions < 0 || cfg.pairs_per_session < 0 || cfg.paraphrases < 0)
+    throw std::invalid_argument("dlm::synthetic::generate: counts must be >= 0");
+  if (!(cfg.min_distance > 0) || cfg.max_distance < cfg.min_distance || cfg.area < 2 * kMargin + cfg.max_distance / 4)
+    throw std::invalid_argument("dlm::synthetic::generate: distance bounds or area do not fit together");
+  if (cfg.demo.horizon > 255) throw std::invalid_argument("dlm::synthetic::generate: horizon above 255 poses");
+  const bool train = cfg.split == Split::Train;
+  const auto leaders = train ? trainingLeaders() : cfg.split == Split::Blind ? blindLeaders() : testLeaders();
+  const auto drivers = train ? trainingDrivers() : testDrivers();
+  ParaphraseConfig pc;
+  pc.count = cfg.paraphrases;
+  if (train) {  // augmentation must not leak the test words
+    pc.forbidden_words = heldOutWords();
+    pc.forbidden_words.insert(pc.forbidden_words.end(), blindWords().begin(), blindWords().end());
+  }
+  const Paraphraser paraphraser(pc);
+
+  Dataset ds;
+  ds.split = cfg.split;
+  ds.seed = cfg.seed;
+  ds.horizon = cfg.demo.horizon;
+  ds.time_step = float(cfg.demo.time_step);
+  for (const auto& l : leaders) ds.leaders.push_back(l.name);
+  for (const auto& d : drivers) ds.drivers.push_back(d.name);
+
+  for (int si = 0; si < cfg.sessions; ++si) {
+    core::SplitMix64 r(mix(cfg.seed, std::uint64_t(si) + (train ? 0 : 0x7E57000000ull)));
+    Session session;
+    // Cycling the styles keeps every leader and driver in use; the pairing varies.
+    session.leader = std::uint16_t(std::size_t(si) % leaders.size());
+    session.driver = std::uint16_t((std::size_t(si) / leaders.size() + std::size_t(si) * 7) % drivers.size());
+    session.start = randomPose(r, cfg.area);
+    session.first_trajectory = std::uint32_t(ds.trajectories.size());
+    SessionState st{leaders[session.leader], cfg, session.start, randomPose(r, cfg.area)};
+    for (int k = 0; k < cfg.pairs_per_session; ++k) {
+      if (geometry::distance(st.pose, st.target) < kReach) st.target = randomPose(r, cfg.area);
+      Trajectory t;
+      t.session = std::uint32_t(ds.sessions.size());
+      t.directive = nextDirective(st, r);
+      const Demonstration demo = demonstrate(t.directive, drivers[session.driver], r.next(), cfg.demo);
+      t.moving_poses = demo.moving_poses;
+      t.poses = demo.poses;
+      const Pose2 end = demo.poses.back();
+      st.pose = geometry::compose(st.pose, end);
+      st.pose.theta = geometry::wrapAngle(st.pose.theta);
+      const std::uint32_t index = std::uint32_t(ds.trajectories.size());
+      const std::string said = speak(t.directive, st.leader, r.next());
+      ds.utterances.push_back({index, false, said});
+      for (std::string& p : paraphraser.paraphrase(said, r.next()))
+        ds.utterances.push_back({index, true, std::move(p)});
+      ds.trajectories.push_back(std::move(t));
+    }
+    session.trajectories = std::uint32_t(ds.trajectories.size()) - session.first_trajectory;
+    ds.sessions.push_back(session);
+    if (progress) progress(double(si + 1) / cfg.sessions);
+  }
+  return ds;
+}
+
+std::vector<std::uint8_t> serialize(const Dataset& ds) {
+  Writer w;
+  w.bytes.insert(w.bytes.end(), std::begin(kMagic), std::end(kMagic));
+  w.u32(kDatasetVersion);
+  w.u32(std::uint32_t(ds.split));
+  w.u64(ds.seed);
+  w.u32(std::uint32_t(ds.horizon));
+  w.f32(ds.time_step);
+  w.u32(std::uint32_t(ds.leaders.size()));
+  w.u32(std::uint32_t(ds.drivers.size()));
+  w.u32(std::uint32_t(ds.sessions.size()));
+  w.u32(std::uint32_t(ds.trajectories.size()));
+  w.u32(std::uint32_t(ds.utterances.size()));
+  for (const auto& n : ds.leaders) w.str(n);
+  for (const auto& n : ds.drivers) w.str(n);
+  for (const Session& s : ds.sessions) {
+    w.u16(s.leader), w.u16(s.driver);
+    w.f32(s.start.x), w.f32(s.start.y), w.f32(s.start.theta);
+    w.u32(s.first_trajectory), w.u32(s.trajectories);
+  }
+  for (const Trajectory& t : ds.trajectories) {
+    if (t.poses.size() != std::size_t(ds.horizon))
+      throw std::invalid_argument("dlm::synthetic::serialize: trajectory is not H poses");
+    w.u32(t.session);
+    w.u8(std::uint32_t(t.directive.steps.size()));
+    for (const Step& s : t.directive.steps) {
+      w.u8(std::uint32_t(s.action)), w.u8(std::uint32_t(s.magnitude)), w.u8(s.direction_stated ? 1 : 0);
+      w.f32(s.distance), w.f32(s.angle);
+    }
+    w.u8(std::uint32_t(t.moving_poses));
+    for (const Pose2& p : t.poses) w.f32(p.x), w.f32(p.y), w.f32(p.theta);
+  }
+  for (const Utterance& u : ds.utterances) {
+    w.u32(u.trajectory);
+    w.u8(u.paraphrase ? 1 : 0);
+    w.str(u.text);
+  }
+  w.u64(core::fnv1a(w.bytes.data(), w.bytes.size()));
+  return std::move(w.bytes);
+}
+
+Dataset deserialize(const std::vector<std::uint8_t>& b) {
+  if (b.size() < sizeof kMagic || std::memcmp(b.data(), kMagic, sizeof kMagic) != 0)
+    throw DatasetError("dlm dataset: not a dataset file (wrong magic; expected \"S2TDLMDS\")");
+  if (b.size() < sizeof kMagic + 4 + 8) throw DatasetError("dlm dataset: truncated file: no room for the header");
+  Reader head(b, b.size());
+  head.uint(8, "magic");
+  const auto version = std::uint32_t(head.uint(4, "version"));
+  if (version != kDatasetVersion)
+    throw DatasetError("dlm dataset: version " + std::to_string(version) + " is not supported (this reader knows " +
+                       std::to_string(kDatasetVersion) + ")");
+  const std::size_t body = b.size() - 8;
+  std::uint64_t stored = 0;
+  for (int i = 0; i < 8; ++i) stored |= std::uint64_t(b[body + std::size_t(i)]) << (8 * i);
+  Reader r(b, body);
+  r.uint(12, "magic and version");
+  Dataset ds;
+  const auto split = r.uint(4, "split");
+  if (split > std::uint64_t(Split::Blind)) throw DatasetError("dlm dataset: corrupt file: unknown split " + std::to_string(split));
+  ds.split = Split(split);
+  ds.seed = r.uint(8, "seed");
+  ds.horizon = int(r.uint(4, "horizon"));
+  ds.time_step = r.f32("time step");
+  const auto nl = r.uint(4, "counts"), nd = r.uint(4, "counts"), ns = r.uint(4, "counts"), nt = r.uint(4, "counts"),
+             nu = r.uint(4, "counts");
+  // Cheap bound before allocating: each record takes at least a few bytes.
+  if (nl + nd + ns + nt + nu > body)
+    throw DatasetError("dlm dataset: truncated or corrupt file: counts exceed its size");
+  if (core::fnv1a(b.data(), body) != stored)
+    throw DatasetError("dlm dataset: corrupt or truncated file: checksum mismatch (" + std::to_string(b.size()) +
+                       " bytes)");
+  for (std::uint64_t i = 0; i < nl; ++i) ds.leaders.push_back(r.str("leader name"));
+  for (std::uint64_t i = 0; i < nd; ++i) ds.drivers.push_back(r.str("driver name"));
+  for (std::uint64_t i = 0; i < ns; ++i) {
+    Session s;
+    s.leader = std::uint16_t(r.uint(2, "session")), s.driver = std::uint16_t(r.uint(2, "session"));
+    s.start.x = r.f32("session"), s.start.y = r.f32("session"), s.start.theta = r.f32("session");
+    s.first_trajectory = std::uint32_t(r.uint(4, "session")), s.trajectories = std::uint32_t(r.uint(4, "session"));
+    ds.sessions.push_back(s);
+  }
+  for (std::uint64_t i = 0; i < nt; ++i) {
+    Trajectory t;
+    t.session = std::uint32_t(r.uint(4, "trajectory"));
+    const auto steps = r.uint(1, "trajectory");
+    for (std::uint64_t k = 0; k < steps; ++k) {
+      Step s;
+      s.action = Action(r.uint(1, "step")), s.magnitude = Magnitude(r.uint(1, "step"));
+      s.direction_stated = r.uint(1, "step") != 0;
+      s.distance = r.f32("step"), s.angle = r.f32("step");
+      t.directive.steps.push_back(s);
+    }
+    t.moving_poses = int(r.uint(1, "trajectory"));
+    for (int k = 0; k < ds.horizon; ++k) {
+      Pose2 p;
+      p.x = r.f32("pose"), p.y = r.f32("pose"), p.theta = r.f32("pose");
+      t.poses.push_back(p);
+    }
+    ds.trajectories.push_back(std::move(t));
+  }
+  for (std::uint64_t i = 0; i < nu; ++i) {
+    Utterance u;
+    u.trajectory = std::uint32_t(r.uint(4, "utterance"));
+    if (u.trajectory >= nt) throw DatasetError("dlm dataset: corrupt file: utterance refers to a missing trajectory");
+    u.paraphrase = r.uint(1, "utterance") != 0;
+    u.text = r.str("utterance text");
+    ds.utterances.push_back(std::move(u));
+  }
+  if (r.pos() != body)
+    throw DatasetError("dlm dataset: corrupt file: " + std::to_string(body - r.pos()) + " stray bytes");
+  return ds;
+}
+
+void writeDataset(const Dataset& ds, const std::string& path) {
+  const auto bytes = serialize(ds);
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw DatasetError("dlm dataset: cannot open '" + path + "' for writing");
+  out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  if (!out) throw DatasetError("dlm dataset: failed writing '" + path + "'");
+}
+
+Dataset readDataset(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DatasetError("dlm dataset: cannot open '" + path + "'");
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    return deserialize(bytes);
+  } catch (const DatasetError& e) {
+    throw DatasetError(std::string(e.what()) + " [" + path + "]");
+  }
+}
+
+}  // namespace s2t::dlm::synthetic

@@ -1,0 +1,18 @@
+# dlm/text: from free text to canonical text and token ids. Uses geometry/,
+# core/ and WordNet; never the network, the synthetic people or a map.
+add_library(s2t_dlm_text
+  src/wordnet.cpp
+  src/direction_phrases.cpp
+  src/standardizer.cpp
+  src/tokenizer.cpp)
+target_link_libraries(s2t_dlm_text
+  PUBLIC s2t::core s2t::geometry
+  PRIVATE nlohmann_json::nlohmann_json)
+# Debian's wordnet-dev ships a static libwordnet.a and wn.h, no CMake package.
+find_library(WORDNET_LIBRARY NAMES wordnet)
+find_path(WORDNET_INCLUDE_DIR wn.h)
+if(WORDNET_LIBRARY AND WORDNET_INCLUDE_DIR)
+  target_include_directories(s2t_dlm_text PRIVATE ${WORDNET_INCLUDE_DIR})
+  target_link_libraries(s2t_dlm_text PRIVATE ${WORDNET_LIBRARY})
+endif()
+s2t_module(dlm_text dlm/text)

@@ -1,0 +1,132 @@
+#include "dlm/text/src/direction_phrases.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace s2t::dlm::text::detail {
+namespace {
+
+using Words = std::vector<std::string>;
+
+constexpr double kDiagonal = 0.78539816339744831;  // 45 degrees, rad
+
+bool isNumber(const std::string& w) { return w == Standardizer::kNumberToken; }
+bool isSide(const std::string& w) { return w == "left" || w == "right"; }
+bool isFront(const std::string& w) { return w == "forward" || w == "ahead" || w == "front"; }
+bool isRear(const std::string& w) { return w == "back" || w == "behind"; }
+bool isGlue(const std::string& w) {
+  return w == "and" || w == "to" || w == "the" || w == "your" || w == "diagonally";
+}
+bool isHold(const std::string& w) { return w == "stop" || w == "stay" || w == "wait" || w == "hold"; }
+
+bool hasNumber(const Words& s) { return std::any_of(s.begin(), s.end(), isNumber); }
+
+/// Index of the slot of the "<num>" at `i`.
+std::size_t slotIndex(const Words& s, std::size_t i) {
+  return static_cast<std::size_t>(std::count(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i),
+                                             std::string(Standardizer::kNumberToken)));
+}
+
+/// Erases s[first, last) and the slots of the numbers in it.
+void eraseRange(Words& s, std::vector<NumericSlot>& slots, std::size_t first, std::size_t last) {
+  for (std::size_t i = last; i-- > first;) {
+    if (isNumber(s[i])) slots.erase(slots.begin() + static_cast<std::ptrdiff_t>(slotIndex(s, i)));
+    s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+}
+
+void dropOverBeforeTo(Words& s) {
+  for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+    if (s[i] == "over" && s[i + 1] == "to" && (s[i + 2] == "the" || s[i + 2] == "your")) {
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  }
+}
+
+// A turn segment: "to the left" is the side, "by" only introduces the angle.
+void canonicalizeTurn(Words& s) {
+  for (std::size_t i = 1; i + 2 < s.size(); ++i) {
+    if (s[i] == "to" && (s[i + 1] == "the" || s[i + 1] == "your") && isSide(s[i + 2])) {
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 2));
+    }
+  }
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+    if (s[i] == "by" && isNumber(s[i + 1])) s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+}
+
+// "take a left", "make a right turn", "hang a left" (mapped to "move a left"): a turn, when
+// the segment has no number (with one, "move a left 2 m" is something else).
+bool canonicalizeTurnNoun(Words& s) {
+  if (hasNumber(s) || s.size() < 3) return false;
+  static const Words verbs = {"move", "take", "make", "do", "turn"};
+  if (std::find(verbs.begin(), verbs.end(), s[0]) == verbs.end() || s[1] != "a" || !isSide(s[2])) return false;
+  const std::string side = s[2];
+  const bool trailing_turn = s.size() > 3 && s[3] == "turn";
+  s.erase(s.begin(), s.begin() + (trailing_turn ? 4 : 3));
+  s.insert(s.begin(), {"turn", side});
+  return true;
+}
+
+// The first front/rear ... side window, widened over the glue words around it.
+struct Window {
+  std::size_t first = 0, last = 0;  // [first, last)
+  std::string along;                // "forward" or "back"
+  std::string side;
+};
+
+bool findDiagonal(const Words& s, Window& w) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!isFront(s[i]) && !isRear(s[i])) continue;
+    std::size_t j = i + 1;
+    while (j < s.size() && isGlue(s[j])) ++j;
+    if (j >= s.size() || !isSide(s[j])) continue;
+    w.first = i;
+    while (w.first > 0 && isGlue(s[w.first - 1]) && s[w.first - 1] != "and") --w.first;
+    w.last = j + 1;
+    while (w.last < s.size() && s[w.last] == "diagonally") ++w.last;
+    w.along = isFront(s[i]) ? "forward" : "back";
+    w.side = s[j];
+    return true;
+  }
+  return false;
+}
+
+void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
+  Window w;
+  if (!findDiagonal(s, w)) return;
+  std::size_t first = w.first;
+  // "at 45 deg to the front left" restates the diagonal.
+  if (first >= 3 && s[first - 3] == "at" && isNumber(s[first - 2]) && s[first - 1] == "deg") {
+    const NumericSlot& angle = slots[slotIndex(s, first - 2)];
+    if (angle.kind == QuantityKind::kAngle && std::abs(angle.value - kDiagonal) < 1e-6) first -= 3;
+  }
+  eraseRange(s, slots, first, w.last);
+  // A "diagonally" elsewhere ("diagonally 2 m back left") says it once more.
+  for (std::size_t i = s.size(); i-- > 0;) {
+    if (s[i] != "diagonally") continue;
+    s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+    if (i < first) --first;
+  }
+  s.insert(s.begin() + static_cast<std::ptrdiff_t>(first), {"diagonally", w.along, w.side});
+}
+
+}  // namespace
+
+void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
+  if (s.empty()) return;
+  dropOverBeforeTo(s);
+  if (canonicalizeTurnNoun(s)) return;
+  if (s[0] == "turn") {
+    canonicalizeTurn(s);
+    return;
+  }
+  if (isHold(s[0]) && !hasNumber(s)) {
+    s.erase(std::remove(s.begin() + 1, s.end(), std::string("right")), s.end());
+    return;
+  }
+  canonicalizeDiagonal(s, slots);
+}
+
+}  // namespace s2t::dlm::text::detail

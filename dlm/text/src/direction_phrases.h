@@ -1,0 +1,28 @@
+#pragma once
+// Private to dlm/: the standardizer's last step, one canonical wording per direction.
+//
+// People say one direction many ways ("back and to the left diagonally", "diagonally back to
+// the left", "back-left"; "turn to your left", "turn left"; "hang a left"). The network should
+// see one form per meaning, so each segment of a standardized command (words already mapped to
+// the vocabulary, numbers already "<num> unit") is rewritten by a small direction grammar:
+//   - translations: forward|ahead|front or back|behind, then left|right, joined only by
+//     "and", "to", "the", "your", "diagonally" -> "diagonally forward|back left|right";
+//     "at <num> deg" of 45 degrees before it is that same diagonal and is dropped with its slot;
+//   - "over to the|your" -> "to the|your";
+//   - turns: "turn to the|your left" -> "turn left"; "turn left by <num> deg" -> "turn left
+//     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left";
+//   - holds: "stop right (there|now)" -> "stop" ("right" is the intensifier there).
+// It never changes a direction's sense or a number's value; a slot is removed only where the
+// number restates the diagonal.
+
+#include <string>
+#include <vector>
+
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text::detail {
+
+/// Rewrites one segment in place; `slots` are that segment's slots, in order, one per "<num>".
+void canonicalizeDirections(std::vector<std::string>& segment, std::vector<NumericSlot>& slots);
+
+}  // namespace s2t::dlm::text::detail

@@ -1,0 +1,9 @@
+# dlm/training: the trainer and the paper's evaluation. Uses every dlm library;
+# only the training, evaluation and dataset programs (and tests) link it.
+add_library(s2t_dlm_training
+  src/trainer.cpp
+  src/evaluation.cpp)
+target_link_libraries(s2t_dlm_training
+  PUBLIC s2t::dlm_model s2t::dlm_synthetic s2t::dlm_text
+  PRIVATE nlohmann_json::nlohmann_json)
+s2t_module(dlm_training dlm/training)

@@ -1,0 +1,84 @@
+#pragma once
+// The paper's accuracy metrics for the DLM on a held-out test set, measured
+// against ../shared/COMMANDS.md and the test pair's demonstration:
+//   SR    success rate: the consensus trajectory's final position within
+//         `success_radius` (10 cm) of the COMMANDS.md final pose;
+//   RMSE  root mean squared position error (cm) of the consensus against the
+//         demonstration, pose by pose over the horizon (a trajectory cut by
+//         ATLD holds its final pose for the rest of the horizon);
+//   MAOE  mean absolute orientation error (deg), pose by pose, likewise;
+//   time  median wall time of one sample() call (ms), K samples.
+// Beside the paper's SR, a pose success rate: the final position within the
+// radius *and* the final heading within `heading_tolerance` of the COMMANDS.md
+// pose. SR alone cannot see a turn's angle (a turn in place always ends where
+// it started), so a 15-degree turn made as 90 counts as a success there.
+// A command the model refuses counts as a failure that never moved.
+// Pure reporting; the model is only read.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dlm/synthetic/corruption.h"
+#include "dlm/synthetic/dataset.h"
+#include "dlm/model/directive_model.h"
+
+namespace s2t::dlm::training {
+
+struct EvaluationOptions {
+  model::SampleOptions sampling;         ///< K, DDIM steps, eta, ATLD; the seed is per command
+  std::uint64_t seed = 1;         ///< command i samples with seed + i
+  std::size_t limit = 0;          ///< first N utterances (0: all)
+  std::size_t stride = 1;         ///< every n-th utterance, for spread-out slices
+  double success_radius = 0.10;   ///< m
+  double heading_tolerance = 10.0 * 3.14159265358979323846 / 180.0;  ///< rad, for the pose success rate only
+  std::optional<synthetic::CorruptionKind> corruption;  ///< corrupt each command first (seeded by its index)
+};
+
+/// One evaluated command.
+struct CommandResult {
+  std::size_t utterance = 0;   ///< index in the test set
+  std::string text;            ///< as given to the model (after corruption, if any)
+  std::string standardized;    ///< what the model saw ("" when refused)
+  geometry::Pose2 expected;        ///< COMMANDS.md final pose
+  geometry::Pose2 reached;         ///< final pose of the consensus
+  double final_error = 0;      ///< m
+  bool success = false;        ///< final_error within the success radius
+  double final_heading_error = 0;  ///< rad, |wrapped| difference of the final headings
+  bool pose_success = false;       ///< success, and the final heading within the tolerance
+  double rmse_cm = 0;
+  double maoe_deg = 0;
+};
+
+struct EvaluationResult {
+  std::size_t commands = 0;
+  std::size_t refused = 0;        ///< not a motion, or empty, by the model's standardization
+  double success_rate = 0;        ///< fraction in [0, 1]
+  double pose_success_rate = 0;   ///< fraction in [0, 1]: position and heading
+  double rmse_cm = 0;             ///< mean over commands of the per-trajectory RMSE
+  double maoe_deg = 0;            ///< mean over commands of the per-trajectory MAOE
+  double median_final_error_cm = 0;
+  double median_inference_ms = 0;
+  double p95_inference_ms = 0;
+  std::vector<CommandResult> per_command;  ///< every command, in test order
+};
+
+/// Evaluates the model on utterances of `test`. `progress` gets the fraction done.
+EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::Dataset& test, const EvaluationOptions& options = {},
+                          const std::function<void(double)>& progress = {});
+
+/// The same metrics for a "model" that reads every command perfectly and knows the training
+/// drivers: its consensus is that of `demos_per_driver` demonstrations of the test pair's true
+/// directive by each training driver (dlm/driver.h), each with its own noise. Against unseen
+/// drivers, its RMSE and MAOE are the floor of a model trained on these drivers: what is left is
+/// the drivers' own timing and subjective error, which no text tells. The time is zero.
+/// Throws std::invalid_argument for demos_per_driver < 1.
+EvaluationResult evaluateDriverFloor(const synthetic::Dataset& test, const EvaluationOptions& options = {},
+                                     int demos_per_driver = 3, const std::function<void(double)>& progress = {});
+
+/// The consensus trajectory padded (or cut) to `horizon` poses by holding its final pose.
+geometry::Path2 holdToHorizon(const geometry::Path2& trajectory, std::size_t horizon);
+
+}  // namespace s2t::dlm::training

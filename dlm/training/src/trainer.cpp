@@ -1,0 +1,478 @@
+#include "dlm/training/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unordered_map>
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <nlohmann/json.hpp>
+
+#include "dlm/model/diffusion_schedule.h"
+#include "core/random.h"
+
+namespace s2t::dlm::training {
+
+using nlohmann::json;
+
+namespace {
+
+/// Text stored in a checkpoint as an int64 tensor of its bytes.
+std::string tensorText(const torch::Tensor& t) {
+  const torch::Tensor bytes = t.to(torch::kLong).contiguous();
+  const std::int64_t* p = bytes.data_ptr<std::int64_t>();
+  return std::string(p, p + bytes.numel());
+}
+
+/// Standardizes every text once (many utterances repeat), on all cores.
+std::vector<text::StandardizedCommand> standardizeAll(const std::vector<std::string>& texts, bool standardize) {
+  std::vector<text::StandardizedCommand> out(texts.size());
+  const text::Standardizer standardizer;
+  const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < workers; ++w)
+    pool.emplace_back([&, w] {
+      for (std::size_t i = w; i < texts.size(); i += workers)
+        out[i] = standardize ? standardizer.standardize(texts[i]) : model::rawTokens(texts[i]);
+    });
+  for (auto& t : pool) t.join();
+  return out;
+}
+
+template <typename T>
+T take(const json& j, const std::string& key, T fallback, std::set<std::string>& seen) {
+  seen.insert(key);
+  return j.contains(key) ? j.at(key).get<T>() : fallback;
+}
+
+}  // namespace
+
+TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::string& source) {
+  TrainingConfig c;
+  try {
+    const json j = json::parse(text);
+    if (!j.is_object()) throw std::runtime_error("expected a JSON object");
+    std::set<std::string> seen;
+    c.seed = take(j, "seed", c.seed, seen);
+    c.dataset_seed = take(j, "dataset_seed", c.dataset_seed, seen);
+    c.steps = take(j, "steps", c.steps, seen);
+    c.batch = take(j, "batch", c.batch, seen);
+    c.learning_rate = take(j, "learning_rate", c.learning_rate, seen);
+    c.warmup = take(j, "warmup", c.warmup, seen);
+    c.weight_decay = take(j, "weight_decay", c.weight_decay, seen);
+    c.ema = take(j, "ema", c.ema, seen);
+    c.checkpoint_every = take(j, "checkpoint_every", c.checkpoint_every, seen);
+    c.max_minutes = take(j, "max_minutes", c.max_minutes, seen);
+    c.standardize = take(j, "standardize", c.standardize, seen);
+    c.augmentation = take(j, "augmentation", c.augmentation, seen);
+    c.max_tokens = take(j, "max_tokens", c.max_tokens, seen);
+    c.position_scale = take(j, "position_scale", c.position_scale, seen);
+    c.shape.width = take(j, "width", c.shape.width, seen);
+    c.shape.heads = take(j, "heads", c.shape.heads, seen);
+    c.shape.encoder_layers = take(j, "encoder_layers", c.shape.encoder_layers, seen);
+    c.shape.decoder_layers = take(j, "decoder_layers", c.shape.decoder_layers, seen);
+    c.shape.feedforward = take(j, "feedforward", c.shape.feedforward, seen);
+    c.shape.bag_of_words = take(j, "bag_of_words", c.shape.bag_of_words, seen);
+    c.shape.horizon = take(j, "horizon", c.shape.horizon, seen);
+    c.mlm_steps = take(j, "mlm_steps", c.mlm_steps, seen);
+    c.mlm_mask_fraction = take(j, "mlm_mask_fraction", c.mlm_mask_fraction, seen);
+    for (const auto& item : j.items())
+      if (!seen.count(item.key())) throw std::runtime_error("'" + item.key() + "' is not a known key");
+  } catch (const json::exception& e) {
+    throw std::runtime_error(source + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(source + ": " + e.what());
+  }
+  if (c.steps < 1 || c.batch < 1 || c.warmup < 0 || !(c.learning_rate > 0) || c.ema < 0 || c.ema >= 1 ||
+      c.checkpoint_every < 1 || !(c.position_scale > 0))
+    throw std::runtime_error(source + ": steps, batch, checkpoint_every must be >= 1, learning_rate and "
+                                      "position_scale positive, ema in [0, 1)");
+  if (c.mlm_steps < 0 || !(c.mlm_mask_fraction > 0 && c.mlm_mask_fraction < 1))
+    throw std::runtime_error(source + ": mlm_steps must be >= 0 and mlm_mask_fraction in (0, 1)");
+  if (c.mlm_steps > 0 && c.shape.bag_of_words)
+    throw std::runtime_error(source + ": mlm_steps needs the encoder; the bag-of-words ablation has none");
+  return c;
+}
+
+TrainingConfig TrainingConfig::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the training config");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return fromJson(s.str(), path);
+}
+
+std::string TrainingConfig::toJson() const {
+  json j{{"seed", seed},
+              {"dataset_seed", dataset_seed},
+              {"steps", steps},
+              {"batch", batch},
+              {"learning_rate", learning_rate},
+              {"warmup", warmup},
+              {"weight_decay", weight_decay},
+              {"ema", ema},
+              {"checkpoint_every", checkpoint_every},
+              {"max_minutes", max_minutes},
+              {"standardize", standardize},
+              {"augmentation", augmentation},
+              {"max_tokens", max_tokens},
+              {"position_scale", position_scale},
+              {"width", shape.width},
+              {"heads", shape.heads},
+              {"encoder_layers", shape.encoder_layers},
+              {"decoder_layers", shape.decoder_layers},
+              {"feedforward", shape.feedforward},
+              {"bag_of_words", shape.bag_of_words},
+              {"horizon", shape.horizon}};
+  // Only when used, so that configs (and checkpoints) from before pretraining existed still match.
+  if (mlm_steps > 0) {
+    j["mlm_steps"] = mlm_steps;
+    j["mlm_mask_fraction"] = mlm_mask_fraction;
+  }
+  return j.dump(2);
+}
+
+struct Trainer::Impl {
+  TrainingConfig config;
+  std::shared_ptr<model::DirectiveModel> model;
+  model::DiffusionSchedule schedule{100};
+  torch::Tensor alpha_bar;                            // (T)
+  torch::Tensor ids, numeric, attention, trajectory;  // per utterance
+  torch::Tensor features;                             // (trajectories, H, 4)
+  std::vector<torch::Tensor> ema;
+  std::unique_ptr<torch::optim::AdamW> optimizer;
+  torch::nn::Linear mlm_head{nullptr};  // memory -> token logits; pretraining only, not shipped
+  std::unique_ptr<torch::optim::AdamW> mlm_optimizer;
+  at::Generator generator;
+  core::SplitMix64 batch_rng{0};
+  int step = 0;
+  std::vector<float> losses;  // this run's
+
+  int totalSteps() const { return config.mlm_steps + config.steps; }
+  bool pretraining() const { return step < config.mlm_steps; }
+
+  /// Warm-up then cosine decay over `steps`, at step `s` of that phase (a floor of 5 % of the peak).
+  double scheduled(int s, int steps, int warmup) const {
+    const double peak = config.learning_rate;
+    if (s < warmup) return peak * (s + 1) / warmup;
+    const double progress = double(s - warmup) / std::max(1, steps - warmup);
+    return peak * (0.05 + 0.95 * 0.5 * (1 + std::cos(M_PI * std::min(progress, 1.0))));
+  }
+  double learningRate() const {
+    return pretraining() ? scheduled(step, config.mlm_steps, std::min(config.warmup, config.mlm_steps / 2))
+                         : scheduled(step - config.mlm_steps, config.steps, config.warmup);
+  }
+
+  std::vector<torch::Tensor> encoderParameters() const {
+    std::vector<torch::Tensor> out;
+    for (const auto& item : model->network()->named_parameters()) {
+      const std::string& n = item.key();
+      if (n.rfind("token_", 0) == 0 || n.rfind("numeric_", 0) == 0 || n.rfind("encoder", 0) == 0 ||
+          n.rfind("memory_norm", 0) == 0)
+        out.push_back(item.value());
+    }
+    for (const auto& p : mlm_head->parameters()) out.push_back(p);
+    return out;
+  }
+
+  std::vector<torch::Tensor> mlmHeadParameters() const {
+    return mlm_head ? mlm_head->parameters() : std::vector<torch::Tensor>{};
+  }
+
+  torch::Tensor pickBatch() {
+    std::vector<std::int64_t> pick(static_cast<std::size_t>(config.batch));
+    for (auto& p : pick) p = static_cast<std::int64_t>(batch_rng.below(static_cast<std::size_t>(ids.size(0))));
+    return torch::tensor(pick, torch::kLong);
+  }
+
+  /// The batch's token rows, cut after its longest command. Encodings pad every command to
+  /// max_tokens, and padding costs the encoder and the cross-attention as much as words do
+  /// while the key mask makes it inert: most commands are far shorter than the limit.
+  struct TextBatch {
+    torch::Tensor ids, numeric, attention;
+  };
+  TextBatch textOf(const torch::Tensor& index) const {
+    const torch::Tensor a = attention.index_select(0, index);
+    const std::int64_t length = std::max<std::int64_t>(1, a.sum(1).max().item<std::int64_t>());
+    return {ids.index_select(0, index).narrow(1, 0, length), numeric.index_select(0, index).narrow(1, 0, length),
+            a.narrow(1, 0, length)};
+  }
+
+  // BERT's masked-LM objective on the encoder: a fraction of the real tokens become [MASK]
+  // (their numeric channel too) and the memory at those places predicts them.
+  float mlmStep() {
+    const TextBatch text = textOf(pickBatch());
+    const torch::Tensor& batch_ids = text.ids;
+    const torch::Tensor& batch_attention = text.attention;
+    const torch::Tensor real = batch_attention.eq(1) & batch_ids.gt(text::Tokenizer::kMask);
+    torch::Tensor masked = real & torch::rand(batch_ids.sizes(), generator).lt(config.mlm_mask_fraction);
+    if (masked.sum().item<std::int64_t>() == 0) masked = real;  // never a step without a target
+    const torch::Tensor input = batch_ids.masked_fill(masked, text::Tokenizer::kMask);
+    const torch::Tensor input_numeric = text.numeric.masked_fill(masked, 0.0);
+    model::DlmNetwork net = model->network();
+    const torch::Tensor memory = net->encode(input, input_numeric, batch_attention).first;
+    const torch::Tensor logits = mlm_head(memory.index({masked}));
+    const torch::Tensor loss = torch::cross_entropy_loss(logits, batch_ids.index({masked}));
+    for (auto& group : mlm_optimizer->param_groups())
+      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
+    mlm_optimizer->zero_grad();
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(mlm_optimizer->param_groups().front().params(), 1.0);
+    mlm_optimizer->step();
+    ++step;
+    return loss.item<float>();
+  }
+
+  float trainStep() {
+    const std::int64_t B = config.batch;
+    const torch::Tensor index = pickBatch();
+    const torch::Tensor x0 = features.index_select(0, trajectory.index_select(0, index));
+    const torch::Tensor t = torch::randint(0, schedule.steps(), {B}, generator, torch::kLong);
+    const torch::Tensor eps = torch::randn(x0.sizes(), generator);
+    const torch::Tensor ab = alpha_bar.index_select(0, t).view({B, 1, 1});
+    const torch::Tensor noisy = ab.sqrt() * x0 + (1 - ab).sqrt() * eps;
+
+    model::DlmNetwork net = model->network();
+    const TextBatch text = textOf(index);
+    auto [memory, mask] = net->encode(text.ids, text.numeric, text.attention);
+    const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
+    for (auto& group : optimizer->param_groups())
+      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
+    optimizer->zero_grad();
+    loss.backward();
+    torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
+    optimizer->step();
+    updateEma();
+    ++step;
+    return loss.item<float>();
+  }
+
+  void updateEma() {
+    torch::NoGradGuard no_grad;
+    // A short warm-up of the decay so early EMA weights are not the random init (nor the
+    // decoder's init during pretraining, which the EMA never sees).
+    const int s = step - config.mlm_steps;
+    const double decay = std::min(config.ema, (1.0 + s) / (10.0 + s));
+    const auto params = model->network()->parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) ema[i].mul_(decay).add_(params[i].detach(), 1 - decay);
+  }
+
+  void save(const std::string& path) const {
+    torch::serialize::OutputArchive archive;
+    const std::string cfg = config.toJson();
+    archive.write("config", torch::tensor(std::vector<std::int64_t>(cfg.begin(), cfg.end())));
+    const std::string vocabulary = model->tokenizer().serialize();
+    archive.write("tokenizer", torch::tensor(std::vector<std::int64_t>(vocabulary.begin(), vocabulary.end())));
+    archive.write("step", torch::tensor(static_cast<std::int64_t>(step)));
+    archive.write("batch_state", torch::tensor(static_cast<std::int64_t>(batch_rng.state())));
+    archive.write("generator", generator.get_state());
+    const auto params = model->network()->parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      archive.write("param" + std::to_string(i), params[i].detach());
+      archive.write("ema" + std::to_string(i), ema[i]);
+    }
+    torch::serialize::OutputArchive optim;
+    optimizer->save(optim);
+    archive.write("optimizer", optim);
+    if (mlm_head) {
+      const auto head = mlmHeadParameters();
+      for (std::size_t i = 0; i < head.size(); ++i) archive.write("mlm_head" + std::to_string(i), head[i].detach());
+      torch::serialize::OutputArchive mlm_optim;
+      mlm_optimizer->save(mlm_optim);
+      archive.write("mlm_optimizer", mlm_optim);
+    }
+    const std::string tmp = path + ".tmp";
+    archive.save_to(tmp);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": could not write checkpoint");
+  }
+
+  void restore(const std::string& path) {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    torch::Tensor cfg;
+    archive.read("config", cfg);
+    const std::string text = tensorText(cfg);
+    if (text != config.toJson())
+      throw std::runtime_error(path + ": the checkpoint was made with another training config; remove it or use that config");
+    // The same config on other data (or another standardizer) gives another vocabulary, and the
+    // weights would not fit it.
+    torch::Tensor vocabulary;
+    if (!archive.try_read("tokenizer", vocabulary) ||
+        tensorText(vocabulary) != model->tokenizer().serialize())
+      throw std::runtime_error(path + ": the checkpoint was made on other training data (its vocabulary differs); "
+                                      "remove it to train afresh");
+    torch::Tensor s, b, g;
+    archive.read("step", s);
+    archive.read("batch_state", b);
+    archive.read("generator", g);
+    step = static_cast<int>(s.item<std::int64_t>());
+    batch_rng = core::SplitMix64(static_cast<std::uint64_t>(b.item<std::int64_t>()));
+    generator.set_state(g);
+    torch::NoGradGuard no_grad;
+    auto params = model->network()->parameters();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      torch::Tensor p, e;
+      archive.read("param" + std::to_string(i), p);
+      archive.read("ema" + std::to_string(i), e);
+      params[i].copy_(p);
+      ema[i].copy_(e);
+    }
+    torch::serialize::InputArchive optim;
+    archive.read("optimizer", optim);
+    optimizer->load(optim);
+    if (mlm_head) {
+      auto head = mlmHeadParameters();
+      for (std::size_t i = 0; i < head.size(); ++i) {
+        torch::Tensor p;
+        archive.read("mlm_head" + std::to_string(i), p);
+        head[i].copy_(p);
+      }
+      torch::serialize::InputArchive mlm_optim;
+      archive.read("mlm_optimizer", mlm_optim);
+      mlm_optimizer->load(mlm_optim);
+    }
+  }
+};
+
+Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train, const std::function<void(const std::string&)>& log)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.config = std::move(config);
+  auto say = [&](const std::string& s) {
+    if (log) log(s);
+  };
+  if (train.horizon != m.config.shape.horizon)
+    throw std::invalid_argument("trainer: the dataset's horizon differs from the config's");
+
+  std::vector<std::string> texts;
+  std::vector<std::int64_t> trajectory_of;
+  for (const synthetic::Utterance& u : train.utterances) {
+    if (u.paraphrase && !m.config.augmentation) continue;
+    texts.push_back(u.text);
+    trajectory_of.push_back(u.trajectory);
+  }
+  say("standardizing " + std::to_string(texts.size()) + " utterances");
+  std::vector<text::StandardizedCommand> standardized = standardizeAll(texts, m.config.standardize);
+  std::vector<text::StandardizedCommand> kept;
+  std::vector<std::int64_t> kept_trajectory;
+  for (std::size_t i = 0; i < standardized.size(); ++i)
+    if (standardized[i].ok()) {
+      kept.push_back(std::move(standardized[i]));
+      kept_trajectory.push_back(trajectory_of[i]);
+    }
+  say("kept " + std::to_string(kept.size()) + " with a motion meaning");
+  if (kept.empty()) throw std::invalid_argument("trainer: no utterance with a motion meaning");
+
+  text::TokenizerOptions token_options;
+  token_options.max_length = m.config.max_tokens;
+  text::Tokenizer tokenizer = text::Tokenizer::build(kept, token_options);
+  say("vocabulary of " + std::to_string(tokenizer.size()) + " tokens");
+
+  model::ModelConfig model_config;
+  model_config.shape = m.config.shape;
+  model_config.position_scale = m.config.position_scale;
+  model_config.time_step = train.time_step;
+  model_config.standardize = m.config.standardize;
+  model_config.provenance = "trained by dlm-train on synthetic::DatasetConfig::training(" +
+                            std::to_string(m.config.dataset_seed) + "); config " + json::parse(m.config.toJson()).dump();
+  m.model = std::make_shared<model::DirectiveModel>(model_config, std::move(tokenizer), m.config.seed);
+  m.model->network()->train();
+
+  const std::int64_t N = static_cast<std::int64_t>(kept.size()), L = static_cast<std::int64_t>(m.config.max_tokens);
+  m.ids = torch::empty({N, L}, torch::kLong);
+  m.numeric = torch::empty({N, L}, torch::kFloat);
+  m.attention = torch::empty({N, L}, torch::kLong);
+  auto ids = m.ids.accessor<std::int64_t, 2>();
+  auto numeric = m.numeric.accessor<float, 2>();
+  auto attention = m.attention.accessor<std::int64_t, 2>();
+  for (std::int64_t i = 0; i < N; ++i) {
+    const text::Encoding e = m.model->tokenizer().encode(kept[i]);
+    for (std::int64_t j = 0; j < L; ++j) {
+      ids[i][j] = e.ids[j];
+      numeric[i][j] = e.numeric[j];
+      attention[i][j] = e.attention[j];
+    }
+  }
+  m.trajectory = torch::tensor(kept_trajectory, torch::kLong);
+  std::vector<geometry::Path2> poses;
+  for (const synthetic::Trajectory& t : train.trajectories) poses.push_back(t.poses);
+  m.features = m.model->toFeatures(poses);
+
+  std::vector<double> ab;
+  for (int t = 0; t < m.schedule.steps(); ++t) ab.push_back(m.schedule.alphaBar(t));
+  m.alpha_bar = torch::tensor(ab, torch::kFloat);
+  for (const auto& p : m.model->network()->parameters()) m.ema.push_back(p.detach().clone());
+  m.optimizer = std::make_unique<torch::optim::AdamW>(
+      m.model->network()->parameters(),
+      torch::optim::AdamWOptions(m.config.learning_rate).weight_decay(m.config.weight_decay));
+  if (m.config.mlm_steps > 0) {
+    torch::manual_seed(m.config.seed ^ 0x313u);  // the head's initial weights, from the config's seed
+    m.mlm_head = torch::nn::Linear(m.config.shape.width, m.model->tokenizer().size());
+    m.mlm_optimizer = std::make_unique<torch::optim::AdamW>(
+        m.encoderParameters(), torch::optim::AdamWOptions(m.config.learning_rate).weight_decay(m.config.weight_decay));
+  }
+  m.generator = at::detail::createCPUGenerator(m.config.seed ^ 0x5eed);
+  m.batch_rng = core::SplitMix64(m.config.seed * 0x9e3779b97f4a7c15ull + 1);
+  say("network of " + std::to_string(m.model->parameterCount()) + " parameters");
+}
+
+Trainer::~Trainer() = default;
+
+int Trainer::run(const std::string& checkpoint, const std::function<void(const TrainingProgress&)>& progress) {
+  Impl& m = *impl_;
+  if (!checkpoint.empty() && std::ifstream(checkpoint).good()) m.restore(checkpoint);
+  const auto start = std::chrono::steady_clock::now();
+  const int first = m.step;
+  std::deque<float> recent;
+  double recent_sum = 0;
+  while (m.step < m.totalSteps()) {
+    const bool pretraining = m.pretraining();
+    const float loss = pretraining ? m.mlmStep() : m.trainStep();
+    m.losses.push_back(loss);
+    recent.push_back(loss);
+    recent_sum += loss;
+    if (recent.size() > 200) recent_sum -= recent.front(), recent.pop_front();
+    const float shown = float(recent_sum / recent.size());
+    if (pretraining != m.pretraining()) recent.clear(), recent_sum = 0;  // another loss from here on
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const bool out_of_time = m.config.max_minutes > 0 && elapsed > m.config.max_minutes * 60;
+    if (!checkpoint.empty() && (m.step % m.config.checkpoint_every == 0 || m.step == m.totalSteps() || out_of_time))
+      m.save(checkpoint);
+    if (progress)
+      progress({m.step, m.totalSteps(), shown, m.learningRate(), (m.step - first) / std::max(elapsed, 1e-9), elapsed,
+                pretraining});
+    if (out_of_time) break;
+  }
+  return m.step;
+}
+
+std::shared_ptr<model::DirectiveModel> Trainer::emaModel() const {
+  const Impl& m = *impl_;
+  torch::NoGradGuard no_grad;
+  auto copy = std::make_shared<model::DirectiveModel>(m.model->config(), m.model->tokenizer());
+  const auto params = copy->network()->parameters();
+  for (std::size_t i = 0; i < params.size(); ++i) params[i].copy_(m.ema[i]);
+  copy->network()->eval();
+  return copy;
+}
+
+double Trainer::meanLossOfFirst(int n) const {
+  const auto& l = impl_->losses;
+  const int k = std::min<int>(n, l.size());
+  return k ? std::accumulate(l.begin(), l.begin() + k, 0.0) / k : 0.0;
+}
+
+double Trainer::meanLossOfLast(int n) const {
+  const auto& l = impl_->losses;
+  const int k = std::min<int>(n, l.size());
+  return k ? std::accumulate(l.end() - k, l.end(), 0.0) / k : 0.0;
+}
+
+}  // namespace s2t::dlm::training

@@ -1,0 +1,759 @@
+#include "dlm/text/standardizer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dlm/synthetic/corruption.h"
+
+namespace s2t::dlm::text {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct ExpectedSlot {
+  double spoken;
+  const char* unit;  // canonical spoken unit, "" for a bare count
+};
+
+struct Phrasing {
+  const char* input;
+  const char* canonical;
+  std::vector<ExpectedSlot> slots;
+};
+
+// Independent of the implementation's table: what one spoken unit is in metres or radians.
+double factorOf(const std::string& unit, QuantityKind& kind) {
+  kind = QuantityKind::kDistance;
+  if (unit == "m") return 1.0;
+  if (unit == "cm") return 0.01;
+  if (unit == "mm") return 0.001;
+  if (unit == "km") return 1000.0;
+  if (unit == "ft") return 0.3048;
+  if (unit == "inch") return 0.0254;
+  if (unit == "yd") return 0.9144;
+  kind = QuantityKind::kAngle;
+  if (unit == "deg") return kPi / 180.0;
+  if (unit == "rad") return 1.0;
+  kind = QuantityKind::kCount;
+  return 1.0;
+}
+
+// Phrasings with a motion meaning: input -> canonical text and slots (spoken value and unit).
+// Groups: every example of COMMANDS.md; misspellings; held-out synonyms that only WordNet maps
+// (none of these verbs is in the built-in vocabulary); numbers, units, filler, sequences,
+// implicit goals and the rest.
+const std::vector<Phrasing>& phrasings() {
+  static const std::vector<Phrasing> p = {
+      // --- commands_md ---
+      {"4 meters to the left", "<num> m to the left", {{4, "m"}}},
+      {"I am standing on your left, three meters away", "i am standing on your left <num> m away", {{3, "m"}}},
+      {"I'm behind you 3 meters", "i am behind you <num> m", {{3, "m"}}},
+      {"a bit further ahead", "a bit further ahead", {}},
+      {"a bit to the left", "a bit to the left", {}},
+      {"a couple of meters", "a couple of m", {}},
+      {"a few meters", "a few m", {}},
+      {"don't move", "do not move", {}},
+      {"forward 2 m then left 2 m", "forward <num> m then left <num> m", {{2, "m"}, {2, "m"}}},
+      {"forwrd", "forward", {}},
+      {"go back three meters", "move back <num> m", {{3, "m"}}},
+      {"go forward-left 2 m", "move diagonally forward left <num> m", {{2, "m"}}},
+      {"go left", "move left", {}},
+      {"go right five meters", "move right <num> m", {{5, "m"}}},
+      {"hold your position", "hold your position", {}},
+      {"move 2 meters", "move <num> m", {{2, "m"}}},
+      {"move 4 meters to the left", "move <num> m to the left", {{4, "m"}}},
+      {"move forward", "move forward", {}},
+      {"move forward 5 meters", "move forward <num> m", {{5, "m"}}},
+      {"move forward a little", "move forward a little", {}},
+      {"move forward five", "move forward <num>", {{5, ""}}},
+      {"rigth", "right", {}},
+      {"rotate clockwise 90", "turn clockwise <num>", {{90, ""}}},
+      {"stay", "stay", {}},
+      {"stop", "stop", {}},
+      {"the dock is 2 m ahead", "the dock is <num> m ahead", {{2, "m"}}},
+      {"turn around", "turn around", {}},
+      {"turn left", "turn left", {}},
+      {"turn left 30 degrees", "turn left <num> deg", {{30, "deg"}}},
+      {"turn left and go forward two meters", "turn left then move forward <num> m", {{2, "m"}}},
+      {"turn right", "turn right", {}},
+      {"turn slightly right", "turn slightly right", {}},
+      {"u-turn", "turn around", {}},
+      // --- misspelling ---
+      {"backwrds", "back", {}},
+      {"clockwize", "clockwise", {}},
+      {"degres", "deg", {}},
+      {"five metres forwrd", "<num> m forward", {{5, "m"}}},
+      {"fowrad 2 metres", "forward <num> m", {{2, "m"}}},
+      {"lef", "left", {}},
+      {"stpo", "stop", {}},
+      {"trun lfet", "turn left", {}},
+      {"turnn rihgt", "turn right", {}},
+      // --- wordnet ---
+      {"advance two meters", "move <num> m", {{2, "m"}}},
+      {"budge", "move", {}},
+      {"cease", "stop", {}},
+      {"crawl forward", "move forward", {}},
+      {"creep forward", "move forward", {}},
+      {"halt", "stop", {}},
+      {"hurry forward", "move forward", {}},
+      {"kindly rotate 90 degrees", "turn <num> deg", {{90, "deg"}}},
+      {"locomote forward", "move forward", {}},
+      {"march forward", "move forward", {}},
+      {"onward", "forward", {}},
+      {"onwards two meters", "ahead <num> m", {{2, "m"}}},
+      {"pause", "stop", {}},
+      {"pivot left", "turn left", {}},
+      {"proceed 3 meters", "move <num> m", {{3, "m"}}},
+      {"progress forward", "move forward", {}},
+      {"quit", "stop", {}},
+      {"rearward", "back", {}},
+      {"recede", "move back", {}},
+      {"remain here", "stay here", {}},
+      {"retreat one meter", "move back <num> m", {{1, "m"}}},
+      {"revolve", "turn", {}},
+      {"rotate 3.14 radians", "turn <num> deg", {{3.14, "rad"}}},
+      {"rotate anti-clockwise 30 degrees", "turn counterclockwise <num> deg", {{30, "deg"}}},
+      {"scoot forward", "move forward", {}},
+      {"shift left", "move left", {}},
+      {"spin around", "turn around", {}},
+      {"stroll forward", "move forward", {}},
+      {"swerve right", "turn right", {}},
+      {"swivel left", "turn left", {}},
+      {"twirl", "turn", {}},
+      {"veer left", "turn left", {}},
+      {"whirl around", "turn around", {}},
+      {"withdraw", "move back", {}},
+      // --- general ---
+      {"\"move forward\" 5 meters", "move forward <num> m", {{5, "m"}}},
+      {"(move) forward, 5 meters", "move forward <num> m", {{5, "m"}}},
+      {"2 and a half meters forward", "<num> m forward", {{2.5, "m"}}},
+      {"2 point 5 meters forward", "<num> m forward", {{2.5, "m"}}},
+      {"6 inches forward", "<num> m forward", {{6, "inch"}}},
+      {"Hey robot, could you please move forward two and a half meters?", "move forward <num> m", {{2.5, "m"}}},
+      {"I am behind you", "i am behind you", {}},
+      {"I need you to stop", "stop", {}},
+      {"I want you to drive two metres ahead please", "move <num> m ahead", {{2, "m"}}},
+      {"I want you to go forward 3 meters", "move forward <num> m", {{3, "m"}}},
+      {"I'd like you to go forward", "move forward", {}},
+      {"I'm on your right, two meters away", "i am on your right <num> m away", {{2, "m"}}},
+      {"I'm two meters in front of you", "i am <num> m in front of you", {{2, "m"}}},
+      {"MOVE FORWARD 5 METERS", "move forward <num> m", {{5, "m"}}},
+      {"Move Forward Five Meters.", "move forward <num> m", {{5, "m"}}},
+      {"Turn LEFT!!!", "turn left", {}},
+      {"about face", "turn around", {}},
+      {"alright move left", "move left", {}},
+      {"back up", "move back", {}},
+      {"back up 2 feet", "move back <num> m", {{2, "ft"}}},
+      {"back up three feet", "move back <num> m", {{3, "ft"}}},
+      {"can you move back 2 meters", "move back <num> m", {{2, "m"}}},
+      {"come back", "come back", {}},
+      {"come here", "come here", {}},
+      {"continue forward 2 meters", "continue forward <num> m", {{2, "m"}}},
+      {"could you turn right", "turn right", {}},
+      {"do a u-turn", "turn around", {}},
+      {"do not turn", "do not turn", {}},
+      {"don't go", "do not move", {}},
+      {"drive forward", "move forward", {}},
+      {"erm, hmm, go back", "move back", {}},
+      {"face left", "face left", {}},
+      {"first turn left then go forward", "turn left then move forward", {}},
+      {"go 2.5m forward", "move <num> m forward", {{2.5, "m"}}},
+      {"go a couple of meters forward", "move a couple of m forward", {}},
+      {"go a few feet forward", "move a few ft forward", {}},
+      {"go a hundred and twenty centimeters forward", "move <num> m forward", {{120, "cm"}}},
+      {"go ahead 2 meters", "move ahead <num> m", {{2, "m"}}},
+      {"go ahead and move forward 2 meters", "move forward <num> m", {{2, "m"}}},
+      {"go ahead and turn left", "turn left", {}},
+      {"go back", "move back", {}},
+      {"go backward", "move back", {}},
+      {"go backwards", "move back", {}},
+      {"go farther", "move further", {}},
+      {"go forward .5 meters", "move forward <num> m", {{0.5, "m"}}},
+      {"go forward 0.75 meters", "move forward <num> m", {{0.75, "m"}}},
+      {"go forward 1 inch", "move forward <num> m", {{1, "inch"}}},
+      {"go forward 1 km", "move forward <num> m", {{1, "km"}}},
+      {"go forward 1 point 5 meters", "move forward <num> m", {{1.5, "m"}}},
+      {"go forward 1/2 meter", "move forward <num> m", {{0.5, "m"}}},
+      {"go forward 12 inches", "move forward <num> m", {{12, "inch"}}},
+      {"go forward 2 m after that turn right", "move forward <num> m then turn right", {{2, "m"}}},
+      {"go forward 2 m and after that turn right", "move forward <num> m then turn right", {{2, "m"}}},
+      {"go forward 2 meters and a half", "move forward <num> m", {{2.5, "m"}}},
+      {"go forward 2 meters and turn left 90 degrees",
+       "move forward <num> m then turn left <num> deg",
+       {{2, "m"}, {90, "deg"}}},
+      {"go forward 2 yards", "move forward <num> m", {{2, "yd"}}},
+      {"go forward 2.5", "move forward <num>", {{2.5, ""}}},
+      {"go forward 2m", "move forward <num> m", {{2, "m"}}},
+      {"go forward 2m, turn left, then go 1m",
+       "move forward <num> m then turn left then move <num> m",
+       {{2, "m"}, {1, "m"}}},
+      {"go forward 3 and a half feet", "move forward <num> m", {{3.5, "ft"}}},
+      {"go forward 3 foot", "move forward <num> m", {{3, "ft"}}},
+      {"go forward 3 ft", "move forward <num> m", {{3, "ft"}}},
+      {"go forward 3 metres", "move forward <num> m", {{3, "m"}}},
+      {"go forward 3/4 meter", "move forward <num> m", {{0.75, "m"}}},
+      {"go forward 30cm", "move forward <num> m", {{30, "cm"}}},
+      {"go forward 5in", "move forward <num> m", {{5, "inch"}}},
+      {"go forward 6ft", "move forward <num> m", {{6, "ft"}}},
+      {"go forward a half meter", "move forward <num> m", {{0.5, "m"}}},
+      {"go forward a yard", "move forward <num> m", {{1, "yd"}}},
+      {"go forward an inch", "move forward <num> m", {{1, "inch"}}},
+      {"go forward eleven meters", "move forward <num> m", {{11, "m"}}},
+      {"go forward forty five centimeters", "move forward <num> m", {{45, "cm"}}},
+      {"go forward four and a quarter meters", "move forward <num> m", {{4.25, "m"}}},
+      {"go forward half a metre", "move forward <num> m", {{0.5, "m"}}},
+      {"go forward half meter", "move forward <num> m", {{0.5, "m"}}},
+      {"go forward nineteen feet", "move forward <num> m", {{19, "ft"}}},
+      {"go forward ninety nine centimeters", "move forward <num> m", {{99, "cm"}}},
+      {"go forward one thousand millimeters", "move forward <num> m", {{1000, "mm"}}},
+      {"go forward right 3 m", "move diagonally forward right <num> m", {{3, "m"}}},
+      {"go forward then turn right after that stop", "move forward then turn right then stop", {}},
+      {"go forward thirty centimeters", "move forward <num> m", {{30, "cm"}}},
+      {"go forward three point five meters", "move forward <num> m", {{3.5, "m"}}},
+      {"go forward two meters", "move forward <num> m", {{2, "m"}}},
+      {"go forward two point two five meters", "move forward <num> m", {{2.25, "m"}}},
+      {"go forward. turn left. stop.", "move forward then turn left then stop", {}},
+      {"go further ahead", "move further ahead", {}},
+      {"go left 2 meters and then go right 3 meters",
+       "move left <num> m then move right <num> m",
+       {{2, "m"}, {3, "m"}}},
+      {"go next to the door", "move next to the door", {}},
+      {"go straight", "move straight", {}},
+      {"go straight ahead 10 meters", "move straight ahead <num> m", {{10, "m"}}},
+      {"go towards the door", "move toward the door", {}},
+      {"go ‘forward’ 2 m", "move forward <num> m", {{2, "m"}}},
+      {"head forward", "move forward", {}},
+      {"head left 3 ft", "move left <num> m", {{3, "ft"}}},
+      {"hello robot, go forward", "move forward", {}},
+      {"hey robot turn left", "turn left", {}},
+      {"hold on", "hold on", {}},
+      {"keep going forward", "move forward", {}},  // WordNet verb "keep going"
+      {"make a U-turn", "turn around", {}},
+      {"make a u-turn", "turn around", {}},
+      {"meteres", "m", {}},
+      {"move 1 foot", "move <num> m", {{1, "ft"}}},
+      {"move a foot", "move <num> m", {{1, "ft"}}},
+      {"move a little bit forward", "move a little forward", {}},
+      {"move a meter forward", "move <num> m forward", {{1, "m"}}},
+      {"move a tad forward", "move a bit forward", {}},
+      {"move back 150 centimeters", "move back <num> m", {{150, "cm"}}},
+      {"move back 150 centimetres", "move back <num> m", {{150, "cm"}}},
+      {"move back 150 cm", "move back <num> m", {{150, "cm"}}},
+      {"move backwards 50 cm", "move back <num> m", {{50, "cm"}}},
+      {"move diagonally forward left 2 meters", "move diagonally forward left <num> m", {{2, "m"}}},
+      {"move forward 1 m and then turn left 90 degrees",
+       "move forward <num> m then turn left <num> deg",
+       {{1, "m"}, {90, "deg"}}},
+      {"move forward 1 m, then turn left", "move forward <num> m then turn left", {{1, "m"}}},
+      {"move forward 1,000 mm", "move forward <num> m", {{1000, "mm"}}},
+      {"move forward 2 m", "move forward <num> m", {{2, "m"}}},
+      {"move forward 2 meter", "move forward <num> m", {{2, "m"}}},
+      {"move forward 2 meters, turn right 90 degrees, then move forward 1 meter",
+       "move forward <num> m then turn right <num> deg then move forward <num> m",
+       {{2, "m"}, {90, "deg"}, {1, "m"}}},
+      {"move forward 2 metre", "move forward <num> m", {{2, "m"}}},
+      {"move forward 2 mètres", "move forward <num> m", {{2, "m"}}},
+      {"move forward 5 meters!!!", "move forward <num> m", {{5, "m"}}},
+      {"move forwards", "move forward", {}},
+      {"move half a foot", "move <num> m", {{0.5, "ft"}}},
+      {"move half a meter back", "move <num> m back", {{0.5, "m"}}},
+      {"move one and a half feet", "move <num> m", {{1.5, "ft"}}},
+      {"move one point five meters", "move <num> m", {{1.5, "m"}}},
+      {"move several meters ahead", "move several m ahead", {}},
+      {"move two meters forward then turn right", "move <num> m forward then turn right", {{2, "m"}}},
+      {"moving forward", "move forward", {}},
+      {"okay so like move forward", "move forward", {}},
+      {"okay turn around", "turn around", {}},
+      {"please stop", "stop", {}},
+      {"point five meters forward", "<num> m forward", {{0.5, "m"}}},
+      {"return", "return", {}},
+      {"reverse 2 meters", "move back <num> m", {{2, "m"}}},
+      {"roll forward", "move forward", {}},
+      {"so, well, just move forward", "move forward", {}},
+      {"stay where you are", "stay where you are", {}},
+      {"step back", "step back", {}},
+      {"stop please", "stop", {}},
+      {"stopped", "stop", {}},
+      {"take a step forward", "take a step forward", {}},
+      {"take two steps forward", "take <num> step forward", {{2, ""}}},
+      {"thanks, turn left", "turn left", {}},
+      {"the charger is 4 meters to your right", "the charger is <num> m to your right", {{4, "m"}}},
+      {"the door is three meters ahead of you", "the door is <num> m ahead of you", {{3, "m"}}},
+      {"the kitchen is three meters behind you", "the object is <num> m behind you", {{3, "m"}}},
+      {"then turn left", "turn left", {}},
+      {"travel forward", "move forward", {}},
+      {"turn -30 degrees", "turn <num> deg", {{-30, "deg"}}},
+      {"turn 90° left", "turn <num> deg left", {{90, "deg"}}},
+      {"turn a little to the left", "turn a little left", {}},
+      {"turn a tiny bit right", "turn a bit right", {}},
+      {"turn anticlockwise 45 degrees", "turn counterclockwise <num> deg", {{45, "deg"}}},
+      {"turn around and come back", "turn around then come back", {}},
+      {"turn clockwise", "turn clockwise", {}},
+      {"turn counter clockwise", "turn counterclockwise", {}},
+      {"turn counter-clockwise 45 deg", "turn counterclockwise <num> deg", {{45, "deg"}}},
+      {"turn counterclockwise 45 degrees", "turn counterclockwise <num> deg", {{45, "deg"}}},
+      {"turn left 30deg", "turn left <num> deg", {{30, "deg"}}},
+      {"turn left 45 deg", "turn left <num> deg", {{45, "deg"}}},
+      {"turn left 45 degree", "turn left <num> deg", {{45, "deg"}}},
+      {"turn left a hundred and eighty degrees", "turn left <num> deg", {{180, "deg"}}},
+      {"turn left followed by go forward", "turn left then move forward", {}},
+      {"turn left one hundred degrees", "turn left <num> deg", {{100, "deg"}}},
+      {"turn left, go forward", "turn left then move forward", {}},
+      {"turn right 1.57 rad", "turn right <num> deg", {{1.57, "rad"}}},
+      {"turn right 180 degrees", "turn right <num> deg", {{180, "deg"}}},
+      {"turn right 90°", "turn right <num> deg", {{90, "deg"}}},
+      {"turn right now", "turn right", {}},
+      {"turn right then move forward 1 meter", "turn right then move forward <num> m", {{1, "m"}}},
+      {"turn right two hundred seventy degrees", "turn right <num> deg", {{270, "deg"}}},
+      {"turning left", "turn left", {}},
+      {"twenty five centimeters forward", "<num> m forward", {{25, "cm"}}},
+      {"two thousand three hundred mm forward", "<num> m forward", {{2300, "mm"}}},
+      {"uh turn left", "turn left", {}},
+      {"um go forward", "move forward", {}},
+      {"um, uh, turn... left", "turn left", {}},
+      {"uturn", "turn around", {}},
+      {"wait", "wait", {}},
+      {"walk 10 feet ahead", "move <num> m ahead", {{10, "ft"}}},
+      {"walk forward", "move forward", {}},
+      {"went back", "move back", {}},
+      {"would you mind moving forward", "move forward", {}},
+      {"would you mind turning left", "turn left", {}},
+      {"would you please go left", "move left", {}},
+      {"yeah go right", "move right", {}},
+      {"zero point five meters forward", "<num> m forward", {{0.5, "m"}}},
+  };
+  return p;
+}
+
+const Standardizer& standardizer() {
+  static const Standardizer s;
+  return s;
+}
+
+TEST(Standardizer, TableHasAtLeast150Phrasings) {
+  EXPECT_GE(phrasings().size(), 150u);
+}
+
+TEST(Standardizer, EveryPhrasingGivesItsCanonicalTextAndSlots) {
+  for (const auto& p : phrasings()) {
+    SCOPED_TRACE(p.input);
+    const auto r = standardizer().standardize(p.input);
+    EXPECT_EQ(r.status, StandardizeStatus::kOk) << r.message;
+    EXPECT_EQ(r.text, p.canonical);
+    ASSERT_EQ(r.slots.size(), p.slots.size());
+    for (std::size_t i = 0; i < p.slots.size(); ++i) {
+      QuantityKind kind;
+      const double factor = factorOf(p.slots[i].unit, kind);
+      EXPECT_EQ(r.slots[i].spoken_unit, p.slots[i].unit);
+      EXPECT_EQ(r.slots[i].kind, kind);
+      EXPECT_NEAR(r.slots[i].spoken, p.slots[i].spoken, 1e-9);
+      EXPECT_NEAR(r.slots[i].value, p.slots[i].spoken * factor, 1e-9);
+    }
+  }
+}
+
+TEST(Standardizer, CoversEveryExampleOfCommandsMd) {
+  const std::vector<std::string> examples = {"move forward 5 meters",
+                                             "go back three meters",
+                                             "move 4 meters to the left",
+                                             "go right five meters",
+                                             "go forward-left 2 m",
+                                             "turn left",
+                                             "turn right",
+                                             "turn left 30 degrees",
+                                             "rotate clockwise 90",
+                                             "turn around",
+                                             "u-turn",
+                                             "turn slightly right",
+                                             "a bit to the left",
+                                             "move forward a little",
+                                             "a bit further ahead",
+                                             "a couple of meters",
+                                             "a few meters",
+                                             "move forward",
+                                             "go left",
+                                             "move 2 meters",
+                                             "stop",
+                                             "stay",
+                                             "don't move",
+                                             "hold your position",
+                                             "I am standing on your left, three meters away",
+                                             "the dock is 2 m ahead",
+                                             "I'm behind you 3 meters",
+                                             "turn left and go forward two meters",
+                                             "forward 2 m then left 2 m",
+                                             "move forward five",
+                                             "4 meters to the left",
+                                             "forwrd",
+                                             "rigth"};
+  std::set<std::string> inputs;
+  for (const auto& p : phrasings()) inputs.insert(p.input);
+  for (const auto& e : examples) EXPECT_TRUE(inputs.count(e)) << "missing from the table: " << e;
+}
+
+TEST(Standardizer, NumberExamplesOfCommandsMd) {
+  struct Case {
+    const char* text;
+    double value;
+    QuantityKind kind;
+  };
+  const std::vector<Case> cases = {{"two and a half", 2.5, QuantityKind::kCount},
+                                   {"one point five", 1.5, QuantityKind::kCount},
+                                   {"a hundred and twenty", 120.0, QuantityKind::kCount},
+                                   {"half a meter", 0.5, QuantityKind::kDistance},
+                                   {"a meter", 1.0, QuantityKind::kDistance},
+                                   {"2.5", 2.5, QuantityKind::kCount},
+                                   {"2 point 5", 2.5, QuantityKind::kCount},
+                                   {"2 1/2", 2.5, QuantityKind::kCount},
+                                   {"twenty one", 21.0, QuantityKind::kCount},
+                                   {"one hundred twenty", 120.0, QuantityKind::kCount},
+                                   {"zero point two five", 0.25, QuantityKind::kCount},
+                                   {"1,500", 1500.0, QuantityKind::kCount}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.text);
+    const auto r = standardizer().standardize(c.text);
+    ASSERT_EQ(r.slots.size(), 1u);
+    EXPECT_EQ(r.slots[0].kind, c.kind);
+    EXPECT_DOUBLE_EQ(r.slots[0].value, c.value);
+  }
+}
+
+TEST(Standardizer, FeetAndInchesUseExactFactors) {
+  const auto r = standardizer().standardize("go 10 feet then 4 inches then 90 degrees");
+  ASSERT_EQ(r.slots.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.slots[0].value, 3.048);
+  EXPECT_DOUBLE_EQ(r.slots[1].value, 4 * 0.0254);
+  EXPECT_DOUBLE_EQ(r.slots[2].value, kPi / 2);
+  EXPECT_EQ(r.slots[2].kind, QuantityKind::kAngle);
+}
+
+TEST(Standardizer, VagueQuantitiesStayWords) {
+  for (const char* text : {"go a couple of meters forward", "move a few meters", "move forward a little",
+                           "turn slightly left", "a bit further ahead", "move several meters"}) {
+    SCOPED_TRACE(text);
+    const auto r = standardizer().standardize(text);
+    EXPECT_TRUE(r.ok());
+    EXPECT_TRUE(r.slots.empty()) << r.text;
+  }
+}
+
+// The paraphraser's synonyms of "slightly" and "just" ("somewhat", "only") keep their meaning.
+TEST(Standardizer, ParaphrasesOfSlightlyAndJustAreNotDropped) {
+  EXPECT_EQ(standardizer().standardize("turn left somewhat").text, standardizer().standardize("turn left slightly").text);
+  EXPECT_EQ(standardizer().standardize("move only 2 m forward").text, standardizer().standardize("move 2 m forward").text);
+  EXPECT_TRUE(standardizer().standardize("move only 2 m forward").unknown_words.empty());
+}
+
+TEST(Standardizer, SequencesAreSplitIntoSegments) {
+  const auto r = standardizer().standardize("turn left and go forward two meters");
+  ASSERT_EQ(r.segments.size(), 2u);
+  EXPECT_EQ(r.segments[0], "turn left");
+  EXPECT_EQ(r.segments[1], "move forward <num> m");
+  ASSERT_EQ(r.slots.size(), 1u);
+  EXPECT_EQ(r.slots[0].segment, 1u);
+
+  const auto three = standardizer().standardize("go forward 2 m, then turn left after that stop");
+  EXPECT_EQ(three.segments, (std::vector<std::string>{"move forward <num> m", "turn left", "stop"}));
+  // "and" inside a number or between two directions does not split.
+  EXPECT_EQ(standardizer().standardize("go a hundred and twenty centimeters").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("go forward two and a half meters").segments.size(), 1u);
+}
+
+TEST(Standardizer, HeldOutSynonymsAreMappedThroughWordNet) {
+  struct Case {
+    const char* word;
+    const char* command;
+    const char* canonical;
+  };
+  const std::vector<Case> cases = {
+      {"proceed", "proceed 3 meters", "move <num> m"},
+      {"advance", "advance two meters", "move <num> m"},
+      {"retreat", "retreat one meter", "move back <num> m"},
+      {"withdraw", "withdraw", "move back"},
+      {"spin", "spin around", "turn around"},
+      {"pivot", "pivot left", "turn left"},
+      {"swivel", "swivel left", "turn left"},
+      {"veer", "veer left", "turn left"},
+      {"rotate", "rotate clockwise 90", "turn clockwise <num>"},
+      {"halt", "halt", "stop"},
+      {"freeze", "freeze", "stop"},  // via WordNet's "stop dead", not its "change state, turn"
+      {"travel", "travel forward", "move forward"},
+      {"scoot", "scoot forward", "move forward"},
+      {"cease", "cease", "stop"},
+      {"stroll", "stroll forward", "move forward"},
+      {"creep", "creep forward", "move forward"},
+      {"remain", "remain here", "stay here"},
+      {"onward", "onward", "forward"},
+      {"rearward", "rearward", "back"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.command);
+    EXPECT_FALSE(standardizer().isKnown(c.word)) << "not held out: in the built-in vocabulary";
+    const auto r = standardizer().standardize(c.command);
+    EXPECT_EQ(r.text, c.canonical);
+    ASSERT_FALSE(r.changes.empty());
+    EXPECT_EQ(r.changes[0].from, c.word);
+    EXPECT_TRUE(r.changes[0].method == WordChange::Method::kSynonym ||
+                r.changes[0].method == WordChange::Method::kHypernym);
+  }
+  // Without WordNet the same words are unknown: the mapping above really is WordNet's.
+  StandardizerOptions no_wordnet;
+  no_wordnet.use_wordnet = false;
+  const auto r = Standardizer(no_wordnet).standardize("pivot");
+  EXPECT_EQ(r.status, StandardizeStatus::kNotAMotion);
+  EXPECT_EQ(r.unknown_words, std::vector<std::string>{"pivot"});
+}
+
+TEST(Standardizer, UnrelatedWordsAreNotForcedOntoMotions) {
+  // "correct" is a synonym of the adjective "right" and its verb's hypernym is "change by
+  // reversal, turn": it must become neither a direction nor a turn.
+  for (const char* text : {"correct", "banana", "coffee", "kitchen", "yesterday", "purple"}) {
+    SCOPED_TRACE(text);
+    EXPECT_FALSE(standardizer().standardize(text).ok());
+  }
+}
+
+TEST(Standardizer, WordNetClassesAndIdioms) {
+  // Held-out nouns keep the shape of an implicit goal through their hypernyms.
+  EXPECT_EQ(standardizer().standardize("the crate sits 3 m to your left").text, "the object is <num> m to your left");
+  EXPECT_EQ(standardizer().standardize("my friend is 2 m ahead").text, "my person is <num> m ahead");
+  EXPECT_EQ(standardizer().standardize("move a smidge to the left").text, "move a bit to the left");
+  // A two-word WordNet verb with an unknown second word.
+  EXPECT_EQ(standardizer().standardize("stay put").text, "stay");
+  // "-ward" directions.
+  EXPECT_EQ(standardizer().standardize("go leftward 2 m").text, "move left <num> m");
+  EXPECT_EQ(standardizer().standardize("rightwards").text, "right");
+  // The second word of a pair is known: no pair mapping ("spin around" keeps "around").
+  EXPECT_EQ(standardizer().standardize("spin around").text, "turn around");
+}
+
+// One wording per direction: the network sees each meaning in one form.
+TEST(Standardizer, DiagonalsHaveOneWording) {
+  for (const char* said : {"go 2 m back and to the left diagonally", "go 2 m diagonally back to the left",
+                           "go back-left 2 m", "go 2 m to the back left", "go diagonally back left 2 m",
+                           "go 2 m back and left", "go diagonally 2 m back left"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_TRUE(r.text == "move <num> m diagonally back left" || r.text == "move diagonally back left <num> m")
+        << said << " -> " << r.text;
+    ASSERT_EQ(r.slots.size(), 1u) << said;
+    EXPECT_DOUBLE_EQ(r.slots[0].value, 2.0);
+  }
+  // 45 degrees to the front restates the diagonal: its number goes, the distance stays.
+  const auto at = standardizer().standardize("roll 75 cm at forty five degrees to the front right");
+  EXPECT_EQ(at.text, "move <num> m diagonally forward right");
+  ASSERT_EQ(at.slots.size(), 1u);
+  EXPECT_NEAR(at.slots[0].value, 0.75, 1e-12);
+  // Another angle is not a diagonal: it stays said.
+  const auto thirty = standardizer().standardize("go 1 m at 30 degrees to the front right");
+  EXPECT_EQ(thirty.slots.size(), 2u) << thirty.text;
+  // "in front of you" is a place, not a diagonal; a sequence keeps its parts.
+  EXPECT_EQ(standardizer().standardize("I'm 2 m in front of you").text, "i am <num> m in front of you");
+  EXPECT_EQ(standardizer().standardize("go back 1 m then left 2 m").text, "move back <num> m then left <num> m");
+}
+
+TEST(Standardizer, TurnsAndHoldsHaveOneWording) {
+  EXPECT_EQ(standardizer().standardize("pivot to your left").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("turn to the right").text, "turn right");
+  EXPECT_EQ(standardizer().standardize("hang a left").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("take a right").text, "turn right");
+  EXPECT_EQ(standardizer().standardize("make a left turn").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("swivel counterclockwise by 30 degrees").text, "turn counterclockwise <num> deg");
+  EXPECT_EQ(standardizer().standardize("halt right now").text, "stop");
+  EXPECT_EQ(standardizer().standardize("stop right there").text, "stop there");
+  // "right" of a turn is a side, never the intensifier.
+  EXPECT_EQ(standardizer().standardize("turn right now").text, "turn right");
+  // Lateral moves and goal phrases.
+  EXPECT_EQ(standardizer().standardize("scoot 1.5 m over to the right").text, "move <num> m to the right");
+  EXPECT_EQ(standardizer().standardize("advance three meters straight on").text, "move <num> m forward");
+  EXPECT_EQ(standardizer().standardize("my position is 2 m to your right").text, "i am <num> m to your right");
+  EXPECT_EQ(standardizer().standardize("you'll find me 3 m at your back").text, "i am <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("nudge left").text, "slightly left");
+}
+
+TEST(Standardizer, TalkAroundTheMotionIsDropped) {
+  // A part with no motion meaning beside one that has it goes, with its numbers.
+  const auto r = standardizer().standardize("be so nice and go forward 2 meters, and wait 5");
+  EXPECT_EQ(r.text, "move forward <num> m then wait <num>");
+  ASSERT_EQ(r.slots.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.slots[0].value, 2.0);
+  EXPECT_EQ(r.slots[1].segment, 1u);
+  const auto talk = standardizer().standardize("what a day. turn left 3 degrees. I like 7 cats");
+  EXPECT_EQ(talk.text, "turn left <num> deg");
+  ASSERT_EQ(talk.slots.size(), 1u);
+  EXPECT_EQ(talk.slots[0].segment, 0u);
+  EXPECT_DOUBLE_EQ(talk.slots[0].spoken, 3.0);
+  // A word said twice in a row is said once; numbers are never merged.
+  EXPECT_EQ(standardizer().standardize("go go forward").text, "move forward");
+  EXPECT_EQ(standardizer().standardize("kindly proceed onward 2m leftward").text, "move forward <num> m left");
+  EXPECT_EQ(standardizer().standardize("turn 1 1").slots.size(), 2u);
+}
+
+TEST(Standardizer, LemmasAndMisspellings) {
+  const auto moving = standardizer().standardize("moving forward");
+  ASSERT_FALSE(moving.changes.empty());
+  EXPECT_EQ(moving.changes[0].method, WordChange::Method::kLemma);
+  EXPECT_EQ(moving.text, "move forward");
+  for (const char* typo : {"forwrd", "rigth", "lfet", "trun", "stpo", "clockwize", "metrs"}) {
+    SCOPED_TRACE(typo);
+    const auto r = standardizer().standardize(typo);
+    ASSERT_EQ(r.changes.size(), 1u);
+    EXPECT_EQ(r.changes[0].method, WordChange::Method::kSpelling);
+  }
+  // A real (common) English word is not "corrected" into a vocabulary word.
+  EXPECT_EQ(standardizer().standardize("tight").text, "");  // one edit from "right"
+  StandardizerOptions no_spelling;
+  no_spelling.spelling_correction = false;
+  EXPECT_FALSE(Standardizer(no_spelling).standardize("forwrd").ok());
+}
+
+TEST(Standardizer, FillerAloneIsEmpty) {
+  for (const char* text : {"um", "please", "hey robot", "okay", "um, please... okay", "thank you"}) {
+    SCOPED_TRACE(text);
+    const auto r = standardizer().standardize(text);
+    EXPECT_EQ(r.status, StandardizeStatus::kEmpty);
+    EXPECT_FALSE(r.message.empty());
+  }
+}
+
+TEST(Standardizer, EmptyAndWhitespace) {
+  for (const char* text : {"", " ", "\t\n  \r", "...", "?!,;"}) {
+    const auto r = standardizer().standardize(text);
+    EXPECT_EQ(r.status, StandardizeStatus::kEmpty);
+    EXPECT_EQ(r.text, "");
+    EXPECT_TRUE(r.segments.empty());
+    EXPECT_NE(r.message.find("empty"), std::string::npos);
+  }
+}
+
+TEST(Standardizer, NonsenseIsNotAMotion) {
+  const auto r = standardizer().standardize("banana purple");
+  EXPECT_EQ(r.status, StandardizeStatus::kNotAMotion);
+  EXPECT_EQ(r.text, "object");  // WordNet: a banana is a physical object; still no motion
+  EXPECT_EQ(r.unknown_words, (std::vector<std::string>{"purple"}));
+  EXPECT_NE(r.message.find("not a motion"), std::string::npos);
+  EXPECT_NE(r.message.find("purple"), std::string::npos);
+  const auto gibberish = standardizer().standardize("blorp zxqv");
+  EXPECT_EQ(gibberish.status, StandardizeStatus::kNotAMotion);
+  EXPECT_NE(gibberish.message.find("no known word"), std::string::npos);
+  EXPECT_EQ(standardizer().standardize("what is your name").status, StandardizeStatus::kNotAMotion);
+  EXPECT_STREQ(toString(StandardizeStatus::kNotAMotion), "not a motion");
+}
+
+TEST(Standardizer, TenThousandCharacterCommandIsCappedAndSaysSo) {
+  std::string big;
+  while (big.size() < 10000) big += "move forward two meters then turn left ";
+  big.resize(10000);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = standardizer().standardize(big);
+  const auto ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(r.truncated);
+  EXPECT_NE(r.message.find("truncated"), std::string::npos);
+  EXPECT_LE(r.slots.size(), standardizer().options().max_words);
+  EXPECT_LT(ms, 50.0);
+
+  const auto blob = standardizer().standardize(std::string(10000, 'x'));
+  EXPECT_EQ(blob.status, StandardizeStatus::kNotAMotion);
+  EXPECT_TRUE(blob.truncated);
+  ASSERT_EQ(blob.unknown_words.size(), 1u);
+  EXPECT_LT(blob.unknown_words[0].size(), 100u);  // reported by its start, not 2,000 bytes
+}
+
+TEST(Standardizer, WordCapIsConfigurable) {
+  StandardizerOptions o;
+  o.max_words = 3;
+  const auto r = Standardizer(o).standardize("move forward two meters then turn left");
+  EXPECT_TRUE(r.truncated);
+  EXPECT_EQ(r.text, "move forward <num>");
+}
+
+TEST(Standardizer, NonAsciiInputGetsAClearAnswer) {
+  const auto accented = standardizer().standardize("move forward 2 m\xc3\xa8tres");
+  EXPECT_TRUE(accented.ok());
+  EXPECT_TRUE(accented.non_ascii);
+  EXPECT_EQ(accented.text, "move forward <num> m");
+  EXPECT_NE(accented.message.find("non-ASCII"), std::string::npos);
+
+  const auto degree = standardizer().standardize("turn left 45\xc2\xb0");
+  ASSERT_EQ(degree.slots.size(), 1u);
+  EXPECT_EQ(degree.slots[0].kind, QuantityKind::kAngle);
+
+  const auto chinese = standardizer().standardize("\xe5\x90\x91\xe5\x89\x8d\xe8\xb5\xb0");
+  EXPECT_EQ(chinese.status, StandardizeStatus::kEmpty);
+  EXPECT_TRUE(chinese.non_ascii);
+  EXPECT_FALSE(chinese.message.empty());
+
+  const auto invalid = standardizer().standardize("\xff\xfe move \xc3 forward \xed\xa0\x80");
+  EXPECT_TRUE(invalid.ok());
+  EXPECT_TRUE(invalid.invalid_utf8);
+  EXPECT_EQ(invalid.text, "move forward");
+  EXPECT_NE(invalid.message.find("UTF-8"), std::string::npos);
+
+  const auto nul = standardizer().standardize(std::string("move\0forward", 12));
+  EXPECT_EQ(nul.text, "move forward");
+}
+
+TEST(Standardizer, RandomBytesNeverCrash) {
+  core::SplitMix64 rng(7);
+  for (int i = 0; i < 300; ++i) {
+    std::string s(rng.below(300), ' ');
+    for (auto& c : s) c = static_cast<char>(rng.next() & 0xFF);
+    StandardizedCommand r;
+    EXPECT_NO_THROW(r = standardizer().standardize(s));
+    EXPECT_EQ(r.slots.size(), static_cast<std::size_t>(std::count(r.text.begin(), r.text.end(), '<')));
+  }
+}
+
+TEST(Standardizer, UnknownWordsCanBeKeptAndVocabularyExtended) {
+  const char* text = "the blorp is three meters behind you";
+  EXPECT_EQ(standardizer().standardize(text).text, "the is <num> m behind you");
+  StandardizerOptions keep;
+  keep.keep_unknown_words = true;
+  EXPECT_EQ(Standardizer(keep).standardize(text).text, "the blorp is <num> m behind you");
+  StandardizerOptions extra;
+  extra.extra_vocabulary = {"kitchen", "[PAD]", "<num>"};
+  const Standardizer with_extra(extra);
+  EXPECT_TRUE(with_extra.isKnown("kitchen"));
+  EXPECT_FALSE(with_extra.isKnown("[PAD]"));
+  EXPECT_EQ(with_extra.standardize("go to the kitchn").text, "move to the kitchen");
+}
+
+TEST(Standardizer, ThreadsGetIdenticalResults) {
+  auto work = [](std::vector<std::string>* out) {
+    const Standardizer s;  // a fresh cache per run, WordNet shared
+    for (int round = 0; round < 20; ++round) {
+      for (const auto& p : phrasings()) out->push_back(s.standardize(p.input).text);
+    }
+  };
+  std::vector<std::string> a, b;
+  std::thread ta(work, &a), tb(work, &b);
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.size(), phrasings().size() * 20);
+}
+
+TEST(Standardizer, IsFastOnceWarm) {
+  for (const auto& p : phrasings()) standardizer().standardize(p.input);
+  const int rounds = 10;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t chars = 0;
+  for (int r = 0; r < rounds; ++r) {
+    for (const auto& p : phrasings()) chars += standardizer().standardize(p.input).text.size();
+  }
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+                    (rounds * phrasings().size());
+  EXPECT_GT(chars, 0u);
+  EXPECT_LT(us, 1000.0) << "mean " << us << " us per command";
+  RecordProperty("mean_us_per_command", std::to_string(us));
+}
+
+}  // namespace
+}  // namespace s2t::dlm::text
