@@ -1,6 +1,5 @@
 add_library(s2t_maps
   src/footprint.cpp
-  src/map_error.cpp
   src/octomap_io.cpp
   src/scenario.cpp
   src/occupancy_grid.cpp

@@ -29,6 +29,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/error.h"
 #include "dlm/model/atld.h"
 #include "dlm/model/network.h"
 #include "dlm/text/standardizer.h"
@@ -37,10 +38,14 @@
 
 namespace s2t::dlm::model {
 
-/// A model file that cannot be used, or a model that cannot be built.
-class ModelError : public std::runtime_error {
+/// The shipped model, relative to the repository root: every program's default.
+inline constexpr const char* kDefaultModelFile = "models/dlm.model";
+
+/// A model file that cannot be used, or a model that cannot be built:
+/// `source` is the file (or a description), `problem` what is wrong with it.
+class ModelError : public core::Error {
  public:
-  using std::runtime_error::runtime_error;
+  using core::Error::Error;
 };
 
 /// What a model is beyond its weights; stored in the file's header.

@@ -54,7 +54,7 @@ void validateShape(const NetworkShape& s, const std::string& where) {
   if (!in(s.vocabulary, 6, 1 << 20) || !in(s.max_tokens, 4, 512) || !in(s.horizon, 2, 1024) ||
       !in(s.width, 8, 4096) || !in(s.heads, 1, 64) || s.width % s.heads != 0 || s.width % 2 != 0 ||
       !in(s.encoder_layers, 0, 64) || !in(s.decoder_layers, 1, 64) || !in(s.feedforward, 8, 1 << 16))
-    throw ModelError(where + ": the network shape is not a valid one");
+    throw ModelError(where, "the network shape is not a valid one");
 }
 
 /// Little-endian primitive writer/reader over a byte string.
@@ -84,7 +84,7 @@ class Reader {
     return s;
   }
   void need(std::size_t n) const {
-    if (pos_ + n > data_.size()) throw ModelError(source_ + ": the model file is truncated");
+    if (pos_ + n > data_.size()) throw ModelError(source_, "the model file is truncated");
   }
   std::size_t position() const { return pos_; }
 
@@ -330,32 +330,32 @@ void DirectiveModel::save(const std::string& path) const {
   {
     std::ofstream out(tmp, std::ios::binary);
     out.write(b.data.data(), static_cast<std::streamsize>(b.data.size()));
-    if (!out) throw ModelError(path + ": could not write the model file");
+    if (!out) throw ModelError(path, "could not write the model file");
   }
   // Write-then-rename: a crash mid-write never leaves a half model under the real name.
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ModelError(path + ": could not move the model file into place");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ModelError(path, "could not move the model file into place");
 }
 
 std::shared_ptr<DirectiveModel> DirectiveModel::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(path + ": cannot open the model file (missing or unreadable)");
+  if (!in) throw ModelError(path, "cannot open the model file (missing or unreadable)");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   const std::string data = buffer.str();
-  if (data.size() > kMaxFileBytes) throw ModelError(path + ": the file is too large to be a model");
+  if (data.size() > kMaxFileBytes) throw ModelError(path, "the file is too large to be a model");
   if (data.size() < sizeof(kMagic) + 4 || std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0)
-    throw ModelError(path + ": not a DLM model file (wrong magic)");
-  if (data.size() < sizeof(kMagic) + 12) throw ModelError(path + ": the model file is truncated");
+    throw ModelError(path, "not a DLM model file (wrong magic)");
+  if (data.size() < sizeof(kMagic) + 12) throw ModelError(path, "the model file is truncated");
   std::uint64_t stored;
   std::memcpy(&stored, data.data() + data.size() - 8, 8);
   Reader r(data, path);
   r.bytes(sizeof(kMagic));
   const auto version = r.get<std::uint32_t>();
   if (version != kVersion)
-    throw ModelError(path + ": model file version " + std::to_string(version) + "; this build reads version " +
+    throw ModelError(path, "model file version " + std::to_string(version) + "; this build reads version " +
                      std::to_string(kVersion));
   if (checksum(data.data(), data.size() - 8) != stored)
-    throw ModelError(path + ": the model file is corrupt or truncated (checksum mismatch)");
+    throw ModelError(path, "the model file is corrupt or truncated (checksum mismatch)");
 
   ModelConfig config;
   std::shared_ptr<DirectiveModel> model;
@@ -370,34 +370,34 @@ std::shared_ptr<DirectiveModel> DirectiveModel::load(const std::string& path) {
     validateShape(config.shape, path);
     text::Tokenizer tokenizer = text::Tokenizer::deserialize(header.at("tokenizer").get<std::string>(), path);
     if (static_cast<std::int64_t>(tokenizer.size()) != config.shape.vocabulary)
-      throw ModelError(path + ": the vocabulary does not match the network shape");
+      throw ModelError(path, "the vocabulary does not match the network shape");
     model = std::make_shared<DirectiveModel>(config, std::move(tokenizer));
   } catch (const json::exception& e) {
-    throw ModelError(path + ": bad model header: " + std::string(e.what()).substr(0, 160));
+    throw ModelError(path, "bad model header: " + std::string(e.what()).substr(0, 160));
   } catch (const ModelError&) {
     throw;
   } catch (const std::exception& e) {
-    throw ModelError(path + ": " + e.what());
+    throw ModelError(path, e.what());
   }
 
   auto params = model->network_->named_parameters(true);
   const auto count = r.get<std::uint32_t>();
   if (count != params.size())
-    throw ModelError(path + ": the file holds " + std::to_string(count) + " tensors, the network has " +
+    throw ModelError(path, "the file holds " + std::to_string(count) + " tensors, the network has " +
                      std::to_string(params.size()));
   torch::NoGradGuard no_grad;
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::string name = r.bytes(r.get<std::uint16_t>());
     torch::Tensor* target = params.find(name);
-    if (!target) throw ModelError(path + ": unknown tensor '" + name + "' for this network");
+    if (!target) throw ModelError(path, "unknown tensor '" + name + "' for this network");
     std::vector<std::int64_t> dims(r.get<std::uint8_t>());
     for (auto& d : dims) d = r.get<std::int64_t>();
     if (torch::IntArrayRef(dims) != target->sizes())
-      throw ModelError(path + ": tensor '" + name + "' has the wrong shape for this network");
+      throw ModelError(path, "tensor '" + name + "' has the wrong shape for this network");
     const std::string raw = r.bytes(static_cast<std::size_t>(target->numel()) * sizeof(float));
     target->copy_(torch::from_blob(const_cast<char*>(raw.data()), target->sizes(), torch::kFloat));
   }
-  if (r.position() != data.size() - 8) throw ModelError(path + ": unexpected bytes after the tensors");
+  if (r.position() != data.size() - 8) throw ModelError(path, "unexpected bytes after the tensors");
   return model;
 }
 
