@@ -39,3 +39,13 @@ add_test(NAME Package.FindPackageBuildsAConsumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(Package.FindPackageBuildsAConsumer PROPERTIES TIMEOUT 300)
+
+# The module rules of docs/ARCHITECTURE.md, read off the include lines; the
+# second test runs the same check on a fixture tree that breaks them, so the
+# check is known to fail when it should.
+add_test(NAME Architecture.IncludesFollowTheModuleRules
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.cmake)
+add_test(NAME Architecture.ABrokenRuleIsCaught
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.cmake)
+set_tests_properties(Architecture.ABrokenRuleIsCaught PROPERTIES
+  PASS_REGULAR_EXPRESSION "2 include\\(s\\) break the module rules")
