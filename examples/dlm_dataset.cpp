@@ -12,7 +12,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "dlm/synthetic/dataset.h"
+#include "dlm/synthetic/dataset_file.h"
 #include "dlm/synthetic/demonstrator.h"
 #include "dlm/synthetic/directive.h"
 #include "dlm/synthetic/driver.h"

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "dlm/synthetic/dataset_file.h"
 #include "dlm/training/evaluation.h"
 #include "dlm/model/threads.h"
 

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "dlm/synthetic/dataset.h"
+#include "dlm/synthetic/dataset_file.h"
 #include "dlm/model/threads.h"
 #include "dlm/training/trainer.h"
 

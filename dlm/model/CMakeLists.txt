@@ -6,6 +6,8 @@ add_library(s2t_dlm_model
   src/network.cpp
   src/diffusion_schedule.cpp
   src/atld.cpp
+  src/consensus.cpp
+  src/model_file.cpp
   src/directive_model.cpp)
 target_link_libraries(s2t_dlm_model
   PUBLIC s2t::dlm_text s2t::geometry s2t::core torch nlohmann_json::nlohmann_json)

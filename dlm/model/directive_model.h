@@ -31,6 +31,7 @@
 
 #include "core/error.h"
 #include "dlm/model/atld.h"
+#include "dlm/model/consensus.h"
 #include "dlm/model/network.h"
 #include "dlm/text/standardizer.h"
 #include "dlm/text/tokenizer.h"
@@ -126,10 +127,6 @@ class DirectiveModel {
   text::Standardizer standardizer_;
   DlmNetwork network_{nullptr};
 };
-
-/// The per-pose consensus of equally long trajectories and its spread: median
-/// x and y, median of theta about its circular mean (unwrapped along the result).
-geometry::Path2 consensusOf(const std::vector<geometry::Path2>& trajectories, std::vector<double>* spread = nullptr);
 
 /// Text tokens for the "without standardization" ablation: lower case, words
 /// split on anything not a letter, digit or '.', digit strings as numbers

@@ -8,6 +8,7 @@ add_library(s2t_dlm_synthetic
   src/leader.cpp
   src/paraphraser.cpp
   src/corruption.cpp
-  src/dataset.cpp)
+  src/dataset.cpp
+  src/dataset_file.cpp)
 target_link_libraries(s2t_dlm_synthetic PUBLIC s2t::dlm_text s2t::geometry s2t::core)
 s2t_module(dlm_synthetic dlm/synthetic)

@@ -17,17 +17,7 @@
 // Poses are robot-frame at the pose the command was given (m, rad), H per
 // trajectory, the implicit origin excluded (dlm/demonstrator.h). Each base
 // trajectory is stored once; its utterances reference it by index.
-// File format (little-endian), version kDatasetVersion:
-//   "S2TDLMDS" | u32 version | u32 split | u64 seed | u32 H | f32 dt |
-//   u32 #leaders | u32 #drivers | u32 #sessions | u32 #trajectories | u32 #utterances |
-//   names (u16 length + bytes) of leaders, then drivers |
-//   sessions (u16 leader, u16 driver, f32 x y theta start, u32 first trajectory, u32 count) |
-//   trajectories (u32 session, u8 #steps, steps (u8 action, u8 magnitude, u8 direction stated,
-//                 f32 distance, f32 angle), u8 moving poses, H x (f32 x, y, theta)) |
-//   utterances (u32 trajectory, u8 origin 0 leader / 1 paraphrase, u16 length, bytes) |
-//   u64 FNV-1a checksum of all bytes before it.
-// read() refuses a wrong magic, an unknown version, a truncated or corrupt
-// file with a DatasetError whose message says which and where.
+// The file format is dataset_file.h.
 // generate() is single-threaded; Dataset is plain data.
 
 #include <cstdint>
@@ -43,7 +33,6 @@
 
 namespace s2t::dlm::synthetic {
 
-constexpr std::uint32_t kDatasetVersion = 1;
 
 /// Train: the training leaders and drivers, with paraphrases. Test: the held-out test set.
 /// Blind: the test set's directives and drivers spoken by blindLeaders() (dlm/leader.h).
@@ -112,23 +101,8 @@ struct Dataset {
   std::vector<Utterance> utterances;
 };
 
-/// A file that is not a dataset of this version, or is damaged.
-class DatasetError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// Generates the dataset; `progress` (if set) is called with the fraction done.
 /// Throws std::invalid_argument for a config that cannot be met.
 Dataset generate(const DatasetConfig& config, const std::function<void(double)>& progress = {});
-
-/// The file's bytes. Poses and values are stored as float32.
-std::vector<std::uint8_t> serialize(const Dataset& dataset);
-/// Parses bytes written by serialize(); throws DatasetError.
-Dataset deserialize(const std::vector<std::uint8_t>& bytes);
-
-/// File versions of the two above; throw DatasetError on I/O failure.
-void writeDataset(const Dataset& dataset, const std::string& path);
-Dataset readDataset(const std::string& path);
 
 }  // namespace s2t::dlm::synthetic

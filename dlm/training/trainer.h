@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "core/error.h"
 #include "dlm/synthetic/dataset.h"
 #include "dlm/model/directive_model.h"
 
@@ -59,6 +60,12 @@ struct TrainingProgress {
   double steps_per_second = 0;
   double elapsed_s = 0;
   bool pretraining = false;  ///< a masked-LM step (loss: cross-entropy) rather than a diffusion step
+};
+
+/// A training config or checkpoint that cannot be used: `source` is the file.
+class TrainingError : public core::Error {
+ public:
+  using core::Error::Error;
 };
 
 class Trainer {

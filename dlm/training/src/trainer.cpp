@@ -86,24 +86,24 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
     for (const auto& item : j.items())
       if (!seen.count(item.key())) throw std::runtime_error("'" + item.key() + "' is not a known key");
   } catch (const json::exception& e) {
-    throw std::runtime_error(source + ": " + e.what());
+    throw TrainingError(source, e.what());
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error(source + ": " + e.what());
+    throw TrainingError(source, e.what());
   }
   if (c.steps < 1 || c.batch < 1 || c.warmup < 0 || !(c.learning_rate > 0) || c.ema < 0 || c.ema >= 1 ||
       c.checkpoint_every < 1 || !(c.position_scale > 0))
-    throw std::runtime_error(source + ": steps, batch, checkpoint_every must be >= 1, learning_rate and "
+    throw TrainingError(source, "steps, batch, checkpoint_every must be >= 1, learning_rate and "
                                       "position_scale positive, ema in [0, 1)");
   if (c.mlm_steps < 0 || !(c.mlm_mask_fraction > 0 && c.mlm_mask_fraction < 1))
-    throw std::runtime_error(source + ": mlm_steps must be >= 0 and mlm_mask_fraction in (0, 1)");
+    throw TrainingError(source, "mlm_steps must be >= 0 and mlm_mask_fraction in (0, 1)");
   if (c.mlm_steps > 0 && c.shape.bag_of_words)
-    throw std::runtime_error(source + ": mlm_steps needs the encoder; the bag-of-words ablation has none");
+    throw TrainingError(source, "mlm_steps needs the encoder; the bag-of-words ablation has none");
   return c;
 }
 
 TrainingConfig TrainingConfig::load(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the training config");
+  if (!in) throw TrainingError(path, "cannot open the training config");
   std::ostringstream s;
   s << in.rdbuf();
   return fromJson(s.str(), path);
@@ -142,7 +142,7 @@ std::string TrainingConfig::toJson() const {
 struct Trainer::Impl {
   TrainingConfig config;
   std::shared_ptr<model::DirectiveModel> model;
-  model::DiffusionSchedule schedule{100};
+  model::DiffusionSchedule schedule;  // replaced by the model config's T once the model exists
   torch::Tensor alpha_bar;                            // (T)
   torch::Tensor ids, numeric, attention, trajectory;  // per utterance
   torch::Tensor features;                             // (trajectories, H, 4)
@@ -290,7 +290,7 @@ struct Trainer::Impl {
     }
     const std::string tmp = path + ".tmp";
     archive.save_to(tmp);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": could not write checkpoint");
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw TrainingError(path, "could not write checkpoint");
   }
 
   void restore(const std::string& path) {
@@ -300,13 +300,13 @@ struct Trainer::Impl {
     archive.read("config", cfg);
     const std::string text = tensorText(cfg);
     if (text != config.toJson())
-      throw std::runtime_error(path + ": the checkpoint was made with another training config; remove it or use that config");
+      throw TrainingError(path, "the checkpoint was made with another training config; remove it or use that config");
     // The same config on other data (or another standardizer) gives another vocabulary, and the
     // weights would not fit it.
     torch::Tensor vocabulary;
     if (!archive.try_read("tokenizer", vocabulary) ||
         tensorText(vocabulary) != model->tokenizer().serialize())
-      throw std::runtime_error(path + ": the checkpoint was made on other training data (its vocabulary differs); "
+      throw TrainingError(path, "the checkpoint was made on other training data (its vocabulary differs); "
                                       "remove it to train afresh");
     torch::Tensor s, b, g;
     archive.read("step", s);
@@ -406,6 +406,7 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train, const s
   m.features = m.model->toFeatures(poses);
 
   std::vector<double> ab;
+  m.schedule = model::DiffusionSchedule(m.model->config().diffusion_steps);  // the T that sample() uses
   for (int t = 0; t < m.schedule.steps(); ++t) ab.push_back(m.schedule.alphaBar(t));
   m.alpha_bar = torch::tensor(ab, torch::kFloat);
   for (const auto& p : m.model->network()->parameters()) m.ema.push_back(p.detach().clone());

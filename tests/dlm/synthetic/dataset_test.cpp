@@ -1,6 +1,6 @@
 // Datasets: the same seed gives the same bytes, the counts of the full
 // configs meet the minimums, a damaged file is refused clearly.
-#include "dlm/synthetic/dataset.h"
+#include "dlm/synthetic/dataset_file.h"
 
 #include <gtest/gtest.h>
 
