@@ -2,7 +2,19 @@
 # core/ and WordNet; never the network, the synthetic people or a map.
 add_library(s2t_dlm_text
   src/wordnet.cpp
+  src/spoken_numbers.cpp
+  src/words.cpp
+  src/lexicon.cpp
+  src/lexing.cpp
+  src/rewrites.cpp
+  src/vocabulary.cpp
+  src/spelling.cpp
+  src/wordnet_mapping.cpp
+  src/word_mapper.cpp
+  src/number_slots.cpp
+  src/segments.cpp
   src/direction_phrases.cpp
+  src/output.cpp
   src/standardizer.cpp
   src/tokenizer.cpp)
 target_link_libraries(s2t_dlm_text

@@ -37,10 +37,9 @@
 #include <string_view>
 #include <vector>
 
-namespace s2t::dlm::text {
+#include "dlm/text/spoken_numbers.h"  // QuantityKind
 
-/// What a numeric slot measures.
-enum class QuantityKind { kDistance, kAngle, kCount };
+namespace s2t::dlm::text {
 
 /// One number of the command, in the order it appears in the canonical text.
 struct NumericSlot {

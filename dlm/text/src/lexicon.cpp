@@ -1,0 +1,214 @@
+#include "dlm/text/src/lexicon.h"
+
+#include <unordered_set>
+
+#include "dlm/text/spoken_numbers.h"
+
+namespace s2t::dlm::text::detail {
+namespace {
+
+const std::unordered_set<std::string>& motionVerbs() {
+  static const std::unordered_set<std::string> s(motionVerbList().begin(), motionVerbList().end());
+  return s;
+}
+
+const std::unordered_set<std::string>& directionWords() {
+  static const std::unordered_set<std::string> s(directionList().begin(), directionList().end());
+  return s;
+}
+
+// Everything else the standardizer keeps as is: function words of implicit goals, vague
+// quantities, negation, sequence words, number words and filler (removed later, but known so
+// that it is never "corrected" into something else).
+const Words& otherKnownWords() {
+  static const Words w = [] {
+    Words v = {
+        // implicit goals and function words
+        "i", "am", "me", "my", "you", "your", "we", "us", "is", "are", "be", "the", "a", "an", "to", "of", "on", "in",
+        "at", "from", "over", "here", "there", "it", "this", "that", "standing", "stand", "sit", "sitting", "waiting",
+        "object", "dock", "door", "wall", "position", "place", "spot", "side", "way", "where", "near", "next", "beside",
+        "by", "with", "for", "location", "target", "goal", "charger", "station", "person", "me", "up", "down", "all",
+        "again", "once", "twice", "times", "full", "circle", "angle", "what", "where", "and", "or",
+        // vague quantities
+        "little", "bit", "slightly", "couple", "few", "several", "tad", "tiny", "small", "some", "more", "further",
+        "much", "lot", "quite", "very", "less", "same", "half", "quarter", "about", "around", "approximately",
+        "roughly",
+        // negation and sequences
+        "do", "not", "no", "don't", "then", "after", "afterwards", "afterward", "finally", "first", "followed", "which",
+        "make", "take"};
+    // number words
+    v.insert(v.end(), numberWordList().begin(), numberWordList().end());
+    v.push_back("point");
+    // filler (known so it is recognised, then removed)
+    for (const char* f :
+         {"um",     "umm",    "uh",    "uhh",    "er",    "erm",  "hmm",     "ah",    "eh",       "oh",
+          "please", "pls",    "plz",   "kindly", "okay",  "ok",   "alright", "hey",   "hi",       "hello",
+          "robot",  "thanks", "thank", "could",  "would", "can",  "will",    "want",  "like",     "need",
+          "so",     "well",   "just",  "only",   "now",   "yeah", "yes",     "sure",  "actually", "basically",
+          "buddy",  "let",    "if",    "when",   "ready", "mind", "good",    "great", "sorry",    "excuse"}) {
+      v.push_back(f);
+    }
+    return v;
+  }();
+  return w;
+}
+
+}  // namespace
+
+// Built-in vocabulary. Canonical words are what the model sees; variants map onto them here
+// rather than through WordNet because WordNet's first sense is wrong for a robot ("reverse"
+// is first "change by reversal -> turn").
+
+const std::vector<std::pair<std::string, std::string>>& canonicalTable() {
+  static const std::vector<std::pair<std::string, std::string>> table = {
+      {"go", "move"},         {"drive", "move"},     {"head", "move"},         {"walk", "move"},
+      {"roll", "move"},       {"ride", "move"},      {"navigate", "move"},     {"forwards", "forward"},
+      {"backward", "back"},   {"backwards", "back"}, {"reverse", "move back"}, {"anticlockwise", "counterclockwise"},
+      {"farther", "further"}, {"towards", "toward"}, {"uturn", "turn around"}, {"degree", "degrees"},
+  };
+  return table;
+}
+
+// Motion verbs in canonical form: "and" or "," before one of them starts a new segment.
+// Vectors, not sets, because their order is the spelling-correction priority.
+const Words& motionVerbList() {
+  static const Words w = {"move", "turn", "stop", "stay",   "wait", "hold",
+                          "face", "come", "step", "return", "keep", "continue"};
+  return w;
+}
+
+const Words& directionList() {
+  static const Words w = {
+      "forward",          "back",     "left",       "right",    "straight", "ahead", "around", "clockwise",
+      "counterclockwise", "diagonal", "diagonally", "sideways", "behind",   "away",  "front",  "toward"};
+  return w;
+}
+
+// Multi-word rewrites, longest first within each table. Filler maps to nothing.
+const std::vector<Rewrite>& fillerRewrites() {
+  static const std::vector<Rewrite> r = [] {
+    std::vector<Rewrite> v = {
+        {{"i", "would", "like", "you", "to"}, {}},
+        {{"would", "you", "mind"}, {}},
+        {{"i", "want", "you", "to"}, {}},
+        {{"i", "need", "you", "to"}, {}},
+        {{"when", "you", "are", "ready"}, {}},
+        {{"if", "you", "can"}, {}},
+        {{"if", "you", "could"}, {}},
+        {{"could", "you"}, {}},
+        {{"can", "you"}, {}},
+        {{"would", "you"}, {}},
+        {{"will", "you"}, {}},
+        {{"thank", "you"}, {}},
+        {{"go", "ahead", "and"}, {}},
+        {{"for", "me"}, {}},
+        {{"hey", "robot"}, {}},
+        {{"let", "us"}, {}},
+        {{"you", "know"}, {}},
+        {{"i", "mean"}, {}},
+        {{"excuse", "me"}, {}},
+        {{"be", "so", "kind", "as", "to"}, {}},
+        {{"be", "so", "kind", "and"}, {}},
+        {{"that", "is", "it"}, {}},
+        {{"that", "is", "all"}, {}},
+    };
+    for (const char* w :
+         {"um",       "umm",       "uh",    "uhh",    "er",   "erm",   "hmm",     "ah",   "eh",  "oh",
+          "please",   "pls",       "plz",   "kindly", "okay", "ok",    "alright", "hey",  "hi",  "hello",
+          "robot",    "thanks",    "so",    "well",   "just", "only",  "now",     "yeah", "yes", "sure",
+          "actually", "basically", "buddy", "like",   "good", "great", "sorry"}) {
+      v.push_back({{w}, {}});
+    }
+    return v;
+  }();
+  return r;
+}
+
+const std::vector<Rewrite>& phraseRewrites() {
+  static const std::vector<Rewrite> r = {
+      {{"make", "a", "u", "turn"}, {"turn", "around"}},
+      {{"do", "a", "u", "turn"}, {"turn", "around"}},
+      {{"make", "a", "turn", "around"}, {"turn", "around"}},
+      {{"do", "a", "turn", "around"}, {"turn", "around"}},
+      {{"a", "little", "bit"}, {"a", "little"}},
+      {{"a", "tiny", "bit"}, {"a", "bit"}},
+      {{"u", "turn"}, {"turn", "around"}},
+      {{"about", "face"}, {"turn", "around"}},
+      {{"counter", "clockwise"}, {"counterclockwise"}},
+      {{"anti", "clockwise"}, {"counterclockwise"}},
+      {{"back", "up"}, {"move", "back"}},
+      {{"a", "tad"}, {"a", "bit"}},
+      {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
+      {{"straight", "on"}, {"forward"}},
+      {{"at", "your", "back"}, {"behind", "you"}},
+      // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a
+      // slight turn like "slightly left", "nudge forward" a small move.
+      {{"nudge"}, {"slightly"}},
+      // Where the person is: one wording for the goal phrases.
+      {{"my", "position", "is"}, {"i", "am"}},
+      {{"you", "will", "find", "me"}, {"i", "am"}},
+      {{"you", "can", "find", "me"}, {"i", "am"}},
+      {{"object", "sit"}, {"object", "is"}},
+      {{"object", "stand"}, {"object", "is"}},
+      {{"object", "lie"}, {"object", "is"}},
+  };
+  return r;
+}
+
+// Sequence markers that end a segment (consumed).
+const std::vector<Words>& sequenceMarkers() {
+  static const std::vector<Words> m = {{"and", "after", "that"},
+                                       {"and", "then"},
+                                       {"after", "that"},
+                                       {"after", "which"},
+                                       {"followed", "by"},
+                                       {"and", "finally"},
+                                       {"then"},
+                                       {"afterwards"},
+                                       {"afterward"},
+                                       {"finally"},
+                                       {kBoundary}};
+  return m;
+}
+
+bool isMotionVerb(const std::string& word) {
+  return motionVerbs().count(word) > 0;
+}
+
+bool isDirection(const std::string& word) {
+  return directionWords().count(word) > 0;
+}
+
+bool isMotionWord(const std::string& word) {
+  return isMotionVerb(word) || isDirection(word);
+}
+
+bool isFiller(const std::string& w) {
+  for (const auto& r : fillerRewrites()) {
+    if (r.from.size() == 1 && r.from[0] == w) return true;
+  }
+  return w == "could" || w == "would" || w == "can" || w == "will" || w == "want" || w == "need" || w == "thank" ||
+         w == "let" || w == "mind" || w == "ready";
+}
+
+const Words& builtinVocabulary() {
+  static const Words vocabulary = [] {
+    Words v;
+    std::unordered_set<std::string> seen;
+    auto add = [&](const std::string& w) {
+      if (seen.insert(w).second) v.push_back(w);
+    };
+    for (const auto& w : directionList()) add(w);
+    for (const auto& w : motionVerbList()) add(w);
+    for (const auto& [from, to] : canonicalTable()) {
+      add(from);
+      if (to.find(' ') == std::string::npos) add(to);
+    }
+    for (const auto& u : unitSpellings()) add(u.word);
+    for (const auto& w : otherKnownWords()) add(w);
+    return v;
+  }();
+  return vocabulary;
+}
+
+}  // namespace s2t::dlm::text::detail

@@ -1,0 +1,22 @@
+#pragma once
+// Private to dlm/text: raw text to the standardizer's first words.
+//
+// Contract: lexWords() reads at most options.max_chars bytes (cut at a space) and max_words
+// words; folds case; maps the few meaningful non-ASCII characters ("°" -> deg, "½" -> 0.5,
+// curly quotes, dashes) and drops the rest, and bytes that are not UTF-8; splits into words,
+// keeping numbers whole ("2.5", "-3", "1/2", "1,000" -> "1000") and splitting glued units
+// ("5m" -> "5" "m", "5in" -> "5" "inch", "2nd" -> "2"); a sentence end becomes kBoundary and a
+// ',' or ':' stays a word ","; contractions are expanded ("don't" -> "do not", "robot's" ->
+// "robot"). The truncated / non_ascii / invalid_utf8 flags of `out` are set. Pure, thread-safe.
+
+#include <string_view>
+
+#include "dlm/text/src/words.h"
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text::detail {
+
+/// The words of `text` (see above); sets out.truncated, out.non_ascii, out.invalid_utf8.
+Words lexWords(std::string_view text, const StandardizerOptions& options, StandardizedCommand& out);
+
+}  // namespace s2t::dlm::text::detail

@@ -1,0 +1,97 @@
+#include "dlm/text/src/segments.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+
+#include "dlm/text/src/direction_phrases.h"
+#include "dlm/text/src/lexicon.h"
+#include "dlm/text/src/number_slots.h"
+
+namespace s2t::dlm::text::detail {
+namespace {
+
+// Splits on sequence markers, and on "and" / "," before a motion verb.
+std::vector<Words> splitSegments(const Words& w) {
+  std::vector<Words> segments(1);
+  for (std::size_t i = 0; i < w.size();) {
+    std::size_t skip = 0;
+    for (const auto& m : sequenceMarkers()) {
+      if (matchesAt(w, i, m)) {
+        skip = m.size();
+        break;
+      }
+    }
+    const bool before_verb = i + 1 < w.size() && isMotionVerb(w[i + 1]);
+    if (skip == 0 && (w[i] == "and" || w[i] == ",") && before_verb) skip = 1;
+    if (skip > 0) {
+      if (!segments.back().empty()) segments.emplace_back();
+      i += skip;
+      continue;
+    }
+    if (w[i] != ",") segments.back().push_back(w[i]);
+    ++i;
+  }
+  std::vector<Words> cleaned;
+  for (auto& s : segments) {
+    if (!s.empty() && s.front() == "first") s.erase(s.begin());
+    while (!s.empty() && s.front() == "and") s.erase(s.begin());
+    while (!s.empty() && s.back() == "and") s.pop_back();
+    if (!s.empty()) cleaned.push_back(std::move(s));
+  }
+  return cleaned;
+}
+
+// A part with no motion meaning beside parts that have one is left-over talk ("be so kind
+// and ..."): drop it with its slots. A lone part stays, so that the status can say what it is.
+void dropTalk(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
+  if (segments.size() < 2 || std::none_of(segments.begin(), segments.end(), hasMotionMeaning)) return;
+  std::vector<Words> kept;
+  std::vector<NumericSlot> kept_slots;
+  std::size_t slot = 0;
+  for (auto& s : segments) {
+    const auto n = static_cast<std::size_t>(std::count(s.begin(), s.end(), Standardizer::kNumberToken));
+    if (hasMotionMeaning(s)) {
+      kept_slots.insert(kept_slots.end(), slots.begin() + static_cast<std::ptrdiff_t>(slot),
+                        slots.begin() + static_cast<std::ptrdiff_t>(slot + n));
+      kept.push_back(std::move(s));
+    }
+    slot += n;
+  }
+  segments.swap(kept);
+  slots.swap(kept_slots);
+}
+
+// One wording per direction (direction_phrases.h), segment by segment.
+void canonicalizeSegments(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
+  std::vector<NumericSlot> all;
+  std::size_t slot = 0;
+  for (auto& s : segments) {
+    const auto n = static_cast<std::size_t>(std::count(s.begin(), s.end(), Standardizer::kNumberToken));
+    std::vector<NumericSlot> own(slots.begin() + static_cast<std::ptrdiff_t>(slot),
+                                 slots.begin() + static_cast<std::ptrdiff_t>(slot + n));
+    detail::canonicalizeDirections(s, own);
+    all.insert(all.end(), own.begin(), own.end());
+    slot += n;
+  }
+  slots.swap(all);
+}
+
+}  // namespace
+
+bool hasMotionMeaning(const Words& segment) {
+  for (const auto& w : segment) {
+    if (w == Standardizer::kNumberToken) continue;  // a bare count is no motion
+    if (isMotionWord(w) || isUnitWord(w)) return true;
+  }
+  return false;
+}
+
+std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slots) {
+  auto segments = splitSegments(words);
+  dropTalk(segments, slots);
+  canonicalizeSegments(segments, slots);
+  return segments;
+}
+
+}  // namespace s2t::dlm::text::detail

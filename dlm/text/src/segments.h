@@ -1,0 +1,23 @@
+#pragma once
+// Private to dlm/text: a command's words split into the parts of a sequence.
+//
+// Contract: toSegments() splits on sequence markers ("then", "and then", "after that",
+// "followed by", a sentence end...) and on "and" or "," before a motion verb; drops a leading
+// "first", stray "and"s and the commas; drops a part without motion meaning when another part
+// has one ("be so kind and ..."), with its slots; rewrites each part's direction phrases to one
+// wording (direction_phrases.h). `slots` are the command's, one per kNumberToken, in order;
+// they are kept in step with the words. Pure, thread-safe.
+
+#include <vector>
+
+#include "dlm/text/src/words.h"
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text::detail {
+
+std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slots);
+
+/// A motion word or a unit word other than a bare count's number.
+bool hasMotionMeaning(const Words& segment);
+
+}  // namespace s2t::dlm::text::detail

@@ -1,0 +1,110 @@
+#include "dlm/text/src/word_mapper.h"
+
+#include <mutex>
+
+#include "dlm/text/spoken_numbers.h"
+#include "dlm/text/src/lexicon.h"
+#include "dlm/text/src/spelling.h"
+#include "dlm/text/src/wordnet_mapping.h"
+#include "dlm/text/wordnet.h"
+
+namespace s2t::dlm::text::detail {
+namespace {
+
+// "leftward", "rightwards": a direction with the suffix -ward(s).
+std::optional<Mapping> mapDirectionSuffix(const std::string& w, const Vocabulary& vocabulary) {
+  for (const std::string suffix : {"wards", "ward"}) {
+    if (w.size() <= suffix.size() || w.compare(w.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string stem = vocabulary.canonicalOf(w.substr(0, w.size() - suffix.size()));
+    if (isDirection(stem)) return vocabulary.knownWord(stem, WordChange::Method::kLemma, true);
+  }
+  return std::nullopt;
+}
+
+// A 2,000-character "word" is reported by its start only.
+std::string reported(const std::string& w) {
+  return w.size() > WordNet::kMaxWordLength ? w.substr(0, WordNet::kMaxWordLength) + "..." : w;
+}
+
+}  // namespace
+
+WordMapper::WordMapper(const StandardizerOptions& options)
+    : use_wordnet_(options.use_wordnet),
+      spelling_correction_(options.spelling_correction),
+      keep_unknown_words_(options.keep_unknown_words),
+      vocabulary_(options.extra_vocabulary) {}
+
+Mapping WordMapper::computeMapping(const std::string& w) const {
+  if (vocabulary_.isKnown(w)) return vocabulary_.knownWord(w, WordChange::Method::kCanonical, false);
+  if (w.size() > WordNet::kMaxWordLength) return {};
+  if (auto m = mapDirectionSuffix(w, vocabulary_)) return *m;
+  if (use_wordnet_) {
+    if (auto m = mapByWordNet(w, vocabulary_)) return *m;
+  }
+  // Spelling before noun classes: a rare WordNet word ("tern") is more likely a typo.
+  if (spelling_correction_) {
+    if (auto m = correctSpelling(w, vocabulary_, use_wordnet_)) return *m;
+  }
+  if (use_wordnet_) {
+    if (auto m = mapByNounClass(w)) return *m;
+  }
+  return {};
+}
+
+// A pair that WordNet lists as one verb ("stay put"); only when the second word is unknown:
+// "spin around" must keep its "around".
+std::optional<Mapping> WordMapper::mapPair(const std::string& a, const std::string& b) const {
+  if (!use_wordnet_ || vocabulary_.isKnown(b)) return std::nullopt;
+  const std::string key = a + " " + b;  // single words never contain a space: no clash
+  Mapping m = cached(key, [&] { return mapPairByWordNet(key, vocabulary_).value_or(Mapping{}); });
+  if (m.to.empty()) return std::nullopt;
+  return m;
+}
+
+template <typename F>
+Mapping WordMapper::cached(const std::string& key, F&& compute) const {
+  {
+    std::shared_lock<std::shared_mutex> lock(cache_mutex_);
+    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+  }
+  Mapping m = compute();
+  std::unique_lock<std::shared_mutex> lock(cache_mutex_);
+  if (cache_.size() > 100000) cache_.clear();  // bounded against adversarial input
+  cache_.emplace(key, m);
+  return m;
+}
+
+Mapping WordMapper::map(const std::string& w) const {
+  return cached(w, [&] { return computeMapping(w); });
+}
+
+Words WordMapper::mapWords(const Words& words, StandardizedCommand& out) const {
+  Words mapped;
+  mapped.reserve(words.size());
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& w = words[i];
+    if (w == kBoundary || w == "," || readDigits(w)) {
+      mapped.push_back(w);
+      continue;
+    }
+    std::optional<Mapping> pair;
+    if (i + 1 < words.size()) pair = mapPair(w, words[i + 1]);
+    if (pair) {
+      out.changes.push_back({w + " " + words[i + 1], join(pair->to), pair->method});
+      mapped.insert(mapped.end(), pair->to.begin(), pair->to.end());
+      ++i;
+      continue;
+    }
+    const Mapping m = map(w);
+    if (m.to.empty()) {
+      out.unknown_words.push_back(reported(w));
+      if (keep_unknown_words_) mapped.push_back(w);
+      continue;
+    }
+    if (m.changed) out.changes.push_back({w, join(m.to), m.method});
+    mapped.insert(mapped.end(), m.to.begin(), m.to.end());
+  }
+  return mapped;
+}
+
+}  // namespace s2t::dlm::text::detail

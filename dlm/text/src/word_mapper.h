@@ -1,0 +1,45 @@
+#pragma once
+// Private to dlm/text: every word of a command mapped onto the vocabulary.
+//
+// Contract: mapWords() maps each word, first match wins: a known word to its canonical form
+// ("go" -> "move"); a "-ward(s)" direction ("leftward" -> "left"); WordNet (lemmas, verb and
+// adverb synonyms/hypernyms, two-word verbs such as "stay put"); spelling correction; WordNet
+// noun classes. Digits, "," and kBoundary pass unchanged. A word with no mapping is listed in
+// out.unknown_words and dropped (kept when options.keep_unknown_words); every mapping that
+// changed a word is listed in out.changes. Mappings are cached (bounded); the cache is guarded
+// by a shared mutex, so mapWords() may be called from many threads at once.
+
+#include <optional>
+#include <shared_mutex>
+#include <string>
+#include <unordered_map>
+
+#include "dlm/text/src/vocabulary.h"
+#include "dlm/text/src/words.h"
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text::detail {
+
+class WordMapper {
+ public:
+  explicit WordMapper(const StandardizerOptions& options);
+
+  Words mapWords(const Words& words, StandardizedCommand& out) const;
+  const Vocabulary& vocabulary() const { return vocabulary_; }
+
+ private:
+  Mapping map(const std::string& w) const;
+  Mapping computeMapping(const std::string& w) const;
+  std::optional<Mapping> mapPair(const std::string& a, const std::string& b) const;
+  template <typename F>
+  Mapping cached(const std::string& key, F&& compute) const;
+
+  bool use_wordnet_;
+  bool spelling_correction_;
+  bool keep_unknown_words_;
+  Vocabulary vocabulary_;
+  mutable std::shared_mutex cache_mutex_;
+  mutable std::unordered_map<std::string, Mapping> cache_;
+};
+
+}  // namespace s2t::dlm::text::detail
