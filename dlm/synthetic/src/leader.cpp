@@ -4,14 +4,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+
+#include "dlm/text/spoken_numbers.h"
 
 namespace s2t::dlm::synthetic {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kFoot = 0.3048, kInch = 0.0254;
+constexpr double kFoot = text::kMetresPerFoot, kInch = text::kMetresPerInch;
 
 /// This file's stream: the project's SplitMix64 with its own seed offset.
 core::SplitMix64 makeRng(std::uint64_t seed) { return core::SplitMix64(seed ^ 0x1EADE5ull); }
@@ -141,20 +142,6 @@ bool near(double a, double b) {
   return std::abs(a - b) < 1e-6;
 }
 
-const char* const kOnes[] = {"zero",     "one",     "two",     "three",     "four",     "five",    "six",
-                             "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",  "thirteen",
-                             "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"};
-const char* const kTens[] = {"", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"};
-
-std::string integerWords(int n, int variant) {
-  if (n < 20) return kOnes[n];
-  if (n < 100) return std::string(kTens[n / 10]) + (n % 10 ? std::string(" ") + kOnes[n % 10] : "");
-  const std::string head = (variant % 2 == 0 ? std::string("a") : std::string(kOnes[n / 100])) + " hundred";
-  if (n % 100 == 0) return n / 100 == 1 ? head : std::string(kOnes[n / 100]) + " hundred";
-  const std::string h = n / 100 == 1 ? head : std::string(kOnes[n / 100]) + " hundred";
-  return h + (variant % 3 == 2 ? " " : " and ") + integerWords(n % 100, 0);
-}
-
 // ---- distances and angles as spoken ----
 enum Unit { kM = 0, kCm = 1, kFt = 2, kIn = 3 };
 
@@ -178,6 +165,8 @@ double inUnit(double metres, Unit u) {
   return std::round(v * 100) / 100;  // exact by exactIn(); strips float noise
 }
 
+// The leaders' own spellings (repeats weight a pick), not the paraphraser's: the words read are
+// dlm/text/spoken_numbers.h's, the choice among them is each writer's.
 std::string unitWord(Unit u, bool one, core::SplitMix64& r) {
   static const std::vector<Words> many = {{"meters", "metres", "m", "meters"},
                                           {"centimeters", "cm", "centimetres"},
@@ -450,23 +439,16 @@ const std::vector<std::string>& blindWords() {
 }
 
 std::string numberInDigits(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s = buf;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s;
+  return text::numberInDigits(v, 2);
 }
 
 std::string numberInWords(double v, int variant) {
   if (!(v >= 0) || v >= 1000) throw std::invalid_argument("dlm::synthetic::numberInWords: needs 0 <= value < 1000");
-  const int whole = int(std::floor(v + 1e-9));
-  const int cents = int(std::lround((v - whole) * 100));
-  if (cents == 0) return integerWords(whole, variant);
-  if (cents == 50 && whole > 0 && variant % 2 == 0) return integerWords(whole, variant) + " and a half";
-  std::string out = integerWords(whole, variant) + " point " + kOnes[cents / 10];
-  if (cents % 10) out += std::string(" ") + kOnes[cents % 10];
-  return out;
+  text::NumberWording wording;
+  wording.a_hundred = variant % 2 == 0;
+  wording.with_and = variant % 3 != 2;
+  wording.and_a_half = variant % 2 == 0;
+  return text::numberInWords(v, wording);
 }
 
 std::string speak(const Directive& d, const LeaderStyle& st, std::uint64_t seed) {

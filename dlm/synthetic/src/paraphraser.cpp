@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "dlm/text/spoken_numbers.h"
 #include "dlm/text/wordnet.h"
 
 namespace s2t::dlm::synthetic {
@@ -22,26 +23,27 @@ core::SplitMix64 makeRng(std::uint64_t seed) { return core::SplitMix64(seed ^ 0x
 // ---------------------------------------------------------------- tokens
 const std::set<std::string> kPunct = {",", ".", "!", "?", ";", ":"};
 
-bool isNumberToken(const std::string& w) {
-  if (w.empty() || !std::isdigit(static_cast<unsigned char>(w[0]))) return false;
-  int dots = 0;
-  for (char c : w) {
-    if (c == '.')
-      ++dots;
-    else if (!std::isdigit(static_cast<unsigned char>(c)))
-      return false;
-  }
-  return dots <= 1 && w.back() != '.';
-}
-
-// Unit spellings; the unit of a quantity decides which rewrites keep it exact.
+// The units whose exact rewrites this file knows (renderQuantity()); the others ("mm", "km",
+// "yards", "radians") and informal spellings ("mtrs") stay plain words here.
 enum class Unit { None, M, Cm, Ft, In, Deg };
-const std::map<std::string, Unit> kUnits = {
-    {"m", Unit::M},           {"meter", Unit::M},        {"meters", Unit::M},      {"metre", Unit::M},
-    {"metres", Unit::M},      {"cm", Unit::Cm},          {"centimeter", Unit::Cm}, {"centimeters", Unit::Cm},
-    {"centimetre", Unit::Cm}, {"centimetres", Unit::Cm}, {"ft", Unit::Ft},         {"foot", Unit::Ft},
-    {"feet", Unit::Ft},       {"inch", Unit::In},        {"inches", Unit::In},     {"degree", Unit::Deg},
-    {"degrees", Unit::Deg},   {"deg", Unit::Deg}};
+Unit unitOf(const std::string& w) {
+  const auto u = text::readUnit(w, /*informal_too=*/false);
+  if (!u) return Unit::None;
+  switch (*u) {
+    case text::SpokenUnit::kMetre:
+      return Unit::M;
+    case text::SpokenUnit::kCentimetre:
+      return Unit::Cm;
+    case text::SpokenUnit::kFoot:
+      return Unit::Ft;
+    case text::SpokenUnit::kInch:
+      return Unit::In;
+    case text::SpokenUnit::kDegree:
+      return Unit::Deg;
+    default:
+      return Unit::None;
+  }
+}
 
 Words tokenize(const std::string& text) {
   Words out;
@@ -51,7 +53,7 @@ Words tokenize(const std::string& text) {
     // Split a unit glued to its number: "5m", "120cm", "2.5ft".
     std::size_t k = 0;
     while (k < cur.size() && (std::isdigit(static_cast<unsigned char>(cur[k])) || cur[k] == '.')) ++k;
-    if (k > 0 && k < cur.size() && kUnits.count(cur.substr(k)) && isNumberToken(cur.substr(0, k))) {
+    if (k > 0 && k < cur.size() && unitOf(cur.substr(k)) != Unit::None && text::isPlainDecimal(cur.substr(0, k))) {
       out.push_back(cur.substr(0, k));
       out.push_back(cur.substr(k));
     } else {
@@ -91,22 +93,6 @@ std::string join(const Words& raw) {
 }
 
 // ---------------------------------------------------------------- numbers
-const Words kOnes = {"zero",     "one",     "two",     "three",     "four",     "five",    "six",
-                     "seven",    "eight",   "nine",    "ten",       "eleven",   "twelve",  "thirteen",
-                     "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen"};
-const Words kTens = {"", "", "twenty", "thirty", "forty", "fifty", "sixty", "seventy", "eighty", "ninety"};
-
-int onesValue(const std::string& w) {
-  for (std::size_t i = 0; i < kOnes.size(); ++i)
-    if (kOnes[i] == w) return int(i);
-  return -1;
-}
-int tensValue(const std::string& w) {
-  for (std::size_t i = 2; i < kTens.size(); ++i)
-    if (kTens[i] == w) return int(i) * 10;
-  return -1;
-}
-
 struct Quantity {
   std::size_t begin = 0, end = 0;  // token span, unit included
   double value = 0;                // in `unit` as said
@@ -118,63 +104,18 @@ const std::string& at(const Words& t, std::size_t i) {
   return i < t.size() ? t[i] : empty;
 }
 
-// 0..99 in words at i; returns tokens used (0 = none).
-std::size_t below100(const Words& t, std::size_t i, int& v) {
-  const int tens = tensValue(at(t, i));
-  if (tens > 0) {
-    const int o = onesValue(at(t, i + 1));
-    if (o >= 1 && o <= 9) return v = tens + o, 2;
-    return v = tens, 1;
-  }
-  const int o = onesValue(at(t, i));
-  if (o >= 0) return v = o, 1;
-  return 0;
-}
-
-// A number in words or digits at i (no unit): tokens used, or 0.
-std::size_t parseNumber(const Words& t, std::size_t i, double& value) {
-  if (isNumberToken(at(t, i))) return value = std::stod(t[i]), 1;
-  std::size_t j = i;
-  int v = 0;
-  const int lead = at(t, j) == "a" ? 1 : onesValue(at(t, j));
-  if (lead >= 1 && lead <= 9 && at(t, j + 1) == "hundred") {
-    v = lead * 100;
-    j += 2;
-    int sub = 0;
-    const std::size_t skip = at(t, j) == "and" ? 1 : 0;
-    if (std::size_t n = below100(t, j + skip, sub)) v += sub, j += skip + n;
-  } else if (std::size_t n = below100(t, j, v)) {
-    j += n;
-  } else {
-    return 0;
-  }
-  double frac = 0;
-  if (at(t, j) == "point" && onesValue(at(t, j + 1)) >= 0 && onesValue(at(t, j + 1)) <= 9) {
-    double scale = 0.1;
-    ++j;
-    for (int d; (d = onesValue(at(t, j))) >= 0 && d <= 9; ++j, scale /= 10) frac += d * scale;
-  } else if (at(t, j) == "and" && at(t, j + 1) == "a" && at(t, j + 2) == "half") {
-    frac = 0.5, j += 3;
-  }
-  value = v + frac;
-  return j - i;
-}
-
 std::vector<Quantity> findQuantities(const Words& t) {
   std::vector<Quantity> out;
   for (std::size_t i = 0; i < t.size();) {
     Quantity q;
     q.begin = i;
-    auto unitAt = [&](std::size_t k) {
-      auto it = kUnits.find(at(t, k));
-      return it == kUnits.end() ? Unit::None : it->second;
-    };
+    auto unitAt = [&](std::size_t k) { return unitOf(at(t, k)); };
     if (t[i] == "half" && at(t, i + 1) == "a" && unitAt(i + 2) != Unit::None) {
       q.value = 0.5, q.unit = unitAt(i + 2), q.end = i + 3;
     } else if (t[i] == "a" && unitAt(i + 1) != Unit::None && at(t, i + 2) != "hundred") {
       q.value = 1.0, q.unit = unitAt(i + 1), q.end = i + 2;
-    } else if (std::size_t n = parseNumber(t, i, q.value)) {
-      q.end = i + n;
+    } else if (auto n = text::readWritableNumber(t, i)) {
+      q.value = n->value, q.end = n->end;
       if ((q.unit = unitAt(q.end)) != Unit::None) ++q.end;
     } else {
       ++i;
@@ -191,37 +132,26 @@ bool near(double a, double b) {
 }
 
 std::string digits(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  std::string s = buf;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s;
+  return text::numberInDigits(v, 3);
 }
 
-std::string intWords(int n, bool a_hundred, bool with_and) {
-  if (n < 20) return kOnes[std::size_t(n)];
-  if (n < 100) return kTens[std::size_t(n / 10)] + (n % 10 ? " " + kOnes[std::size_t(n % 10)] : "");
-  std::string h = (n / 100 == 1 && a_hundred ? std::string("a") : kOnes[std::size_t(n / 100)]) + " hundred";
-  if (n % 100) h += (with_and ? " and " : " ") + intWords(n % 100, false, false);
-  return h;
-}
-
-// A value in words, or "" when it has no short spoken form.
+// A value in words, or "" when it has no short spoken form (beyond hundredths).
 std::string words(double v, core::SplitMix64& r) {
   if (v < 0 || v >= 1000) return "";
   const int whole = int(std::floor(v + 1e-9));
   const int milli = int(std::lround((v - whole) * 1000));
   if (milli % 10) return "";
-  const int cents = milli / 10;
-  std::string w = intWords(whole, r.chance(0.5), r.chance(0.6));
-  if (cents == 0) return w;
-  if (cents == 50 && whole > 0 && r.chance(0.5)) return w + " and a half";
-  w += " point " + kOnes[std::size_t(cents / 10)];
-  if (cents % 10) w += " " + kOnes[std::size_t(cents % 10)];
-  return w;
+  // Drawn in this order because the former call intWords(whole, chance(0.5), chance(0.6)) had
+  // its arguments evaluated right to left (GCC): the datasets' bytes depend on the draws.
+  text::NumberWording wording;
+  wording.with_and = r.chance(0.6);
+  wording.a_hundred = r.chance(0.5);
+  wording.and_a_half = milli / 10 == 50 && whole > 0 && r.chance(0.5);
+  return text::numberInWords(v, wording);
 }
 
+// The paraphraser's own spellings, not the leaders': the words read are
+// dlm/text/spoken_numbers.h's, the choice among them is each writer's.
 std::string unitSpelling(Unit u, bool one, core::SplitMix64& r) {
   switch (u) {
     case Unit::M:
@@ -577,10 +507,10 @@ std::vector<SpokenQuantity> Paraphraser::quantities(const std::string& command) 
         s.kind = SpokenQuantity::Kind::Length, s.value = q.value / 100;
         break;
       case Unit::Ft:
-        s.kind = SpokenQuantity::Kind::Length, s.value = q.value * 0.3048;
+        s.kind = SpokenQuantity::Kind::Length, s.value = q.value * text::kMetresPerFoot;
         break;
       case Unit::In:
-        s.kind = SpokenQuantity::Kind::Length, s.value = q.value * 0.0254;
+        s.kind = SpokenQuantity::Kind::Length, s.value = q.value * text::kMetresPerInch;
         break;
       case Unit::Deg:
         s.kind = SpokenQuantity::Kind::Angle, s.value = q.value;
