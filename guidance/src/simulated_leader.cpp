@@ -4,13 +4,14 @@
 #include <cmath>
 
 #include "core/random.h"
+#include "geometry/pose.h"
 
 namespace s2t::guidance {
 namespace {
 
 using dlm::synthetic::Directive;
 using dlm::synthetic::Step;
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull)).next();

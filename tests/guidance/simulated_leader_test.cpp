@@ -10,11 +10,12 @@
 #include "dlm/synthetic/leader.h"
 #include "core/random.h"
 #include "guidance/simulated_leader.h"
+#include "geometry/pose.h"
 
 namespace s2t::guidance {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 using dlm::synthetic::Action;
 
 LeaderOptions options(LeaderMode mode = LeaderMode::kExplicit, std::uint64_t seed = 7) {

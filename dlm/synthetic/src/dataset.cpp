@@ -7,12 +7,13 @@
 #include "dlm/synthetic/driver.h"
 #include "dlm/synthetic/leader.h"
 #include "dlm/synthetic/paraphraser.h"
+#include "geometry/pose.h"
 
 namespace s2t::dlm::synthetic {
 namespace {
 
 using geometry::Pose2;
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 constexpr double kOvershoot = 1.15;  // 3 sigma of the widest subjective spread (5 %)
 constexpr double kMargin = 0.3;      // m the nominal path keeps from the area's edge
 constexpr double kReach = 0.5;       // m: a hidden target counts as reached

@@ -1,4 +1,5 @@
 #include "dlm/synthetic/demonstrator.h"
+#include "geometry/pose.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,7 @@ namespace s2t::dlm::synthetic {
 namespace {
 
 using geometry::Pose2;
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 constexpr double kClipSigmas = 3.0;  // symmetric clipping keeps the noise zero-mean
 constexpr double kArcStep = 0.02;    // m between knots along a path
 constexpr double kTurnStep = 0.02;   // rad between knots of an in-place turn

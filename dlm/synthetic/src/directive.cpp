@@ -1,4 +1,5 @@
 #include "dlm/synthetic/directive.h"
+#include "geometry/pose.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +9,7 @@
 namespace s2t::dlm::synthetic {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 
 double deg(double rad) {
   return rad * 180.0 / kPi;

@@ -7,11 +7,12 @@
 #include <stdexcept>
 
 #include "dlm/text/spoken_numbers.h"
+#include "geometry/pose.h"
 
 namespace s2t::dlm::synthetic {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 constexpr double kFoot = text::kMetresPerFoot, kInch = text::kMetresPerInch;
 
 /// This file's stream: the project's SplitMix64 with its own seed offset.

@@ -1,4 +1,5 @@
 #include "dlm/text/spoken_numbers.h"
+#include "geometry/pose.h"
 
 #include <cmath>
 #include <cstdio>
@@ -10,7 +11,7 @@ namespace {
 
 using Words = std::vector<std::string>;
 
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 
 bool isDigit(char c) {
   return c >= '0' && c <= '9';

@@ -2,6 +2,7 @@
 // drivers every directive kind ends at its COMMANDS.md pose (2 cm, 0.5 deg),
 // each driver's spread is a few per cent, nothing is NaN, short motions pad.
 #include "dlm/synthetic/demonstrator.h"
+#include "geometry/pose.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@ using namespace s2t::dlm::synthetic;
 using s2t::geometry::Pose2;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using s2t::geometry::kPi;
 constexpr int kDrivers = 1000;
 double rad(double deg) {
   return deg * kPi / 180.0;

@@ -1,5 +1,6 @@
 // The COMMANDS.md table, row by row: the final pose of every directive kind.
 #include "dlm/synthetic/directive.h"
+#include "geometry/pose.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +10,7 @@ using namespace s2t::dlm::synthetic;
 using s2t::geometry::Pose2;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using s2t::geometry::kPi;
 double rad(double deg) {
   return deg * kPi / 180.0;
 }

@@ -1,6 +1,7 @@
 // Leaders: distinct styles, every unit and number form of COMMANDS.md, and the
 // held-out words of the test leaders never said by a training leader.
 #include "dlm/synthetic/leader.h"
+#include "geometry/pose.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +14,7 @@
 using namespace s2t::dlm::synthetic;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using s2t::geometry::kPi;
 
 std::vector<std::string> tokens(const std::string& s) {
   std::vector<std::string> out;

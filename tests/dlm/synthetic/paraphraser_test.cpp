@@ -9,11 +9,12 @@
 #include <set>
 
 #include "dlm/synthetic/leader.h"
+#include "geometry/pose.h"
 
 using namespace s2t::dlm::synthetic;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using s2t::geometry::kPi;
 
 void expectSameQuantities(const std::string& a, const std::string& b) {
   const auto qa = Paraphraser::quantities(a), qb = Paraphraser::quantities(b);

@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "dlm/synthetic/corruption.h"
+#include "geometry/pose.h"
 
 namespace s2t::dlm::text {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 
 struct ExpectedSlot {
   double spoken;
