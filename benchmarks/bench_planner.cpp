@@ -48,7 +48,8 @@
 #include "dlm/synthetic/driver.h"
 #include "maps/scenario.h"
 #include "planning/dlm_planner.h"
-#include "planning/planner_plugin.h"
+#include "planning/planner.h"
+#include "planning/se2.h"
 #include "render/map_picture.h"
 
 namespace {
@@ -138,12 +139,8 @@ Run baseline(const std::string& name, const std::shared_ptr<const planning::Worl
   Run run;
   const ob::SpaceInformationPtr si = planning::makeSpaceInformation(world);
   og::SimpleSetup ss(si);
-  ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace()), g(si->getStateSpace());
-  s->setXY(start.x, start.y);
-  s->setYaw(geometry::wrapAngle(start.theta));
-  g->setXY(goal.x, goal.y);
-  g->setYaw(geometry::wrapAngle(goal.theta));
-  ss.setStartAndGoalStates(s, g, 1e-6);
+  ss.setStartAndGoalStates(planning::stateOf(si->getStateSpace(), start), planning::stateOf(si->getStateSpace(), goal),
+                           1e-6);
   ob::PlannerPtr planner;
   if (name == "RRTConnect") planner = std::make_shared<og::RRTConnect>(si);
   if (name == "RRT*") planner = std::make_shared<og::RRTstar>(si);
@@ -162,9 +159,7 @@ Run baseline(const std::string& name, const std::shared_ptr<const planning::Worl
     run.time_ms = run.ompl_ms;
     return run;
   }
-  geometry::Path2 path = planning::toPath(ss.getSolutionPath().getStates());
-  const double offset = start.theta - path.front().theta;
-  for (auto& p : path) p.theta += offset;
+  const geometry::Path2 path = planning::toPath(ss.getSolutionPath().getStates(), start.theta);
   const constraints::TrajectoryProjection projection(world->clearance());
   const geometry::Path2 reference = geometry::densify(path, 0.05, world->robot().boundingRadius());
   constraints::ProjectionOptions o;
@@ -271,6 +266,7 @@ int main(int argc, char** argv) {
   for (const std::string& file : files) {
     const maps::Scenario scenario = maps::loadScenario(file);
     const auto world = planning::World::fromScenario(scenario);
+    const planning::Planner planner(world, model);
     // One command per target, and a fixed in-distribution one ("move forward 4
     // meters") that runs into the obstacles of the obstacle scenarios.
     std::vector<Case> cases;
@@ -282,14 +278,12 @@ int main(int argc, char** argv) {
         demo.push_back(p);
       std::cout << scenario.name << ": \"" << c.command << "\"\n";
       for (int k = 0; k < runs; ++k) {
-        planning::PlanRequest request;
-        request.command = c.command;
-        request.start = scenario.start;
-        request.map = world;
-        request.model = model;
-        request.seed = static_cast<std::uint64_t>(k);
-        request.timeout_s = timeout;
-        const planning::PlanResult r = planning::plan(request);
+        planning::PlanQuery query;
+        query.command = c.command;
+        query.start = scenario.start;
+        query.seed = static_cast<std::uint64_t>(k);
+        query.timeout_s = timeout;
+        const planning::PlanResult r = planner.plan(query);
         Run d;
         d.success = r.ok();
         d.time_ms = r.timings.total_ms;

@@ -1,5 +1,8 @@
 // dlm-plan: a spoken command (as text) and a map in, a collision-free SE(2)
-// path out, as JSON and/or a PNG. A thin shell over planning/planner_plugin.h.
+// path out, as JSON and/or a PNG. A thin shell over planning/planner.h: it
+// loads the map and the model once through their public calls (World,
+// DirectiveModel::load), maps their errors to its statuses and exit codes,
+// configures one Planner and plans every command with it.
 
 #include <ompl/util/Console.h>
 
@@ -14,7 +17,7 @@
 #include "maps/map_error.h"
 #include "maps/occupancy_grid.h"
 #include "maps/scenario.h"
-#include "planning/planner_plugin.h"
+#include "planning/planner.h"
 #include "render/map_picture.h"
 
 namespace {
@@ -49,6 +52,12 @@ json pathJson(const geometry::Path2& path) {
   for (const auto& p : path) a.push_back(poseJson(p));
   return a;
 }
+
+// The answer for an input dlm-plan could not use (a map, model or start): the
+// error's type says which status (a MapError "bad map", a ModelError "bad
+// model", anything else `otherwise`); printed as a plan's answer would be.
+int badInput(const std::exception& e, planning::PlanStatus otherwise, const std::string& command,
+             const geometry::Pose2& start, const std::string& json_out);
 
 json resultJson(const planning::PlanResult& r) {
   json j;
@@ -127,6 +136,20 @@ void printSummary(const planning::PlanResult& r) {
             << ", Ipopt " << r.timings.optimization_ms << ", verification " << r.timings.verification_ms << ")\n";
 }
 
+int badInput(const std::exception& e, planning::PlanStatus otherwise, const std::string& command,
+             const geometry::Pose2& start, const std::string& json_out) {
+  std::cerr << "dlm-plan: " << e.what() << "\n";
+  planning::PlanResult r;
+  r.command = command;
+  r.start = start;
+  r.status = dynamic_cast<const maps::MapError*>(&e)                 ? planning::PlanStatus::kBadMap
+             : dynamic_cast<const dlm::model::ModelError*>(&e) ? planning::PlanStatus::kBadModel
+                                                                      : otherwise;
+  r.error = e.what();
+  if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
+  return kExitBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -177,46 +200,35 @@ int main(int argc, char** argv) {
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-  planning::PlanRequest request;
-  request.samples = samples;
-  request.seed = seed;
-  request.timeout_s = timeout;
-  request.model_file = model_path;
-  if (kinematics == "differential") request.options.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
+  planning::PlannerOptions options;
+  if (kinematics == "differential") options.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
+  planning::PlanQuery query;
+  query.samples = samples;
+  query.seed = seed;
+  query.timeout_s = timeout;
+  std::shared_ptr<const planning::World> world;  // null: free space around the start
   std::string map_name;
   try {
     if (!scenario_path.empty()) {
       const maps::Scenario s = maps::loadScenario(scenario_path);
-      request.map = planning::World::fromScenario(s);
-      request.start = s.start;
+      world = planning::World::fromScenario(s);
+      query.start = s.start;
       map_name = s.name;
     } else if (!map_path.empty()) {
-      request.map = planning::World::load(map_path);
+      world = planning::World::load(map_path);
       map_name = map_path;
     }
-    if (!start_text.empty()) request.start = geometry::parsePose(start_text);
+    if (!start_text.empty()) query.start = geometry::parsePose(start_text);
   } catch (const std::exception& e) {
-    std::cerr << "dlm-plan: " << e.what() << "\n";
-    planning::PlanResult r;
-    r.command = command;
-    r.status =
-        dynamic_cast<const maps::MapError*>(&e) ? planning::PlanStatus::kBadMap : planning::PlanStatus::kBadRequest;
-    r.error = e.what();
-    if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
-    return kExitBadInput;
+    return badInput(e, planning::PlanStatus::kBadRequest, command, {}, json_out);
   }
+  std::shared_ptr<const dlm::model::DirectiveModel> model;
   try {
-    request.model = dlm::model::DirectiveModel::load(model_path);  // once, also for a batch
-  } catch (const std::exception& e) {
-    std::cerr << "dlm-plan: " << e.what() << "\n";
-    planning::PlanResult r;
-    r.command = command;
-    r.start = request.start;
-    r.status = planning::PlanStatus::kBadModel;
-    r.error = e.what();
-    if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
-    return kExitBadInput;
+    model = dlm::model::DirectiveModel::load(model_path);  // once, also for a batch
+  } catch (const std::exception& e) {  // a ModelError naming the file, or the library below failing
+    return badInput(e, planning::PlanStatus::kBadModel, command, query.start, json_out);
   }
+  const planning::Planner planner(world, model, options);
 
   std::ofstream json_file;
   if (!json_out.empty() && json_out != "-") {
@@ -238,21 +250,21 @@ int main(int argc, char** argv) {
     std::string line;
     while (std::getline(in, line)) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      request.command = line;
-      const planning::PlanResult r = planning::plan(request);
+      query.command = line;
+      const planning::PlanResult r = planner.plan(query);
       emit(resultJson(r), json_out, json_stream);
       if (!quiet) printSummary(r);
     }
     return kExitPath;
   }
 
-  request.command = command;
-  const planning::PlanResult r = planning::plan(request);
+  query.command = command;
+  const planning::PlanResult r = planner.plan(query);
   emit(resultJson(r), json_out, json_stream);
   if (!quiet) printSummary(r);
   if (!png_path.empty()) {
     try {
-      writePicture(r, request.map.get(), map_name, png_path);
+      writePicture(r, world.get(), map_name, png_path);
       if (!quiet) std::cout << "wrote " << png_path << "\n";
     } catch (const std::exception& e) {
       std::cerr << "dlm-plan: " << e.what() << "\n";

@@ -1,6 +1,6 @@
 #pragma once
 // One guided session: a person gives one command after another, the planner
-// plugin (planning/planner_plugin.h) plans each from where the robot ended,
+// (planning/planner.h, configured once per session) plans each from where the robot ended,
 // the robot drives the path, and the executed path is checked by FCL.
 //
 // Contract: GuidedSession::command() takes the text a person said, plans it
@@ -29,8 +29,8 @@
 #include <Eigen/Core>
 
 #include "geometry/pose.h"
-#include "planning/plan_request.h"
 #include "planning/plan_result.h"
+#include "planning/planner.h"
 #include "planning/world.h"
 #include "guidance/simulated_leader.h"
 
@@ -48,7 +48,7 @@ struct SessionOptions {
   double check_step = 0.01;     ///< m, FCL check resolution of the executed path
   int samples = 16;             ///< K, DLM samples per plan
   double plan_timeout_s = 60.0;  ///< generous, so that timing never changes a plan
-  planning::PlanOptions plan;   ///< the planner's stage options
+  planning::PlannerOptions plan;  ///< the planner's stage options
   std::uint64_t seed = 0;       ///< plans and tracking noise
 };
 
@@ -113,6 +113,7 @@ class GuidedSession {
   std::shared_ptr<const planning::World> world_;
   std::shared_ptr<const dlm::model::DirectiveModel> model_;
   SessionOptions options_;
+  planning::Planner planner_;  ///< configured once with the world, the model and options_.plan
   geometry::Pose2 pose_;
   bool collided_ = false;
   std::vector<Leg> legs_;

@@ -3,23 +3,32 @@
 // it beside RRTConnect, RRT* and PRM* on the same problem.
 //
 // Contract: the problem's SpaceInformation must be over an SE2StateSpace in
-// the World's frame; the problem has one start and a goal that is a
-// GoalState (or any GoalSampleableRegion: one goal state is sampled). The
-// prior (setPrior: world-frame poses, metres and radians, start first) is the
-// DLM's consensus and its samples. solve():
+// the World's frame (makeSpaceInformation(), se2.h); the problem has one start
+// and a goal that is a GoalState (or any GoalSampleableRegion: one goal state
+// is sampled). The prior (setPrior: world-frame poses, metres and radians,
+// start first) is the DLM's consensus, its samples and their spread. solve():
 //   1. if the prior is collision-free by the dense FCL check and ends at the
 //      goal, it is the answer as it is;
 //   2. else an inner RRTConnect, whose StateSampler draws around the prior
-//      (prior_sampler.h), finds a way to the goal;
+//      (prior_sampler.h, the tube widened where the samples spread), finds a
+//      way to the goal;
 //   3. Ipopt projects the prior (start and goal fixed) onto the free space,
 //      using that way as its initial guess; with no prior the OMPL path itself
 //      is smoothed the same way;
 //   4. the result is verified by the dense FCL check; a failed projection is
 //      retried once with a wider margin, then the verified OMPL path is
 //      returned rather than nothing.
-// The termination condition is honoured by every stage. The planner does not
-// change the problem's state space (the prior sampler lives on an inner copy).
-// One solve at a time per planner object; Ipopt solves are serialised process-wide.
+// The answer is the ProblemDefinition's solution path (an exact solution, as
+// OMPL states; toPath() in se2.h gives it back as poses with continuous
+// headings); stats() explains how it was found. The termination condition is
+// the one stop of every stage (OMPL and Ipopt). The planner does not change
+// the problem's state space (the prior sampler lives on an inner copy).
+//
+// Settings: OMPL parameters (params(), printSettings(), tools::Benchmark):
+// tube_width, heading_width, tube_weight, spread_gain, use_prior_sampler,
+// accept_free_prior, waypoint_step, verify_step, margin; the same fields as
+// options() (planner_options.h). One solve at a time per planner object; Ipopt
+// solves are serialised process-wide.
 
 #include <ompl/base/Planner.h>
 
@@ -28,69 +37,74 @@
 
 #include "constraints/trajectory_projection.h"
 #include "geometry/pose.h"
+#include "planning/planner_options.h"
 #include "planning/prior_sampler.h"
+#include "planning/se2.h"
 #include "planning/world.h"
 
 namespace s2t::planning {
 
-/// Options of the planner's stages.
-struct DlmPlannerOptions {
-  PriorSamplerOptions sampler;
-  constraints::ProjectionOptions projection;
-  bool use_prior_sampler = true;  ///< false: the inner RRTConnect samples uniformly
-  bool accept_free_prior = true;  ///< false: always plan and project (benchmarks)
-  double waypoint_step = 0.05;    ///< m, most a body point moves between optimised poses
-  double verify_step = 0.02;      ///< m, dense FCL check
-};
-
-/// What the last solve did, stage by stage.
-struct DlmPlannerReport {
+/// What the last solve did, stage by stage (diagnostics; the path is the pdef's).
+struct DlmPlannerStats {
   bool prior_was_free = false;  ///< step 1 answered
   bool projected = false;       ///< step 3 produced the answer
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;
   int iterations = 0;  ///< Ipopt iterations, all tries
   double planning_ms = 0, optimization_ms = 0, verification_ms = 0;
   geometry::Path2 ompl_path;  ///< step 2's path (headings continuous), empty if it did not run
-  geometry::Path2 path;       ///< the verified answer, empty on failure
 };
 
 class DlmPlanner : public ompl::base::Planner {
  public:
   DlmPlanner(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const World> world,
-             DlmPlannerOptions options = {});
+             PlannerOptions options = {});
   ~DlmPlanner() override;
 
-  /// The consensus (the projection's reference) and the samples (the tube);
-  /// world frame, start first. An empty prior: plan and smooth only.
-  void setPrior(geometry::Path2 prior, std::vector<geometry::Path2> samples = {});
-  void setOptions(const DlmPlannerOptions& options) { options_ = options; }
-  const DlmPlannerOptions& options() const { return options_; }
+  /// The consensus (the projection's reference), the samples (the tube) and
+  /// the samples' spread per consensus pose (m; empty: the tube's width
+  /// everywhere); world frame, start first. An empty prior: plan and smooth only.
+  void setPrior(geometry::Path2 prior, std::vector<geometry::Path2> samples = {}, std::vector<double> spread = {});
+  void setOptions(const PlannerOptions& options) { options_ = options; }
+  const PlannerOptions& options() const { return options_; }
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
 
   /// The stages of the last solve.
-  const DlmPlannerReport& report() const { return report_; }
+  const DlmPlannerStats& stats() const { return stats_; }
+
+  // The OMPL parameters' accessors (fields of options()).
+  void setTubeWidth(double v) { options_.sampler.width = v; }
+  double getTubeWidth() const { return options_.sampler.width; }
+  void setHeadingWidth(double v) { options_.sampler.heading_width = v; }
+  double getHeadingWidth() const { return options_.sampler.heading_width; }
+  void setTubeWeight(double v) { options_.sampler.weight = v; }
+  double getTubeWeight() const { return options_.sampler.weight; }
+  void setSpreadGain(double v) { options_.sampler.spread_gain = v; }
+  double getSpreadGain() const { return options_.sampler.spread_gain; }
+  void setUsePriorSampler(bool v) { options_.use_prior_sampler = v; }
+  bool getUsePriorSampler() const { return options_.use_prior_sampler; }
+  void setAcceptFreePrior(bool v) { options_.accept_free_prior = v; }
+  bool getAcceptFreePrior() const { return options_.accept_free_prior; }
+  void setWaypointStep(double v) { options_.waypoint_step = v; }
+  double getWaypointStep() const { return options_.waypoint_step; }
+  void setVerifyStep(double v) { options_.verify_step = v; }
+  double getVerifyStep() const { return options_.verify_step; }
+  void setMargin(double v) { options_.projection.margin = v; }
+  double getMargin() const { return options_.projection.margin; }
 
  private:
   geometry::Path2 runOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
-                      const ompl::base::PlannerTerminationCondition& ptc);
+                          const ompl::base::PlannerTerminationCondition& ptc);
   geometry::Path2 project(const geometry::Path2& reference, const geometry::Path2& guess,
-                      const ompl::base::PlannerTerminationCondition& ptc);
+                          const ompl::base::PlannerTerminationCondition& ptc);
 
   std::shared_ptr<const World> world_;
-  DlmPlannerOptions options_;
+  PlannerOptions options_;
   geometry::Path2 prior_;
   std::vector<geometry::Path2> samples_;
-  DlmPlannerReport report_;
+  std::vector<double> spread_;
+  DlmPlannerStats stats_;
 };
-
-/// An SE(2) state space bounded by the world's area, and a SpaceInformation on
-/// it whose validity checker is World::isFree and whose motion checks are
-/// `step` m apart: the setup the plugin, the tests and the benchmark share.
-ompl::base::SpaceInformationPtr makeSpaceInformation(const std::shared_ptr<const World>& world, double step = 0.02);
-
-/// OMPL's SE(2) path as poses, headings unwrapped to be continuous.
-geometry::Path2 toPath(const std::vector<ompl::base::State*>& states);
 
 }  // namespace s2t::planning

@@ -7,7 +7,6 @@
 
 #include "dlm/model/directive_model.h"
 #include "core/random.h"
-#include "planning/planner_plugin.h"
 
 namespace s2t::guidance {
 namespace {
@@ -40,7 +39,11 @@ double SessionResult::drivingSeconds() const {
 GuidedSession::GuidedSession(std::shared_ptr<const planning::World> world,
                              std::shared_ptr<const dlm::model::DirectiveModel> model, const geometry::Pose2& start,
                              SessionOptions options)
-    : world_(std::move(world)), model_(std::move(model)), options_(std::move(options)), pose_(start) {
+    : world_(std::move(world)),
+      model_(std::move(model)),
+      options_(std::move(options)),
+      planner_(world_, model_, options_.plan),
+      pose_(start) {
   if (!world_) throw std::invalid_argument("guidance::GuidedSession: null world");
 }
 
@@ -52,16 +55,13 @@ const Leg& GuidedSession::command(const std::string& text, std::size_t target) {
     leg.status = collided_ ? planning::PlanStatus::kNoPath : planning::PlanStatus::kBadModel;
     return record(std::move(leg), {});
   }
-  planning::PlanRequest request;
-  request.command = text;
-  request.start = pose_;
-  request.map = world_;
-  request.model = model_;
-  request.timeout_s = options_.plan_timeout_s;
-  request.samples = options_.samples;
-  request.options = options_.plan;
-  request.seed = mix(options_.seed, legs_.size());
-  const planning::PlanResult r = planning::plan(request);
+  planning::PlanQuery query;
+  query.command = text;
+  query.start = pose_;
+  query.timeout_s = options_.plan_timeout_s;
+  query.samples = options_.samples;
+  query.seed = mix(options_.seed, legs_.size());
+  const planning::PlanResult r = planner_.plan(query);
   leg.status = r.status;
   leg.standardized = r.standardized;
   leg.ignored_words = r.ignored_words;

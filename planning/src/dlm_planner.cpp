@@ -22,11 +22,6 @@ namespace {
 using detail::Clock;
 using detail::msSince;
 
-geometry::Pose2 poseOf(const ob::State* s) {
-  const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
-  return {se2->getX(), se2->getY(), se2->getYaw()};
-}
-
 // Consecutive (near-)duplicates add variables and nothing else.
 geometry::Path2 withoutDuplicates(const geometry::Path2& path) {
   geometry::Path2 out;
@@ -62,47 +57,36 @@ geometry::Path2 bendToGoal(const geometry::Path2& prior, const geometry::Pose2& 
 
 }  // namespace
 
-ob::SpaceInformationPtr makeSpaceInformation(const std::shared_ptr<const World>& world, double step) {
-  auto space = std::make_shared<ob::SE2StateSpace>();
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, world->area().min.x());
-  bounds.setLow(1, world->area().min.y());
-  bounds.setHigh(0, world->area().max.x());
-  bounds.setHigh(1, world->area().max.y());
-  space->setBounds(bounds);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([world](const ob::State* s) { return world->isFree(poseOf(s)); });
-  si->setStateValidityCheckingResolution(step / space->getMaximumExtent());
-  si->setup();
-  return si;
-}
-
-geometry::Path2 toPath(const std::vector<ob::State*>& states) {
-  geometry::Path2 out;
-  for (const ob::State* s : states) {
-    geometry::Pose2 p = poseOf(s);
-    if (!out.empty()) p.theta = out.back().theta + geometry::wrapAngle(p.theta - out.back().theta);
-    out.push_back(p);
-  }
-  return out;
-}
-
-DlmPlanner::DlmPlanner(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world, DlmPlannerOptions options)
+DlmPlanner::DlmPlanner(const ob::SpaceInformationPtr& si, std::shared_ptr<const World> world, PlannerOptions options)
     : ob::Planner(si, "DLM"), world_(std::move(world)), options_(std::move(options)) {
   specs_.approximateSolutions = false;
   specs_.directed = true;
+  declareParam<double>("tube_width", this, &DlmPlanner::setTubeWidth, &DlmPlanner::getTubeWidth, "0.:0.05:2.");
+  declareParam<double>("heading_width", this, &DlmPlanner::setHeadingWidth, &DlmPlanner::getHeadingWidth,
+                       "0.:0.05:3.2");
+  declareParam<double>("tube_weight", this, &DlmPlanner::setTubeWeight, &DlmPlanner::getTubeWeight, "0.:0.05:1.");
+  declareParam<double>("spread_gain", this, &DlmPlanner::setSpreadGain, &DlmPlanner::getSpreadGain, "0.:0.25:4.");
+  declareParam<bool>("use_prior_sampler", this, &DlmPlanner::setUsePriorSampler, &DlmPlanner::getUsePriorSampler,
+                     "0,1");
+  declareParam<bool>("accept_free_prior", this, &DlmPlanner::setAcceptFreePrior, &DlmPlanner::getAcceptFreePrior,
+                     "0,1");
+  declareParam<double>("waypoint_step", this, &DlmPlanner::setWaypointStep, &DlmPlanner::getWaypointStep,
+                       "0.01:0.01:0.5");
+  declareParam<double>("verify_step", this, &DlmPlanner::setVerifyStep, &DlmPlanner::getVerifyStep, "0.005:0.005:0.1");
+  declareParam<double>("margin", this, &DlmPlanner::setMargin, &DlmPlanner::getMargin, "0.:0.01:0.5");
 }
 
 DlmPlanner::~DlmPlanner() = default;
 
-void DlmPlanner::setPrior(geometry::Path2 prior, std::vector<geometry::Path2> samples) {
+void DlmPlanner::setPrior(geometry::Path2 prior, std::vector<geometry::Path2> samples, std::vector<double> spread) {
   prior_ = geometry::unwrapHeadings(prior);
   samples_ = std::move(samples);
+  spread_ = std::move(spread);
 }
 
 void DlmPlanner::clear() {
   ob::Planner::clear();
-  report_ = {};
+  stats_ = {};
 }
 
 geometry::Path2 DlmPlanner::runOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
@@ -114,29 +98,22 @@ geometry::Path2 DlmPlanner::runOmpl(const geometry::Pose2& start, const geometry
   if (options_.use_prior_sampler) {
     auto tube = std::make_shared<std::vector<geometry::Path2>>(samples_);
     if (!prior_.empty()) tube->push_back(prior_);
-    space->setStateSamplerAllocator(priorSamplerAllocator(tube, options_.sampler));
+    auto spread = spread_.empty() ? nullptr : std::make_shared<const std::vector<double>>(spread_);
+    space->setStateSamplerAllocator(priorSamplerAllocator(tube, options_.sampler, spread));
   }
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(outer->getStateValidityChecker());
   si->setStateValidityCheckingResolution(outer->getStateValidityCheckingResolution());
   si->setup();
-  ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
-  s->setXY(start.x, start.y);
-  s->setYaw(geometry::wrapAngle(start.theta));
-  g->setXY(goal.x, goal.y);
-  g->setYaw(geometry::wrapAngle(goal.theta));
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(s, g, 1e-6);
+  pdef->setStartAndGoalStates(stateOf(space, start), stateOf(space, goal), 1e-6);
   og::RRTConnect rrt(si);
   rrt.setProblemDefinition(pdef);
   rrt.setup();
   if (rrt.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return {};
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-  geometry::Path2 out = toPath(path->getStates());
-  // Continue the headings from the start's own (continuous) value.
-  const double offset = start.theta - out.front().theta;
-  for (auto& p : out) p.theta += offset;
-  return out;
+  // The headings continue from the start's own (continuous) value.
+  return toPath(path->getStates(), start.theta);
 }
 
 geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geometry::Path2& guess,
@@ -147,19 +124,22 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
       geometry::unwrapHeadings(geometry::densify(withoutDuplicates(reference), options_.waypoint_step, radius));
   constraints::ProjectionOptions o = options_.projection;
   o.bounds = world_->area();
+  // The termination condition is the one stop: the options' own stop fields are not read.
+  o.deadline.reset();
+  o.cancel = nullptr;
   o.should_stop = [&ptc] { return static_cast<bool>(ptc); };
   o.margin = std::max(o.margin, world_->resolution());
   geometry::Path2 seed = guess;
   for (int attempt = 0; attempt < 2 && !ptc; ++attempt) {
     auto t0 = Clock::now();
     const constraints::ProjectionResult r = projection.project(dense, seed, o);
-    report_.optimization_ms += msSince(t0);
-    report_.iterations += r.iterations;
-    report_.projection = r.status;
+    stats_.optimization_ms += msSince(t0);
+    stats_.iterations += r.iterations;
+    stats_.projection = r.status;
     if (r.path.empty()) break;
     t0 = Clock::now();
     const bool free = r.ok() && world_->checker().checkPath(r.path, options_.verify_step).collision_free;
-    report_.verification_ms += msSince(t0);
+    stats_.verification_ms += msSince(t0);
     if (free) return r.path;
     // Between poses the body may still clip a corner: a wider margin covers it.
     o.margin *= 1.6;
@@ -170,7 +150,7 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
 
 ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
-  report_ = {};
+  stats_ = {};
   const ob::State* start_state = pis_.nextStart();
   const ob::State* goal_state = pis_.nextGoal(ptc);
   if (!start_state) return ob::PlannerStatus::INVALID_START;
@@ -191,43 +171,42 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
       return world_->area().contains({p.x, p.y});
     });
     const bool free = inside && world_->checker().checkPath(prior_, options_.verify_step).collision_free;
-    report_.verification_ms += msSince(t0);
+    stats_.verification_ms += msSince(t0);
     if (free) {
-      report_.prior_was_free = true;
+      stats_.prior_was_free = true;
       answer = prior_;
     }
   }
   if (answer.empty()) {
     auto t0 = Clock::now();
-    report_.ompl_path = runOmpl(start, goal, ptc);
-    report_.planning_ms = msSince(t0);
-    if (report_.ompl_path.empty()) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
+    stats_.ompl_path = runOmpl(start, goal, ptc);
+    stats_.planning_ms = msSince(t0);
+    if (stats_.ompl_path.empty()) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
     geometry::Path2 reference = prior_;
     if (reference.empty()) {
-      reference = report_.ompl_path;
+      reference = stats_.ompl_path;
     } else {
       reference.front() = start;
       if (!sameGoal(reference.back(), goal)) reference = bendToGoal(reference, goal);
     }
-    answer = project(reference, report_.ompl_path, ptc);
-    report_.projected = !answer.empty();
+    answer = project(reference, stats_.ompl_path, ptc);
+    stats_.projected = !answer.empty();
     if (answer.empty()) {
       // The OMPL path is valid at the motion checker's resolution; confirm it densely.
       t0 = Clock::now();
-      if (world_->checker().checkPath(report_.ompl_path, options_.verify_step).collision_free)
-        answer = report_.ompl_path;
-      report_.verification_ms += msSince(t0);
+      if (world_->checker().checkPath(stats_.ompl_path, options_.verify_step).collision_free)
+        answer = stats_.ompl_path;
+      stats_.verification_ms += msSince(t0);
     }
   }
   if (answer.empty()) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
-  report_.path = answer;
   auto path = std::make_shared<og::PathGeometric>(si_);
+  ob::State* s = si_->allocState();
   for (const auto& p : answer) {
-    ob::ScopedState<ob::SE2StateSpace> s(si_->getStateSpace());
-    s->setXY(p.x, p.y);
-    s->setYaw(geometry::wrapAngle(p.theta));
-    path->append(s.get());
+    toState(p, s);
+    path->append(s);
   }
+  si_->freeState(s);
   pdef_->addSolutionPath(path, false, 0.0, getName());
   return ob::PlannerStatus::EXACT_SOLUTION;
 }

@@ -10,9 +10,11 @@
 #include <ompl/util/Console.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "maps/scenario.h"
 #include "planning/prior_sampler.h"
+#include "planning/se2.h"
 
 namespace s2t::planning {
 namespace {
@@ -37,12 +39,7 @@ const Problem& problem() {
 }
 
 void setStartGoal(og::SimpleSetup& ss, const geometry::Pose2& a, const geometry::Pose2& b) {
-  ob::ScopedState<ob::SE2StateSpace> s(ss.getStateSpace()), g(ss.getStateSpace());
-  s->setXY(a.x, a.y);
-  s->setYaw(a.theta);
-  g->setXY(b.x, b.y);
-  g->setYaw(b.theta);
-  ss.setStartAndGoalStates(s, g, 0.05);
+  ss.setStartAndGoalStates(stateOf(ss.getStateSpace(), a), stateOf(ss.getStateSpace(), b), 0.05);
 }
 
 TEST(DlmPlanner, SolvesInSimpleSetupAroundTheBox) {
@@ -54,12 +51,15 @@ TEST(DlmPlanner, SolvesInSimpleSetupAroundTheBox) {
   planner->setPrior(p.prior);
   ss.setPlanner(planner);
   ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
-  const DlmPlannerReport& report = planner->report();
-  EXPECT_FALSE(report.prior_was_free);
-  EXPECT_TRUE(report.projected);
-  EXPECT_FALSE(report.ompl_path.empty());
-  EXPECT_TRUE(p.world->checker().checkPath(report.path, 0.01).collision_free);
-  EXPECT_GT(ss.getSolutionPath().getStateCount(), 10u);
+  const DlmPlannerStats& stats = planner->stats();
+  EXPECT_FALSE(stats.prior_was_free);
+  EXPECT_TRUE(stats.projected);
+  EXPECT_FALSE(stats.ompl_path.empty());
+  // The answer is the problem definition's solution path.
+  const geometry::Path2 path = toPath(ss.getSolutionPath().getStates(), p.prior.front().theta);
+  EXPECT_TRUE(p.world->checker().checkPath(path, 0.01).collision_free);
+  EXPECT_GT(path.size(), 10u);
+  EXPECT_EQ(path.front(), p.prior.front());
   // The problem's own state space still samples uniformly.
   EXPECT_EQ(std::dynamic_pointer_cast<PriorStateSampler>(ss.getStateSpace()->allocStateSampler()), nullptr);
 }
@@ -74,8 +74,8 @@ TEST(DlmPlanner, AFreePriorIsTheAnswerAsItIs) {
   planner->setPrior(above);
   ss.setPlanner(planner);
   ASSERT_EQ(ss.solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
-  EXPECT_TRUE(planner->report().prior_was_free);
-  EXPECT_EQ(planner->report().path, above);
+  EXPECT_TRUE(planner->stats().prior_was_free);
+  EXPECT_EQ(toPath(ss.getSolutionPath().getStates(), above.front().theta), above);
 }
 
 TEST(DlmPlanner, RunsInOmplsBenchmarkBesideRrtConnect) {
@@ -95,6 +95,77 @@ TEST(DlmPlanner, RunsInOmplsBenchmarkBesideRrtConnect) {
     ASSERT_EQ(planner.runs.size(), 2u) << planner.name;
     for (const auto& run : planner.runs) EXPECT_EQ(run.at("solved BOOLEAN"), "1") << planner.name;
   }
+}
+
+// Its settings are OMPL parameters: printSettings and tools::Benchmark see them.
+TEST(DlmPlanner, SettingsAreOmplParameters) {
+  const Problem& p = problem();
+  DlmPlanner planner(makeSpaceInformation(p.world), p.world);
+  for (const char* name : {"tube_width", "heading_width", "tube_weight", "spread_gain", "use_prior_sampler",
+                           "accept_free_prior", "waypoint_step", "verify_step", "margin"})
+    EXPECT_TRUE(planner.params().hasParam(name)) << name;
+  EXPECT_TRUE(planner.params().setParam("tube_width", "0.5"));
+  EXPECT_DOUBLE_EQ(planner.options().sampler.width, 0.5);
+  EXPECT_TRUE(planner.params().setParam("accept_free_prior", "0"));
+  EXPECT_FALSE(planner.options().accept_free_prior);
+  EXPECT_EQ(planner.params().getParam("tube_width")->getValue(), "0.5");
+  std::ostringstream settings;
+  planner.printSettings(settings);
+  EXPECT_NE(settings.str().find("spread_gain"), std::string::npos) << settings.str();
+}
+
+// Continuous headings survive the trip through OMPL's wrapped states exactly.
+TEST(Se2, PosesRoundTripThroughStatesWithContinuousHeadings) {
+  const ob::SpaceInformationPtr si = makeSpaceInformation(problem().world);
+  geometry::Path2 path;
+  for (int i = 0; i <= 40; ++i) path.push_back({1.0 + 0.1 * i, 2.0 - 0.03 * i, 0.3 + 0.35 * i});  // past 4 pi
+  std::vector<ob::State*> states;
+  for (const auto& q : path) {
+    states.push_back(si->allocState());
+    toState(q, states.back());
+    EXPECT_LE(std::abs(poseOf(states.back()).theta), M_PI);
+  }
+  const geometry::Path2 back = toPath(states, path.front().theta);
+  ASSERT_EQ(back.size(), path.size());
+  for (std::size_t i = 0; i < path.size(); ++i) EXPECT_NEAR(back[i].theta, path[i].theta, 1e-12) << i;
+  for (std::size_t i = 0; i < path.size() && std::abs(path[i].theta) < 3 * M_PI; ++i)
+    EXPECT_EQ(back[i], path[i]) << i;  // bit for bit within two turns
+  for (ob::State* st : states) si->freeState(st);
+}
+
+// The samples' spread widens the tube; the width is its floor.
+TEST(PriorStateSampler, TheSpreadWidensTheTubeAboveItsFloor) {
+  const Problem& p = problem();
+  auto tube = std::make_shared<std::vector<geometry::Path2>>(std::vector<geometry::Path2>{p.prior});
+  const ob::SpaceInformationPtr si = makeSpaceInformation(p.world);
+  PriorSamplerOptions o;
+  o.width = 0.1;
+  o.weight = 1.0;
+  std::vector<double> spread(p.prior.size(), 0.0);
+  for (std::size_t i = 0; i < spread.size(); ++i) spread[i] = 0.02 * double(i);  // 0 at the start, 1 m at the end
+  auto shared_spread = std::make_shared<const std::vector<double>>(spread);
+  PriorStateSampler plain(si->getStateSpace().get(), tube, o), wide(si->getStateSpace().get(), tube, o, shared_spread);
+  EXPECT_DOUBLE_EQ(plain.widthAt(30), 0.1);
+  EXPECT_DOUBLE_EQ(wide.widthAt(0), 0.1);     // below the floor
+  EXPECT_DOUBLE_EQ(wide.widthAt(30), 0.6);
+  EXPECT_DOUBLE_EQ(wide.widthAt(30.5), 0.61);  // interpolated
+  EXPECT_DOUBLE_EQ(wide.widthAt(99), 1.0);     // held past the end
+  o.spread_gain = 0;
+  EXPECT_DOUBLE_EQ(PriorStateSampler(si->getStateSpace().get(), tube, o, shared_spread).widthAt(30), 0.1);
+  // Across the tube near its end (x > 5.5), the spread's draws scatter far wider.
+  ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace());
+  double plain_sq = 0, wide_sq = 0;
+  int plain_n = 0, wide_n = 0;
+  for (int i = 0; i < 4000; ++i) {
+    plain.sampleUniform(s.get());
+    if (s->getX() > 5.5) plain_sq += std::pow(s->getY() - 4.0, 2), ++plain_n;
+    wide.sampleUniform(s.get());
+    if (s->getX() > 5.5) wide_sq += std::pow(s->getY() - 4.0, 2), ++wide_n;
+  }
+  ASSERT_GT(plain_n, 100);
+  ASSERT_GT(wide_n, 100);
+  EXPECT_LT(std::sqrt(plain_sq / plain_n), 0.15);
+  EXPECT_GT(std::sqrt(wide_sq / wide_n), 0.6);
 }
 
 // The prior sampler reaches the planners DESIGN.md says it does: each draws from the tube.

@@ -1,16 +1,16 @@
-#include "planning/planner_plugin.h"
+#include "planning/planner.h"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <thread>
 
 #include "constraints/collision_checker.h"
-#include "dlm/synthetic/dataset.h"
 #include "dlm/model/directive_model.h"
-#include "dlm/training/trainer.h"
+#include "maps/map_error.h"
 #include "maps/octomap_io.h"
 #include "maps/scenario.h"
 
@@ -22,28 +22,11 @@ using geometry::Pose2;
 
 const std::string kScenarios = std::string(S2T_SOURCE_DIR) + "/scenarios/";
 
-// A tiny model (seconds to train): its prior is garbage, so only tests whose
-// behaviour holds for any prior use it.
-std::shared_ptr<const dlm::model::DirectiveModel> tinyModel() {
-  static const std::shared_ptr<const dlm::model::DirectiveModel> model = [] {
-    dlm::synthetic::DatasetConfig c = dlm::synthetic::DatasetConfig::training(3);
-    c.sessions = 6;
-    c.paraphrases = 1;
-    dlm::training::TrainingConfig t;
-    t.steps = 50;
-    t.batch = 32;
-    t.warmup = 10;
-    t.learning_rate = 2e-3;
-    t.checkpoint_every = 1000;
-    t.shape.width = 32;
-    t.shape.heads = 2;
-    t.shape.encoder_layers = 1;
-    t.shape.decoder_layers = 1;
-    t.shape.feedforward = 64;
-    dlm::training::Trainer trainer(t, dlm::synthetic::generate(c));
-    trainer.run("");  // no checkpoint: one left by an older build would be resumed
-    return std::shared_ptr<const dlm::model::DirectiveModel>(trainer.emaModel());
-  }();
+// The shipped model, loaded once per test binary: only the end-to-end tests
+// (text -> path) use it; every test about planning gives a fixed prior.
+std::shared_ptr<const dlm::model::DirectiveModel> shippedModel() {
+  static const std::shared_ptr<const dlm::model::DirectiveModel> model =
+      dlm::model::DirectiveModel::load(std::string(S2T_SOURCE_DIR) + "/" + dlm::model::kDefaultModelFile);
   return model;
 }
 
@@ -70,8 +53,9 @@ RobotFramePrior straightPrior(double d) {
 struct ScenarioWorld {
   maps::Scenario scenario;
   std::shared_ptr<const World> world;
+  Planner planner;  // no model: these tests give the prior
   explicit ScenarioWorld(const std::string& file)
-      : scenario(maps::loadScenario(kScenarios + file)), world(World::fromScenario(scenario)) {}
+      : scenario(maps::loadScenario(kScenarios + file)), world(World::fromScenario(scenario)), planner(world, nullptr) {}
 };
 
 const ScenarioWorld& oneObstacle() {
@@ -79,13 +63,12 @@ const ScenarioWorld& oneObstacle() {
   return w;
 }
 
-PlanRequest requestIn(const ScenarioWorld& w) {
-  PlanRequest r;
-  r.command = "move forward five meters";
-  r.start = w.scenario.start;
-  r.map = w.world;
-  r.seed = 7;
-  return r;
+PlanQuery queryIn(const ScenarioWorld& w) {
+  PlanQuery q;
+  q.command = "move forward five meters";
+  q.start = w.scenario.start;
+  q.seed = 7;
+  return q;
 }
 
 // Least distance from a point to a path's polyline.
@@ -100,29 +83,75 @@ double distanceToPath(const Eigen::Vector2d& p, const Path2& path) {
   return best;
 }
 
-TEST(PlannerPlugin, OnAnEmptyMapAStraightCommandsPathIsThePrior) {
-  PlanRequest request;
-  request.command = "move forward two meters";
-  request.start = {1.0, -2.0, 0.3};
-  request.model = tinyModel();
-  const PlanResult r = plan(request);
+TEST(PlannerPlugin, OnAnEmptyMapAStraightPriorIsThePathAsItIs) {
+  const Planner planner(nullptr, nullptr);  // no map: free space around the start
+  PlanQuery query;
+  query.start = {1.0, -2.0, 0.3};
+  const RobotFramePrior prior = straightPrior(2.0);
+  const PlanResult r = planner.planWithPrior(query, prior);
   ASSERT_EQ(r.status, PlanStatus::kOk) << r.error;
   EXPECT_TRUE(r.prior_was_free);
   ASSERT_FALSE(r.path.empty());
-  EXPECT_EQ(r.path.front(), request.start);
+  EXPECT_EQ(r.path.front(), query.start);
+  EXPECT_EQ(r.path, r.prior);  // bit for bit, through the ProblemDefinition's solution path
+  EXPECT_EQ(r.samples.size(), prior.samples.size());
+  EXPECT_EQ(r.standardized, prior.standardized);
+  EXPECT_EQ(r.timings.dlm_ms, 0.0);
+  EXPECT_GT(r.min_clearance, 0.0);
+}
+
+// End to end through the shipped model: text -> prior -> path; words it does not know; no motion.
+TEST(PlannerPlugin, TheShippedModelPlansTextEndToEnd) {
+  const Planner planner(nullptr, shippedModel());
+  PlanQuery query;
+  query.command = "move forward two meters";
+  query.start = {1.0, -2.0, 0.3};
+  const PlanResult r = planner.plan(query);
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.error;
+  EXPECT_TRUE(r.prior_was_free);
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_EQ(r.path.front(), query.start);
   for (const auto& p : r.prior) EXPECT_LT(distanceToPath({p.x, p.y}, r.path), 0.02);
-  EXPECT_LT(geometry::distance(r.path.back(), r.prior.back()), 0.02);
+  EXPECT_NEAR(geometry::distance(r.path.front(), r.path.back()), 2.0, 0.3);
   EXPECT_EQ(r.samples.size(), 16u);
   EXPECT_FALSE(r.standardized.empty());
   EXPECT_TRUE(r.ignored_words.empty());
   EXPECT_GT(r.timings.dlm_ms, 0.0);
-  request.command = "move forward two meters zorblingly";
-  EXPECT_EQ(plan(request).ignored_words, std::vector<std::string>{"zorblingly"});
+  const PlanResult again = planner.plan(query);  // same seed, same prior and path
+  EXPECT_EQ(again.prior, r.prior);
+  EXPECT_EQ(again.path, r.path);
+  query.command = "move forward two meters zorblingly";
+  EXPECT_EQ(planner.plan(query).ignored_words, std::vector<std::string>{"zorblingly"});
+  query.command = "banana purple";
+  const PlanResult none = planner.plan(query);
+  EXPECT_EQ(none.status, PlanStatus::kNotAMotion);
+  EXPECT_TRUE(none.path.empty());
+  EXPECT_FALSE(none.error.empty());
+  query.command = "";
+  EXPECT_EQ(planner.plan(query).status, PlanStatus::kNotAMotion);
+}
+
+// The model's limits are the query's: out of range is a bad request, not a bad model.
+TEST(PlannerPlugin, SampleCountsOutsideTheModelsLimitsAreBadRequests) {
+  const Planner planner(nullptr, shippedModel());
+  PlanQuery query;
+  query.command = "move forward";
+  query.samples = 0;
+  EXPECT_EQ(planner.plan(query).status, PlanStatus::kBadRequest);
+  query.samples = -3;
+  EXPECT_EQ(planner.plan(query).status, PlanStatus::kBadRequest);
+  query.samples = 5000;  // DirectiveModel::sample takes [1, 4096]
+  const PlanResult r = planner.plan(query);
+  EXPECT_EQ(r.status, PlanStatus::kBadRequest) << r.error;
+  EXPECT_NE(r.error.find("4096"), std::string::npos) << r.error;
+  query.samples = 16;
+  query.start.x = std::nan("");
+  EXPECT_EQ(planner.plan(query).status, PlanStatus::kBadRequest);
 }
 
 TEST(PlannerPlugin, ABoxInTheWayIsAvoidedAndThePathStaysOnThePriorAwayFromIt) {
   const ScenarioWorld& w = oneObstacle();
-  const PlanResult r = planWithPrior(requestIn(w), straightPrior(5.0));
+  const PlanResult r = w.planner.planWithPrior(queryIn(w), straightPrior(5.0));
   ASSERT_EQ(r.status, PlanStatus::kOk) << r.error;
   EXPECT_FALSE(r.prior_was_free);
   // An independent check: a fresh FCL checker of the scenario's tree, at 1 cm.
@@ -145,7 +174,7 @@ TEST(PlannerPlugin, ABoxInTheWayIsAvoidedAndThePathStaysOnThePriorAwayFromIt) {
 TEST(PlannerPlugin, AGoalInsideABoxIsAdjustedAndSaysSo) {
   const ScenarioWorld& w = oneObstacle();
   // 2.5 m forward from (1.5, 4) ends at (4, 4): the box's centre.
-  const PlanResult r = planWithPrior(requestIn(w), straightPrior(2.5));
+  const PlanResult r = w.planner.planWithPrior(queryIn(w), straightPrior(2.5));
   ASSERT_EQ(r.status, PlanStatus::kGoalAdjusted) << r.error;
   EXPECT_TRUE(r.goal_adjusted);
   EXPECT_TRUE(r.ok());
@@ -159,82 +188,69 @@ TEST(PlannerPlugin, AGoalInsideABoxIsAdjustedAndSaysSo) {
 
 TEST(PlannerPlugin, AStartInsideABoxIsAStatus) {
   const ScenarioWorld& w = oneObstacle();
-  PlanRequest request = requestIn(w);
-  request.start = {4.0, 4.0, 0.0};
-  const PlanResult r = planWithPrior(request, straightPrior(1.0));
+  PlanQuery query = queryIn(w);
+  query.start = {4.0, 4.0, 0.0};
+  const PlanResult r = w.planner.planWithPrior(query, straightPrior(1.0));
   EXPECT_EQ(r.status, PlanStatus::kStartInCollision);
   EXPECT_TRUE(r.path.empty());
   EXPECT_FALSE(r.error.empty());
 }
 
-TEST(PlannerPlugin, NonsenseTextIsNotAMotionAndMovesNothing) {
-  PlanRequest request;
-  request.command = "banana purple";
-  request.model = tinyModel();
-  const PlanResult r = plan(request);
-  EXPECT_EQ(r.status, PlanStatus::kNotAMotion);
-  EXPECT_TRUE(r.path.empty());
-  EXPECT_FALSE(r.error.empty());
-  request.command = "";
-  EXPECT_EQ(plan(request).status, PlanStatus::kNotAMotion);
-}
-
-TEST(PlannerPlugin, ACorruptMapAndACorruptModelGiveTheirStatuses) {
+// Files are loaded by the library's public calls, which throw core::Error
+// subclasses naming the file; a planner without a model says so as a status.
+TEST(PlannerPlugin, ACorruptMapAndACorruptModelThrowTheirErrorsAndNoModelIsAStatus) {
   const std::string map = testing::TempDir() + "/corrupt.bt", model = testing::TempDir() + "/corrupt.model";
   std::ofstream(map) << "# Octomap OcTree binary file\nid OcTree\nsize 99\nres 0.05\ndata\n\x01\x02";
   std::ofstream(model) << "S2TDLMMD this is not a model";
-  PlanRequest request;
-  request.command = "move forward";
-  request.model = tinyModel();
-  request.map_file = map;
-  PlanResult r = plan(request);
-  EXPECT_EQ(r.status, PlanStatus::kBadMap) << r.error;
-  EXPECT_NE(r.error.find("corrupt.bt"), std::string::npos) << r.error;
-  request.map_file = testing::TempDir() + "/missing.bt";
-  EXPECT_EQ(plan(request).status, PlanStatus::kBadMap);
+  try {
+    World::load(map);
+    ADD_FAILURE() << "a corrupt map loaded";
+  } catch (const maps::MapError& e) {
+    EXPECT_EQ(e.source(), map);
+  }
+  EXPECT_THROW(World::load(testing::TempDir() + "/missing.bt"), maps::MapError);
+  try {
+    dlm::model::DirectiveModel::load(model);
+    ADD_FAILURE() << "a corrupt model loaded";
+  } catch (const dlm::model::ModelError& e) {
+    EXPECT_EQ(e.source(), model);
+  }
+  EXPECT_THROW(dlm::model::DirectiveModel::load(testing::TempDir() + "/missing.model"), core::Error);
 
-  request.map_file.clear();
-  request.model = nullptr;
-  request.model_file = model;
-  r = plan(request);
+  PlanQuery query = queryIn(oneObstacle());
+  const PlanResult r = oneObstacle().planner.plan(query);  // configured without a model
   EXPECT_EQ(r.status, PlanStatus::kBadModel);
   EXPECT_TRUE(r.path.empty());
-  request.model_file = testing::TempDir() + "/missing.model";
-  EXPECT_EQ(plan(request).status, PlanStatus::kBadModel);
+  EXPECT_FALSE(r.error.empty());
 }
 
 TEST(PlannerPlugin, BadRequestsAreStatuses) {
-  PlanRequest request = requestIn(oneObstacle());
-  request.start.theta = std::nan("");
-  EXPECT_EQ(planWithPrior(request, straightPrior(1.0)).status, PlanStatus::kBadRequest);
-  request.start = {20.0, 4.0, 0.0};
-  EXPECT_EQ(planWithPrior(request, straightPrior(1.0)).status, PlanStatus::kBadRequest);
-  request = requestIn(oneObstacle());
-  request.samples = 0;
-  request.model = tinyModel();
-  EXPECT_EQ(plan(request).status, PlanStatus::kBadRequest);
+  const ScenarioWorld& w = oneObstacle();
+  PlanQuery query = queryIn(w);
+  query.start.theta = std::nan("");
+  EXPECT_EQ(w.planner.planWithPrior(query, straightPrior(1.0)).status, PlanStatus::kBadRequest);
+  query.start = {20.0, 4.0, 0.0};
+  EXPECT_EQ(w.planner.planWithPrior(query, straightPrior(1.0)).status, PlanStatus::kBadRequest);
+  query = queryIn(w);
+  query.samples = 0;
+  EXPECT_EQ(w.planner.plan(query).status, PlanStatus::kBadRequest);
 }
 
 TEST(PlannerPlugin, SameSeedSamePath) {
   const ScenarioWorld& w = oneObstacle();
-  const PlanResult a = planWithPrior(requestIn(w), straightPrior(5.0));
-  const PlanResult b = planWithPrior(requestIn(w), straightPrior(5.0));
+  const PlanResult a = w.planner.planWithPrior(queryIn(w), straightPrior(5.0));
+  const PlanResult b = w.planner.planWithPrior(queryIn(w), straightPrior(5.0));
   ASSERT_TRUE(a.ok()) << a.error;
+  EXPECT_FALSE(a.prior_was_free);
   EXPECT_EQ(a.path, b.path);
-  // Through the model too.
-  PlanRequest request = requestIn(w);
-  request.model = tinyModel();
-  const PlanResult c = plan(request), d = plan(request);
-  EXPECT_EQ(c.status, d.status);
-  EXPECT_EQ(c.path, d.path);
-  EXPECT_EQ(c.prior, d.prior);
 }
 
+// One configured planner, two threads planning with it at once.
 TEST(PlannerPlugin, TwoThreadsPlanningAtOnceBothSucceed) {
   const ScenarioWorld& w = oneObstacle();
   PlanResult a, b;
-  std::thread t1([&] { a = planWithPrior(requestIn(w), straightPrior(5.0)); });
-  std::thread t2([&] { b = planWithPrior(requestIn(w), straightPrior(5.0)); });
+  std::thread t1([&] { a = w.planner.planWithPrior(queryIn(w), straightPrior(5.0)); });
+  std::thread t2([&] { b = w.planner.planWithPrior(queryIn(w), straightPrior(5.0)); });
   t1.join();
   t2.join();
   EXPECT_EQ(a.status, PlanStatus::kOk) << a.error;
@@ -244,13 +260,32 @@ TEST(PlannerPlugin, TwoThreadsPlanningAtOnceBothSucceed) {
 
 TEST(PlannerPlugin, DeadlineAndCancellationAreHonoured) {
   const ScenarioWorld& w = oneObstacle();
-  PlanRequest request = requestIn(w);
-  request.deadline = std::chrono::steady_clock::now() - std::chrono::milliseconds(1);
-  EXPECT_EQ(planWithPrior(request, straightPrior(5.0)).status, PlanStatus::kTimedOut);
+  PlanQuery query = queryIn(w);
+  query.stop = StopCondition(std::chrono::steady_clock::now() - std::chrono::milliseconds(1));
+  EXPECT_EQ(w.planner.planWithPrior(query, straightPrior(5.0)).status, PlanStatus::kTimedOut);
   std::atomic<bool> cancel{true};
-  request = requestIn(w);
-  request.cancel = &cancel;
-  EXPECT_EQ(planWithPrior(request, straightPrior(5.0)).status, PlanStatus::kCancelled);
+  query = queryIn(w);
+  query.stop = StopCondition(std::nullopt, &cancel);
+  EXPECT_EQ(w.planner.planWithPrior(query, straightPrior(5.0)).status, PlanStatus::kCancelled);
+  // Lowered again, the same query plans.
+  cancel = false;
+  EXPECT_EQ(w.planner.planWithPrior(query, straightPrior(5.0)).status, PlanStatus::kOk);
+}
+
+TEST(StopCondition, SaysWhichStopAndIsOmplsToo) {
+  EXPECT_FALSE(StopCondition().stop());
+  EXPECT_FALSE(StopCondition().toOmpl());
+  std::atomic<bool> flag{false};
+  const StopCondition c = StopCondition::after(3600.0, &flag);
+  EXPECT_FALSE(c.stop());
+  const auto ptc = c.toOmpl();
+  flag = true;
+  EXPECT_TRUE(c.cancelled());
+  EXPECT_FALSE(c.timedOut());
+  EXPECT_TRUE(ptc);
+  const StopCondition late = c.withDeadline(std::chrono::steady_clock::now() - std::chrono::seconds(1));
+  EXPECT_TRUE(late.timedOut());
+  EXPECT_EQ(late.cancelFlag(), &flag);
 }
 
 TEST(PlannerPlugin, AnUnreachableGoalIsNoPath) {
@@ -261,18 +296,18 @@ TEST(PlannerPlugin, AnUnreachableGoalIsNoPath) {
                     {"type": "box", "center": [5, 0.7], "size": [2.4, 0.4], "height": 1},
                     {"type": "box", "center": [4, 2], "size": [0.4, 3.0], "height": 1},
                     {"type": "box", "center": [6, 2], "size": [0.4, 3.0], "height": 1}]})");
-  PlanRequest request;
-  request.start = s.start;
-  request.map = World::fromScenario(s);
-  request.timeout_s = 0.5;
-  const PlanResult r = planWithPrior(request, straightPrior(4.0));
+  const Planner planner(World::fromScenario(s), nullptr);
+  PlanQuery query;
+  query.start = s.start;
+  query.timeout_s = 0.5;
+  const PlanResult r = planner.planWithPrior(query, straightPrior(4.0));
   EXPECT_TRUE(r.status == PlanStatus::kNoPath || r.status == PlanStatus::kTimedOut) << toString(r.status);
   EXPECT_TRUE(r.path.empty());
 }
 
 TEST(PlannerPlugin, StopIsAnEmptyMotion) {
   RobotFramePrior stop;
-  const PlanResult r = planWithPrior(requestIn(oneObstacle()), stop);
+  const PlanResult r = oneObstacle().planner.planWithPrior(queryIn(oneObstacle()), stop);
   ASSERT_EQ(r.status, PlanStatus::kOk);
   ASSERT_EQ(r.path.size(), 1u);
   EXPECT_EQ(r.path.front(), oneObstacle().scenario.start);
@@ -289,10 +324,7 @@ TEST(World, AnOctoMapFileAndAScenarioFileGiveTheSameWorld) {
   for (const Pose2& p : {Pose2{4.0, 4.0, 0.0}, Pose2{2.0, 2.0, 0.0}, Pose2{3.3, 4.0, 0.0}})
     EXPECT_EQ(from_bt->isFree(p), from_json->isFree(p)) << p.x << ", " << p.y;
   EXPECT_NEAR(from_bt->area().max.x(), 8.0, 0.06);
-  PlanRequest request = requestIn(w);
-  request.map = nullptr;
-  request.map_file = bt;
-  EXPECT_EQ(planWithPrior(request, straightPrior(5.0)).status, PlanStatus::kOk);
+  EXPECT_EQ(Planner(from_bt, nullptr).planWithPrior(queryIn(w), straightPrior(5.0)).status, PlanStatus::kOk);
   const auto free = World::freeSpace({1, 2, 0});
   EXPECT_TRUE(free->isFreeSpace());
   EXPECT_TRUE(free->isFree({10, 10, 1}));

@@ -1,20 +1,18 @@
-#include "planning/planner_plugin.h"
+#include "planning/planner.h"
 
-#include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <stdexcept>
 
 #include "dlm/model/directive_model.h"
-#include "maps/map_error.h"
 #include "planning/dlm_planner.h"
+#include "planning/se2.h"
 #include "planning/src/stopwatch.h"
 
 namespace s2t::planning {
@@ -34,9 +32,11 @@ PlanResult failure(PlanResult r, PlanStatus status, std::string error) {
   return r;
 }
 
-Clock::time_point deadlineOf(const PlanRequest& request, Clock::time_point started) {
-  if (request.deadline) return *request.deadline;
-  return started + std::chrono::microseconds(static_cast<long long>(std::max(0.0, request.timeout_s) * 1e6));
+// The query's stop, its deadline set: `timeout_s` after `started` when it had none.
+StopCondition stopOf(const PlanQuery& query, Clock::time_point started) {
+  if (query.stop.deadline()) return query.stop;
+  return query.stop.withDeadline(
+      started + std::chrono::microseconds(static_cast<long long>(std::max(0.0, query.timeout_s) * 1e6)));
 }
 
 // Robot frame (origin implicit) -> world frame at the start, start first.
@@ -47,23 +47,14 @@ geometry::Path2 toWorld(const geometry::Pose2& start, const geometry::Path2& loc
   return geometry::unwrapHeadings(out);  // compose wraps; the contract is continuous headings
 }
 
-// No map: free space around the start, large enough for every sample.
-std::shared_ptr<const World> worldOf(const PlanRequest& request, const std::vector<geometry::Path2>& reach) {
-  if (request.map) return request.map;
-  if (!request.map_file.empty()) return World::load(request.map_file);
+// No map configured: free space around the start, large enough for every sample.
+std::shared_ptr<const World> freeSpaceFor(const geometry::Pose2& start, const std::vector<geometry::Path2>& reach) {
   double half = 12.0;
   for (const auto& path : reach)
     for (const auto& p : path)
       if (geometry::isFinite(p))
-        half = std::max({half, std::abs(p.x - request.start.x) + 2.0, std::abs(p.y - request.start.y) + 2.0});
-  return World::freeSpace(request.start, 2.0 * std::min(half, 100.0));
-}
-
-ob::ScopedState<ob::SE2StateSpace> stateOf(const ob::StateSpacePtr& space, const geometry::Pose2& p) {
-  ob::ScopedState<ob::SE2StateSpace> s(space);
-  s->setXY(p.x, p.y);
-  s->setYaw(geometry::wrapAngle(p.theta));
-  return s;
+        half = std::max({half, std::abs(p.x - start.x) + 2.0, std::abs(p.y - start.y) + 2.0});
+  return World::freeSpace(start, 2.0 * std::min(half, 100.0));
 }
 
 }  // namespace
@@ -98,45 +89,52 @@ std::optional<geometry::Pose2> nearestFreePose(const World& world, const geometr
   return best;
 }
 
-PlanResult planWithPrior(const PlanRequest& request, const RobotFramePrior& prior) {
+Planner::Planner(std::shared_ptr<const World> world, std::shared_ptr<const dlm::model::DirectiveModel> model,
+                 PlannerOptions options)
+    : world_(std::move(world)), model_(std::move(model)), options_(std::move(options)) {}
+
+PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior& prior) const {
+  return planWithPrior(query, prior, stopOf(query, Clock::now()));
+}
+
+PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior& prior, const StopCondition& stop) const {
   const auto started = Clock::now();
-  const auto deadline = deadlineOf(request, started);
   PlanResult r;
-  r.command = request.command;
+  r.command = query.command;
   r.standardized = prior.standardized;
   r.ignored_words = prior.ignored_words;
-  r.start = request.start;
-  if (!geometry::isFinite(request.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
+  r.start = query.start;
+  if (!geometry::isFinite(query.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
 
-  r.prior = toWorld(request.start, prior.consensus);
-  for (const auto& s : prior.samples) r.samples.push_back(toWorld(request.start, s));
+  r.prior = toWorld(query.start, prior.consensus);
+  for (const auto& s : prior.samples) r.samples.push_back(toWorld(query.start, s));
   r.command_goal = r.goal = r.prior.back();
   for (const auto& p : r.prior)
     if (!geometry::isFinite(p)) return failure(r, PlanStatus::kBadModel, "the model produced a non-finite pose");
 
-  std::shared_ptr<const World> world;
-  try {
+  std::shared_ptr<const World> world = world_;
+  if (!world) {
     std::vector<geometry::Path2> reach = r.samples;
     reach.push_back(r.prior);
-    world = worldOf(request, reach);
-  } catch (const maps::MapError& e) {
-    return failure(r, PlanStatus::kBadMap, e.what());
-  } catch (const std::exception& e) {
-    return failure(r, PlanStatus::kBadMap, std::string("map: ") + e.what());
+    try {
+      world = freeSpaceFor(query.start, reach);
+    } catch (const std::exception& e) {
+      return failure(r, PlanStatus::kBadMap, std::string("map: ") + e.what());
+    }
   }
-  if (!world->area().contains({request.start.x, request.start.y}))
+  if (!world->area().contains({query.start.x, query.start.y}))
     return failure(r, PlanStatus::kBadRequest, "the start lies outside the map's area");
 
-  if (world->checker().inCollision(request.start))
+  if (world->checker().inCollision(query.start))
     return failure(r, PlanStatus::kStartInCollision, "the robot's body at the start overlaps an obstacle");
 
-  const double margin = std::max(request.options.projection.margin, world->resolution());
+  const double margin = std::max(options_.projection.margin, world->resolution());
   if (!world->isFree(r.goal)) {
-    const auto moved = nearestFreePose(*world, r.goal, request.start, margin, request.options.max_goal_adjustment);
+    const auto moved = nearestFreePose(*world, r.goal, query.start, margin, options_.max_goal_adjustment);
     if (!moved)
       return failure(r, PlanStatus::kNoPath,
                      "the goal is inside an obstacle and no free pose lies within " +
-                         std::to_string(request.options.max_goal_adjustment) + " m of it");
+                         std::to_string(options_.max_goal_adjustment) + " m of it");
     r.goal = *moved;
     r.goal_adjusted = true;
   }
@@ -145,72 +143,65 @@ PlanResult planWithPrior(const PlanRequest& request, const RobotFramePrior& prio
     r.path = r.prior;
     r.prior_was_free = true;
   } else {
-    const ob::SpaceInformationPtr si = makeSpaceInformation(world, request.options.verify_step);
+    const ob::SpaceInformationPtr si = makeSpaceInformation(world, options_.verify_step);
     og::SimpleSetup setup(si);
-    setup.setStartAndGoalStates(stateOf(si->getStateSpace(), request.start), stateOf(si->getStateSpace(), r.goal),
-                                request.options.goal_tolerance);
-    DlmPlannerOptions o;
-    o.sampler = request.options.sampler;
-    o.sampler.seed = request.seed * 7919 + 17;
-    o.projection = request.options.projection;
-    o.projection.cancel = request.cancel;
-    o.projection.deadline = deadline;
-    o.waypoint_step = request.options.waypoint_step;
-    o.verify_step = request.options.verify_step;
+    setup.setStartAndGoalStates(stateOf(si->getStateSpace(), query.start), stateOf(si->getStateSpace(), r.goal),
+                                options_.goal_tolerance);
+    PlannerOptions o = options_;
+    o.sampler.seed = query.seed * 7919 + 17;
     auto planner = std::make_shared<DlmPlanner>(si, world, o);
-    planner->setPrior(r.prior, r.samples);
+    // The world-frame prior starts with the start itself, where the samples do not spread.
+    std::vector<double> spread;
+    if (!prior.spread.empty()) {
+      spread.push_back(0.0);
+      spread.insert(spread.end(), prior.spread.begin(), prior.spread.end());
+    }
+    planner->setPrior(r.prior, r.samples, std::move(spread));
     setup.setPlanner(planner);
-    const std::atomic<bool>* cancel = request.cancel;
-    const ob::PlannerTerminationCondition ptc(
-        [deadline, cancel] { return Clock::now() > deadline || (cancel && cancel->load()); });
-    const ob::PlannerStatus status = setup.solve(ptc);
-    const DlmPlannerReport& report = planner->report();
-    r.timings.planning_ms = report.planning_ms;
-    r.timings.optimization_ms = report.optimization_ms;
-    r.timings.verification_ms = report.verification_ms;
-    r.prior_was_free = report.prior_was_free;
-    r.projection = report.projection;
-    r.optimizer_iterations = report.iterations;
+    const ob::PlannerStatus status = setup.solve(stop.toOmpl());
+    const DlmPlannerStats& stats = planner->stats();
+    r.timings.planning_ms = stats.planning_ms;
+    r.timings.optimization_ms = stats.optimization_ms;
+    r.timings.verification_ms = stats.verification_ms;
+    r.prior_was_free = stats.prior_was_free;
+    r.projection = stats.projection;
+    r.optimizer_iterations = stats.iterations;
     if (status != ob::PlannerStatus::EXACT_SOLUTION) {
       r.timings.total_ms = msSince(started);
-      if (cancel && cancel->load()) return failure(r, PlanStatus::kCancelled, "cancelled");
-      if (Clock::now() > deadline)
-        return failure(r, PlanStatus::kTimedOut, "the deadline passed before a path was found");
+      if (stop.cancelled()) return failure(r, PlanStatus::kCancelled, "cancelled");
+      if (stop.timedOut()) return failure(r, PlanStatus::kTimedOut, "the deadline passed before a path was found");
       return failure(r, PlanStatus::kNoPath, "no collision-free path to the goal");
     }
-    r.path = report.path;
+    // The answer is the problem's solution path; its headings continue from the start's.
+    r.path = toPath(setup.getSolutionPath().getStates(), query.start.theta);
   }
   r.min_clearance = std::numeric_limits<double>::infinity();
-  for (const auto& p : geometry::densify(r.path, request.options.verify_step, world->robot().boundingRadius()))
+  for (const auto& p : geometry::densify(r.path, options_.verify_step, world->robot().boundingRadius()))
     r.min_clearance = std::min(r.min_clearance, world->clearance()->clearance(p));
   r.status = r.goal_adjusted ? PlanStatus::kGoalAdjusted : PlanStatus::kOk;
   r.timings.total_ms = msSince(started);
   return r;
 }
 
-PlanResult plan(const PlanRequest& request) {
+PlanResult Planner::plan(const PlanQuery& query) const {
   const auto started = Clock::now();
   PlanResult r;
-  r.command = request.command;
-  r.start = request.start;
-  if (request.samples < 1) return failure(r, PlanStatus::kBadRequest, "the sample count must be positive");
-  if (!geometry::isFinite(request.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
-  std::shared_ptr<const dlm::model::DirectiveModel> model = request.model;
-  if (!model) {
-    try {
-      model = dlm::model::DirectiveModel::load(request.model_file);
-    } catch (const std::exception& e) {
-      return failure(r, PlanStatus::kBadModel, e.what());
-    }
-  }
+  r.command = query.command;
+  r.start = query.start;
+  if (query.samples < 1) return failure(r, PlanStatus::kBadRequest, "the sample count must be positive");
+  if (!geometry::isFinite(query.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
+  if (!model_) return failure(r, PlanStatus::kBadModel, "no model: the planner was configured without one");
   dlm::model::SampleOptions so;
-  so.samples = request.samples;
-  so.seed = request.seed;
-  so.ddim_steps = request.options.ddim_steps;
+  so.samples = query.samples;
+  so.seed = query.seed;
+  so.ddim_steps = options_.ddim_steps;
   const auto t0 = Clock::now();
   dlm::model::MotionSamples m;
   try {
-    m = model->sample(request.command, so);
+    m = model_->sample(query.command, so);
+  } catch (const std::invalid_argument& e) {
+    // The model refuses options outside its limits (the sample count, the denoising steps): the query's fault.
+    return failure(r, PlanStatus::kBadRequest, std::string("the request is out of the model's range: ") + e.what());
   } catch (const std::exception& e) {
     return failure(r, PlanStatus::kBadModel, std::string("the model failed: ") + e.what());
   }
@@ -222,9 +213,8 @@ PlanResult plan(const PlanRequest& request) {
     r.timings.total_ms = msSince(started);
     return failure(r, PlanStatus::kNotAMotion, m.message.empty() ? "the command has no motion meaning" : m.message);
   }
-  PlanRequest rest = request;
-  if (!rest.deadline) rest.deadline = deadlineOf(request, started);
-  r = planWithPrior(rest, {m.samples, m.consensus, m.standardized, m.ignored_words});
+  r = planWithPrior(query, {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words},
+                    stopOf(query, started));
   r.timings.dlm_ms = dlm_ms;
   r.timings.total_ms = msSince(started);
   return r;

@@ -1,0 +1,28 @@
+#pragma once
+// The options of every stage after the DLM, in one struct: the Planner
+// (planner.h) is configured with it, and it hands the same struct to the
+// DlmPlanner (dlm_planner.h), which reads the stage fields it needs.
+// Units: metres, radians.
+
+#include "constraints/trajectory_projection.h"
+#include "planning/prior_sampler.h"
+
+namespace s2t::planning {
+
+struct PlannerOptions {
+  /// The tube OMPL draws from. Its seed: the DlmPlanner uses it as given; the
+  /// Planner replaces it by one derived from each query's seed.
+  PriorSamplerOptions sampler;
+  /// Ipopt. Its stop fields (deadline, cancel, should_stop) are not read: the
+  /// plan's StopCondition (stop_condition.h) stops the projection too.
+  constraints::ProjectionOptions projection;
+  bool use_prior_sampler = true;     ///< false: the inner RRTConnect samples uniformly
+  bool accept_free_prior = true;     ///< false: always plan and project (benchmarks)
+  double waypoint_step = 0.05;       ///< m, most a body point moves between two optimised poses
+  double verify_step = 0.02;         ///< m, the dense FCL check (and OMPL's motion checks)
+  double goal_tolerance = 0.05;      ///< m, how near OMPL must reach the goal (Planner)
+  double max_goal_adjustment = 1.5;  ///< m, farthest a goal inside an obstacle may move (Planner)
+  int ddim_steps = 10;               ///< DLM denoising iterations (Planner)
+};
+
+}  // namespace s2t::planning
