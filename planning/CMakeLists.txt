@@ -1,5 +1,6 @@
-# planning/ is where the language prior meets the obstacles: it may use every
-# module above it, and OMPL. OMPL 1.5's CMake package defines variables, not a
+# planning/ is where the language prior meets the obstacles: it may use
+# geometry, core, maps, constraints, dlm/text, dlm/model and OMPL; never
+# dlm/synthetic, dlm/training, guidance, speech. OMPL 1.5's CMake package defines variables, not a
 # target; only its own include folder is added (OMPL_INCLUDE_DIRS also lists
 # /usr/include, which must not become an -isystem path), and only libompl is
 # linked: OMPL_LIBRARIES names Boost's unversioned .so links, which Debian's

@@ -22,10 +22,10 @@ enum class PlanStatus {
   kStartInCollision,  ///< the robot's body at the start overlaps an obstacle
   kNoPath,            ///< no collision-free path to the goal (unreachable, or no free pose near it)
   kTimedOut,          ///< the deadline passed before a verified path was found
-  kCancelled,         ///< the caller's cancel flag was raised
-  kBadMap,            ///< the map file is missing, corrupt or empty
-  kBadModel,          ///< the model file is missing, corrupt or of another version
-  kBadRequest,        ///< a non-finite start, a start outside the map, a non-positive sample count
+  kCancelled,         ///< the query's cancel flag (its StopCondition) was raised
+  kBadMap,            ///< the map cannot be used (a program reports a map file's maps::MapError as this)
+  kBadModel,          ///< no model, or it failed (a program reports a model file's ModelError as this)
+  kBadRequest,        ///< a non-finite start, a start outside the map, a sample count outside [1, the model's limit]
 };
 
 /// Wall-clock milliseconds of each stage of one plan.
@@ -34,7 +34,7 @@ struct PlanTimings {
   double planning_ms = 0;      ///< OMPL (0 when the prior was free as it was)
   double optimization_ms = 0;  ///< Ipopt
   double verification_ms = 0;  ///< dense FCL checks
-  double total_ms = 0;         ///< the whole call, map and model loading included
+  double total_ms = 0;         ///< the whole call
 };
 
 /// The answer of plan().
