@@ -12,7 +12,7 @@
 //   the channel is 0 at every other position. Unknown words become [UNK].
 // - Files: save() writes a small JSON document {"format": "s2t-dlm-vocabulary", "version": 1,
 //   ...}; load() refuses another format, another version, or a corrupt file by throwing
-//   std::runtime_error with a message that names the file and the problem.
+//   TokenizerError (a core::Error) naming the file and the problem.
 // - Thread-safety: a Tokenizer is immutable after construction; const members may be called
 //   from any number of threads.
 #pragma once
@@ -23,6 +23,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/error.h"
 #include "dlm/text/standardizer.h"
 
 namespace s2t::dlm::text {
@@ -44,6 +45,12 @@ struct Encoding {
   std::vector<std::uint8_t> attention;  ///< 1 for real tokens, 0 for [PAD]
   std::size_t length = 0;               ///< number of real tokens
   bool truncated = false;               ///< the command did not fit in max_length
+};
+
+/// A vocabulary file (or text) that cannot be used: `source` names it.
+class TokenizerError : public core::Error {
+ public:
+  using core::Error::Error;
 };
 
 /// Word vocabulary and encoder (see the contract above).
@@ -83,7 +90,7 @@ class Tokenizer {
   /// The vocabulary file as a JSON string / written to `path` (throws on an I/O error).
   std::string serialize() const;
   void save(const std::string& path) const;
-  /// Parses what serialize() wrote; throws std::runtime_error on any problem.
+  /// Parses what serialize() wrote; throws TokenizerError on any problem.
   static Tokenizer deserialize(const std::string& json, const std::string& origin = "<string>");
   static Tokenizer load(const std::string& path);
 

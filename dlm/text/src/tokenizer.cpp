@@ -30,7 +30,7 @@ bool isSpecialWord(const std::string& w) {
 }
 
 [[noreturn]] void fail(const std::string& origin, const std::string& what) {
-  throw std::runtime_error("vocabulary " + origin + ": " + what);
+  throw TokenizerError(origin, what);
 }
 
 }  // namespace
@@ -188,9 +188,9 @@ std::string Tokenizer::serialize() const {
 
 void Tokenizer::save(const std::string& path) const {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("vocabulary " + path + ": cannot open for writing");
+  if (!out) throw TokenizerError(path, "cannot open for writing");
   out << serialize();
-  if (!out.flush()) throw std::runtime_error("vocabulary " + path + ": write failed");
+  if (!out.flush()) throw TokenizerError(path, "write failed");
 }
 
 Tokenizer Tokenizer::deserialize(const std::string& text, const std::string& origin) {
@@ -239,7 +239,7 @@ Tokenizer Tokenizer::deserialize(const std::string& text, const std::string& ori
 
 Tokenizer Tokenizer::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("vocabulary " + path + ": cannot open");
+  if (!in) throw TokenizerError(path, "cannot open");
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return deserialize(buffer.str(), path);
