@@ -3,11 +3,11 @@
 // DDIM steps 5, 10, 20.
 // Run: build/benchmarks/bench_dlm [--model models/dlm.model] [--benchmark_repetitions=5]
 
-#include <cstring>
-#include <memory>
+#include <benchmark/benchmark.h>
 #include <sys/utsname.h>
 
-#include <benchmark/benchmark.h>
+#include <cstring>
+#include <memory>
 
 #include "dlm/model/directive_model.h"
 #include "dlm/model/threads.h"
@@ -37,7 +37,7 @@ BENCHMARK(BM_Sample)
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string command, model = std::string(S2T_SOURCE_DIR) + "/models/dlm.model";
+  std::string command, model = std::string(S2T_SOURCE_DIR) + "/" + s2t::dlm::model::kDefaultModelFile;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
   // Our own flag, removed before Google Benchmark sees the rest.
   for (int i = 1; i + 1 < argc; ++i)

@@ -42,9 +42,10 @@
 #include <vector>
 
 #include "constraints/trajectory_projection.h"
+#include "dlm/model/directive_model.h"
+#include "dlm/model/threads.h"
 #include "dlm/synthetic/demonstrator.h"
 #include "dlm/synthetic/directive.h"
-#include "dlm/model/directive_model.h"
 #include "dlm/synthetic/driver.h"
 #include "maps/scenario.h"
 #include "planning/dlm_planner.h"
@@ -86,7 +87,7 @@ Case caseFor(const maps::Scenario& s, const Eigen::Vector2d& target) {
   const double d = std::round(std::hypot(local.x, local.y) * 10) / 10;
   const double deg = std::round(std::atan2(local.y, local.x) * 180 / M_PI);
   Case c{s.name, "", {}};
-  if (s.trial == maps::TrialKind::kSingleTargetImplicit && std::abs(std::abs(deg) - 90) < 1) {
+  if (s.trial == "single_target_implicit" && std::abs(std::abs(deg) - 90) < 1) {
     c.command = std::string("I am on your ") + (deg > 0 ? "left" : "right") + ", " + number(d, 1) + " meters away";
     c.directive = dlm::synthetic::Directive(dlm::synthetic::Step::goal(d, deg * M_PI / 180));
   } else if (std::abs(deg) < 2) {
@@ -95,7 +96,8 @@ Case caseFor(const maps::Scenario& s, const Eigen::Vector2d& target) {
   } else {
     c.command = std::string("turn ") + (deg > 0 ? "left " : "right ") + number(std::abs(deg), 0) +
                 " degrees then move forward " + number(d, 1) + " meters";
-    c.directive = dlm::synthetic::Directive(std::vector<dlm::synthetic::Step>{dlm::synthetic::Step::turn(deg * M_PI / 180), dlm::synthetic::Step::forward(d)});
+    c.directive = dlm::synthetic::Directive(std::vector<dlm::synthetic::Step>{
+        dlm::synthetic::Step::turn(deg * M_PI / 180), dlm::synthetic::Step::forward(d)});
   }
   return c;
 }
@@ -217,10 +219,11 @@ void writePng(const maps::Scenario& s, const planning::PlanResult& r,
 }  // namespace
 
 int main(int argc, char** argv) {
-  setenv("OPENBLAS_NUM_THREADS", "1", 0);
+  dlm::model::configureThreads(0);  // a setenv here would come after OpenBLAS read it
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
-  std::string model_path = "models/dlm.model", scenario_dir = std::string(S2T_SOURCE_DIR) + "/scenarios", png_dir;
+  std::string model_path = dlm::model::kDefaultModelFile, scenario_dir = std::string(S2T_SOURCE_DIR) + "/scenarios",
+              png_dir;
   int runs = 10;
   double timeout = 2.0;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -271,7 +274,8 @@ int main(int argc, char** argv) {
     // meters") that runs into the obstacles of the obstacle scenarios.
     std::vector<Case> cases;
     for (const Eigen::Vector2d& target : scenario.targets) cases.push_back(caseFor(scenario, target));
-    cases.push_back({scenario.name, "move forward 4 meters", dlm::synthetic::Directive(dlm::synthetic::Step::forward(4.0))});
+    cases.push_back(
+        {scenario.name, "move forward 4 meters", dlm::synthetic::Directive(dlm::synthetic::Step::forward(4.0))});
     for (const Case& c : cases) {
       geometry::Path2 demo{scenario.start};
       for (const auto& p : geometry::compose(scenario.start, dlm::synthetic::demonstrate(c.directive, driver, 1).poses))

@@ -2,10 +2,10 @@
 // collision checks and distance-field queries, on a bundled scenario.
 // Run: build/benchmarks/bench_world [--benchmark_repetitions=5]
 
-#include <random>
+#include <benchmark/benchmark.h>
 #include <sys/utsname.h>
 
-#include <benchmark/benchmark.h>
+#include <random>
 
 #include "constraints/collision_checker.h"
 #include "constraints/footprint_clearance.h"

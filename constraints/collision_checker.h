@@ -11,13 +11,13 @@
 // Immutable after construction; concurrent queries are safe (each query builds
 // its own body object; the tree object is shared read-only).
 
+#include <octomap/OcTree.h>
+
 #include <cstddef>
 #include <memory>
 
-#include <octomap/OcTree.h>
-
-#include "maps/footprint.h"
 #include "geometry/pose.h"
+#include "maps/footprint.h"
 
 namespace fcl {
 template <typename S>
@@ -29,9 +29,9 @@ namespace s2t::constraints {
 /// The outcome of checking a whole path.
 struct PathCheck {
   bool collision_free = true;
-  std::size_t segment = 0;  ///< index i of the first segment [i, i+1] that collides
+  std::size_t segment = 0;          ///< index i of the first segment [i, i+1] that collides
   geometry::Pose2 first_collision;  ///< the first colliding interpolated pose
-  std::size_t poses_checked = 0;  ///< interpolated poses checked (all, when free)
+  std::size_t poses_checked = 0;    ///< interpolated poses checked (all, when free)
 };
 
 class CollisionChecker {

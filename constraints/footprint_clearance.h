@@ -8,14 +8,13 @@
 //
 // Immutable after construction; concurrent queries are safe.
 
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "geometry/pose.h"
 #include "maps/distance_field.h"
 #include "maps/footprint.h"
-#include "geometry/pose.h"
 
 namespace s2t::constraints {
 

@@ -84,7 +84,7 @@ enum class ProjectionStatus {
 /// The answer of project().
 struct ProjectionResult {
   ProjectionStatus status = ProjectionStatus::kFailed;
-  geometry::Path2 path;            ///< N poses (the last iterate when not converged; empty for kBadInput)
+  geometry::Path2 path;        ///< N poses (the last iterate when not converged; empty for kBadInput)
   int iterations = 0;          ///< Ipopt iterations taken
   double objective = 0.0;      ///< final objective value
   double min_clearance = 0.0;  ///< least circle clearance over the free poses, m

@@ -3,11 +3,10 @@
 // examples, quoted below), the mean and spread of the model's trajectories,
 // drawn as a PNG and printed as a table.
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "dlm/model/directive_model.h"
 #include "dlm/model/threads.h"
@@ -18,7 +17,7 @@ namespace {
 using namespace s2t;
 
 struct CommandGroup {
-  std::string name;  // file-name stem
+  std::string name;                // file-name stem
   std::vector<std::string> texts;  // the command first, then its paraphrases
 };
 
@@ -48,7 +47,7 @@ int main(int argc, char** argv) {
       "'Turn slightly right' with the paper's nine GPT-4 paraphrases each, sample the model, and draw\n"
       "every paraphrase's consensus (faint) and their mean (bold, heading arrows); print the mean and\n"
       "standard deviation of the final poses.\n\nExit codes: 0 done, 1 bad model or I/O, 2 usage."};
-  std::string model_path = "models/dlm.model", out_dir = "docs";
+  std::string model_path = s2t::dlm::model::kDefaultModelFile, out_dir = "docs";
   dlm::model::SampleOptions o;
   app.add_option("--model", model_path, "model file")->capture_default_str();
   app.add_option("--out", out_dir, "folder for consistency_<command>.png")->capture_default_str();

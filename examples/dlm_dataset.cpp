@@ -31,8 +31,8 @@ int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool 
   std::filesystem::create_directories(dir);
   for (int i = 0; i < 3; ++i) {
     dlm::synthetic::DatasetConfig cfg = i == 0   ? DatasetConfig::training(seed)
-                        : i == 1 ? DatasetConfig::testSet(seed)
-                                 : DatasetConfig::blindSet(seed);
+                                        : i == 1 ? DatasetConfig::testSet(seed)
+                                                 : DatasetConfig::blindSet(seed);
     cfg.sessions = std::max(1, int(std::lround(cfg.sessions * scale)));
     const char* name = i == 0 ? "train" : i == 1 ? "test" : "blind";
     printPlan(name, dlm::synthetic::plan(cfg));
@@ -54,8 +54,8 @@ int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool 
 
 int demos(const std::string& spec, const std::string& command, int count, const std::string& out, std::uint64_t seed) {
   const Directive d = directiveFromSpec(spec);
-  const std::string title =
-      (command.empty() ? dlm::synthetic::describe(d) : "\"" + command + "\"") + ": " + std::to_string(count) + " synthetic drivers";
+  const std::string title = (command.empty() ? dlm::synthetic::describe(d) : "\"" + command + "\"") + ": " +
+                            std::to_string(count) + " synthetic drivers";
   nlohmann::json paths = nlohmann::json::array();
   std::vector<s2t::geometry::Path2> all;
   for (int i = 0; i < count; ++i) {
@@ -89,9 +89,12 @@ int show(const std::string& path, int records) {
   std::printf(
       "%s: %s set, seed %ju, H = %d, dt = %.2f s, %zu leaders, %zu drivers, %zu sessions, %zu trajectories, "
       "%zu utterances\n",
-      path.c_str(), ds.split == Split::Train ? "training" : ds.split == Split::Test ? "test" : "blind", std::uintmax_t(ds.seed), ds.horizon,
-      double(ds.time_step), ds.leaders.size(), ds.drivers.size(), ds.sessions.size(), ds.trajectories.size(),
-      ds.utterances.size());
+      path.c_str(),
+      ds.split == Split::Train  ? "training"
+      : ds.split == Split::Test ? "test"
+                                : "blind",
+      std::uintmax_t(ds.seed), ds.horizon, double(ds.time_step), ds.leaders.size(), ds.drivers.size(),
+      ds.sessions.size(), ds.trajectories.size(), ds.utterances.size());
   std::map<std::string, int> kinds;  // what the leaders asked for, by first step
   int sequences = 0;
   for (const Trajectory& t : ds.trajectories) {
@@ -110,9 +113,9 @@ int show(const std::string& path, int records) {
     const Trajectory& t = ds.trajectories[u.trajectory];
     const auto& end = t.poses.back();
     std::printf("[%zu] %s \"%s\"\n     label: %s | driver %s | %d moving poses, end (%.2f, %.2f, %.1f deg)\n", i,
-                u.paraphrase ? "paraphrase" : "leader    ", u.text.c_str(), dlm::synthetic::describe(t.directive).c_str(),
-                ds.drivers[ds.sessions[t.session].driver].c_str(), t.moving_poses, end.x, end.y,
-                end.theta * 180.0 / 3.14159265358979);
+                u.paraphrase ? "paraphrase" : "leader    ", u.text.c_str(),
+                dlm::synthetic::describe(t.directive).c_str(), ds.drivers[ds.sessions[t.session].driver].c_str(),
+                t.moving_poses, end.x, end.y, end.theta * 180.0 / 3.14159265358979);
   }
   return 0;
 }
@@ -128,7 +131,8 @@ int main(int argc, char** argv) {
       "Exit codes: 0 done, 1 bad input or file (the message says what), 2 usage."};
   app.require_subcommand(1);
 
-  auto* gen = app.add_subcommand("generate", "write train.s2td, test.s2td and blind.s2td to a folder and print the counts");
+  auto* gen =
+      app.add_subcommand("generate", "write train.s2td, test.s2td and blind.s2td to a folder and print the counts");
   std::string dir = "data";
   std::uint64_t seed = 1;
   double scale = 1.0;

@@ -1,16 +1,15 @@
 // dlm-eval: the paper's metrics for a trained model on the held-out test set.
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "dlm/model/threads.h"
 #include "dlm/synthetic/dataset_file.h"
 #include "dlm/training/evaluation.h"
-#include "dlm/model/threads.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -18,7 +17,8 @@ int main(int argc, char** argv) {
       "within 10 cm of the COMMANDS.md pose), RMSE (cm) and MAOE (deg) against the demonstration,\n"
       "and the median inference time of one command (K samples).\n\n"
       "Exit codes: 0 done, 1 bad model or dataset, 2 usage."};
-  std::string model_path = "models/dlm.model", test_path, corruption, json_out, failures_out, scores_out;
+  std::string model_path = s2t::dlm::model::kDefaultModelFile, test_path, corruption, json_out, failures_out,
+              scores_out;
   s2t::dlm::training::EvaluationOptions o;
   int threads = 0;
   std::uint64_t dataset_seed = 1;
@@ -63,38 +63,38 @@ int main(int argc, char** argv) {
   s2t::dlm::model::configureThreads(threads);
   try {
     const auto model = floor_demos > 0 ? nullptr : s2t::dlm::model::DirectiveModel::load(model_path);
-    const s2t::dlm::synthetic::Dataset test = test_path.empty()
-                                       ? s2t::dlm::synthetic::generate(set == "blind"
-                                                                ? s2t::dlm::synthetic::DatasetConfig::blindSet(dataset_seed)
-                                                                : s2t::dlm::synthetic::DatasetConfig::testSet(dataset_seed))
-                                       : s2t::dlm::synthetic::readDataset(test_path);
+    const s2t::dlm::synthetic::Dataset test =
+        test_path.empty()
+            ? s2t::dlm::synthetic::generate(set == "blind" ? s2t::dlm::synthetic::DatasetConfig::blindSet(dataset_seed)
+                                                           : s2t::dlm::synthetic::DatasetConfig::testSet(dataset_seed))
+            : s2t::dlm::synthetic::readDataset(test_path);
     const auto show = [](double f) { std::fprintf(stderr, "\revaluating %5.1f %%", 100 * f); };
     const auto r = floor_demos > 0 ? s2t::dlm::training::evaluateDriverFloor(test, o, floor_demos, show)
                                    : s2t::dlm::training::evaluate(*model, test, o, show);
     std::cerr << "\n";
-    const nlohmann::json j = {{"model", floor_demos > 0 ? "driver floor, " + std::to_string(floor_demos) +
-                                                            " demonstrations per training driver"
-                                                      : model_path},
-                              {"test", test_path.empty() ? "generated " + set + " set, seed " + std::to_string(dataset_seed)
-                                                         : test_path},
-                              {"commands", r.commands},
-                              {"refused", r.refused},
-                              {"corruption", corruption.empty() ? "none" : corruption},
-                              {"samples", o.sampling.samples},
-                              {"ddim_steps", o.sampling.ddim_steps},
-                              {"atld", o.sampling.atld},
-                              {"success_rate", r.success_rate},
-                              {"pose_success_rate", r.pose_success_rate},
-                              {"rmse_cm", r.rmse_cm},
-                              {"maoe_deg", r.maoe_deg},
-                              {"median_final_error_cm", r.median_final_error_cm},
-                              {"median_inference_ms", r.median_inference_ms},
-                              {"p95_inference_ms", r.p95_inference_ms}};
-    std::printf("commands %zu (refused %zu)  SR %.1f %%  RMSE %.1f cm  MAOE %.2f deg  median final error %.1f cm  "
-                "inference median %.1f ms (p95 %.1f)  pose SR (heading within %.0f deg too) %.1f %%\n",
-                r.commands, r.refused, 100 * r.success_rate, r.rmse_cm, r.maoe_deg, r.median_final_error_cm,
-                r.median_inference_ms, r.p95_inference_ms, o.heading_tolerance * 180.0 / M_PI,
-                100 * r.pose_success_rate);
+    const nlohmann::json j = {
+        {"model", floor_demos > 0
+                      ? "driver floor, " + std::to_string(floor_demos) + " demonstrations per training driver"
+                      : model_path},
+        {"test", test_path.empty() ? "generated " + set + " set, seed " + std::to_string(dataset_seed) : test_path},
+        {"commands", r.commands},
+        {"refused", r.refused},
+        {"corruption", corruption.empty() ? "none" : corruption},
+        {"samples", o.sampling.samples},
+        {"ddim_steps", o.sampling.ddim_steps},
+        {"atld", o.sampling.atld},
+        {"success_rate", r.success_rate},
+        {"pose_success_rate", r.pose_success_rate},
+        {"rmse_cm", r.rmse_cm},
+        {"maoe_deg", r.maoe_deg},
+        {"median_final_error_cm", r.median_final_error_cm},
+        {"median_inference_ms", r.median_inference_ms},
+        {"p95_inference_ms", r.p95_inference_ms}};
+    std::printf(
+        "commands %zu (refused %zu)  SR %.1f %%  RMSE %.1f cm  MAOE %.2f deg  median final error %.1f cm  "
+        "inference median %.1f ms (p95 %.1f)  pose SR (heading within %.0f deg too) %.1f %%\n",
+        r.commands, r.refused, 100 * r.success_rate, r.rmse_cm, r.maoe_deg, r.median_final_error_cm,
+        r.median_inference_ms, r.p95_inference_ms, o.heading_tolerance * 180.0 / M_PI, 100 * r.pose_success_rate);
     if (!failures_out.empty()) {
       std::ofstream f(failures_out);
       f << "utterance\terror_m\texpected_x\texpected_y\texpected_theta\treached_x\treached_y\treached_theta"
@@ -102,8 +102,8 @@ int main(int argc, char** argv) {
       for (const auto& e : r.per_command) {
         if (e.success) continue;
         f << e.utterance << '\t' << e.final_error << '\t' << e.expected.x << '\t' << e.expected.y << '\t'
-          << e.expected.theta << '\t' << e.reached.x << '\t' << e.reached.y << '\t' << e.reached.theta << '\t'
-          << e.text << '\t' << e.standardized << '\n';
+          << e.expected.theta << '\t' << e.reached.x << '\t' << e.reached.y << '\t' << e.reached.theta << '\t' << e.text
+          << '\t' << e.standardized << '\n';
       }
       if (!f) throw std::runtime_error(failures_out + ": cannot write the failures");
     }
@@ -115,8 +115,10 @@ int main(int argc, char** argv) {
           << c.pose_success << '\n';
       if (!f) throw std::runtime_error(scores_out + ": cannot write the scores");
     }
-    if (json_out == "-") std::cout << j.dump(2) << "\n";
-    else if (!json_out.empty()) std::ofstream(json_out) << j.dump(2) << "\n";
+    if (json_out == "-")
+      std::cout << j.dump(2) << "\n";
+    else if (!json_out.empty())
+      std::ofstream(json_out) << j.dump(2) << "\n";
   } catch (const std::exception& e) {
     std::cerr << "dlm-eval: " << e.what() << "\n";
     return 1;

@@ -5,18 +5,18 @@
 // input line by line, so commands may also come from a pipe or a file.
 // A thin shell over guidance/session.h.
 
+#include <ompl/util/Console.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
-#include <sstream>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
-#include <ompl/util/Console.h>
+#include <sstream>
 
 #include "dlm/model/directive_model.h"
+#include "dlm/model/threads.h"
 #include "guidance/session.h"
 #include "guidance/session_picture.h"
 #include "guidance/trial.h"
@@ -26,7 +26,7 @@
 namespace {
 
 using namespace s2t;
-constexpr double kPi = 3.14159265358979323846;
+using geometry::kPi;
 constexpr int kExitOk = 0, kExitBadInput = 1, kExitUsage = 2;
 
 // Where the target is, as a person standing by the robot would put it.
@@ -34,9 +34,9 @@ std::string whereIs(const geometry::Pose2& robot, const Eigen::Vector2d& t) {
   const geometry::Pose2 rel = geometry::relative(robot, {t.x(), t.y(), 0});
   const double deg = std::atan2(rel.y, rel.x) * 180 / kPi;
   std::ostringstream s;
-  s << std::fixed << std::setprecision(2) << std::hypot(rel.x, rel.y) << " m away, "
-    << std::setprecision(0) << std::abs(deg) << " deg " << (deg >= 0 ? "to the left" : "to the right")
-    << " (ahead " << std::setprecision(2) << rel.x << " m, left " << rel.y << " m)";
+  s << std::fixed << std::setprecision(2) << std::hypot(rel.x, rel.y) << " m away, " << std::setprecision(0)
+    << std::abs(deg) << " deg " << (deg >= 0 ? "to the left" : "to the right") << " (ahead " << std::setprecision(2)
+    << rel.x << " m, left " << rel.y << " m)";
   return s.str();
 }
 
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
       "forward two meters\", \"I'm behind you, three meters\"). The robot plans each from where it\n"
       "stands and drives it; it prints where it is and how far the target is, and rewrites the PNG.\n"
       "EOF or \"quit\" ends; stdin may be a pipe. Exit codes: 0 ended, 1 bad input, 2 usage."};
-  std::string scenario_path = "scenarios/single_target_clear.json", model_path = "models/dlm.model";
+  std::string scenario_path = "scenarios/single_target_clear.json", model_path = s2t::dlm::model::kDefaultModelFile;
   std::string png_path = "guide.png";
   std::uint64_t seed = 0;
   std::int64_t layout_seed = -1;
@@ -64,14 +64,18 @@ int main(int argc, char** argv) {
   app.add_option("--model", model_path, "DLM model file")->capture_default_str();
   app.add_option("--png", png_path, "the session's picture, rewritten after every command")->capture_default_str();
   app.add_option("--seed", seed, "random seed of the plans")->capture_default_str();
-  app.add_option("--layout-seed", layout_seed, "place robot and targets at random with this seed (default: as the file)");
+  app.add_option("--layout-seed", layout_seed,
+                 "place robot and targets at random with this seed (default: as the file)");
   app.add_option("--radius", radius, "a target counts as reached within this distance, m")->capture_default_str();
-  app.add_option("--tracking-noise", noise, "drift per metre driven, 1 sigma (0: perfect tracking)")->capture_default_str();
+  app.add_option("--tracking-noise", noise, "drift per metre driven, 1 sigma (0: perfect tracking)")
+      ->capture_default_str();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
+  dlm::model::configureThreads(0);  // one BLAS thread, LibTorch's default (DESIGN.md)
+
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
   maps::Scenario layout;

@@ -1,9 +1,8 @@
 // dlm-map: turns a scenario file into an OctoMap (.bt or .ot) that octovis and
 // the planner open, and prints what it holds.
 
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "maps/map_error.h"
 #include "maps/occupancy_grid.h"
@@ -27,8 +26,8 @@ int main(int argc, char** argv) {
     const s2t::maps::Scenario scenario = s2t::maps::loadScenario(scenario_path);
     const auto tree = s2t::maps::buildOcTree(scenario);
     s2t::maps::saveOcTree(*tree, out_path);
-    const auto slice = s2t::maps::sliceOcTree(*tree, scenario.robot.groundClearance(), scenario.robot.height(),
-                                              scenario.area);
+    const auto slice =
+        s2t::maps::sliceOcTree(*tree, scenario.robot.groundClearance(), scenario.robot.height(), scenario.area);
     std::cout << "wrote " << out_path << ": " << tree->getNumLeafNodes() << " leaves at " << tree->getResolution()
               << " m, " << slice.count(s2t::maps::Cell::kOccupied) << " occupied floor cells of "
               << slice.width() * slice.height() << "\n";

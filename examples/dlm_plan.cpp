@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "dlm/model/directive_model.h"
+#include "dlm/model/threads.h"
 #include "maps/map_error.h"
 #include "maps/occupancy_grid.h"
 #include "maps/scenario.h"
@@ -142,9 +143,9 @@ int badInput(const std::exception& e, planning::PlanStatus otherwise, const std:
   planning::PlanResult r;
   r.command = command;
   r.start = start;
-  r.status = dynamic_cast<const maps::MapError*>(&e)                 ? planning::PlanStatus::kBadMap
+  r.status = dynamic_cast<const maps::MapError*>(&e)           ? planning::PlanStatus::kBadMap
              : dynamic_cast<const dlm::model::ModelError*>(&e) ? planning::PlanStatus::kBadModel
-                                                                      : otherwise;
+                                                               : otherwise;
   r.error = e.what();
   if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
   return kExitBadInput;
@@ -168,7 +169,7 @@ int main(int argc, char** argv) {
       "1 bad input (map, model, start or batch file; the message says which), 2 usage,\n"
       "3 not a motion, 4 no path (start in collision, no path, timed out)."};
   std::string command, map_path, scenario_path, start_text, png_path, json_out, batch_path;
-  std::string model_path = "models/dlm.model", kinematics = "holonomic";
+  std::string model_path = s2t::dlm::model::kDefaultModelFile, kinematics = "holonomic";
   int samples = 16;
   std::uint64_t seed = 0;
   double timeout = 2.0;
@@ -194,6 +195,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
+  dlm::model::configureThreads(0);  // one BLAS thread, LibTorch's default (DESIGN.md)
+
   if (command.empty() && batch_path.empty()) {
     std::cerr << "dlm-plan: give --command TEXT or --batch FILE (see --help)\n";
     return kExitUsage;
@@ -225,7 +228,7 @@ int main(int argc, char** argv) {
   std::shared_ptr<const dlm::model::DirectiveModel> model;
   try {
     model = dlm::model::DirectiveModel::load(model_path);  // once, also for a batch
-  } catch (const std::exception& e) {  // a ModelError naming the file, or the library below failing
+  } catch (const std::exception& e) {                      // a ModelError naming the file, or the library below failing
     return badInput(e, planning::PlanStatus::kBadModel, command, query.start, json_out);
   }
   const planning::Planner planner(world, model, options);

@@ -1,8 +1,7 @@
 // dlm-render: draws a scenario or an OctoMap, with any paths, to a PNG.
 
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "maps/map_error.h"
 #include "maps/occupancy_grid.h"

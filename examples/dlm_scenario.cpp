@@ -4,17 +4,18 @@
 // robot drives it; FCL checks what it drove. Prints the paper's table
 // (error, directives, time) as Markdown and JSON. A thin shell over guidance/.
 
+#include <ompl/util/Console.h>
+
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <ompl/util/Console.h>
 
 #include "dlm/model/directive_model.h"
+#include "dlm/model/threads.h"
 #include "guidance/report.h"
 #include "guidance/session_picture.h"
 #include "guidance/trial.h"
@@ -74,7 +75,8 @@ int main(int argc, char** argv) {
       "Exit codes: 0 every session reached its targets without collision, 1 bad input (scenario or\n"
       "model), 2 usage, 3 some session failed."};
   std::vector<std::string> scenario_files;
-  std::string scenarios_dir = "scenarios", model_path = "models/dlm.model", png_path, json_out, markdown_out;
+  std::string scenarios_dir = "scenarios", model_path = s2t::dlm::model::kDefaultModelFile, png_path, json_out,
+              markdown_out;
   int sessions = 20, png_session = 0, max_directives = 15, samples = 16;
   std::uint64_t seed = 0;
   double radius = 0.5, noise = 0.0, speed = 0.8;
@@ -100,7 +102,9 @@ int main(int argc, char** argv) {
   app.add_option("--tracking-noise", noise, "drift per metre driven, 1 sigma (0: perfect tracking)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  app.add_option("--speed", speed, "robot speed for the driving time, m/s")->check(CLI::Range(0.05, 5.0))->capture_default_str();
+  app.add_option("--speed", speed, "robot speed for the driving time, m/s")
+      ->check(CLI::Range(0.05, 5.0))
+      ->capture_default_str();
   app.add_option("--samples", samples, "DLM samples K per plan")->check(CLI::Range(1, 256))->capture_default_str();
   app.add_flag("-v,--verbose", verbose, "print every session's commands (standard error)");
   try {
@@ -108,6 +112,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
+  dlm::model::configureThreads(0);  // one BLAS thread, LibTorch's default (DESIGN.md)
+
   if (!all && scenario_files.empty()) {
     std::cerr << "dlm-scenario: give --scenario FILE or --all (see --help)\n";
     return kExitUsage;

@@ -1,15 +1,14 @@
 // dlm-train: trains the Directive Language Model from a config file.
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
-
-#include "dlm/synthetic/dataset_file.h"
 #include "dlm/model/threads.h"
+#include "dlm/synthetic/dataset_file.h"
 #include "dlm/training/trainer.h"
 
 namespace {
@@ -28,8 +27,8 @@ void drawBar(const s2t::dlm::training::TrainingProgress& p) {
   const double eta = p.steps_per_second > 0 ? (p.total - p.step) / p.steps_per_second : 0;
   std::fprintf(stderr, "\r%s[%s%s] %d/%d  loss %.4f  lr %.2e  %.1f steps/s  elapsed %s  ETA %s ",
                p.pretraining ? "masked LM " : "", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), p.step, p.total, p.loss,
-               p.learning_rate, p.steps_per_second, clock(p.elapsed_s).c_str(), clock(eta).c_str());
+               std::string(width - filled, '.').c_str(), p.step, p.total, p.loss, p.learning_rate, p.steps_per_second,
+               clock(p.elapsed_s).c_str(), clock(eta).c_str());
 }
 
 }  // namespace
@@ -42,7 +41,8 @@ int main(int argc, char** argv) {
       "run the same command again to resume from it. Ctrl-C stops at the next step (the last\n"
       "checkpoint is kept). The EMA weights are written to --out at the end.\n\n"
       "Exit codes: 0 trained, 1 bad config, dataset or I/O, 2 usage, 130 interrupted."};
-  std::string config_path = "models/dlm_config.json", out = "models/dlm.model", dataset_path, checkpoint;
+  std::string config_path = "models/dlm_config.json", out = s2t::dlm::model::kDefaultModelFile, dataset_path,
+              checkpoint;
   int threads = 0;
   app.add_option("--config", config_path, "training config JSON")->capture_default_str();
   app.add_option("--out", out, "model file to write")->capture_default_str();
@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
     s2t::dlm::synthetic::Dataset train;
     if (!dataset_path.empty()) {
       train = s2t::dlm::synthetic::readDataset(dataset_path);
-      if (train.split != s2t::dlm::synthetic::Split::Train) throw std::runtime_error(dataset_path + ": not a training set");
+      if (train.split != s2t::dlm::synthetic::Split::Train)
+        throw std::runtime_error(dataset_path + ": not a training set");
     } else {
       std::cerr << "generating the training set from dataset seed " << config.dataset_seed << "\n";
       train = s2t::dlm::synthetic::generate(s2t::dlm::synthetic::DatasetConfig::training(config.dataset_seed));

@@ -26,7 +26,7 @@ struct PaperRow {
 };
 
 /// The paper's row for `kind`, none for kFree.
-std::optional<PaperRow> paperRow(maps::TrialKind kind);
+std::optional<PaperRow> paperRow(TrialKind kind);
 
 /// The Markdown table (a header line, a rule line, one line per trial).
 std::string markdownTable(const std::vector<TrialStats>& trials);

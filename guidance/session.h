@@ -21,18 +21,17 @@
 // in parallel over shared worlds and models. Determinism: the same seed and
 // inputs give the same legs (plans run without a binding deadline by default).
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "geometry/pose.h"
+#include "guidance/simulated_leader.h"
 #include "planning/plan_result.h"
 #include "planning/planner.h"
 #include "planning/world.h"
-#include "guidance/simulated_leader.h"
 
 namespace s2t::dlm::model {
 class DirectiveModel;
@@ -42,29 +41,29 @@ namespace s2t::guidance {
 
 /// How the robot plans and drives.
 struct SessionOptions {
-  double speed = 0.8;           ///< m/s, the robot's cruising speed
-  double turn_rate = 1.0;       ///< rad/s, its turning speed in place
-  double tracking_noise = 0.0;  ///< drift per metre travelled, 1 sigma (m/m and rad/m); 0: perfect tracking
-  double check_step = 0.01;     ///< m, FCL check resolution of the executed path
-  int samples = 16;             ///< K, DLM samples per plan
-  double plan_timeout_s = 60.0;  ///< generous, so that timing never changes a plan
+  double speed = 0.8;             ///< m/s, the robot's cruising speed
+  double turn_rate = 1.0;         ///< rad/s, its turning speed in place
+  double tracking_noise = 0.0;    ///< drift per metre travelled, 1 sigma (m/m and rad/m); 0: perfect tracking
+  double check_step = 0.01;       ///< m, FCL check resolution of the executed path
+  int samples = 16;               ///< K, DLM samples per plan
+  double plan_timeout_s = 60.0;   ///< generous, so that timing never changes a plan
   planning::PlannerOptions plan;  ///< the planner's stage options
-  std::uint64_t seed = 0;       ///< plans and tracking noise
+  std::uint64_t seed = 0;         ///< plans and tracking noise
 };
 
 /// One command and what came of it.
 struct Leg {
-  std::string command;       ///< as said
-  std::string standardized;  ///< as the model read it
+  std::string command;                     ///< as said
+  std::string standardized;                ///< as the model read it
   std::vector<std::string> ignored_words;  ///< words of the command the model did not understand
   planning::PlanStatus status = planning::PlanStatus::kNoPath;
-  std::size_t target = 0;    ///< which target the person was guiding to
-  geometry::Pose2 start, end;    ///< the robot before and after
-  geometry::Path2 planned;       ///< the planner's path (empty when it had none)
-  geometry::Path2 executed;      ///< what the robot drove (empty when it did not move)
-  bool collision = false;    ///< the executed path hit an obstacle (FCL)
-  double planning_s = 0;     ///< wall-clock compute of the plan call
-  double driving_s = 0;      ///< simulated time to drive `executed`
+  std::size_t target = 0;      ///< which target the person was guiding to
+  geometry::Pose2 start, end;  ///< the robot before and after
+  geometry::Path2 planned;     ///< the planner's path (empty when it had none)
+  geometry::Path2 executed;    ///< what the robot drove (empty when it did not move)
+  bool collision = false;      ///< the executed path hit an obstacle (FCL)
+  double planning_s = 0;       ///< wall-clock compute of the plan call
+  double driving_s = 0;        ///< simulated time to drive `executed`
 };
 
 /// A finished session.
@@ -77,9 +76,9 @@ struct SessionResult {
   geometry::Pose2 final_pose;
 
   int directives() const { return static_cast<int>(legs.size()); }  ///< commands said
-  double meanError() const;   ///< m, mean of target_errors
-  double planningSeconds() const;  ///< s, sum over legs
-  double drivingSeconds() const;   ///< s, sum over legs
+  double meanError() const;                                         ///< m, mean of target_errors
+  double planningSeconds() const;                                   ///< s, sum over legs
+  double drivingSeconds() const;                                    ///< s, sum over legs
 };
 
 /// A session driven by commands given one at a time (a person at a prompt, or the loop below).
@@ -100,7 +99,7 @@ class GuidedSession {
   /// robot's distance to it when the first leg for a later target began, or now.
   SessionResult result(const std::vector<Eigen::Vector2d>& targets, double success_radius) const;
 
-  const geometry::Pose2& pose() const { return pose_; }       ///< where the robot is now
+  const geometry::Pose2& pose() const { return pose_; }   ///< where the robot is now
   bool collided() const { return collided_; }             ///< a leg hit an obstacle: the session is over
   const std::vector<Leg>& legs() const { return legs_; }  ///< every command so far
   const planning::World& world() const { return *world_; }

@@ -18,12 +18,11 @@
 // Far targets are approached in stages (a long move stopping short, then an
 // aimed short one), as the paper's participants did (3 to 4 directives).
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "dlm/synthetic/directive.h"
 #include "dlm/synthetic/leader.h"
@@ -64,7 +63,7 @@ struct LeaderOptions {
 
 /// One thing the person says.
 struct Utterance {
-  std::string text;         ///< what the robot hears
+  std::string text;                     ///< what the robot hears
   dlm::synthetic::Directive directive;  ///< what the person means (ground truth, never shown to the planner)
 };
 
@@ -80,7 +79,8 @@ class SimulatedLeader {
   bool satisfied(const geometry::Pose2& robot, const Eigen::Vector2d& target) const;
 
   /// The directive alone (no words), for tests and tools.
-  std::optional<dlm::synthetic::Directive> decide(const geometry::Pose2& robot, const Eigen::Vector2d& target, int said_so_far) const;
+  std::optional<dlm::synthetic::Directive> decide(const geometry::Pose2& robot, const Eigen::Vector2d& target,
+                                                  int said_so_far) const;
 
   const LeaderOptions& options() const { return options_; }
 

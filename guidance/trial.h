@@ -21,6 +21,7 @@
 
 #include "guidance/session.h"
 #include "guidance/simulated_leader.h"
+#include "guidance/trial_kind.h"
 #include "maps/scenario.h"
 
 namespace s2t::dlm::model {
@@ -31,10 +32,10 @@ namespace s2t::guidance {
 
 /// What a trial runs.
 struct TrialOptions {
-  int sessions = 20;             ///< sessions per scenario (the paper had 3)
-  std::uint64_t seed = 0;        ///< layouts, leaders, plans
-  LeaderOptions leader;          ///< the person's habits; style and mode are set per session
-  SessionOptions session;        ///< the robot's planning and driving
+  int sessions = 20;       ///< sessions per scenario (the paper had 3)
+  std::uint64_t seed = 0;  ///< layouts, leaders, plans
+  LeaderOptions leader;    ///< the person's habits; style and mode are set per session
+  SessionOptions session;  ///< the robot's planning and driving
 };
 
 /// One session of a trial.
@@ -47,11 +48,11 @@ struct TrialSession {
 /// A trial's statistics (means over sessions).
 struct TrialStats {
   std::string scenario;  ///< the scenario's name
-  maps::TrialKind kind = maps::TrialKind::kFree;
+  TrialKind kind = TrialKind::kFree;
   int sessions = 0;
-  int successes = 0;        ///< every target within the success radius, no collision
-  int collisions = 0;       ///< sessions with a collision
-  int failed_plans = 0;     ///< commands the planner could not answer (the robot stayed)
+  int successes = 0;            ///< every target within the success radius, no collision
+  int collisions = 0;           ///< sessions with a collision
+  int failed_plans = 0;         ///< commands the planner could not answer (the robot stayed)
   double success_radius = 0.5;  ///< m
   double mean_error_m = 0, median_error_m = 0, max_error_m = 0;
   double mean_directives = 0;
@@ -63,7 +64,7 @@ struct TrialStats {
 };
 
 /// The leader's way of speaking for a scenario: implicit for the implicit trial.
-LeaderMode modeFor(maps::TrialKind kind);
+LeaderMode modeFor(TrialKind kind);
 
 /// One session's layout of `scenario` (see the contract above). Throws
 /// std::runtime_error when no layout fits the area (a scenario far smaller than 8 m x 8 m).

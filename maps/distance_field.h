@@ -9,9 +9,8 @@
 // is continuous and is the analytic derivative of the returned distance.
 // Immutable after construction; concurrent queries are safe.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "maps/occupancy_grid.h"
 
@@ -22,8 +21,7 @@ class DistanceField {
   /// Builds the field. Unknown cells count as free unless
   /// `unknown_is_occupied`. A grid with no obstacle gives `max_distance`
   /// everywhere (default: the grid's diagonal).
-  explicit DistanceField(const OccupancyGrid& grid, bool unknown_is_occupied = false,
-                         double max_distance = -1.0);
+  explicit DistanceField(const OccupancyGrid& grid, bool unknown_is_occupied = false, double max_distance = -1.0);
 
   /// Signed distance (m) at a floor point. Outside the grid the value of the
   /// nearest grid point is returned (the field does not extrapolate).

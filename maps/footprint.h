@@ -7,9 +7,8 @@
 // cover of circles instead. The cover contains the box (every point of the box
 // lies in some circle), so a positive circle clearance implies a free box.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "geometry/pose.h"
 
@@ -28,8 +27,7 @@ class Footprint {
   /// The Go2-sized default: 0.70 m x 0.31 m, 0.40 m tall, 3 circles.
   Footprint();
   /// A box of the given size (m) covered by `circles` circles along its length.
-  Footprint(double length, double width, double height = 0.40, int circles = 3,
-            double ground_clearance = 0.05);
+  Footprint(double length, double width, double height = 0.40, int circles = 3, double ground_clearance = 0.05);
 
   double length() const { return length_; }                     ///< along x, m
   double width() const { return width_; }                       ///< along y, m

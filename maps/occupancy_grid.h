@@ -3,12 +3,12 @@
 // within a height band (the band the robot's body occupies). Cells are aligned
 // with the tree's voxels and have the tree's resolution.
 
+#include <octomap/OcTree.h>
+
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Core>
-#include <octomap/OcTree.h>
 
 #include "maps/scenario.h"
 

@@ -7,10 +7,10 @@
 // crash them. The bytes are first walked here with depth and length checks,
 // and only a well-formed tree is handed to octomap.
 
+#include <octomap/OcTree.h>
+
 #include <memory>
 #include <string>
-
-#include <octomap/OcTree.h>
 
 namespace s2t::maps {
 

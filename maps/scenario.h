@@ -7,16 +7,16 @@
 // Units: metres and radians. Obstacles stand on the floor (z = 0) and rise to
 // their height; the floor itself is not an obstacle.
 
+#include <octomap/OcTree.h>
+
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <octomap/OcTree.h>
-
-#include "maps/footprint.h"
 #include "geometry/area.h"
 #include "geometry/pose.h"
+#include "maps/footprint.h"
 
 namespace s2t::maps {
 
@@ -24,10 +24,10 @@ namespace s2t::maps {
 struct Obstacle {
   enum class Shape { kBox, kCylinder };
   Shape shape = Shape::kBox;
-  geometry::Pose2 pose;                        ///< centre on the floor and yaw (yaw unused by cylinders)
-  Eigen::Vector2d size{0.5, 0.5};    ///< box: extent along its own x and y, m
-  double radius = 0.25;              ///< cylinder radius, m
-  double height = 1.0;               ///< m above the floor
+  geometry::Pose2 pose;            ///< centre on the floor and yaw (yaw unused by cylinders)
+  Eigen::Vector2d size{0.5, 0.5};  ///< box: extent along its own x and y, m
+  double radius = 0.25;            ///< cylinder radius, m
+  double height = 1.0;             ///< m above the floor
 
   /// True when the floor point lies inside the obstacle's outline.
   bool containsXY(const Eigen::Vector2d& p) const;
@@ -35,21 +35,13 @@ struct Obstacle {
   double signedDistanceXY(const Eigen::Vector2d& p) const;
 };
 
-/// What the paper's real-robot trial of this scenario is, for trial runners.
-enum class TrialKind {
-  kSingleTargetClear,
-  kTwoTargetsClear,
-  kSingleTargetOneObstacle,
-  kSingleTargetThreeObstacles,
-  kSingleTargetImplicit,
-  kFree,  ///< no trial attached
-};
-
 /// A parsed, validated scenario.
 struct Scenario {
   std::string name;
   std::string description;
-  TrialKind trial = TrialKind::kFree;
+  /// The name of the paper's trial this scenario stages ("free": none); lower-case letters,
+  /// digits and '_'. What the names mean is guidance's business (guidance/trial_kind.h).
+  std::string trial = "free";
   geometry::Area area;
   double resolution = 0.05;  ///< OcTree voxel edge, m
   Footprint robot;
@@ -76,8 +68,5 @@ std::string toJson(const Scenario& scenario);
 /// elsewhere; obstacles taller than the robot are occupied to their full
 /// height. Inner occupancy is updated and the tree pruned.
 std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& scenario);
-
-/// Human-readable name of a trial kind ("single_target_clear", ...).
-std::string toString(TrialKind kind);
 
 }  // namespace s2t::maps

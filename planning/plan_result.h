@@ -40,19 +40,19 @@ struct PlanTimings {
 /// The answer of plan().
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
-  std::string error;         ///< why, when not ok (empty when ok)
-  std::string command;       ///< the text asked
-  std::string standardized;  ///< the canonical text the model saw
+  std::string error;                       ///< why, when not ok (empty when ok)
+  std::string command;                     ///< the text asked
+  std::string standardized;                ///< the canonical text the model saw
   std::vector<std::string> ignored_words;  ///< words of the command the model did not understand (dropped)
   geometry::Pose2 start;
   geometry::Pose2 goal;                  ///< where the path ends (the adjusted goal when goal_adjusted)
   geometry::Pose2 command_goal;          ///< where the DLM's consensus ends
-  bool goal_adjusted = false;        ///< true when goal != command_goal because of an obstacle
+  bool goal_adjusted = false;            ///< true when goal != command_goal because of an obstacle
   geometry::Path2 path;                  ///< the answer, start first; empty unless ok()
   geometry::Path2 prior;                 ///< the DLM's consensus in the world frame, start first
   std::vector<geometry::Path2> samples;  ///< the DLM's samples in the world frame, start first
-  double min_clearance = 0;          ///< least footprint clearance along the path (distance field), m
-  bool prior_was_free = false;       ///< the consensus itself was the answer (no OMPL, no Ipopt)
+  double min_clearance = 0;              ///< least footprint clearance along the path (distance field), m
+  bool prior_was_free = false;           ///< the consensus itself was the answer (no OMPL, no Ipopt)
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;  ///< when Ipopt ran
   int optimizer_iterations = 0;  ///< Ipopt iterations (0 when it did not run)
   PlanTimings timings;

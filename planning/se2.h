@@ -26,7 +26,7 @@ namespace s2t::planning {
 void toState(const geometry::Pose2& pose, ompl::base::State* state);
 /// A scoped SE(2) state of `space` at `pose` (heading wrapped).
 ompl::base::ScopedState<ompl::base::SE2StateSpace> stateOf(const ompl::base::StateSpacePtr& space,
-                                                          const geometry::Pose2& pose);
+                                                           const geometry::Pose2& pose);
 /// An SE(2) state as a pose (heading as stored, in [-pi, pi]).
 geometry::Pose2 poseOf(const ompl::base::State* state);
 /// OMPL's SE(2) states as a path with continuous headings (see above); without

@@ -18,9 +18,9 @@
 
 #include "constraints/collision_checker.h"
 #include "constraints/footprint_clearance.h"
+#include "geometry/pose.h"
 #include "maps/distance_field.h"
 #include "maps/footprint.h"
-#include "geometry/pose.h"
 #include "maps/scenario.h"
 
 namespace s2t::planning {
@@ -42,7 +42,7 @@ class World {
   static std::shared_ptr<const World> freeSpace(const geometry::Pose2& center, double size = 24.0,
                                                 const maps::Footprint& robot = {});
 
-  const geometry::Area& area() const { return area_; }                        ///< floor a plan may use, m
+  const geometry::Area& area() const { return area_; }                    ///< floor a plan may use, m
   const maps::Footprint& robot() const { return checker_->footprint(); }  ///< the body
   double resolution() const { return tree_->getResolution(); }            ///< voxel edge, m
   const std::shared_ptr<const octomap::OcTree>& tree() const { return tree_; }

@@ -7,15 +7,14 @@
 // The caller fills a MapPicture and calls writePng(); nothing is drawn before.
 // World units are metres (x right, y up in the image, REP-103).
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
+#include "geometry/pose.h"
 #include "maps/footprint.h"
 #include "maps/occupancy_grid.h"
-#include "geometry/pose.h"
 #include "maps/scenario.h"
 
 namespace s2t::render {

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake pkg-config ninja-build
+  build-essential cmake pkg-config ninja-build clang-format
   libeigen3-dev
   liboctomap-dev libdynamicedt3d-dev
   libfcl-dev libccd-dev

@@ -1,11 +1,11 @@
 #include "constraints/collision_checker.h"
 
-#include <stdexcept>
-
 #include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+
+#include <stdexcept>
 
 namespace s2t::constraints {
 

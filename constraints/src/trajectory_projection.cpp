@@ -30,7 +30,8 @@ std::mutex& solveMutex() {
 std::vector<double> lengthFractions(const geometry::Path2& path, double body_radius) {
   std::vector<double> s(path.size(), 0.0);
   for (std::size_t i = 1; i < path.size(); ++i)
-    s[i] = s[i - 1] + geometry::distance(path[i - 1], path[i]) + body_radius * std::abs(path[i].theta - path[i - 1].theta);
+    s[i] =
+        s[i - 1] + geometry::distance(path[i - 1], path[i]) + body_radius * std::abs(path[i].theta - path[i - 1].theta);
   const double total = s.empty() ? 0.0 : s.back();
   for (std::size_t i = 0; i < s.size(); ++i)
     s[i] = total > 0 ? s[i] / total : (s.size() > 1 ? double(i) / double(s.size() - 1) : 0.0);
@@ -336,7 +337,8 @@ TrajectoryProjection::TrajectoryProjection(std::shared_ptr<const FootprintCleara
   if (!clearance_) throw std::invalid_argument("trajectory projection: no clearance");
 }
 
-ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_prior, const geometry::Path2& initial_guess,
+ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_prior,
+                                               const geometry::Path2& initial_guess,
                                                const ProjectionOptions& options) const {
   ProjectionResult result;
   const geometry::Path2 prior = unwrapHeadings(wrapped_prior);

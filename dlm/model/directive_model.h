@@ -22,12 +22,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "core/error.h"
 #include "dlm/model/atld.h"
@@ -52,11 +51,11 @@ class ModelError : public core::Error {
 /// What a model is beyond its weights; stored in the file's header.
 struct ModelConfig {
   NetworkShape shape;
-  int diffusion_steps = 100;     ///< T of DDPM training
-  double position_scale = 6.0;   ///< metres mapped to 1 in the network's pose features
-  double time_step = 1.0;        ///< s between poses of a trajectory (from the dataset)
-  bool standardize = true;       ///< false: the "without standardization" ablation
-  std::string provenance;        ///< free text: dataset seed, training config, steps
+  int diffusion_steps = 100;    ///< T of DDPM training
+  double position_scale = 6.0;  ///< metres mapped to 1 in the network's pose features
+  double time_step = 1.0;       ///< s between poses of a trajectory (from the dataset)
+  bool standardize = true;      ///< false: the "without standardization" ablation
+  std::string provenance;       ///< free text: dataset seed, training config, steps
 };
 
 /// How to sample.
@@ -80,7 +79,7 @@ struct MotionSamples {
   std::vector<std::string> ignored_words;
   std::vector<geometry::Path2> samples;  ///< K trajectories, each cut by ATLD when asked
   geometry::Path2 consensus;             ///< the typical trajectory, cut by ATLD when asked
-  std::vector<double> spread;        ///< per consensus pose: RMS distance of the samples from it, m
+  std::vector<double> spread;            ///< per consensus pose: RMS distance of the samples from it, m
   bool ok() const { return status == Status::kOk; }
 };
 

@@ -14,23 +14,23 @@
 // Forward passes are const in effect: concurrent calls under InferenceMode are
 // safe; training is single-threaded.
 
-#include <cstdint>
-
 #include <torch/torch.h>
+
+#include <cstdint>
 
 namespace s2t::dlm::model {
 
 /// Shape of the network; stored in the model file.
 struct NetworkShape {
-  std::int64_t vocabulary = 0;     ///< tokens, special ones included
-  std::int64_t max_tokens = 32;    ///< L
-  std::int64_t horizon = 22;       ///< H
-  std::int64_t width = 64;         ///< d
+  std::int64_t vocabulary = 0;   ///< tokens, special ones included
+  std::int64_t max_tokens = 32;  ///< L
+  std::int64_t horizon = 22;     ///< H
+  std::int64_t width = 64;       ///< d
   std::int64_t heads = 4;
   std::int64_t encoder_layers = 2;
   std::int64_t decoder_layers = 2;
   std::int64_t feedforward = 256;
-  bool bag_of_words = false;       ///< ablation: no encoder layers, mean-pooled memory
+  bool bag_of_words = false;  ///< ablation: no encoder layers, mean-pooled memory
 };
 
 constexpr std::int64_t kPoseFeatures = 4;  ///< x, y, cos theta, sin theta

@@ -33,7 +33,6 @@
 
 namespace s2t::dlm::synthetic {
 
-
 /// Train: the training leaders and drivers, with paraphrases. Test: the held-out test set.
 /// Blind: the test set's directives and drivers spoken by blindLeaders() (dlm/leader.h).
 enum class Split : std::uint32_t { Train = 0, Test = 1, Blind = 2 };
@@ -71,16 +70,16 @@ DatasetPlan plan(const DatasetConfig& config);
 struct Session {
   std::uint16_t leader = 0;  ///< index into Dataset::leaders
   std::uint16_t driver = 0;  ///< index into Dataset::drivers
-  geometry::Pose2 start;         ///< in the area's frame
+  geometry::Pose2 start;     ///< in the area's frame
   std::uint32_t first_trajectory = 0;
   std::uint32_t trajectories = 0;
 };
 
 struct Trajectory {
   std::uint32_t session = 0;
-  Directive directive;   ///< the label: what was asked (ground truth)
-  int moving_poses = 0;  ///< poses before the padding (see Demonstration)
-  geometry::Path2 poses;     ///< exactly H poses
+  Directive directive;    ///< the label: what was asked (ground truth)
+  int moving_poses = 0;   ///< poses before the padding (see Demonstration)
+  geometry::Path2 poses;  ///< exactly H poses
 };
 
 struct Utterance {

@@ -32,10 +32,10 @@ struct DemoConfig {
 
 /// One demonstration.
 struct Demonstration {
-  geometry::Path2 poses;     ///< exactly H poses, t = dt .. H dt
-  int moving_poses = 0;  ///< poses up to and including the first at which the motion has ended (<= H)
-  double duration = 0;   ///< seconds the driver took, reaction delays included
-  bool finished = true;  ///< false when the motion did not end within H dt (then the poses are cut)
+  geometry::Path2 poses;  ///< exactly H poses, t = dt .. H dt
+  int moving_poses = 0;   ///< poses up to and including the first at which the motion has ended (<= H)
+  double duration = 0;    ///< seconds the driver took, reaction delays included
+  bool finished = true;   ///< false when the motion did not end within H dt (then the poses are cut)
 };
 
 /// The trajectory `driver` drives for `directive`, with this demonstration's

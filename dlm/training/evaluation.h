@@ -21,14 +21,14 @@
 #include <string>
 #include <vector>
 
+#include "dlm/model/directive_model.h"
 #include "dlm/synthetic/corruption.h"
 #include "dlm/synthetic/dataset.h"
-#include "dlm/model/directive_model.h"
 
 namespace s2t::dlm::training {
 
 struct EvaluationOptions {
-  model::SampleOptions sampling;         ///< K, DDIM steps, eta, ATLD; the seed is per command
+  model::SampleOptions sampling;  ///< K, DDIM steps, eta, ATLD; the seed is per command
   std::uint64_t seed = 1;         ///< command i samples with seed + i
   std::size_t limit = 0;          ///< first N utterances (0: all)
   std::size_t stride = 1;         ///< every n-th utterance, for spread-out slices
@@ -39,13 +39,13 @@ struct EvaluationOptions {
 
 /// One evaluated command.
 struct CommandResult {
-  std::size_t utterance = 0;   ///< index in the test set
-  std::string text;            ///< as given to the model (after corruption, if any)
-  std::string standardized;    ///< what the model saw ("" when refused)
+  std::size_t utterance = 0;       ///< index in the test set
+  std::string text;                ///< as given to the model (after corruption, if any)
+  std::string standardized;        ///< what the model saw ("" when refused)
   geometry::Pose2 expected;        ///< COMMANDS.md final pose
   geometry::Pose2 reached;         ///< final pose of the consensus
-  double final_error = 0;      ///< m
-  bool success = false;        ///< final_error within the success radius
+  double final_error = 0;          ///< m
+  bool success = false;            ///< final_error within the success radius
   double final_heading_error = 0;  ///< rad, |wrapped| difference of the final headings
   bool pose_success = false;       ///< success, and the final heading within the tolerance
   double rmse_cm = 0;
@@ -54,11 +54,11 @@ struct CommandResult {
 
 struct EvaluationResult {
   std::size_t commands = 0;
-  std::size_t refused = 0;        ///< not a motion, or empty, by the model's standardization
-  double success_rate = 0;        ///< fraction in [0, 1]
-  double pose_success_rate = 0;   ///< fraction in [0, 1]: position and heading
-  double rmse_cm = 0;             ///< mean over commands of the per-trajectory RMSE
-  double maoe_deg = 0;            ///< mean over commands of the per-trajectory MAOE
+  std::size_t refused = 0;       ///< not a motion, or empty, by the model's standardization
+  double success_rate = 0;       ///< fraction in [0, 1]
+  double pose_success_rate = 0;  ///< fraction in [0, 1]: position and heading
+  double rmse_cm = 0;            ///< mean over commands of the per-trajectory RMSE
+  double maoe_deg = 0;           ///< mean over commands of the per-trajectory MAOE
   double median_final_error_cm = 0;
   double median_inference_ms = 0;
   double p95_inference_ms = 0;
@@ -66,8 +66,8 @@ struct EvaluationResult {
 };
 
 /// Evaluates the model on utterances of `test`. `progress` gets the fraction done.
-EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::Dataset& test, const EvaluationOptions& options = {},
-                          const std::function<void(double)>& progress = {});
+EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::Dataset& test,
+                          const EvaluationOptions& options = {}, const std::function<void(double)>& progress = {});
 
 /// The same metrics for a "model" that reads every command perfectly and knows the training
 /// drivers: its consensus is that of `demos_per_driver` demonstrations of the test pair's true

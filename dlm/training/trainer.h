@@ -16,8 +16,8 @@
 #include <string>
 
 #include "core/error.h"
-#include "dlm/synthetic/dataset.h"
 #include "dlm/model/directive_model.h"
+#include "dlm/synthetic/dataset.h"
 
 namespace s2t::dlm::training {
 
@@ -27,15 +27,15 @@ struct TrainingConfig {
   std::uint64_t dataset_seed = 1;  ///< DatasetConfig::training(dataset_seed)
   int steps = 20000;
   int batch = 128;
-  double learning_rate = 1e-3;     ///< peak, after warm-up
+  double learning_rate = 1e-3;  ///< peak, after warm-up
   int warmup = 500;
-  double weight_decay = 1.25e-6;   ///< the paper's
+  double weight_decay = 1.25e-6;  ///< the paper's
   double ema = 0.999;
-  int checkpoint_every = 1000;     ///< steps
-  double max_minutes = 0;          ///< stop (with a checkpoint) after this wall time; 0 = no limit
-  bool standardize = true;         ///< false: the "without standardization" ablation
-  bool augmentation = true;        ///< false: train on the leaders' own words only
-  model::NetworkShape shape;              ///< vocabulary and max_tokens come from the tokenizer
+  int checkpoint_every = 1000;  ///< steps
+  double max_minutes = 0;       ///< stop (with a checkpoint) after this wall time; 0 = no limit
+  bool standardize = true;      ///< false: the "without standardization" ablation
+  bool augmentation = true;     ///< false: train on the leaders' own words only
+  model::NetworkShape shape;    ///< vocabulary and max_tokens come from the tokenizer
   std::size_t max_tokens = 32;
   double position_scale = 6.0;
   /// Masked-language-model pretraining of the encoder on the training commands before the
@@ -55,7 +55,7 @@ struct TrainingConfig {
 struct TrainingProgress {
   int step = 0;
   int total = 0;
-  double loss = 0;         ///< running mean of the last steps
+  double loss = 0;  ///< running mean of the last steps
   double learning_rate = 0;
   double steps_per_second = 0;
   double elapsed_s = 0;
@@ -72,7 +72,8 @@ class Trainer {
  public:
   /// Prepares the data (standardization, tokenizer, tensors) and the network.
   /// `log` receives one line per stage.
-  Trainer(TrainingConfig config, const synthetic::Dataset& train, const std::function<void(const std::string&)>& log = {});
+  Trainer(TrainingConfig config, const synthetic::Dataset& train,
+          const std::function<void(const std::string&)>& log = {});
   ~Trainer();
 
   /// Continues from `checkpoint` when the file exists (same config required),

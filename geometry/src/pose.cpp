@@ -47,7 +47,9 @@ Pose2 interpolate(const Pose2& a, const Pose2& b, double t) {
   return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrapAngle(a.theta + t * dtheta)};
 }
 
-double distance(const Pose2& a, const Pose2& b) { return std::hypot(b.x - a.x, b.y - a.y); }
+double distance(const Pose2& a, const Pose2& b) {
+  return std::hypot(b.x - a.x, b.y - a.y);
+}
 
 double angularDistance(const Pose2& a, const Pose2& b) {
   return std::abs(wrapAngle(b.theta - a.theta));

@@ -1,7 +1,6 @@
 #include "guidance/report.h"
 
 #include <cstdio>
-
 #include <nlohmann/json.hpp>
 
 namespace s2t::guidance {
@@ -13,7 +12,7 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-std::string paperCells(maps::TrialKind kind) {
+std::string paperCells(TrialKind kind) {
   const std::optional<PaperRow> p = paperRow(kind);
   if (!p) return " - | - | - |";
   return " " + fixed(p->error_m, 2) + " | " + fixed(p->directives, 2) + " | " + fixed(p->time_s, 0) + " |";
@@ -21,14 +20,20 @@ std::string paperCells(maps::TrialKind kind) {
 
 }  // namespace
 
-std::optional<PaperRow> paperRow(maps::TrialKind kind) {
+std::optional<PaperRow> paperRow(TrialKind kind) {
   switch (kind) {
-    case maps::TrialKind::kSingleTargetClear: return PaperRow{0.23, 3.6, 52};
-    case maps::TrialKind::kTwoTargetsClear: return PaperRow{0.25, 7, 103};
-    case maps::TrialKind::kSingleTargetOneObstacle: return PaperRow{0.4, 2.8, 72};
-    case maps::TrialKind::kSingleTargetThreeObstacles: return PaperRow{0.2, 3, 93};
-    case maps::TrialKind::kSingleTargetImplicit: return PaperRow{0.43, 1.33, 53};
-    default: return std::nullopt;
+    case TrialKind::kSingleTargetClear:
+      return PaperRow{0.23, 3.6, 52};
+    case TrialKind::kTwoTargetsClear:
+      return PaperRow{0.25, 7, 103};
+    case TrialKind::kSingleTargetOneObstacle:
+      return PaperRow{0.4, 2.8, 72};
+    case TrialKind::kSingleTargetThreeObstacles:
+      return PaperRow{0.2, 3, 93};
+    case TrialKind::kSingleTargetImplicit:
+      return PaperRow{0.43, 1.33, 53};
+    default:
+      return std::nullopt;
   }
 }
 
@@ -39,8 +44,8 @@ std::string markdownTable(const std::vector<TrialStats>& trials) {
       "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const TrialStats& t : trials) {
     s += "| " + t.scenario + " | " + std::to_string(t.sessions) + " | " + fixed(100 * t.successRate(), 0) + " % | " +
-         std::to_string(t.collisions) + " | " + fixed(t.mean_error_m, 2) + " | " + fixed(t.mean_directives, 2) +
-         " | " + fixed(t.mean_planning_s, 2) + " | " + fixed(t.mean_driving_s, 1) + " |" + paperCells(t.kind) + "\n";
+         std::to_string(t.collisions) + " | " + fixed(t.mean_error_m, 2) + " | " + fixed(t.mean_directives, 2) + " | " +
+         fixed(t.mean_planning_s, 2) + " | " + fixed(t.mean_driving_s, 1) + " |" + paperCells(t.kind) + "\n";
   }
   return s;
 }
@@ -50,7 +55,7 @@ std::string jsonReport(const std::vector<TrialStats>& trials, int indent) {
   for (const TrialStats& t : trials) {
     const std::optional<PaperRow> p = paperRow(t.kind);
     list.push_back({{"scenario", t.scenario},
-                    {"trial", maps::toString(t.kind)},
+                    {"trial", toString(t.kind)},
                     {"sessions", t.sessions},
                     {"successes", t.successes},
                     {"success_rate", t.successRate()},

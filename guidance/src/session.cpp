@@ -5,8 +5,8 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "dlm/model/directive_model.h"
 #include "core/random.h"
+#include "dlm/model/directive_model.h"
 
 namespace s2t::guidance {
 namespace {
@@ -15,7 +15,9 @@ std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x2545F4914F6CDD1Dull)).next();
 }
 
-double errorTo(const geometry::Pose2& p, const Eigen::Vector2d& t) { return std::hypot(t.x() - p.x, t.y() - p.y); }
+double errorTo(const geometry::Pose2& p, const Eigen::Vector2d& t) {
+  return std::hypot(t.x() - p.x, t.y() - p.y);
+}
 
 }  // namespace
 
@@ -108,8 +110,8 @@ SessionResult GuidedSession::result(const std::vector<Eigen::Vector2d>& targets,
     out.target_errors.push_back(errorTo(at, targets[t]));
     out.reached.push_back(!collided_ && out.target_errors.back() <= success_radius);
   }
-  out.success = !collided_ && !targets.empty() &&
-                std::all_of(out.reached.begin(), out.reached.end(), [](bool b) { return b; });
+  out.success =
+      !collided_ && !targets.empty() && std::all_of(out.reached.begin(), out.reached.end(), [](bool b) { return b; });
   return out;
 }
 

@@ -45,9 +45,7 @@ class Chooser {
     return dlm::synthetic::chooseDistance(std::min(rough, o_.max_step), o_.style, r_.next());
   }
   // A move towards a target `rough` m away: a far one is approached in stages.
-  double approach(double rough) const {
-    return distance(rough > o_.stage_distance ? rough - o_.stage_short : rough);
-  }
+  double approach(double rough) const { return distance(rough > o_.stage_distance ? rough - o_.stage_short : rough); }
   // A turn toward `bearing`, or nothing when the smallest turn a person says
   // would leave the robot no better aimed than it is.
   std::optional<Step> turnToward(double bearing) const {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "dlm/synthetic/leader.h"
 #include "core/random.h"
+#include "dlm/synthetic/leader.h"
 #include "planning/world.h"
 
 namespace s2t::guidance {
@@ -13,10 +13,9 @@ namespace {
 
 using maps::Obstacle;
 using maps::Scenario;
-using maps::TrialKind;
 using Vec = Eigen::Vector2d;
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kEdge = 0.8;       // m the robot and targets keep from the area's edge
+using geometry::kPi;
+constexpr double kEdge = 0.8;         // m the robot and targets keep from the area's edge
 constexpr double kObstacleGap = 1.0;  // m the start and targets keep from any obstacle's outline
 constexpr int kAttempts = 2000;
 constexpr double kImplicitSpread = 0.1;  // rad
@@ -79,7 +78,7 @@ bool tryLayout(Scenario& s, core::SplitMix64& r) {
   const Vec start = pointIn(s.area, r);
   s.start = {start.x(), start.y(), r.uniform(-kPi, kPi)};
   Vec t1, t2;
-  switch (s.trial) {
+  switch (trialKindOf(s)) {
     case TrialKind::kTwoTargetsClear:
       if (!pointNear(s.area, start, 2.5, 5.5, r, &t1) || !pointNear(s.area, t1, 2.5, 5.5, r, &t2)) return false;
       s.targets = {t1, t2};
@@ -105,8 +104,7 @@ bool tryLayout(Scenario& s, core::SplitMix64& r) {
     default:
       if (!pointNear(s.area, start, 2.5, 6.5, r, &t1)) return false;
       s.targets = {t1};
-      return s.obstacles.empty() ||
-             std::all_of(s.obstacles.begin(), s.obstacles.end(), [&](const Obstacle& o) {
+      return s.obstacles.empty() || std::all_of(s.obstacles.begin(), s.obstacles.end(), [&](const Obstacle& o) {
                return o.signedDistanceXY(start) >= kObstacleGap && o.signedDistanceXY(t1) >= kObstacleGap;
              });
   }
@@ -161,7 +159,7 @@ TrialStats runTrial(const Scenario& scenario, std::shared_ptr<const dlm::model::
   const std::vector<dlm::synthetic::LeaderStyle> styles = dlm::synthetic::testLeaders();
   TrialStats st;
   st.scenario = scenario.name;
-  st.kind = scenario.trial;
+  st.kind = trialKindOf(scenario);
   st.sessions = options.sessions;
   st.success_radius = options.leader.success_radius;
   for (int i = 0; i < options.sessions; ++i) {
@@ -170,7 +168,7 @@ TrialStats runTrial(const Scenario& scenario, std::shared_ptr<const dlm::model::
     run.layout = layOut(scenario, seed);
     LeaderOptions leader = options.leader;
     leader.style = styles[static_cast<std::size_t>(i) % styles.size()];
-    leader.mode = modeFor(scenario.trial);
+    leader.mode = modeFor(trialKindOf(scenario));
     leader.obstacles = run.layout.obstacles;
     leader.seed = mix(seed, 1);
     SessionOptions session = options.session;

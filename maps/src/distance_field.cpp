@@ -12,8 +12,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// 1-D squared distance transform of sampled function f (Felzenszwalb &
 /// Huttenlocher 2012): d[q] = min_p (q - p)^2 + f[p].
-void transform1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
-                 std::vector<double>& z) {
+void transform1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v, std::vector<double>& z) {
   const int n = static_cast<int>(f.size());
   int k = 0, first = 0;
   while (first < n && f[first] == kInf) ++first;
@@ -24,9 +23,7 @@ void transform1d(const std::vector<double>& f, std::vector<double>& d, std::vect
   v[0] = first;
   z[0] = -kInf;
   z[1] = kInf;
-  auto intersect = [&](int q, int p) {
-    return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p));
-  };
+  auto intersect = [&](int q, int p) { return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p)); };
   for (int q = first + 1; q < n; ++q) {
     if (f[q] == kInf) continue;  // not a source: contributes no parabola
     double s = intersect(q, v[k]);
@@ -82,8 +79,7 @@ void cubicWeights(double t, double w[4], double dw[4]) {
 
 }  // namespace
 
-DistanceField::DistanceField(const OccupancyGrid& grid, bool unknown_is_occupied, double max_distance)
-    : grid_(grid) {
+DistanceField::DistanceField(const OccupancyGrid& grid, bool unknown_is_occupied, double max_distance) : grid_(grid) {
   const int w = grid.width(), h = grid.height();
   const double res = grid.resolution();
   if (max_distance <= 0.0) max_distance = std::hypot(w, h) * res;

@@ -6,7 +6,9 @@
 namespace s2t::maps {
 
 namespace {
-bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+bool positive(double v) {
+  return std::isfinite(v) && v > 0.0;
+}
 }  // namespace
 
 Footprint::Footprint() : Footprint(0.70, 0.31) {}
@@ -26,7 +28,9 @@ Footprint::Footprint(double length, double width, double height, int circles, do
     circles_.push_back({Eigen::Vector2d(-length / 2.0 + slice * (i + 0.5), 0.0), radius});
 }
 
-double Footprint::boundingRadius() const { return std::hypot(length_ / 2.0, width_ / 2.0); }
+double Footprint::boundingRadius() const {
+  return std::hypot(length_ / 2.0, width_ / 2.0);
+}
 
 std::vector<Eigen::Vector2d> Footprint::circleCentersAt(const geometry::Pose2& pose) const {
   std::vector<Eigen::Vector2d> out;

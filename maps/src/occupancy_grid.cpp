@@ -29,7 +29,9 @@ Eigen::Vector2d OccupancyGrid::center(int ix, int iy) const {
   return origin_ + (Eigen::Vector2d(ix, iy).array() + 0.5).matrix() * resolution_;
 }
 
-std::size_t OccupancyGrid::count(Cell c) const { return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), c)); }
+std::size_t OccupancyGrid::count(Cell c) const {
+  return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), c));
+}
 
 OccupancyGrid sliceOcTree(const octomap::OcTree& tree, double z_low, double z_high,
                           const std::optional<geometry::Area>& bounds) {

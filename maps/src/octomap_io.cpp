@@ -67,10 +67,14 @@ Header parseHeader(const std::string& path, const std::string& bytes) {
       h.data_offset = pos;
       break;
     }
-    if (key == "id") fields >> h.id;
-    else if (key == "size") fields >> h.size;
-    else if (key == "res") fields >> h.resolution;
-    else throw MapError(path, "unknown header field '" + key + "'");
+    if (key == "id")
+      fields >> h.id;
+    else if (key == "size")
+      fields >> h.size;
+    else if (key == "res")
+      fields >> h.resolution;
+    else
+      throw MapError(path, "unknown header field '" + key + "'");
     if (fields.fail()) throw MapError(path, "malformed header field '" + key + "'");
   }
   if (h.data_offset == 0) throw MapError(path, "truncated header: no 'data' line");

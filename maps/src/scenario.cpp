@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "maps/map_error.h"
 
@@ -19,15 +18,6 @@ namespace {
 constexpr const char* kFormat = "s2t-scenario";
 constexpr int kVersion = 1;
 constexpr double kMaxCells = 4.0e7;  // area / resolution^2: keeps a typo from eating memory
-
-const std::pair<TrialKind, const char*> kTrialNames[] = {
-    {TrialKind::kSingleTargetClear, "single_target_clear"},
-    {TrialKind::kTwoTargetsClear, "two_targets_clear"},
-    {TrialKind::kSingleTargetOneObstacle, "single_target_one_obstacle"},
-    {TrialKind::kSingleTargetThreeObstacles, "single_target_three_obstacles"},
-    {TrialKind::kSingleTargetImplicit, "single_target_implicit"},
-    {TrialKind::kFree, "free"},
-};
 
 /// Reads one JSON object with a path for messages ("obstacles[1].size") and
 /// refuses keys it was not asked about, so a typo never goes unnoticed.
@@ -103,10 +93,14 @@ class FieldReader {
   std::set<std::string> seen_;
 };
 
-TrialKind parseTrial(const std::string& name, FieldReader& r) {
-  for (const auto& [kind, text] : kTrialNames)
-    if (name == text) return kind;
-  r.fail("trial", "is not a known trial kind ('" + name + "')");
+// The map does not know what the trials are (guidance/trial_kind.h does); it
+// keeps the name, which must at least be a name.
+std::string parseTrialName(const std::string& name, FieldReader& r) {
+  const bool identifier = !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+  });
+  if (!identifier) r.fail("trial", "is not a trial name (lower-case letters, digits and '_'): '" + name + "'");
+  return name;
 }
 
 geometry::Area parseArea(const json& j, const std::string& source) {
@@ -163,11 +157,15 @@ json parseJsonText(const std::string& text, const std::string& source) {
   }
 }
 
-json toArray(const Eigen::Vector2d& v) { return json::array({v.x(), v.y()}); }
+json toArray(const Eigen::Vector2d& v) {
+  return json::array({v.x(), v.y()});
+}
 
 }  // namespace
 
-bool Obstacle::containsXY(const Eigen::Vector2d& p) const { return signedDistanceXY(p) <= 0.0; }
+bool Obstacle::containsXY(const Eigen::Vector2d& p) const {
+  return signedDistanceXY(p) <= 0.0;
+}
 
 double Obstacle::signedDistanceXY(const Eigen::Vector2d& p) const {
   if (shape == Shape::kCylinder) return std::hypot(p.x() - pose.x, p.y() - pose.y) - radius;
@@ -189,7 +187,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   Scenario s;
   s.name = r.has("name") ? r.string("name") : "";
   s.description = r.has("description") ? r.string("description") : "";
-  s.trial = r.has("trial") ? parseTrial(r.string("trial"), r) : TrialKind::kFree;
+  s.trial = r.has("trial") ? parseTrialName(r.string("trial"), r) : "free";
   s.area = parseArea(r.get("area"), source);
   if (r.has("resolution")) s.resolution = r.positive("resolution");
   if (s.resolution < 0.01 || s.resolution > 1.0) r.fail("resolution", "must lie in [0.01, 1] m");
@@ -210,8 +208,7 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
     if (!targets.is_array()) r.fail("targets", "must be an array of [x, y] points");
     for (std::size_t i = 0; i < targets.size(); ++i) {
       const std::string where = "targets[" + std::to_string(i) + "]";
-      if (!targets[i].is_array() || targets[i].size() != 2 || !targets[i][0].is_number() ||
-          !targets[i][1].is_number())
+      if (!targets[i].is_array() || targets[i].size() != 2 || !targets[i][0].is_number() || !targets[i][1].is_number())
         r.fail(where, "must be an [x, y] point");
       const Eigen::Vector2d t(targets[i][0].get<double>(), targets[i][1].get<double>());
       if (!t.allFinite()) r.fail(where, "must be finite");
@@ -250,7 +247,7 @@ std::string toJson(const Scenario& s) {
   j["version"] = kVersion;
   j["name"] = s.name;
   j["description"] = s.description;
-  j["trial"] = toString(s.trial);
+  j["trial"] = s.trial;
   j["area"] = {{"min", toArray(s.area.min)}, {"max", toArray(s.area.max)}};
   j["resolution"] = s.resolution;
   j["robot"] = {{"length", s.robot.length()},
@@ -302,12 +299,6 @@ std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& s) {
   tree->updateInnerOccupancy();
   tree->prune();
   return tree;
-}
-
-std::string toString(TrialKind kind) {
-  for (const auto& [k, text] : kTrialNames)
-    if (k == kind) return text;
-  return "free";
 }
 
 }  // namespace s2t::maps

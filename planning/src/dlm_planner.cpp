@@ -1,7 +1,5 @@
 #include "planning/dlm_planner.h"
 
-#include "planning/src/stopwatch.h"
-
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -11,6 +9,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include "planning/src/stopwatch.h"
 
 namespace s2t::planning {
 
@@ -90,7 +90,7 @@ void DlmPlanner::clear() {
 }
 
 geometry::Path2 DlmPlanner::runOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
-                                const ob::PlannerTerminationCondition& ptc) {
+                                    const ob::PlannerTerminationCondition& ptc) {
   // An inner space, so the prior sampler never leaks into the caller's problem.
   const ob::SpaceInformationPtr outer = si_;
   auto space = std::make_shared<ob::SE2StateSpace>();
@@ -117,7 +117,7 @@ geometry::Path2 DlmPlanner::runOmpl(const geometry::Pose2& start, const geometry
 }
 
 geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geometry::Path2& guess,
-                                const ob::PlannerTerminationCondition& ptc) {
+                                    const ob::PlannerTerminationCondition& ptc) {
   const constraints::TrajectoryProjection projection(world_->clearance());
   const double radius = world_->robot().boundingRadius();
   const geometry::Path2 dense =
@@ -194,8 +194,7 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
     if (answer.empty()) {
       // The OMPL path is valid at the motion checker's resolution; confirm it densely.
       t0 = Clock::now();
-      if (world_->checker().checkPath(stats_.ompl_path, options_.verify_step).collision_free)
-        answer = stats_.ompl_path;
+      if (world_->checker().checkPath(stats_.ompl_path, options_.verify_step).collision_free) answer = stats_.ompl_path;
       stats_.verification_ms += msSince(t0);
     }
   }

@@ -52,15 +52,14 @@ std::shared_ptr<const World> freeSpaceFor(const geometry::Pose2& start, const st
   double half = 12.0;
   for (const auto& path : reach)
     for (const auto& p : path)
-      if (geometry::isFinite(p))
-        half = std::max({half, std::abs(p.x - start.x) + 2.0, std::abs(p.y - start.y) + 2.0});
+      if (geometry::isFinite(p)) half = std::max({half, std::abs(p.x - start.x) + 2.0, std::abs(p.y - start.y) + 2.0});
   return World::freeSpace(start, 2.0 * std::min(half, 100.0));
 }
 
 }  // namespace
 
-std::optional<geometry::Pose2> nearestFreePose(const World& world, const geometry::Pose2& goal, const geometry::Pose2& towards,
-                                           double margin, double max_distance) {
+std::optional<geometry::Pose2> nearestFreePose(const World& world, const geometry::Pose2& goal,
+                                               const geometry::Pose2& towards, double margin, double max_distance) {
   // The distance field first: it is cheap, and rules out most candidates before FCL.
   auto good = [&](const geometry::Pose2& p) { return world.clearance()->clearance(p) >= margin && world.isFree(p); };
   // SE(2) distance: the position's plus the heading's, weighted by the body's
@@ -97,7 +96,8 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
   return planWithPrior(query, prior, stopOf(query, Clock::now()));
 }
 
-PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior& prior, const StopCondition& stop) const {
+PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior& prior,
+                                  const StopCondition& stop) const {
   const auto started = Clock::now();
   PlanResult r;
   r.command = query.command;
@@ -213,8 +213,7 @@ PlanResult Planner::plan(const PlanQuery& query) const {
     r.timings.total_ms = msSince(started);
     return failure(r, PlanStatus::kNotAMotion, m.message.empty() ? "the command has no motion meaning" : m.message);
   }
-  r = planWithPrior(query, {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words},
-                    stopOf(query, started));
+  r = planWithPrior(query, {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words}, stopOf(query, started));
   r.timings.dlm_ms = dlm_ms;
   r.timings.total_ms = msSince(started);
   return r;

@@ -20,10 +20,14 @@ std::size_t uniformIndex(core::SplitMix64& rng, std::size_t n) {
 
 }  // namespace
 
-PriorStateSampler::PriorStateSampler(const ob::StateSpace* space, std::shared_ptr<const std::vector<geometry::Path2>> prior,
+PriorStateSampler::PriorStateSampler(const ob::StateSpace* space,
+                                     std::shared_ptr<const std::vector<geometry::Path2>> prior,
                                      const PriorSamplerOptions& options,
                                      std::shared_ptr<const std::vector<double>> spread)
-    : ob::StateSampler(space), prior_(std::move(prior)), spread_(std::move(spread)), options_(options),
+    : ob::StateSampler(space),
+      prior_(std::move(prior)),
+      spread_(std::move(spread)),
+      options_(options),
       rng_(options.seed) {
   if (prior_)
     for (const auto& path : *prior_) {

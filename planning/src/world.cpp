@@ -56,7 +56,8 @@ std::shared_ptr<const World> World::load(const std::string& path, const maps::Fo
   return fromOcTree(maps::loadOcTree(path), robot);
 }
 
-std::shared_ptr<const World> World::freeSpace(const geometry::Pose2& center, double size, const maps::Footprint& robot) {
+std::shared_ptr<const World> World::freeSpace(const geometry::Pose2& center, double size,
+                                              const maps::Footprint& robot) {
   maps::Scenario s;
   s.name = "free space";
   s.robot = robot;

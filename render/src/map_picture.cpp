@@ -1,11 +1,11 @@
 #include "render/map_picture.h"
 
+#include <cairo.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
-
-#include <cairo.h>
 
 namespace s2t::render {
 
@@ -30,8 +30,14 @@ class Canvas {
   const geometry::Area& area() const { return area_; }
 
   void color(const Color& c, double alpha = 1.0) const { cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha); }
-  void moveTo(double x, double y) const { auto p = px(x, y); cairo_move_to(cr_, p.x(), p.y()); }
-  void lineTo(double x, double y) const { auto p = px(x, y); cairo_line_to(cr_, p.x(), p.y()); }
+  void moveTo(double x, double y) const {
+    auto p = px(x, y);
+    cairo_move_to(cr_, p.x(), p.y());
+  }
+  void lineTo(double x, double y) const {
+    auto p = px(x, y);
+    cairo_line_to(cr_, p.x(), p.y());
+  }
 
   void polygon(const std::vector<Eigen::Vector2d>& corners) const {
     moveTo(corners[0].x(), corners[0].y());

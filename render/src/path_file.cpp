@@ -2,9 +2,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "maps/map_error.h"
 
@@ -50,9 +49,12 @@ StyledPath parsePath(const json& j, const std::string& where, const std::string&
     } else if (item.key() == "label" || item.key() == "annotation" || item.key() == "style") {
       if (!item.value().is_string()) throw maps::MapError(source, "'" + key + "' must be a string");
       const std::string v = item.value().get<std::string>();
-      if (item.key() == "label") out.label = v;
-      else if (item.key() == "annotation") out.annotation = v;
-      else out.style = parseStyle(v, key, source);
+      if (item.key() == "label")
+        out.label = v;
+      else if (item.key() == "annotation")
+        out.annotation = v;
+      else
+        out.style = parseStyle(v, key, source);
     } else {
       throw maps::MapError(source, "'" + key + "' is not a known key");
     }

@@ -1,10 +1,10 @@
 #include "constraints/collision_checker.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "maps/distance_field.h"
 #include "maps/scenario.h"
@@ -26,9 +26,9 @@ TEST(CollisionChecker, BoxAtAndAwayFromAnObstacle) {
   const maps::Scenario s = boxScenario();
   const CollisionChecker checker(maps::buildOcTree(s), s.robot);
   EXPECT_TRUE(checker.inCollision({2.0, 2.0, 0.3}));
-  EXPECT_TRUE(checker.inCollision({2.5, 2.0, 0.0}));   // the nose reaches into the box
-  EXPECT_FALSE(checker.inCollision({2.6, 2.0, 0.0}));  // 0.05 in front of it
-  EXPECT_FALSE(checker.inCollision({2.0, 2.4, 0.0}));  // beside it: half-width 0.155
+  EXPECT_TRUE(checker.inCollision({2.5, 2.0, 0.0}));       // the nose reaches into the box
+  EXPECT_FALSE(checker.inCollision({2.6, 2.0, 0.0}));      // 0.05 in front of it
+  EXPECT_FALSE(checker.inCollision({2.0, 2.4, 0.0}));      // beside it: half-width 0.155
   EXPECT_TRUE(checker.inCollision({2.0, 2.4, M_PI / 2}));  // turned, the body reaches it
   EXPECT_TRUE(checker.inCollision({std::nan(""), 1.0, 0.0}));
 }

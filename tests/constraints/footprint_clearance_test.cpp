@@ -1,9 +1,9 @@
 #include "constraints/footprint_clearance.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "constraints/collision_checker.h"
 #include "maps/scenario.h"

@@ -1,8 +1,8 @@
 #include "geometry/pose.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace s2t::geometry {
 namespace {
@@ -41,7 +41,8 @@ TEST(Pose, DensifyBoundsTheStepOfEveryBodyPoint) {
   const Path2 dense = densify(path, 0.02, 0.4);
   ASSERT_GT(dense.size(), 80u);
   for (std::size_t i = 1; i < dense.size(); ++i)
-    EXPECT_LE(distance(dense[i - 1], dense[i]) + 0.4 * s2t::geometry::angularDistance(dense[i - 1], dense[i]), 0.02 + 1e-9);
+    EXPECT_LE(distance(dense[i - 1], dense[i]) + 0.4 * s2t::geometry::angularDistance(dense[i - 1], dense[i]),
+              0.02 + 1e-9);
   EXPECT_EQ(dense.back(), path.back());
   EXPECT_THROW(s2t::geometry::densify(path, 0.0), std::invalid_argument);
 }

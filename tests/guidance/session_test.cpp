@@ -1,11 +1,12 @@
 // One guided session: executing a path, the FCL check of what was driven, and
 // how a collision ends the session; no model needed.
 
+#include "guidance/session.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "guidance/session.h"
 #include "maps/scenario.h"
 #include "planning/world.h"
 

@@ -1,22 +1,23 @@
 // The simulated person: when it stops, when it turns, how it speaks, and that
 // its strategy reaches the target when every directive is executed exactly.
 
+#include "guidance/simulated_leader.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "core/random.h"
 #include "dlm/synthetic/directive.h"
 #include "dlm/synthetic/leader.h"
-#include "core/random.h"
-#include "guidance/simulated_leader.h"
 #include "geometry/pose.h"
 
 namespace s2t::guidance {
 namespace {
 
-using geometry::kPi;
 using dlm::synthetic::Action;
+using geometry::kPi;
 
 LeaderOptions options(LeaderMode mode = LeaderMode::kExplicit, std::uint64_t seed = 7) {
   LeaderOptions o;
@@ -27,7 +28,9 @@ LeaderOptions options(LeaderMode mode = LeaderMode::kExplicit, std::uint64_t see
 }
 
 // The target at `bearing` (robot frame), `dist` m from a robot at the origin facing +x.
-Eigen::Vector2d at(double dist, double bearing) { return {dist * std::cos(bearing), dist * std::sin(bearing)}; }
+Eigen::Vector2d at(double dist, double bearing) {
+  return {dist * std::cos(bearing), dist * std::sin(bearing)};
+}
 
 TEST(SimulatedLeader, SaysNothingOnceWithinTheSuccessRadius) {
   const SimulatedLeader leader(options());

@@ -3,15 +3,15 @@
 // of seeds, reaches every target without a collision and with a mean final
 // error below 0.25 m.
 
+#include "guidance/trial.h"
+
 #include <gtest/gtest.h>
+#include <ompl/util/Console.h>
 
 #include <filesystem>
 
-#include <ompl/util/Console.h>
-
 #include "dlm/model/directive_model.h"
 #include "guidance/report.h"
-#include "guidance/trial.h"
 #include "maps/scenario.h"
 #include "planning/world.h"
 
@@ -28,7 +28,8 @@ maps::Scenario bundled(const std::string& name) {
 }
 
 std::shared_ptr<const dlm::model::DirectiveModel> shippedModel() {
-  static const std::shared_ptr<const dlm::model::DirectiveModel> m = dlm::model::DirectiveModel::load(kSource + "/models/dlm.model");
+  static const std::shared_ptr<const dlm::model::DirectiveModel> m =
+      dlm::model::DirectiveModel::load(kSource + "/" + dlm::model::kDefaultModelFile);
   return m;
 }
 
@@ -74,7 +75,7 @@ TEST(TrialLayout, TheImplicitPersonStandsWherePeopleSayTheyStand) {
 TEST(TrialReport, HoldsTheTableAndTheJsonFields) {
   TrialStats t;
   t.scenario = "single_target_clear";
-  t.kind = maps::TrialKind::kSingleTargetClear;
+  t.kind = TrialKind::kSingleTargetClear;
   t.sessions = 4;
   t.successes = 3;
   t.mean_error_m = 0.123;

@@ -1,9 +1,9 @@
 #include "maps/distance_field.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "maps/scenario.h"
 
@@ -64,8 +64,10 @@ TEST_F(DistanceFieldOnScenario, GradientMatchesFiniteDifferences) {
     const Eigen::Vector2d p(u(rng), u(rng));
     Eigen::Vector2d g;
     field_->distance(p, g);
-    const double gx = (field_->distance(p + Eigen::Vector2d(h, 0)) - field_->distance(p - Eigen::Vector2d(h, 0))) / (2 * h);
-    const double gy = (field_->distance(p + Eigen::Vector2d(0, h)) - field_->distance(p - Eigen::Vector2d(0, h))) / (2 * h);
+    const double gx =
+        (field_->distance(p + Eigen::Vector2d(h, 0)) - field_->distance(p - Eigen::Vector2d(h, 0))) / (2 * h);
+    const double gy =
+        (field_->distance(p + Eigen::Vector2d(0, h)) - field_->distance(p - Eigen::Vector2d(0, h))) / (2 * h);
     EXPECT_NEAR(g.x(), gx, 1e-4) << p.transpose();
     EXPECT_NEAR(g.y(), gy, 1e-4) << p.transpose();
     ++checked;

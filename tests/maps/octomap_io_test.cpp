@@ -1,10 +1,10 @@
 #include "maps/octomap_io.h"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "maps/map_error.h"
 #include "maps/scenario.h"
@@ -74,8 +74,8 @@ TEST_F(OctomapIo, TruncatedFilesAreRefusedAtEveryLength) {
     const std::string bytes = readAll(path);
     const std::string cut = testing::TempDir() + "cut" + ext;
     // Every prefix, coarsely: the header, the data, and one byte short of whole.
-    for (std::size_t len : {std::size_t(0), std::size_t(10), std::size_t(60), bytes.size() / 3, bytes.size() / 2,
-                            bytes.size() - 1}) {
+    for (std::size_t len :
+         {std::size_t(0), std::size_t(10), std::size_t(60), bytes.size() / 3, bytes.size() / 2, bytes.size() - 1}) {
       writeAll(cut, bytes.substr(0, len));
       EXPECT_NE(errorOf(cut), "") << ext << " cut at " << len << " of " << bytes.size();
     }

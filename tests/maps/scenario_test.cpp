@@ -1,10 +1,10 @@
 #include "maps/scenario.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "maps/map_error.h"
 
@@ -32,7 +32,7 @@ TEST(Scenario, AllBundledScenariosLoad) {
                            "single_target_three_obstacles", "single_target_implicit"}) {
     const Scenario s = loadScenario(kScenarios + name + ".json");
     EXPECT_EQ(s.name, name);
-    EXPECT_EQ(toString(s.trial), name);
+    EXPECT_EQ(s.trial, name);
     EXPECT_DOUBLE_EQ(s.area.size().x() * s.area.size().y(), 64.0) << name;
     EXPECT_FALSE(s.targets.empty()) << name;
   }
@@ -64,14 +64,20 @@ TEST(Scenario, BadInputNamesTheFileAndTheProblem) {
   EXPECT_NE(errorOf(minimal(R"(, "obstacles": [{"type": "cone", "center": [1, 1], "height": 1}])"))
                 .find("\"box\" or \"cylinder\""),
             std::string::npos);
-  EXPECT_NE(errorOf(minimal(R"(, "obstacles": [{"type": "cylinder", "center": [1, 1], "radius": 0.2, "height": 1, "yaw": 0, "colour": 1}])"))
-                .find("obstacles[0].colour"),
-            std::string::npos);
-  EXPECT_NE(errorOf(R"({"format": "s2t-scenario", "version": 2, "area": {"min": [0, 0], "max": [2, 2]}})")
-                .find("version"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(
+          minimal(
+              R"(, "obstacles": [{"type": "cylinder", "center": [1, 1], "radius": 0.2, "height": 1, "yaw": 0, "colour": 1}])"))
+          .find("obstacles[0].colour"),
+      std::string::npos);
+  EXPECT_NE(
+      errorOf(R"({"format": "s2t-scenario", "version": 2, "area": {"min": [0, 0], "max": [2, 2]}})").find("version"),
+      std::string::npos);
   EXPECT_NE(errorOf(R"({"version": 1, "area": {"min": [0, 0], "max": [2, 2]}})").find("'format' is missing"),
             std::string::npos);
+  // The map keeps a trial's name (guidance knows the trials), but it must be a name.
+  EXPECT_EQ(errorOf(minimal(R"(, "trial": "some_other_trial")")), "");
+  EXPECT_NE(errorOf(minimal(R"(, "trial": "Two Targets!")")).find("is not a trial name"), std::string::npos);
 }
 
 TEST(Scenario, MissingAndEmptyFilesAreRefused) {

@@ -1,7 +1,7 @@
-#include <iostream>
-
 #include <constraints/collision_checker.h>
 #include <maps/scenario.h>
+
+#include <iostream>
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

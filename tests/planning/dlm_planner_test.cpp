@@ -146,7 +146,7 @@ TEST(PriorStateSampler, TheSpreadWidensTheTubeAboveItsFloor) {
   auto shared_spread = std::make_shared<const std::vector<double>>(spread);
   PriorStateSampler plain(si->getStateSpace().get(), tube, o), wide(si->getStateSpace().get(), tube, o, shared_spread);
   EXPECT_DOUBLE_EQ(plain.widthAt(30), 0.1);
-  EXPECT_DOUBLE_EQ(wide.widthAt(0), 0.1);     // below the floor
+  EXPECT_DOUBLE_EQ(wide.widthAt(0), 0.1);  // below the floor
   EXPECT_DOUBLE_EQ(wide.widthAt(30), 0.6);
   EXPECT_DOUBLE_EQ(wide.widthAt(30.5), 0.61);  // interpolated
   EXPECT_DOUBLE_EQ(wide.widthAt(99), 1.0);     // held past the end

@@ -1,5 +1,3 @@
-#include "planning/planner.h"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -13,6 +11,7 @@
 #include "maps/map_error.h"
 #include "maps/octomap_io.h"
 #include "maps/scenario.h"
+#include "planning/planner.h"
 
 namespace s2t::planning {
 namespace {
@@ -55,7 +54,9 @@ struct ScenarioWorld {
   std::shared_ptr<const World> world;
   Planner planner;  // no model: these tests give the prior
   explicit ScenarioWorld(const std::string& file)
-      : scenario(maps::loadScenario(kScenarios + file)), world(World::fromScenario(scenario)), planner(world, nullptr) {}
+      : scenario(maps::loadScenario(kScenarios + file)),
+        world(World::fromScenario(scenario)),
+        planner(world, nullptr) {}
 };
 
 const ScenarioWorld& oneObstacle() {

@@ -1,7 +1,6 @@
 #include "render/map_picture.h"
 
 #include <cairo.h>
-
 #include <gtest/gtest.h>
 
 #include "maps/map_error.h"
@@ -36,7 +35,7 @@ TEST(MapPicture, DrawsObstaclesWhereTheyAre) {
   EXPECT_EQ(png.width(), size.x());
   EXPECT_EQ(png.height(), size.y());
   // 50 px per metre, the area's top-left corner at (56, 48): (2, 2) m is pixel (156, 148).
-  EXPECT_EQ(png.at(156, 148), 0x4c4c4cu);  // inside the box: occupied grey (0.30)
+  EXPECT_EQ(png.at(156, 148), 0x4c4c4cu);           // inside the box: occupied grey (0.30)
   EXPECT_EQ(png.at(56 + 175, 48 + 25), 0xffffffu);  // (3.5, 3.5) m: free, white
 }
 

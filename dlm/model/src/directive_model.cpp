@@ -1,18 +1,17 @@
 #include "dlm/model/directive_model.h"
 
+#include <ATen/CPUGeneratorImpl.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
-#include <ATen/CPUGeneratorImpl.h>
-
-#include "dlm/model/src/model_file.h"
 #include "dlm/model/diffusion_schedule.h"
+#include "dlm/model/src/model_file.h"
 
 namespace s2t::dlm::model {
 
@@ -38,8 +37,10 @@ text::StandardizedCommand rawTokens(std::string_view text) {
   };
   for (char c : text) {
     const unsigned char u = static_cast<unsigned char>(c);
-    if (std::isalnum(u) || c == '.') word += static_cast<char>(std::tolower(u));
-    else flush();
+    if (std::isalnum(u) || c == '.')
+      word += static_cast<char>(std::tolower(u));
+    else
+      flush();
   }
   flush();
   for (const std::string& w : words) out.text += (out.text.empty() ? "" : " ") + w;
@@ -75,9 +76,15 @@ PreparedCommand DirectiveModel::prepare(std::string_view command) const {
   out.message = s.message;
   out.ignored_words = s.unknown_words;
   switch (s.status) {
-    case text::StandardizeStatus::kOk: out.status = MotionSamples::Status::kOk; break;
-    case text::StandardizeStatus::kNotAMotion: out.status = MotionSamples::Status::kNotAMotion; break;
-    case text::StandardizeStatus::kEmpty: out.status = MotionSamples::Status::kEmpty; break;
+    case text::StandardizeStatus::kOk:
+      out.status = MotionSamples::Status::kOk;
+      break;
+    case text::StandardizeStatus::kNotAMotion:
+      out.status = MotionSamples::Status::kNotAMotion;
+      break;
+    case text::StandardizeStatus::kEmpty:
+      out.status = MotionSamples::Status::kEmpty;
+      break;
   }
   if (out.status == MotionSamples::Status::kOk) out.encoding = tokenizer_.encode(s);
   return out;

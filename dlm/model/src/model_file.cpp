@@ -6,9 +6,8 @@
 
 #include <cstring>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/hash.h"
 #include "dlm/model/directive_model.h"
@@ -26,12 +25,20 @@ constexpr std::size_t kMaxFileBytes = 256u << 20;
 // The checksum basis of model file version 1 (see core/hash.h).
 constexpr std::uint64_t kModelChecksumBasis = 1469598103934665603ull;
 
-std::uint64_t checksum(const char* data, std::size_t n) { return core::fnv1a(data, n, kModelChecksumBasis); }
+std::uint64_t checksum(const char* data, std::size_t n) {
+  return core::fnv1a(data, n, kModelChecksumBasis);
+}
 
 json shapeToJson(const NetworkShape& s) {
-  return {{"vocabulary", s.vocabulary}, {"max_tokens", s.max_tokens}, {"horizon", s.horizon},
-          {"width", s.width},           {"heads", s.heads},           {"encoder_layers", s.encoder_layers},
-          {"decoder_layers", s.decoder_layers}, {"feedforward", s.feedforward}, {"bag_of_words", s.bag_of_words}};
+  return {{"vocabulary", s.vocabulary},
+          {"max_tokens", s.max_tokens},
+          {"horizon", s.horizon},
+          {"width", s.width},
+          {"heads", s.heads},
+          {"encoder_layers", s.encoder_layers},
+          {"decoder_layers", s.decoder_layers},
+          {"feedforward", s.feedforward},
+          {"bag_of_words", s.bag_of_words}};
 }
 
 NetworkShape shapeFromJson(const json& j) {
@@ -89,19 +96,16 @@ class Reader {
 
 void validateShape(const NetworkShape& s, const std::string& where) {
   auto in = [](std::int64_t v, std::int64_t lo, std::int64_t hi) { return v >= lo && v <= hi; };
-  if (!in(s.vocabulary, 6, 1 << 20) || !in(s.max_tokens, 4, 512) || !in(s.horizon, 2, 1024) ||
-      !in(s.width, 8, 4096) || !in(s.heads, 1, 64) || s.width % s.heads != 0 || s.width % 2 != 0 ||
-      !in(s.encoder_layers, 0, 64) || !in(s.decoder_layers, 1, 64) || !in(s.feedforward, 8, 1 << 16))
+  if (!in(s.vocabulary, 6, 1 << 20) || !in(s.max_tokens, 4, 512) || !in(s.horizon, 2, 1024) || !in(s.width, 8, 4096) ||
+      !in(s.heads, 1, 64) || s.width % s.heads != 0 || s.width % 2 != 0 || !in(s.encoder_layers, 0, 64) ||
+      !in(s.decoder_layers, 1, 64) || !in(s.feedforward, 8, 1 << 16))
     throw ModelError(where, "the network shape is not a valid one");
 }
 
 void DirectiveModel::save(const std::string& path) const {
-  const json header = {{"shape", shapeToJson(config_.shape)},
-                       {"diffusion_steps", config_.diffusion_steps},
-                       {"position_scale", config_.position_scale},
-                       {"time_step", config_.time_step},
-                       {"standardize", config_.standardize},
-                       {"provenance", config_.provenance},
+  const json header = {{"shape", shapeToJson(config_.shape)},      {"diffusion_steps", config_.diffusion_steps},
+                       {"position_scale", config_.position_scale}, {"time_step", config_.time_step},
+                       {"standardize", config_.standardize},       {"provenance", config_.provenance},
                        {"tokenizer", tokenizer_.serialize()}};
   Bytes b;
   b.data.append(kMagic, sizeof(kMagic));
@@ -147,7 +151,7 @@ std::shared_ptr<DirectiveModel> DirectiveModel::load(const std::string& path) {
   const auto version = r.get<std::uint32_t>();
   if (version != kVersion)
     throw ModelError(path, "model file version " + std::to_string(version) + "; this build reads version " +
-                     std::to_string(kVersion));
+                               std::to_string(kVersion));
   if (checksum(data.data(), data.size() - 8) != stored)
     throw ModelError(path, "the model file is corrupt or truncated (checksum mismatch)");
 
@@ -177,8 +181,8 @@ std::shared_ptr<DirectiveModel> DirectiveModel::load(const std::string& path) {
   auto params = model->network_->named_parameters(true);
   const auto count = r.get<std::uint32_t>();
   if (count != params.size())
-    throw ModelError(path, "the file holds " + std::to_string(count) + " tensors, the network has " +
-                     std::to_string(params.size()));
+    throw ModelError(
+        path, "the file holds " + std::to_string(count) + " tensors, the network has " + std::to_string(params.size()));
   torch::NoGradGuard no_grad;
   for (std::uint32_t i = 0; i < count; ++i) {
     const std::string name = r.bytes(r.get<std::uint16_t>());

@@ -1,7 +1,6 @@
 #include "dlm/model/threads.h"
 
 #include <dlfcn.h>
-
 #include <torch/torch.h>
 
 namespace s2t::dlm::model {

@@ -12,12 +12,11 @@
 namespace s2t::dlm::synthetic {
 namespace {
 
-using geometry::Pose2;
 using geometry::kPi;
+using geometry::Pose2;
 constexpr double kOvershoot = 1.15;  // 3 sigma of the widest subjective spread (5 %)
 constexpr double kMargin = 0.3;      // m the nominal path keeps from the area's edge
 constexpr double kReach = 0.5;       // m: a hidden target counts as reached
-
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ b).next();

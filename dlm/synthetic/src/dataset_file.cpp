@@ -67,7 +67,7 @@ class Reader {
   void need(std::size_t n, const char* what) {
     if (pos_ + n > end_)
       throw DatasetError(kSource, "truncated file: needs " + std::to_string(n) + " more bytes for " + what +
-                         " at byte " + std::to_string(pos_) + " of " + std::to_string(end_));
+                                      " at byte " + std::to_string(pos_) + " of " + std::to_string(end_));
   }
   const std::vector<std::uint8_t>& b_;
   std::size_t end_, pos_ = 0;
@@ -125,7 +125,7 @@ Dataset deserialize(const std::vector<std::uint8_t>& b) {
   const auto version = std::uint32_t(head.uint(4, "version"));
   if (version != kDatasetVersion)
     throw DatasetError(kSource, "version " + std::to_string(version) + " is not supported (this reader knows " +
-                       std::to_string(kDatasetVersion) + ")");
+                                    std::to_string(kDatasetVersion) + ")");
   const std::size_t body = b.size() - 8;
   std::uint64_t stored = 0;
   for (int i = 0; i < 8; ++i) stored |= std::uint64_t(b[body + std::size_t(i)]) << (8 * i);
@@ -133,7 +133,8 @@ Dataset deserialize(const std::vector<std::uint8_t>& b) {
   r.uint(12, "magic and version");
   Dataset ds;
   const auto split = r.uint(4, "split");
-  if (split > std::uint64_t(Split::Blind)) throw DatasetError(kSource, "corrupt file: unknown split " + std::to_string(split));
+  if (split > std::uint64_t(Split::Blind))
+    throw DatasetError(kSource, "corrupt file: unknown split " + std::to_string(split));
   ds.split = Split(split);
   ds.seed = r.uint(8, "seed");
   ds.horizon = int(r.uint(4, "horizon"));
@@ -141,11 +142,10 @@ Dataset deserialize(const std::vector<std::uint8_t>& b) {
   const auto nl = r.uint(4, "counts"), nd = r.uint(4, "counts"), ns = r.uint(4, "counts"), nt = r.uint(4, "counts"),
              nu = r.uint(4, "counts");
   // Cheap bound before allocating: each record takes at least a few bytes.
-  if (nl + nd + ns + nt + nu > body)
-    throw DatasetError(kSource, "truncated or corrupt file: counts exceed its size");
+  if (nl + nd + ns + nt + nu > body) throw DatasetError(kSource, "truncated or corrupt file: counts exceed its size");
   if (core::fnv1a(b.data(), body) != stored)
-    throw DatasetError(kSource, "corrupt or truncated file: checksum mismatch (" + std::to_string(b.size()) +
-                       " bytes)");
+    throw DatasetError(kSource,
+                       "corrupt or truncated file: checksum mismatch (" + std::to_string(b.size()) + " bytes)");
   for (std::uint64_t i = 0; i < nl; ++i) ds.leaders.push_back(r.str("leader name"));
   for (std::uint64_t i = 0; i < nd; ++i) ds.drivers.push_back(r.str("driver name"));
   for (std::uint64_t i = 0; i < ns; ++i) {
@@ -182,8 +182,7 @@ Dataset deserialize(const std::vector<std::uint8_t>& b) {
     u.text = r.str("utterance text");
     ds.utterances.push_back(std::move(u));
   }
-  if (r.pos() != body)
-    throw DatasetError(kSource, "corrupt file: " + std::to_string(body - r.pos()) + " stray bytes");
+  if (r.pos() != body) throw DatasetError(kSource, "corrupt file: " + std::to_string(body - r.pos()) + " stray bytes");
   return ds;
 }
 

@@ -1,16 +1,17 @@
 #include "dlm/synthetic/demonstrator.h"
-#include "geometry/pose.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
+#include "geometry/pose.h"
+
 namespace s2t::dlm::synthetic {
 namespace {
 
-using geometry::Pose2;
 using geometry::kPi;
+using geometry::Pose2;
 constexpr double kClipSigmas = 3.0;  // symmetric clipping keeps the noise zero-mean
 constexpr double kArcStep = 0.02;    // m between knots along a path
 constexpr double kTurnStep = 0.02;   // rad between knots of an in-place turn
@@ -63,7 +64,8 @@ struct Timeline {
 
   // Appends knots visited in order: each segment i has a progress length
   // (m or rad) and a speed limit; the motion starts and ends at rest.
-  void move(const geometry::Path2& knots, const std::vector<double>& len, const std::vector<double>& vmax, double accel) {
+  void move(const geometry::Path2& knots, const std::vector<double>& len, const std::vector<double>& vmax,
+            double accel) {
     const std::size_t n = len.size();
     if (n == 0) return;
     std::vector<double> v(n + 1, 0.0);

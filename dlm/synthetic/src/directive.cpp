@@ -1,10 +1,11 @@
 #include "dlm/synthetic/directive.h"
-#include "geometry/pose.h"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+
+#include "geometry/pose.h"
 
 namespace s2t::dlm::synthetic {
 namespace {
@@ -16,14 +17,14 @@ double deg(double rad) {
 }
 
 Step translation(Action a, double d, Magnitude m) {
-  if (!(d >= 0.0) || !std::isfinite(d)) throw std::invalid_argument("dlm::synthetic::Step: distance must be finite and >= 0");
+  if (!(d >= 0.0) || !std::isfinite(d))
+    throw std::invalid_argument("dlm::synthetic::Step: distance must be finite and >= 0");
   Step s;
   s.action = a;
   s.magnitude = m;
   s.distance = d;
   return s;
 }
-
 
 }  // namespace
 

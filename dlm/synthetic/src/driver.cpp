@@ -1,9 +1,9 @@
 #include "dlm/synthetic/driver.h"
 
-#include "core/random.h"
-
 #include <cmath>
 #include <cstdio>
+
+#include "core/random.h"
 
 namespace s2t::dlm::synthetic {
 namespace {

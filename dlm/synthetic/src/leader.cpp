@@ -1,4 +1,3 @@
-#include "core/random.h"
 #include "dlm/synthetic/leader.h"
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/random.h"
 #include "dlm/text/spoken_numbers.h"
 #include "geometry/pose.h"
 
@@ -16,7 +16,9 @@ using geometry::kPi;
 constexpr double kFoot = text::kMetresPerFoot, kInch = text::kMetresPerInch;
 
 /// This file's stream: the project's SplitMix64 with its own seed offset.
-core::SplitMix64 makeRng(std::uint64_t seed) { return core::SplitMix64(seed ^ 0x1EADE5ull); }
+core::SplitMix64 makeRng(std::uint64_t seed) {
+  return core::SplitMix64(seed ^ 0x1EADE5ull);
+}
 
 using Words = std::vector<std::string>;
 
@@ -117,11 +119,11 @@ const Templates kBlind = {
 };
 
 const Words& blindList() {
-  static const Words w = {"shift",     "glide",  "cruise", "trundle", "twist",    "swing",   "wheel",
-                          "bin",       "pallet", "bucket", "listen",  "dead",     "line",    "side",
-                          "sidestep",  "corner", "round",  "opposite", "hair",    "fraction", "inch",
-                          "ease",      "still",  "anywhere", "cover", "located",  "placed",  "rear",
-                          "waiting",   "out",    "through", "keep",    "going",    "favour"};
+  static const Words w = {"shift",    "glide",  "cruise",   "trundle",  "twist",   "swing",    "wheel",
+                          "bin",      "pallet", "bucket",   "listen",   "dead",    "line",     "side",
+                          "sidestep", "corner", "round",    "opposite", "hair",    "fraction", "inch",
+                          "ease",     "still",  "anywhere", "cover",    "located", "placed",   "rear",
+                          "waiting",  "out",    "through",  "keep",     "going",   "favour"};
   return w;
 }
 

@@ -1,4 +1,3 @@
-#include "core/random.h"
 #include "dlm/synthetic/paraphraser.h"
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/random.h"
 #include "dlm/text/spoken_numbers.h"
 #include "dlm/text/wordnet.h"
 
@@ -18,7 +18,9 @@ namespace {
 using Words = std::vector<std::string>;
 
 /// This file's stream: the project's SplitMix64 with its own seed offset.
-core::SplitMix64 makeRng(std::uint64_t seed) { return core::SplitMix64(seed ^ 0x9A5A9A5Eull); }
+core::SplitMix64 makeRng(std::uint64_t seed) {
+  return core::SplitMix64(seed ^ 0x9A5A9A5Eull);
+}
 
 // ---------------------------------------------------------------- tokens
 const std::set<std::string> kPunct = {",", ".", "!", "?", ";", ":"};
@@ -242,12 +244,18 @@ struct SynonymSource {
   Words curated;
 };
 const std::map<std::string, SynonymSource> kSynonymSources = {
-    {"move", {text::PartOfSpeech::kVerb, {0}, {"go", "drive"}}}, {"go", {text::PartOfSpeech::kVerb, {0, 1}, {"move", "drive"}}},
-    {"drive", {text::PartOfSpeech::kVerb, {1}, {"move", "go"}}}, {"head", {text::PartOfSpeech::kVerb, {}, {"go", "move"}}},
-    {"walk", {text::PartOfSpeech::kVerb, {0}, {"go", "move"}}},  {"turn", {text::PartOfSpeech::kVerb, {}, {"rotate"}}},
-    {"rotate", {text::PartOfSpeech::kVerb, {0, 1}, {"turn"}}},   {"stop", {text::PartOfSpeech::kVerb, {0}, {}}},
-    {"stay", {text::PartOfSpeech::kVerb, {0, 1}, {}}},           {"forward", {text::PartOfSpeech::kAdverb, {0}, {}}},
-    {"slightly", {text::PartOfSpeech::kAdverb, {0}, {}}},        {"straight", {text::PartOfSpeech::kAdverb, {0}, {}}},
+    {"move", {text::PartOfSpeech::kVerb, {0}, {"go", "drive"}}},
+    {"go", {text::PartOfSpeech::kVerb, {0, 1}, {"move", "drive"}}},
+    {"drive", {text::PartOfSpeech::kVerb, {1}, {"move", "go"}}},
+    {"head", {text::PartOfSpeech::kVerb, {}, {"go", "move"}}},
+    {"walk", {text::PartOfSpeech::kVerb, {0}, {"go", "move"}}},
+    {"turn", {text::PartOfSpeech::kVerb, {}, {"rotate"}}},
+    {"rotate", {text::PartOfSpeech::kVerb, {0, 1}, {"turn"}}},
+    {"stop", {text::PartOfSpeech::kVerb, {0}, {}}},
+    {"stay", {text::PartOfSpeech::kVerb, {0, 1}, {}}},
+    {"forward", {text::PartOfSpeech::kAdverb, {0}, {}}},
+    {"slightly", {text::PartOfSpeech::kAdverb, {0}, {}}},
+    {"straight", {text::PartOfSpeech::kAdverb, {0}, {}}},
     {"just", {text::PartOfSpeech::kAdverb, {}, {"only"}}},
 };
 // Multi-word or rare WordNet synonyms that read wrong in a command.

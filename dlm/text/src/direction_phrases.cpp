@@ -11,21 +11,33 @@ using Words = std::vector<std::string>;
 
 constexpr double kDiagonal = 0.78539816339744831;  // 45 degrees, rad
 
-bool isNumber(const std::string& w) { return w == Standardizer::kNumberToken; }
-bool isSide(const std::string& w) { return w == "left" || w == "right"; }
-bool isFront(const std::string& w) { return w == "forward" || w == "ahead" || w == "front"; }
-bool isRear(const std::string& w) { return w == "back" || w == "behind"; }
+bool isNumber(const std::string& w) {
+  return w == Standardizer::kNumberToken;
+}
+bool isSide(const std::string& w) {
+  return w == "left" || w == "right";
+}
+bool isFront(const std::string& w) {
+  return w == "forward" || w == "ahead" || w == "front";
+}
+bool isRear(const std::string& w) {
+  return w == "back" || w == "behind";
+}
 bool isGlue(const std::string& w) {
   return w == "and" || w == "to" || w == "the" || w == "your" || w == "diagonally";
 }
-bool isHold(const std::string& w) { return w == "stop" || w == "stay" || w == "wait" || w == "hold"; }
+bool isHold(const std::string& w) {
+  return w == "stop" || w == "stay" || w == "wait" || w == "hold";
+}
 
-bool hasNumber(const Words& s) { return std::any_of(s.begin(), s.end(), isNumber); }
+bool hasNumber(const Words& s) {
+  return std::any_of(s.begin(), s.end(), isNumber);
+}
 
 /// Index of the slot of the "<num>" at `i`.
 std::size_t slotIndex(const Words& s, std::size_t i) {
-  return static_cast<std::size_t>(std::count(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i),
-                                             std::string(Standardizer::kNumberToken)));
+  return static_cast<std::size_t>(
+      std::count(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i), std::string(Standardizer::kNumberToken)));
 }
 
 /// Erases s[first, last) and the slots of the numbers in it.

@@ -1,10 +1,11 @@
 #include "dlm/text/spoken_numbers.h"
-#include "geometry/pose.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <unordered_map>
+
+#include "geometry/pose.h"
 
 namespace s2t::dlm::text {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/random.h"
 #include "dlm/synthetic/demonstrator.h"
 #include "dlm/synthetic/driver.h"
-#include "core/random.h"
 
 namespace s2t::dlm::training {
 
@@ -75,9 +75,8 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
     const double rmse = std::sqrt(se / ours.size()), maoe = ae / ours.size();  // m, rad
     rmse_sum += rmse;
     maoe_sum += maoe;
-    r.per_command.push_back(
-        {picks[n], text, m.standardized, goal, ours.back(), final_error, success, heading_error, pose_success,
-         100.0 * rmse, maoe * 180.0 / M_PI});
+    r.per_command.push_back({picks[n], text, m.standardized, goal, ours.back(), final_error, success, heading_error,
+                             pose_success, 100.0 * rmse, maoe * 180.0 / M_PI});
     if (progress) progress(double(n + 1) / picks.size());
   }
   r.commands = picks.size();
@@ -94,8 +93,8 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
 
 }  // namespace
 
-EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::Dataset& test, const EvaluationOptions& o,
-                          const std::function<void(double)>& progress) {
+EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::Dataset& test,
+                          const EvaluationOptions& o, const std::function<void(double)>& progress) {
   return score(
       test, o,
       [&](std::size_t utterance, const std::string& text) {
@@ -123,7 +122,8 @@ EvaluationResult evaluateDriverFloor(const synthetic::Dataset& test, const Evalu
         std::vector<geometry::Path2> demos;
         core::SplitMix64 seeds(o.seed + utterance);
         for (const synthetic::DriverStyle& driver : drivers)
-          for (int k = 0; k < demos_per_driver; ++k) demos.push_back(demonstrate(directive, driver, seeds.next(), demo).poses);
+          for (int k = 0; k < demos_per_driver; ++k)
+            demos.push_back(demonstrate(directive, driver, seeds.next(), demo).poses);
         Answer a;
         a.samples.status = model::MotionSamples::Status::kOk;
         a.samples.standardized = describe(directive);

@@ -1,22 +1,22 @@
 #include "dlm/training/trainer.h"
 
+#include <ATen/CPUGeneratorImpl.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <fstream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
 #include <sstream>
 #include <thread>
 #include <unordered_map>
 
-#include <ATen/CPUGeneratorImpl.h>
-#include <nlohmann/json.hpp>
-
-#include "dlm/model/diffusion_schedule.h"
 #include "core/random.h"
+#include "dlm/model/diffusion_schedule.h"
 
 namespace s2t::dlm::training {
 
@@ -92,8 +92,9 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
   }
   if (c.steps < 1 || c.batch < 1 || c.warmup < 0 || !(c.learning_rate > 0) || c.ema < 0 || c.ema >= 1 ||
       c.checkpoint_every < 1 || !(c.position_scale > 0))
-    throw TrainingError(source, "steps, batch, checkpoint_every must be >= 1, learning_rate and "
-                                      "position_scale positive, ema in [0, 1)");
+    throw TrainingError(source,
+                        "steps, batch, checkpoint_every must be >= 1, learning_rate and "
+                        "position_scale positive, ema in [0, 1)");
   if (c.mlm_steps < 0 || !(c.mlm_mask_fraction > 0 && c.mlm_mask_fraction < 1))
     throw TrainingError(source, "mlm_steps must be >= 0 and mlm_mask_fraction in (0, 1)");
   if (c.mlm_steps > 0 && c.shape.bag_of_words)
@@ -111,26 +112,26 @@ TrainingConfig TrainingConfig::load(const std::string& path) {
 
 std::string TrainingConfig::toJson() const {
   json j{{"seed", seed},
-              {"dataset_seed", dataset_seed},
-              {"steps", steps},
-              {"batch", batch},
-              {"learning_rate", learning_rate},
-              {"warmup", warmup},
-              {"weight_decay", weight_decay},
-              {"ema", ema},
-              {"checkpoint_every", checkpoint_every},
-              {"max_minutes", max_minutes},
-              {"standardize", standardize},
-              {"augmentation", augmentation},
-              {"max_tokens", max_tokens},
-              {"position_scale", position_scale},
-              {"width", shape.width},
-              {"heads", shape.heads},
-              {"encoder_layers", shape.encoder_layers},
-              {"decoder_layers", shape.decoder_layers},
-              {"feedforward", shape.feedforward},
-              {"bag_of_words", shape.bag_of_words},
-              {"horizon", shape.horizon}};
+         {"dataset_seed", dataset_seed},
+         {"steps", steps},
+         {"batch", batch},
+         {"learning_rate", learning_rate},
+         {"warmup", warmup},
+         {"weight_decay", weight_decay},
+         {"ema", ema},
+         {"checkpoint_every", checkpoint_every},
+         {"max_minutes", max_minutes},
+         {"standardize", standardize},
+         {"augmentation", augmentation},
+         {"max_tokens", max_tokens},
+         {"position_scale", position_scale},
+         {"width", shape.width},
+         {"heads", shape.heads},
+         {"encoder_layers", shape.encoder_layers},
+         {"decoder_layers", shape.decoder_layers},
+         {"feedforward", shape.feedforward},
+         {"bag_of_words", shape.bag_of_words},
+         {"horizon", shape.horizon}};
   // Only when used, so that configs (and checkpoints) from before pretraining existed still match.
   if (mlm_steps > 0) {
     j["mlm_steps"] = mlm_steps;
@@ -142,7 +143,7 @@ std::string TrainingConfig::toJson() const {
 struct Trainer::Impl {
   TrainingConfig config;
   std::shared_ptr<model::DirectiveModel> model;
-  model::DiffusionSchedule schedule;  // replaced by the model config's T once the model exists
+  model::DiffusionSchedule schedule;                  // replaced by the model config's T once the model exists
   torch::Tensor alpha_bar;                            // (T)
   torch::Tensor ids, numeric, attention, trajectory;  // per utterance
   torch::Tensor features;                             // (trajectories, H, 4)
@@ -304,10 +305,10 @@ struct Trainer::Impl {
     // The same config on other data (or another standardizer) gives another vocabulary, and the
     // weights would not fit it.
     torch::Tensor vocabulary;
-    if (!archive.try_read("tokenizer", vocabulary) ||
-        tensorText(vocabulary) != model->tokenizer().serialize())
-      throw TrainingError(path, "the checkpoint was made on other training data (its vocabulary differs); "
-                                      "remove it to train afresh");
+    if (!archive.try_read("tokenizer", vocabulary) || tensorText(vocabulary) != model->tokenizer().serialize())
+      throw TrainingError(path,
+                          "the checkpoint was made on other training data (its vocabulary differs); "
+                          "remove it to train afresh");
     torch::Tensor s, b, g;
     archive.read("step", s);
     archive.read("batch_state", b);
@@ -341,7 +342,8 @@ struct Trainer::Impl {
   }
 };
 
-Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train, const std::function<void(const std::string&)>& log)
+Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
+                 const std::function<void(const std::string&)>& log)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.config = std::move(config);
@@ -381,7 +383,8 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train, const s
   model_config.time_step = train.time_step;
   model_config.standardize = m.config.standardize;
   model_config.provenance = "trained by dlm-train on synthetic::DatasetConfig::training(" +
-                            std::to_string(m.config.dataset_seed) + "); config " + json::parse(m.config.toJson()).dump();
+                            std::to_string(m.config.dataset_seed) + "); config " +
+                            json::parse(m.config.toJson()).dump();
   m.model = std::make_shared<model::DirectiveModel>(model_config, std::move(tokenizer), m.config.seed);
   m.model->network()->train();
 

@@ -1,8 +1,8 @@
 #include "dlm/model/atld.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "dlm/model/diffusion_schedule.h"
 

@@ -1,11 +1,11 @@
 #include "dlm/model/directive_model.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 #include "dlm/tiny_training.h"
 
@@ -120,7 +120,8 @@ TEST(DirectiveModel, FileRoundTripsAndBadFilesAreRefused) {
   ASSERT_NE(at, std::string::npos);
   reshaped.replace(at, 10, "\"width\":48");
   std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i + 8 < reshaped.size(); ++i) h = (h ^ static_cast<unsigned char>(reshaped[i])) * 1099511628211ull;
+  for (std::size_t i = 0; i + 8 < reshaped.size(); ++i)
+    h = (h ^ static_cast<unsigned char>(reshaped[i])) * 1099511628211ull;
   std::memcpy(&reshaped[reshaped.size() - 8], &h, 8);
   refused(reshaped, "of the wrong shape", "wrong shape");
   EXPECT_THROW(DirectiveModel::load("/nonexistent/model.dlm"), ModelError);
@@ -146,7 +147,8 @@ TEST(DirectiveModel, PaddingTokensDoNotChangeTheMemoryOfRealOnes) {
   const auto row = [&](std::int64_t n) {
     torch::Tensor ids = torch::tensor(std::vector<std::int64_t>(e.ids.begin(), e.ids.begin() + n)).unsqueeze(0);
     torch::Tensor numeric = torch::tensor(std::vector<float>(e.numeric.begin(), e.numeric.begin() + n)).unsqueeze(0);
-    torch::Tensor attention = torch::tensor(std::vector<std::int64_t>(e.attention.begin(), e.attention.begin() + n)).unsqueeze(0);
+    torch::Tensor attention =
+        torch::tensor(std::vector<std::int64_t>(e.attention.begin(), e.attention.begin() + n)).unsqueeze(0);
     return model->network()->encode(ids, numeric, attention).first;
   };
   const std::int64_t real = static_cast<std::int64_t>(e.length);

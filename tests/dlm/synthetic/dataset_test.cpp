@@ -1,7 +1,5 @@
 // Datasets: the same seed gives the same bytes, the counts of the full
 // configs meet the minimums, a damaged file is refused clearly.
-#include "dlm/synthetic/dataset_file.h"
-
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -9,6 +7,7 @@
 #include <cstdio>
 #include <set>
 
+#include "dlm/synthetic/dataset_file.h"
 #include "dlm/synthetic/leader.h"
 
 using namespace s2t::dlm::synthetic;

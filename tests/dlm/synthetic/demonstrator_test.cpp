@@ -2,13 +2,14 @@
 // drivers every directive kind ends at its COMMANDS.md pose (2 cm, 0.5 deg),
 // each driver's spread is a few per cent, nothing is NaN, short motions pad.
 #include "dlm/synthetic/demonstrator.h"
-#include "geometry/pose.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include "geometry/pose.h"
 
 using namespace s2t::dlm::synthetic;
 using s2t::geometry::Pose2;

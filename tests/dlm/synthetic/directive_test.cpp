@@ -1,10 +1,11 @@
 // The COMMANDS.md table, row by row: the final pose of every directive kind.
 #include "dlm/synthetic/directive.h"
-#include "geometry/pose.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "geometry/pose.h"
 
 using namespace s2t::dlm::synthetic;
 using s2t::geometry::Pose2;

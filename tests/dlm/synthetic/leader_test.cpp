@@ -1,7 +1,6 @@
 // Leaders: distinct styles, every unit and number form of COMMANDS.md, and the
 // held-out words of the test leaders never said by a training leader.
 #include "dlm/synthetic/leader.h"
-#include "geometry/pose.h"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +9,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+#include "geometry/pose.h"
 
 using namespace s2t::dlm::synthetic;
 

@@ -447,8 +447,10 @@ TEST(Standardizer, VagueQuantitiesStayWords) {
 
 // The paraphraser's synonyms of "slightly" and "just" ("somewhat", "only") keep their meaning.
 TEST(Standardizer, ParaphrasesOfSlightlyAndJustAreNotDropped) {
-  EXPECT_EQ(standardizer().standardize("turn left somewhat").text, standardizer().standardize("turn left slightly").text);
-  EXPECT_EQ(standardizer().standardize("move only 2 m forward").text, standardizer().standardize("move 2 m forward").text);
+  EXPECT_EQ(standardizer().standardize("turn left somewhat").text,
+            standardizer().standardize("turn left slightly").text);
+  EXPECT_EQ(standardizer().standardize("move only 2 m forward").text,
+            standardizer().standardize("move 2 m forward").text);
   EXPECT_TRUE(standardizer().standardize("move only 2 m forward").unknown_words.empty());
 }
 
@@ -565,7 +567,8 @@ TEST(Standardizer, TurnsAndHoldsHaveOneWording) {
   EXPECT_EQ(standardizer().standardize("hang a left").text, "turn left");
   EXPECT_EQ(standardizer().standardize("take a right").text, "turn right");
   EXPECT_EQ(standardizer().standardize("make a left turn").text, "turn left");
-  EXPECT_EQ(standardizer().standardize("swivel counterclockwise by 30 degrees").text, "turn counterclockwise <num> deg");
+  EXPECT_EQ(standardizer().standardize("swivel counterclockwise by 30 degrees").text,
+            "turn counterclockwise <num> deg");
   EXPECT_EQ(standardizer().standardize("halt right now").text, "stop");
   EXPECT_EQ(standardizer().standardize("stop right there").text, "stop there");
   // "right" of a turn is a side, never the intensifier.

@@ -3,9 +3,9 @@
 
 #include "dlm/training/evaluation.h"
 
-#include <stdexcept>
-
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 #include "dlm/synthetic/dataset.h"
 

@@ -15,7 +15,7 @@ using model::DirectiveModel;
 namespace {
 
 constexpr double kFloor = 0.90;
-const std::string kModel = std::string(S2T_SOURCE_DIR) + "/models/dlm.model";
+const std::string kModel = std::string(S2T_SOURCE_DIR) + "/" + model::kDefaultModelFile;
 
 const Dataset& testSet() {
   static const Dataset d = generate(DatasetConfig::testSet(1));

@@ -4,11 +4,11 @@
 
 #include "dlm/training/trainer.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "dlm/tiny_training.h"
 
@@ -52,7 +52,11 @@ TEST(Trainer, AnInterruptedRunResumesToTheSameWeights) {
   trainUntilInterrupted(config, checkpoint, 20);
   Trainer resumed(config, smallDataset());
   int first_step = -1;
-  EXPECT_EQ(resumed.run(checkpoint, [&](const TrainingProgress& p) { if (first_step < 0) first_step = p.step; }), 40);
+  EXPECT_EQ(resumed.run(checkpoint,
+                        [&](const TrainingProgress& p) {
+                          if (first_step < 0) first_step = p.step;
+                        }),
+            40);
   EXPECT_EQ(first_step, 21);
   expectSameWeights(straight, resumed);
 

@@ -1,0 +1,30 @@
+#pragma once
+// Which of the paper's five real-robot trials a scenario stages. A scenario
+// file names its trial ("trial": "single_target_clear"); the map keeps only
+// the name (maps/scenario.h), and what each trial is lives here, beside the
+// code that runs it. Pure functions; thread-safe.
+
+#include <string>
+
+#include "maps/scenario.h"
+
+namespace s2t::guidance {
+
+/// The paper's real-robot trials, and none.
+enum class TrialKind {
+  kSingleTargetClear,
+  kTwoTargetsClear,
+  kSingleTargetOneObstacle,
+  kSingleTargetThreeObstacles,
+  kSingleTargetImplicit,
+  kFree,  ///< no trial attached
+};
+
+/// The trial the scenario names. Throws maps::MapError (source: the
+/// scenario's name) for a name that is none of the trials.
+TrialKind trialKindOf(const maps::Scenario& scenario);
+
+/// The trial's name as scenario files write it ("single_target_clear", ..., "free").
+std::string toString(TrialKind kind);
+
+}  // namespace s2t::guidance
