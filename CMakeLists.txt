@@ -28,7 +28,7 @@ find_package(Torch REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-# Every module's headers are included by module path ("maps/pose.h"), from the
+# Every module's headers are included by module path ("geometry/pose.h"), from the
 # source root while building and from include/s2t once installed.
 set(S2T_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/s2t)
 

@@ -6,7 +6,7 @@
 // trajectory of the original, so no rewrite may change the motion: direction
 // words (left/right/forward/back/clockwise/...) and negations are never
 // touched, and every number keeps its value in SI (metres or degrees).
-// Rewrites: WordNet synonyms of motion verbs and adverbs (dlm/wordnet.h, in
+// Rewrites: WordNet synonyms of motion verbs and adverbs (dlm/text/wordnet.h, in
 // their motion senses only), reordering (direction <-> distance, "please",
 // sequence connectors), number and unit rewrites ("2 meters" <-> "two meters"
 // <-> "200 centimeters", feet <-> inches, only when the value stays exact),

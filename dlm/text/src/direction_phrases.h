@@ -1,5 +1,5 @@
 #pragma once
-// Private to dlm/: the standardizer's last step, one canonical wording per direction.
+// Private to dlm/text: the standardizer's last step, one canonical wording per direction.
 //
 // People say one direction many ways ("back and to the left diagonally", "diagonally back to
 // the left", "back-left"; "turn to your left", "turn left"; "hang a left"). The network should
