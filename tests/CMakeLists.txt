@@ -19,14 +19,16 @@ foreach(module core geometry maps constraints render)
 endforeach()
 
 # Modules that may be absent from a partial build. A test links the library of
-# its folder (tests/dlm/text -> s2t::dlm_text) and the synthetic people and
-# trainer that make its data.
+# its folder (tests/dlm/text -> s2t::dlm_text) and no more: a test binary that
+# links LibTorch spends ~0.8 s loading it, once per test case. The model tests
+# also train tiny networks (tests/dlm/tiny_training.h), so they link the trainer.
+set(extra_dlm_model s2t::dlm_training)
 foreach(module dlm/text dlm/synthetic dlm/model dlm/training planning guidance)
   string(REPLACE "/" "_" target ${module})
   if(TARGET s2t_${target})
     file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
     foreach(t ${tests})
-      s2t_add_test(${t} s2t::${target} s2t::dlm_training nlohmann_json::nlohmann_json)
+      s2t_add_test(${t} s2t::${target} ${extra_${target}} nlohmann_json::nlohmann_json)
     endforeach()
   endif()
 endforeach()
