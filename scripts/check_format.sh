@@ -6,8 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v clang-format >/dev/null || { echo "check_format: clang-format is missing (run scripts/setup.sh)" >&2; exit 1; }
 mapfile -t files < <(git ls-files '*.h' '*.cpp')
-if ! clang-format --dry-run --Werror "${files[@]}" 2> /tmp/s2t_format.log; then
-  grep -E "^[^ ].*(warning|error):" /tmp/s2t_format.log | cut -d: -f1 | sort -u | sed 's/^/  not formatted: /' >&2
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+if ! clang-format --dry-run --Werror "${files[@]}" 2> "$log"; then
+  grep -E "^[^ ].*(warning|error):" "$log" | cut -d: -f1 | sort -u | sed 's/^/  not formatted: /' >&2
   echo "check_format: fix with: git ls-files '*.h' '*.cpp' | xargs clang-format -i" >&2
   exit 1
 fi

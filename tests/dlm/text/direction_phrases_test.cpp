@@ -1,0 +1,62 @@
+// The standardizer's direction grammar (src/direction_phrases.h): every way of
+// saying a diagonal, a turn or a hold comes out in one canonical wording.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text {
+namespace {
+
+const Standardizer& standardizer() {
+  static const Standardizer s;
+  return s;
+}
+
+TEST(Standardizer, DiagonalsHaveOneWording) {
+  for (const char* said : {"go 2 m back and to the left diagonally", "go 2 m diagonally back to the left",
+                           "go back-left 2 m", "go 2 m to the back left", "go diagonally back left 2 m",
+                           "go 2 m back and left", "go diagonally 2 m back left"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_TRUE(r.text == "move <num> m diagonally back left" || r.text == "move diagonally back left <num> m")
+        << said << " -> " << r.text;
+    ASSERT_EQ(r.slots.size(), 1u) << said;
+    EXPECT_DOUBLE_EQ(r.slots[0].value, 2.0);
+  }
+  // 45 degrees to the front restates the diagonal: its number goes, the distance stays.
+  const auto at = standardizer().standardize("roll 75 cm at forty five degrees to the front right");
+  EXPECT_EQ(at.text, "move <num> m diagonally forward right");
+  ASSERT_EQ(at.slots.size(), 1u);
+  EXPECT_NEAR(at.slots[0].value, 0.75, 1e-12);
+  // Another angle is not a diagonal: it stays said.
+  const auto thirty = standardizer().standardize("go 1 m at 30 degrees to the front right");
+  EXPECT_EQ(thirty.slots.size(), 2u) << thirty.text;
+  // "in front of you" is a place, not a diagonal; a sequence keeps its parts.
+  EXPECT_EQ(standardizer().standardize("I'm 2 m in front of you").text, "i am <num> m in front of you");
+  EXPECT_EQ(standardizer().standardize("go back 1 m then left 2 m").text, "move back <num> m then left <num> m");
+}
+
+TEST(Standardizer, TurnsAndHoldsHaveOneWording) {
+  EXPECT_EQ(standardizer().standardize("pivot to your left").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("turn to the right").text, "turn right");
+  EXPECT_EQ(standardizer().standardize("hang a left").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("take a right").text, "turn right");
+  EXPECT_EQ(standardizer().standardize("make a left turn").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("swivel counterclockwise by 30 degrees").text,
+            "turn counterclockwise <num> deg");
+  EXPECT_EQ(standardizer().standardize("halt right now").text, "stop");
+  EXPECT_EQ(standardizer().standardize("stop right there").text, "stop there");
+  // "right" of a turn is a side, never the intensifier.
+  EXPECT_EQ(standardizer().standardize("turn right now").text, "turn right");
+  // Lateral moves and goal phrases.
+  EXPECT_EQ(standardizer().standardize("scoot 1.5 m over to the right").text, "move <num> m to the right");
+  EXPECT_EQ(standardizer().standardize("advance three meters straight on").text, "move <num> m forward");
+  EXPECT_EQ(standardizer().standardize("my position is 2 m to your right").text, "i am <num> m to your right");
+  EXPECT_EQ(standardizer().standardize("you'll find me 3 m at your back").text, "i am <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("nudge left").text, "slightly left");
+}
+
+}  // namespace
+}  // namespace s2t::dlm::text

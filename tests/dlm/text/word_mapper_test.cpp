@@ -1,0 +1,91 @@
+// Words outside the vocabulary (src/word_mapper.h, src/wordnet_mapping.h):
+// held-out synonyms reach their motion word through WordNet, unrelated words
+// are not forced onto a motion, WordNet's classes and idioms.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text {
+namespace {
+
+const Standardizer& standardizer() {
+  static const Standardizer s;
+  return s;
+}
+
+TEST(Standardizer, HeldOutSynonymsAreMappedThroughWordNet) {
+  struct Case {
+    const char* word;
+    const char* command;
+    const char* canonical;
+  };
+  const std::vector<Case> cases = {
+      {"proceed", "proceed 3 meters", "move <num> m"},
+      {"advance", "advance two meters", "move <num> m"},
+      {"retreat", "retreat one meter", "move back <num> m"},
+      {"withdraw", "withdraw", "move back"},
+      {"spin", "spin around", "turn around"},
+      {"pivot", "pivot left", "turn left"},
+      {"swivel", "swivel left", "turn left"},
+      {"veer", "veer left", "turn left"},
+      {"rotate", "rotate clockwise 90", "turn clockwise <num>"},
+      {"halt", "halt", "stop"},
+      {"freeze", "freeze", "stop"},  // via WordNet's "stop dead", not its "change state, turn"
+      {"travel", "travel forward", "move forward"},
+      {"scoot", "scoot forward", "move forward"},
+      {"cease", "cease", "stop"},
+      {"stroll", "stroll forward", "move forward"},
+      {"creep", "creep forward", "move forward"},
+      {"remain", "remain here", "stay here"},
+      {"onward", "onward", "forward"},
+      {"rearward", "rearward", "back"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.command);
+    EXPECT_FALSE(standardizer().isKnown(c.word)) << "not held out: in the built-in vocabulary";
+    const auto r = standardizer().standardize(c.command);
+    EXPECT_EQ(r.text, c.canonical);
+    ASSERT_FALSE(r.changes.empty());
+    EXPECT_EQ(r.changes[0].from, c.word);
+    EXPECT_TRUE(r.changes[0].method == WordChange::Method::kSynonym ||
+                r.changes[0].method == WordChange::Method::kHypernym);
+  }
+  // Without WordNet the same words are unknown: the mapping above really is WordNet's.
+  StandardizerOptions no_wordnet;
+  no_wordnet.use_wordnet = false;
+  const auto r = Standardizer(no_wordnet).standardize("pivot");
+  EXPECT_EQ(r.status, StandardizeStatus::kNotAMotion);
+  EXPECT_EQ(r.unknown_words, std::vector<std::string>{"pivot"});
+}
+
+TEST(Standardizer, UnrelatedWordsAreNotForcedOntoMotions) {
+  // "correct" is a synonym of the adjective "right" and its verb's hypernym is "change by
+  // reversal, turn": it must become neither a direction nor a turn.
+  for (const char* text : {"correct", "banana", "coffee", "kitchen", "yesterday", "purple"}) {
+    SCOPED_TRACE(text);
+    EXPECT_FALSE(standardizer().standardize(text).ok());
+  }
+}
+
+TEST(Standardizer, WordNetClassesAndIdioms) {
+  // Held-out nouns keep the shape of an implicit goal through their hypernyms.
+  EXPECT_EQ(standardizer().standardize("the crate sits 3 m to your left").text, "the object is <num> m to your left");
+  EXPECT_EQ(standardizer().standardize("my friend is 2 m ahead").text, "my person is <num> m ahead");
+  EXPECT_EQ(standardizer().standardize("move a smidge to the left").text, "move a bit to the left");
+  // A two-word WordNet verb with an unknown second word.
+  EXPECT_EQ(standardizer().standardize("stay put").text, "stay");
+  // "-ward" directions.
+  EXPECT_EQ(standardizer().standardize("go leftward 2 m").text, "move left <num> m");
+  EXPECT_EQ(standardizer().standardize("rightwards").text, "right");
+  // The second word of a pair is known: no pair mapping ("spin around" keeps "around").
+  EXPECT_EQ(standardizer().standardize("spin around").text, "turn around");
+}
+
+// One wording per direction: the network sees each meaning in one form.
+
+}  // namespace
+}  // namespace s2t::dlm::text
