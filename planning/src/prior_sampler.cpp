@@ -11,15 +11,6 @@ namespace s2t::planning {
 
 namespace ob = ompl::base;
 
-namespace {
-
-// A uniform index in [0, n), n > 0.
-std::size_t uniformIndex(core::SplitMix64& rng, std::size_t n) {
-  return std::min(n - 1, static_cast<std::size_t>(rng.uniform() * double(n)));
-}
-
-}  // namespace
-
 PriorStateSampler::PriorStateSampler(const ob::StateSpace* space,
                                      std::shared_ptr<const std::vector<geometry::Path2>> prior,
                                      const PriorSamplerOptions& options,
@@ -61,7 +52,7 @@ void PriorStateSampler::sampleUniform(ob::State* state) {
 
 void PriorStateSampler::sampleTube(ob::State* state) {
   ++tube_draws_;
-  const std::size_t k = uniformIndex(rng_, cumulative_.size());
+  const std::size_t k = rng_.below(cumulative_.size());
   const geometry::Path2& path = (*prior_)[k];
   const std::vector<double>& s = cumulative_[k];
   geometry::Pose2 p = path.empty() ? geometry::Pose2{} : path.front();
@@ -75,7 +66,7 @@ void PriorStateSampler::sampleTube(ob::State* state) {
     p = geometry::interpolate(path[i - 1], path[i], f);
     index = double(i - 1) + f;
   } else if (path.size() > 1) {
-    const std::size_t i = uniformIndex(rng_, path.size());
+    const std::size_t i = rng_.below(path.size());
     p = path[i];
     index = double(i);
   }
