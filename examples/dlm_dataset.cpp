@@ -120,6 +120,48 @@ int show(const std::string& path, int records) {
   return 0;
 }
 
+// The COMMANDS.md row of a directive, as the command-set files name it.
+const char* kindOf(const Directive& d) {
+  if (d.isSequence()) return "sequence";
+  const Step& s = d.steps.front();
+  if (s.magnitude == Magnitude::Slight) return "slight_turn";
+  if (s.magnitude == Magnitude::Small) return "small_move";
+  switch (s.action) {
+    case Action::Stop:
+      return "stop";
+    case Action::Turn:
+      return "turn";
+    case Action::TurnAround:
+      return "turn_around";
+    case Action::Goal:
+      return "implicit";
+    default:
+      return actionName(s.action);
+  }
+}
+
+// A dataset's leader utterances as a command set (the format of tests/dlm/blind/README.md).
+int writeCommands(const std::string& path, const std::string& out) {
+  const Dataset ds = readDataset(path);
+  std::ofstream f(out);
+  if (!f) throw std::runtime_error("cannot write '" + out + "'");
+  f << "command\tx_m\ty_m\ttheta_deg\tparts\tkind\n";
+  std::size_t n = 0;
+  for (const Utterance& u : ds.utterances) {
+    if (u.paraphrase) continue;
+    const Directive& d = ds.trajectories[u.trajectory].directive;
+    const s2t::geometry::Pose2 g = finalPose(d);
+    char row[160];
+    std::snprintf(row, sizeof row, "\t%.4f\t%.4f\t%.4f\t%zu\t%s\n", g.x, g.y,
+                  s2t::geometry::wrapAngle(g.theta) * 180.0 / s2t::geometry::kPi, d.steps.size(), kindOf(d));
+    f << u.text << row;
+    ++n;
+  }
+  if (!f) throw std::runtime_error("could not write '" + out + "'");
+  std::printf("wrote %s: %zu leader commands of %s\n", out.c_str(), n, path.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -163,6 +205,12 @@ int main(int argc, char** argv) {
   sh->add_option("file", file, "a .s2td file")->required();
   sh->add_option("--records", records, "records to print, spread over the file")->capture_default_str();
 
+  auto* cmds =
+      app.add_subcommand("commands", "write a set's leader utterances with their final poses as a command-set TSV");
+  std::string commands_file, commands_out;
+  cmds->add_option("file", commands_file, "a .s2td file")->required();
+  cmds->add_option("--out", commands_out, "output .tsv (dlm-eval --commands reads it)")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -172,6 +220,7 @@ int main(int argc, char** argv) {
     if (*gen) return generateSets(dir, seed, scale, quiet);
     if (*dem) return demos(spec, command, count, json_out, demo_seed);
     if (*sh) return show(file, records);
+    if (*cmds) return writeCommands(commands_file, commands_out);
   } catch (const std::exception& e) {
     std::cerr << "dlm-dataset: " << e.what() << "\n";
     return 1;

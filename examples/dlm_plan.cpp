@@ -66,6 +66,10 @@ json resultJson(const planning::PlanResult& r) {
   j["command"] = r.command;
   j["standardized"] = r.standardized;
   j["ignored_words"] = r.ignored_words;
+  j["mapped_words"] = r.mapped_words;
+  j["parts"] = json::array();
+  for (const planning::PlanPart& p : r.parts)
+    j["parts"].push_back({{"standardized", p.standardized}, {"goal", poseJson(p.goal)}});
   j["start"] = poseJson(r.start);
   j["goal"] = r.prior.empty() ? json(nullptr) : poseJson(r.goal);
   j["command_goal"] = r.prior.empty() ? json(nullptr) : poseJson(r.command_goal);
@@ -123,7 +127,12 @@ void printSummary(const planning::PlanResult& r) {
   std::cout << "\"" << r.command << "\" -> " << planning::toString(r.status);
   if (!r.standardized.empty()) std::cout << " (standardized: \"" << r.standardized << "\")";
   if (!r.ignored_words.empty()) std::cout << " (not understood, ignored: " << joined(r.ignored_words) << ")";
+  if (!r.mapped_words.empty()) std::cout << " (read by meaning: " << joined(r.mapped_words) << ")";
   std::cout << "\n";
+  if (r.parts.size() > 1)
+    for (std::size_t i = 0; i < r.parts.size(); ++i)
+      std::cout << "  part " << i + 1 << ": \"" << r.parts[i].standardized << "\" ends at (" << r.parts[i].goal.x
+                << ", " << r.parts[i].goal.y << ", " << r.parts[i].goal.theta << ")\n";
   if (r.ok()) {
     std::cout << "  goal " << r.goal.x << ", " << r.goal.y << ", " << r.goal.theta
               << (r.goal_adjusted ? " (adjusted: the command's goal is inside an obstacle)" : "") << "\n"
@@ -160,7 +169,9 @@ int main(int argc, char** argv) {
       "keeps its consensus when it is collision-free, else plans around the obstacles with OMPL and\n"
       "projects the prior with Ipopt; the path is verified by FCL. Metres and radians.\n\n"
       "JSON (one object per command): status, command, standardized, ignored_words (words not\n"
-      "understood and dropped), start, goal, command_goal,\n"
+      "understood and dropped), mapped_words (unknown words read by meaning, \"from -> to\"),\n"
+      "parts [{standardized, goal}] (each part of a sequence, sampled on its own words and\n"
+      "chained; one for any other command), start, goal, command_goal,\n"
       "goal_adjusted, path [[x, y, theta], ...], prior, samples (count), prior_was_free,\n"
       "optimizer_iterations, min_clearance_m, timing_ms {dlm, planning, optimization, verification,\n"
       "total}, and error when it failed. Status: ok, goal adjusted, not a motion, start in collision,\n"

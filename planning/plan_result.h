@@ -37,6 +37,12 @@ struct PlanTimings {
   double total_ms = 0;         ///< the whole call
 };
 
+/// One part of a command as the DLM read it (a sequence has several, any other command one).
+struct PlanPart {
+  std::string standardized;  ///< the part's canonical text
+  geometry::Pose2 goal;      ///< where the part's consensus ends (world frame in a PlanResult)
+};
+
 /// The answer of plan().
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
@@ -44,6 +50,8 @@ struct PlanResult {
   std::string command;                     ///< the text asked
   std::string standardized;                ///< the canonical text the model saw
   std::vector<std::string> ignored_words;  ///< words of the command the model did not understand (dropped)
+  std::vector<std::string> mapped_words;   ///< unknown words the model read by meaning ("amble -> move")
+  std::vector<PlanPart> parts;             ///< the command's parts in order, each sampled on its own words
   geometry::Pose2 start;
   geometry::Pose2 goal;                  ///< where the path ends (the adjusted goal when goal_adjusted)
   geometry::Pose2 command_goal;          ///< where the DLM's consensus ends

@@ -71,6 +71,8 @@ struct RobotFramePrior {
   std::vector<double> spread;
   std::string standardized;                ///< the canonical command, for the result
   std::vector<std::string> ignored_words;  ///< words the model dropped, for the result
+  std::vector<std::string> mapped_words;   ///< words the model read by meaning, for the result
+  std::vector<PlanPart> parts;             ///< each part's text and end, robot frame; for the result
 };
 
 class Planner {

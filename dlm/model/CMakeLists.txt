@@ -7,6 +7,7 @@ add_library(s2t_dlm_model
   src/diffusion_schedule.cpp
   src/atld.cpp
   src/consensus.cpp
+  src/command_parts.cpp
   src/model_file.cpp
   src/directive_model.cpp)
 target_link_libraries(s2t_dlm_model

@@ -2,13 +2,14 @@
 // The Directive Language Model: a spoken command (as text) in, a distribution
 // of human-like SE(2) trajectories out.
 //
-// Pipeline: standardize (dlm/standardizer.h) -> tokenize with the numeric
-// channel (dlm/tokenizer.h) -> encode -> K DDIM samples of the diffusion policy
-// (dlm/network.h, dlm/diffusion_schedule.h) -> ATLD cut (dlm/atld.h) ->
-// consensus (per-pose median of positions, median of headings about their circular mean) and
-// spread. Poses are in the robot frame at the pose the command was given
-// (REP-103: x forward, y left, m; theta rad, continuous, not wrapped); the
-// implicit origin (0, 0, 0) is not part of a trajectory.
+// Pipeline: standardize (dlm/text/standardizer.h) -> cut into parts and scale
+// each (dlm/model/command_parts.h) -> tokenize with the numeric channel
+// (dlm/text/tokenizer.h) -> encode -> K DDIM samples of the diffusion policy
+// (dlm/model/network.h, diffusion_schedule.h) -> ATLD cut (atld.h) -> consensus
+// (per-pose median of positions, median of headings about their circular mean)
+// and spread -> the parts chained, each from the previous part's final pose. Poses are in the robot frame at the pose
+// the command was given (REP-103: x forward, y left, m; theta rad, continuous, not wrapped); the implicit origin (0, 0,
+// 0) is not part of a trajectory.
 //
 // A command with no motion meaning gives status kNotAMotion (or kEmpty) and
 // no samples; "stop" is a motion (an empty one). sample() is const and safe to
@@ -56,6 +57,13 @@ struct ModelConfig {
   double time_step = 1.0;       ///< s between poses of a trajectory (from the dataset)
   bool standardize = true;      ///< false: the "without standardization" ablation
   std::string provenance;       ///< free text: dataset seed, training config, steps
+  /// The representation (dlm/model/command_parts.h). false, every model file before it: the whole
+  /// command is one encoding and positions are divided by position_scale, so nothing past about
+  /// position_scale metres can be reached. true: each part of a sequence is sampled on its own
+  /// words and chained from the previous part's final pose, and a part's positions are divided
+  /// by partScale(part, magnitude_floor).
+  bool part_by_part = false;
+  double magnitude_floor = 2.0;  ///< m, the smallest part scale (part_by_part only)
 };
 
 /// How to sample.
@@ -68,6 +76,13 @@ struct SampleOptions {
   AtldOptions atld_options;
 };
 
+/// One part of a sampled command (a sequence has several; any other command one).
+struct MotionPart {
+  std::string standardized;    ///< the part's canonical text
+  geometry::Pose2 final_pose;  ///< the part's consensus end, in the frame of the whole command
+  std::size_t end = 0;         ///< one past the part's last pose in MotionSamples::consensus
+};
+
 /// The answer of sample().
 struct MotionSamples {
   enum class Status { kOk, kNotAMotion, kEmpty };
@@ -77,10 +92,22 @@ struct MotionSamples {
   /// Words of the command the standardizer could not map and dropped ("turn left marginally"
   /// is read as "turn left"): a caller may tell the user what was not understood.
   std::vector<std::string> ignored_words;
-  std::vector<geometry::Path2> samples;  ///< K trajectories, each cut by ATLD when asked
-  geometry::Path2 consensus;             ///< the typical trajectory, cut by ATLD when asked
-  std::vector<double> spread;            ///< per consensus pose: RMS distance of the samples from it, m
+  /// Words the standardizer did not know and read by meaning ("amble" -> "move"), "from -> to".
+  std::vector<std::string> mapped_words;
+  /// K trajectories, each cut by ATLD when asked; for a sequence, sample k of every part chained
+  /// on sample k of the part before.
+  std::vector<geometry::Path2> samples;
+  geometry::Path2 consensus;      ///< the typical trajectory (each part's consensus, chained), cut by ATLD when asked
+  std::vector<double> spread;     ///< per consensus pose: RMS distance of the samples from it, m
+  std::vector<MotionPart> parts;  ///< in order; parts.back().end == consensus.size()
   bool ok() const { return status == Status::kOk; }
+};
+
+/// One part of a command prepared for the network.
+struct PreparedPart {
+  std::string canonical;  ///< the part's canonical text
+  text::Encoding encoding;
+  double scale = 1.0;  ///< metres per unit of the network's position features
 };
 
 /// A command prepared for the network.
@@ -89,7 +116,10 @@ struct PreparedCommand {
   std::string message;
   std::string canonical;
   std::vector<std::string> ignored_words;  ///< see MotionSamples
-  text::Encoding encoding;
+  std::vector<std::string> mapped_words;   ///< see MotionSamples
+  /// What the network samples, in order: every part of a sequence for a part-by-part model, the
+  /// whole command (at position_scale) otherwise.
+  std::vector<PreparedPart> parts;
 };
 
 class DirectiveModel {
@@ -108,10 +138,14 @@ class DirectiveModel {
   PreparedCommand prepare(std::string_view command) const;
   /// Samples for an already prepared command; its status must be kOk.
   MotionSamples samplePrepared(const PreparedCommand& command, const SampleOptions& options) const;
+  /// K full-horizon trajectories (not cut) of one part, in the part's own frame, from `seed`.
+  std::vector<geometry::Path2> samplePart(const PreparedPart& part, const SampleOptions& options,
+                                          std::uint64_t seed) const;
 
-  /// Poses (B, H) -> network features (B, H, 4), and back.
-  torch::Tensor toFeatures(const std::vector<geometry::Path2>& trajectories) const;
-  std::vector<geometry::Path2> fromFeatures(const torch::Tensor& features) const;
+  /// Poses (B, H) -> network features (B, H, 4), and back, positions divided (multiplied) by
+  /// `scale` metres (ModelConfig::position_scale when <= 0).
+  torch::Tensor toFeatures(const std::vector<geometry::Path2>& trajectories, double scale = 0) const;
+  std::vector<geometry::Path2> fromFeatures(const torch::Tensor& features, double scale = 0) const;
 
   const ModelConfig& config() const { return config_; }
   ModelConfig& mutableConfig() { return config_; }

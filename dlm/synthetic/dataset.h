@@ -10,10 +10,12 @@
 // leaders and 10 test drivers and, by default, no paraphrases. Sessions mimic
 // the paper: the robot starts at a random pose in an area x area square, the
 // leader has a hidden target and mixes target-seeking directives with others
-// of every COMMANDS.md kind; every motion keeps the robot's nominal path in the
-// area, lies within [min_distance, max_distance] per step, and ends within the
-// horizon at the slowest driver with a 3-sigma subjective overshoot
-// (worstCaseDuration() <= H dt), so no trajectory is cut.
+// of every COMMANDS.md kind (sequences of two and three parts among them);
+// every motion keeps the robot's nominal path in the area, lies within
+// [min_distance, max_distance] per step, and ends within the horizon at the
+// slowest driver with a 3-sigma subjective overshoot (worstCaseDuration() <=
+// H dt, dt stretched for motions past 6 m by demoConfigFor()), so no
+// trajectory is cut.
 // Poses are robot-frame at the pose the command was given (m, rad), H per
 // trajectory, the implicit origin excluded (dlm/demonstrator.h). Each base
 // trajectory is stored once; its utterances reference it by index.
@@ -45,9 +47,11 @@ struct DatasetConfig {
   int pairs_per_session = 28;  ///< leader utterances per session
   int paraphrases = 30;        ///< K per leader utterance (0 for the test set)
   DemoConfig demo;             ///< H and dt
-  double min_distance = 0.25;  ///< m, shortest translation asked for
-  double max_distance = 6.0;   ///< m, longest translation asked for
-  double area = 8.0;           ///< m, side of the square the robot works in
+  double min_distance = 0.1;   ///< m, shortest translation asked for (COMMANDS.md's range)
+  double max_distance = 12.0;  ///< m, longest translation asked for (COMMANDS.md's range)
+  /// m, side of the square the robot works in: an open field twice the paper's 8 m room, so a
+  /// 12 m walk fits from most poses and the data covers the whole range of magnitudes.
+  double area = 16.0;
 
   /// >= 680 sessions, 19,040 base pairs, 590,240 pairs with K = 30.
   static DatasetConfig training(std::uint64_t seed);

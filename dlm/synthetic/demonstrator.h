@@ -24,11 +24,21 @@
 namespace s2t::dlm::synthetic {
 
 /// Sampling of a demonstration. dt = 1 s and H = 22 cover 22 s: the slowest
-/// driver's longest motion in the dataset (dataset.h bounds it) fits.
+/// driver's longest motion up to kTimeScaleDistance fits (dataset.h bounds it).
 struct DemoConfig {
   int horizon = 22;        ///< H, poses per trajectory
   double time_step = 1.0;  ///< dt, seconds between poses
 };
+
+/// Travel (m, the translations of a directive summed) sampled at the base time step. A longer motion is sampled at a
+/// time step longer in proportion, so that H poses cover a 12 m walk as they cover a 6 m one:
+/// the model's trajectory is relative to the spoken magnitude in time as in space, and the
+/// pose index, not the clock, is what it predicts (nothing downstream reads the time step).
+inline constexpr double kTimeScaleDistance = 6.0;
+
+/// `base` with its time step stretched for `directive`: base.time_step * max(1, travel /
+/// kTimeScaleDistance). Turns and short motions keep the base time step.
+DemoConfig demoConfigFor(const Directive& directive, const DemoConfig& base);
 
 /// One demonstration.
 struct Demonstration {

@@ -2,6 +2,7 @@
 # only the training, evaluation and dataset programs (and tests) link it.
 add_library(s2t_dlm_training
   src/trainer.cpp
+  src/training_examples.cpp
   src/evaluation.cpp)
 target_link_libraries(s2t_dlm_training
   PUBLIC s2t::dlm_model s2t::dlm_synthetic s2t::dlm_text

@@ -43,6 +43,14 @@ struct TrainingConfig {
   /// 0 = none. Written to the config JSON only when used.
   int mlm_steps = 0;
   double mlm_mask_fraction = 0.15;
+  /// The part-by-part, magnitude-relative representation (model::ModelConfig::part_by_part).
+  /// Written to the config JSON only when used, like the rest below.
+  bool part_by_part = false;
+  double magnitude_floor = 2.0;  ///< m
+  /// Robustness to what the standardizer could not read: per word token, the probability it
+  /// becomes [UNK]; per command, the probability an [UNK] is inserted at a random place.
+  double unknown_replace = 0.0;
+  double unknown_insert = 0.0;
 
   /// Parses the config JSON; unknown keys and wrong types are refused
   /// (std::runtime_error naming `source` and the key).

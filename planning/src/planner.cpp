@@ -103,6 +103,9 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
   r.command = query.command;
   r.standardized = prior.standardized;
   r.ignored_words = prior.ignored_words;
+  r.mapped_words = prior.mapped_words;
+  for (const PlanPart& part : prior.parts)
+    r.parts.push_back({part.standardized, geometry::compose(query.start, part.goal)});
   r.start = query.start;
   if (!geometry::isFinite(query.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
 
@@ -208,12 +211,16 @@ PlanResult Planner::plan(const PlanQuery& query) const {
   const double dlm_ms = msSince(t0);
   r.standardized = m.standardized;
   r.ignored_words = m.ignored_words;
+  r.mapped_words = m.mapped_words;
   if (!m.ok()) {
     r.timings.dlm_ms = dlm_ms;
     r.timings.total_ms = msSince(started);
     return failure(r, PlanStatus::kNotAMotion, m.message.empty() ? "the command has no motion meaning" : m.message);
   }
-  r = planWithPrior(query, {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words}, stopOf(query, started));
+  std::vector<PlanPart> parts;
+  for (const dlm::model::MotionPart& p : m.parts) parts.push_back({p.standardized, p.final_pose});
+  r = planWithPrior(query, {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words, m.mapped_words, parts},
+                    stopOf(query, started));
   r.timings.dlm_ms = dlm_ms;
   r.timings.total_ms = msSince(started);
   return r;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dlm/model/command_parts.h"
 #include "dlm/model/diffusion_schedule.h"
 #include "dlm/model/src/model_file.h"
 
@@ -75,6 +76,9 @@ PreparedCommand DirectiveModel::prepare(std::string_view command) const {
   out.canonical = s.text;
   out.message = s.message;
   out.ignored_words = s.unknown_words;
+  for (const text::WordChange& c : s.changes)
+    if (c.method != text::WordChange::Method::kCanonical && c.method != text::WordChange::Method::kLemma)
+      out.mapped_words.push_back(c.from + " -> " + c.to);
   switch (s.status) {
     case text::StandardizeStatus::kOk:
       out.status = MotionSamples::Status::kOk;
@@ -86,15 +90,22 @@ PreparedCommand DirectiveModel::prepare(std::string_view command) const {
       out.status = MotionSamples::Status::kEmpty;
       break;
   }
-  if (out.status == MotionSamples::Status::kOk) out.encoding = tokenizer_.encode(s);
+  if (out.status != MotionSamples::Status::kOk) return out;
+  if (!config_.part_by_part) {
+    out.parts.push_back({s.text, tokenizer_.encode(s), config_.position_scale});
+    return out;
+  }
+  for (const text::StandardizedCommand& part : splitParts(s))
+    out.parts.push_back({part.text, tokenizer_.encode(part), partScale(part, config_.magnitude_floor)});
+  if (out.parts.empty()) out.parts.push_back({s.text, tokenizer_.encode(s), config_.magnitude_floor});
   return out;
 }
 
-torch::Tensor DirectiveModel::toFeatures(const std::vector<geometry::Path2>& trajectories) const {
+torch::Tensor DirectiveModel::toFeatures(const std::vector<geometry::Path2>& trajectories, double scale) const {
   const std::int64_t B = static_cast<std::int64_t>(trajectories.size()), H = config_.shape.horizon;
   torch::Tensor f = torch::empty({B, H, kPoseFeatures});
   auto a = f.accessor<float, 3>();
-  const double s = config_.position_scale;
+  const double s = scale > 0 ? scale : config_.position_scale;
   for (std::int64_t b = 0; b < B; ++b) {
     if (static_cast<std::int64_t>(trajectories[b].size()) != H)
       throw std::invalid_argument("toFeatures: every trajectory must have H poses");
@@ -109,11 +120,11 @@ torch::Tensor DirectiveModel::toFeatures(const std::vector<geometry::Path2>& tra
   return f;
 }
 
-std::vector<geometry::Path2> DirectiveModel::fromFeatures(const torch::Tensor& features) const {
+std::vector<geometry::Path2> DirectiveModel::fromFeatures(const torch::Tensor& features, double scale) const {
   const torch::Tensor f = features.to(torch::kFloat).contiguous();
   auto a = f.accessor<float, 3>();
   std::vector<geometry::Path2> out(f.size(0));
-  const double s = config_.position_scale;
+  const double s = scale > 0 ? scale : config_.position_scale;
   for (std::int64_t b = 0; b < f.size(0); ++b) {
     double heading = 0.0;  // the origin faces forward; unwrap from there
     for (std::int64_t i = 0; i < f.size(1); ++i) {
@@ -132,18 +143,18 @@ MotionSamples DirectiveModel::sample(std::string_view command, const SampleOptio
     out.message = prepared.message.empty() ? "the command has no motion meaning" : prepared.message;
     out.standardized = prepared.canonical;
     out.ignored_words = prepared.ignored_words;
+    out.mapped_words = prepared.mapped_words;
     return out;
   }
   return samplePrepared(prepared, options);
 }
 
-MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, const SampleOptions& o) const {
-  if (command.status != MotionSamples::Status::kOk) throw std::invalid_argument("samplePrepared: not a motion");
-  if (o.samples < 1 || o.samples > 4096) throw std::invalid_argument("samples must lie in [1, 4096]");
+std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part, const SampleOptions& o,
+                                                        std::uint64_t seed) const {
   const DiffusionSchedule schedule(config_.diffusion_steps);
   const std::vector<int> steps = schedule.samplingSteps(std::clamp(o.ddim_steps, 1, schedule.steps()));
   c10::InferenceMode guard;
-  const text::Encoding& e = command.encoding;
+  const text::Encoding& e = part.encoding;
   // Only the real tokens: padding would cost every denoising step's cross-attention.
   const std::int64_t L = static_cast<std::int64_t>(std::clamp<std::size_t>(e.length, 1, e.ids.size()));
   const torch::Tensor ids = torch::from_blob(const_cast<std::int64_t*>(e.ids.data()), {1, L}, torch::kLong).clone();
@@ -155,7 +166,7 @@ MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, con
   memory = memory.expand({K, memory.size(1), memory.size(2)});
   mask = mask.expand({K, mask.size(1)});
 
-  auto generator = at::detail::createCPUGenerator(o.seed);
+  auto generator = at::detail::createCPUGenerator(seed);
   torch::Tensor x = torch::randn({K, config_.shape.horizon, kPoseFeatures}, generator);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const int t = steps[i], t_prev = i + 1 < steps.size() ? steps[i + 1] : -1;
@@ -167,17 +178,45 @@ MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, con
     x = u.signal * x0 + u.direction * eps;
     if (u.noise > 0 && t_prev >= 0) x = x + u.noise * torch::randn(x.sizes(), generator);
   }
+  return fromFeatures(x, part.scale);
+}
 
+namespace {
+
+// `tail` moved to start at `from` (both robot-frame paths; headings stay continuous).
+void appendFrom(const geometry::Pose2& from, const geometry::Path2& tail, geometry::Path2& whole) {
+  for (const geometry::Pose2& p : tail) whole.push_back(geometry::compose(from, p));
+}
+
+}  // namespace
+
+MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, const SampleOptions& o) const {
+  if (command.status != MotionSamples::Status::kOk || command.parts.empty())
+    throw std::invalid_argument("samplePrepared: not a motion");
+  if (o.samples < 1 || o.samples > 4096) throw std::invalid_argument("samples must lie in [1, 4096]");
   MotionSamples out;
   out.status = MotionSamples::Status::kOk;
   out.standardized = command.canonical;
   out.ignored_words = command.ignored_words;
-  const std::vector<geometry::Path2> full = fromFeatures(x);
-  out.consensus = consensusOf(full, &out.spread);
-  for (const geometry::Path2& s : full) out.samples.push_back(o.atld ? atldCut(s, o.atld_options) : s);
-  if (o.atld) {
-    out.consensus = atldCut(out.consensus, o.atld_options);
-    out.spread.resize(out.consensus.size());
+  out.mapped_words = command.mapped_words;
+  out.samples.assign(static_cast<std::size_t>(o.samples), {});
+  for (std::size_t p = 0; p < command.parts.size(); ++p) {
+    // Part 0 keeps the seed, so a one-part command samples as it always did.
+    const std::vector<geometry::Path2> full = samplePart(command.parts[p], o, o.seed + p * 0x9E3779B97F4A7C15ull);
+    std::vector<double> spread;
+    geometry::Path2 consensus = consensusOf(full, &spread);
+    if (o.atld) {
+      consensus = atldCut(consensus, o.atld_options);
+      spread.resize(consensus.size());
+    }
+    const geometry::Pose2 origin = out.consensus.empty() ? geometry::Pose2{} : out.consensus.back();
+    for (std::size_t k = 0; k < full.size(); ++k) {
+      const geometry::Pose2 from = out.samples[k].empty() ? geometry::Pose2{} : out.samples[k].back();
+      appendFrom(from, o.atld ? atldCut(full[k], o.atld_options) : full[k], out.samples[k]);
+    }
+    appendFrom(origin, consensus, out.consensus);
+    out.spread.insert(out.spread.end(), spread.begin(), spread.end());
+    out.parts.push_back({command.parts[p].canonical, out.consensus.back(), out.consensus.size()});
   }
   return out;
 }

@@ -103,10 +103,16 @@ void validateShape(const NetworkShape& s, const std::string& where) {
 }
 
 void DirectiveModel::save(const std::string& path) const {
-  const json header = {{"shape", shapeToJson(config_.shape)},      {"diffusion_steps", config_.diffusion_steps},
-                       {"position_scale", config_.position_scale}, {"time_step", config_.time_step},
-                       {"standardize", config_.standardize},       {"provenance", config_.provenance},
-                       {"tokenizer", tokenizer_.serialize()}};
+  json header = {{"shape", shapeToJson(config_.shape)},      {"diffusion_steps", config_.diffusion_steps},
+                 {"position_scale", config_.position_scale}, {"time_step", config_.time_step},
+                 {"standardize", config_.standardize},       {"provenance", config_.provenance},
+                 {"tokenizer", tokenizer_.serialize()}};
+  // Written only for the part-by-part representation, so that a model of the fixed-scale one
+  // keeps its bytes (and its checksum) when it is saved again.
+  if (config_.part_by_part) {
+    header["part_by_part"] = true;
+    header["magnitude_floor"] = config_.magnitude_floor;
+  }
   Bytes b;
   b.data.append(kMagic, sizeof(kMagic));
   b.put<std::uint32_t>(kVersion);
@@ -165,6 +171,10 @@ std::shared_ptr<DirectiveModel> DirectiveModel::load(const std::string& path) {
     config.time_step = header.at("time_step");
     config.standardize = header.at("standardize");
     config.provenance = header.at("provenance");
+    config.part_by_part = header.value("part_by_part", false);
+    config.magnitude_floor = header.value("magnitude_floor", 0.0);
+    if (config.part_by_part && !(config.magnitude_floor > 0 && config.magnitude_floor < 1000))
+      throw ModelError(path, "magnitude_floor must be a positive number of metres");
     validateShape(config.shape, path);
     text::Tokenizer tokenizer = text::Tokenizer::deserialize(header.at("tokenizer").get<std::string>(), path);
     if (static_cast<std::int64_t>(tokenizer.size()) != config.shape.vocabulary)

@@ -54,7 +54,8 @@ Step vagueStep(core::SplitMix64& r) {
   static const Action dirs[] = {Action::Forward, Action::Backward, Action::Left, Action::Right};
   const Action a = dirs[r.below(4)];
   switch (r.below(6)) {
-    case 0:
+    case 0:  // "a bit to the left" is a slight turn, whatever the verb (COMMANDS.md)
+      if (a == Action::Left || a == Action::Right) return Step::turn(a == Action::Left ? 1 : -1, Magnitude::Slight);
       return Step::vague(a, Magnitude::Small);
     case 1:
       return Step::vague(a, Magnitude::Couple);
@@ -98,6 +99,18 @@ Step seekingStep(const SessionState& s, core::SplitMix64& r) {
   return Step::turn(std::copysign(chooseAngle(a, s.leader, r.next()), bearing));
 }
 
+// One part of a sequence: a turn (said or not), a turn-around, a small motion or a translation.
+Step sequencePart(const SessionState& s, core::SplitMix64& r) {
+  static const double bearings[] = {0, 0, 0, kPi, kPi / 2, -kPi / 2, kPi / 4, -kPi / 4};
+  const double u = r.uniform(), side = r.chance(0.5) ? 1.0 : -1.0;
+  if (u < 0.22) return Step::turn(side * kPi / 2, Magnitude::Unstated);
+  if (u < 0.34) return Step::turn(side * chooseAngle(r.uniform(0.17, kPi), s.leader, r.next()));
+  if (u < 0.42) return Step::turnAround();
+  if (u < 0.48) return vagueStep(r);
+  Step t = translationToward(bearings[r.below(8)], roughDistance(r, s.cfg.min_distance, s.cfg.max_distance), s, r);
+  return t.action == Action::Goal ? Step::forward(t.distance) : t;  // a place is said alone, not as a later part
+}
+
 Directive proposal(const SessionState& s, core::SplitMix64& r) {
   const LeaderStyle& L = s.leader;
   auto one = [&]() -> Step {
@@ -105,13 +118,15 @@ Directive proposal(const SessionState& s, core::SplitMix64& r) {
     return r.chance(0.5) ? seekingStep(s, r) : randomStep(s, r);
   };
   if (r.chance(L.sequence)) {
-    // "turn left and go forward two meters", "forward 2 m then left 2 m"
-    Step first = r.chance(0.5) ? Step::turn(std::copysign(kPi / 2, r.uniform() - 0.5), Magnitude::Unstated) : one();
-    if (first.action == Action::Stop) first = Step::turnAround();
-    Step second = translationToward(r.chance(0.6) ? 0.0 : std::copysign(kPi / 2, r.uniform() - 0.5),
-                                    roughDistance(r, s.cfg.min_distance, 3.0), s, r);
-    if (second.action == Action::Goal) second = Step::forward(second.distance);
-    return Directive({first, second});
+    // "turn left and go forward two meters", "forward 2 m then left 2 m, then turn around"
+    const int parts = r.chance(0.35) ? 3 : 2;
+    std::vector<Step> steps;
+    for (int i = 0; i < parts; ++i) {
+      Step p = i == 0 && r.chance(0.5) ? one() : sequencePart(s, r);
+      if (p.action == Action::Stop || (p.action == Action::Goal && i > 0)) p = Step::turnAround();
+      steps.push_back(p);
+    }
+    return Directive(std::move(steps));
   }
   return Directive(one());
 }
@@ -121,7 +136,8 @@ bool acceptable(const Directive& d, const SessionState& s) {
     if (isTranslation(st.action) &&
         (st.distance < s.cfg.min_distance - 1e-9 || st.distance > s.cfg.max_distance + 1e-9))
       return false;
-  if (worstCaseDuration(d, slowestDriver(), kOvershoot) > s.cfg.demo.horizon * s.cfg.demo.time_step) return false;
+  const DemoConfig demo = demoConfigFor(d, s.cfg.demo);
+  if (worstCaseDuration(d, slowestDriver(), kOvershoot) > demo.horizon * demo.time_step) return false;
   const double lo = kMargin, hi = s.cfg.area - kMargin;
   for (const Pose2& p : poseChain(d)) {
     const Pose2 w = geometry::compose(s.pose, p);
@@ -215,7 +231,8 @@ Dataset generate(const DatasetConfig& cfg, const std::function<void(double)>& pr
       Trajectory t;
       t.session = std::uint32_t(ds.sessions.size());
       t.directive = nextDirective(st, r);
-      const Demonstration demo = demonstrate(t.directive, drivers[session.driver], r.next(), cfg.demo);
+      const Demonstration demo =
+          demonstrate(t.directive, drivers[session.driver], r.next(), demoConfigFor(t.directive, cfg.demo));
       t.moving_poses = demo.moving_poses;
       t.poses = demo.poses;
       const Pose2 end = demo.poses.back();

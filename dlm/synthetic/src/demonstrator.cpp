@@ -205,6 +205,15 @@ Demonstration demonstrate(const Directive& dir, const DriverStyle& d, std::uint6
   return out;
 }
 
+DemoConfig demoConfigFor(const Directive& directive, const DemoConfig& base) {
+  double travel = 0.0;
+  for (const Step& s : directive.steps)
+    if (isTranslation(s.action)) travel += s.distance;
+  DemoConfig out = base;
+  out.time_step = base.time_step * std::max(1.0, travel / kTimeScaleDistance);
+  return out;
+}
+
 double worstCaseDuration(const Directive& dir, const DriverStyle& d, double overshoot) {
   DriverStyle unit = d;
   unit.distance_spread = unit.angle_spread = overshoot - 1.0;

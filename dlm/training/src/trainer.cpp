@@ -17,6 +17,7 @@
 
 #include "core/random.h"
 #include "dlm/model/diffusion_schedule.h"
+#include "dlm/training/src/training_examples.h"
 
 namespace s2t::dlm::training {
 
@@ -83,6 +84,10 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
     c.shape.horizon = take(j, "horizon", c.shape.horizon, seen);
     c.mlm_steps = take(j, "mlm_steps", c.mlm_steps, seen);
     c.mlm_mask_fraction = take(j, "mlm_mask_fraction", c.mlm_mask_fraction, seen);
+    c.part_by_part = take(j, "part_by_part", c.part_by_part, seen);
+    c.magnitude_floor = take(j, "magnitude_floor", c.magnitude_floor, seen);
+    c.unknown_replace = take(j, "unknown_replace", c.unknown_replace, seen);
+    c.unknown_insert = take(j, "unknown_insert", c.unknown_insert, seen);
     for (const auto& item : j.items())
       if (!seen.count(item.key())) throw std::runtime_error("'" + item.key() + "' is not a known key");
   } catch (const json::exception& e) {
@@ -97,6 +102,10 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
                         "position_scale positive, ema in [0, 1)");
   if (c.mlm_steps < 0 || !(c.mlm_mask_fraction > 0 && c.mlm_mask_fraction < 1))
     throw TrainingError(source, "mlm_steps must be >= 0 and mlm_mask_fraction in (0, 1)");
+  if (!(c.magnitude_floor > 0) || !(c.unknown_replace >= 0 && c.unknown_replace < 1) ||
+      !(c.unknown_insert >= 0 && c.unknown_insert <= 1))
+    throw TrainingError(source,
+                        "magnitude_floor must be positive, unknown_replace in [0, 1), unknown_insert in [0, 1]");
   if (c.mlm_steps > 0 && c.shape.bag_of_words)
     throw TrainingError(source, "mlm_steps needs the encoder; the bag-of-words ablation has none");
   return c;
@@ -137,6 +146,14 @@ std::string TrainingConfig::toJson() const {
     j["mlm_steps"] = mlm_steps;
     j["mlm_mask_fraction"] = mlm_mask_fraction;
   }
+  if (part_by_part) {
+    j["part_by_part"] = true;
+    j["magnitude_floor"] = magnitude_floor;
+  }
+  if (unknown_replace > 0 || unknown_insert > 0) {
+    j["unknown_replace"] = unknown_replace;
+    j["unknown_insert"] = unknown_insert;
+  }
   return j.dump(2);
 }
 
@@ -145,8 +162,9 @@ struct Trainer::Impl {
   std::shared_ptr<model::DirectiveModel> model;
   model::DiffusionSchedule schedule;                  // replaced by the model config's T once the model exists
   torch::Tensor alpha_bar;                            // (T)
-  torch::Tensor ids, numeric, attention, trajectory;  // per utterance
-  torch::Tensor features;                             // (trajectories, H, 4)
+  torch::Tensor ids, numeric, attention, trajectory;  // per row
+  torch::Tensor position_gain;                        // per row: 1 / its scale (m)
+  torch::Tensor features;                             // (trajectories, H, 4), positions in metres
   std::vector<torch::Tensor> ema;
   std::unique_ptr<torch::optim::AdamW> optimizer;
   torch::nn::Linear mlm_head{nullptr};  // memory -> token logits; pretraining only, not shipped
@@ -199,11 +217,34 @@ struct Trainer::Impl {
   struct TextBatch {
     torch::Tensor ids, numeric, attention;
   };
-  TextBatch textOf(const torch::Tensor& index) const {
+  TextBatch textOf(const torch::Tensor& index, std::int64_t spare = 0) const {
     const torch::Tensor a = attention.index_select(0, index);
-    const std::int64_t length = std::max<std::int64_t>(1, a.sum(1).max().item<std::int64_t>());
+    const std::int64_t length =
+        std::min(ids.size(1), std::max<std::int64_t>(1, a.sum(1).max().item<std::int64_t>()) + spare);
     return {ids.index_select(0, index).narrow(1, 0, length), numeric.index_select(0, index).narrow(1, 0, length),
             a.narrow(1, 0, length)};
+  }
+
+  // Words the standardizer could not read reach the network as [UNK], or not at all: some word
+  // tokens become [UNK] and an [UNK] is put in some commands, so it learns to read the rest.
+  void addUnknowns(TextBatch& t) {
+    if (config.unknown_replace <= 0 && config.unknown_insert <= 0) return;
+    t.ids = t.ids.clone(), t.numeric = t.numeric.clone(), t.attention = t.attention.clone();
+    auto id = t.ids.accessor<std::int64_t, 2>();
+    auto num = t.numeric.accessor<float, 2>();
+    auto att = t.attention.accessor<std::int64_t, 2>();
+    const std::int64_t L = t.ids.size(1);
+    for (std::int64_t b = 0; b < t.ids.size(0); ++b) {
+      std::int64_t len = 0;
+      while (len < L && att[b][len]) ++len;
+      for (std::int64_t j = 1; j < len; ++j)
+        if (id[b][j] > text::Tokenizer::kNum && batch_rng.chance(config.unknown_replace))
+          id[b][j] = text::Tokenizer::kUnk;
+      if (len < 2 || len >= L || !batch_rng.chance(config.unknown_insert)) continue;
+      const std::int64_t at = 1 + std::int64_t(batch_rng.below(std::size_t(len - 1)));  // after [CLS], before the end
+      for (std::int64_t j = len; j > at; --j) id[b][j] = id[b][j - 1], num[b][j] = num[b][j - 1], att[b][j] = 1;
+      id[b][at] = text::Tokenizer::kUnk, num[b][at] = 0.0f;
+    }
   }
 
   // BERT's masked-LM objective on the encoder: a fraction of the real tokens become [MASK]
@@ -234,14 +275,18 @@ struct Trainer::Impl {
   float trainStep() {
     const std::int64_t B = config.batch;
     const torch::Tensor index = pickBatch();
-    const torch::Tensor x0 = features.index_select(0, trajectory.index_select(0, index));
+    const torch::Tensor gain = position_gain.index_select(0, index).view({B, 1, 1});
+    const torch::Tensor ones = torch::ones({B, 1, 1});
+    const torch::Tensor x0 =
+        features.index_select(0, trajectory.index_select(0, index)) * torch::cat({gain, gain, ones, ones}, 2);
     const torch::Tensor t = torch::randint(0, schedule.steps(), {B}, generator, torch::kLong);
     const torch::Tensor eps = torch::randn(x0.sizes(), generator);
     const torch::Tensor ab = alpha_bar.index_select(0, t).view({B, 1, 1});
     const torch::Tensor noisy = ab.sqrt() * x0 + (1 - ab).sqrt() * eps;
 
     model::DlmNetwork net = model->network();
-    const TextBatch text = textOf(index);
+    TextBatch text = textOf(index, config.unknown_insert > 0 ? 1 : 0);
+    addUnknowns(text);
     auto [memory, mask] = net->encode(text.ids, text.numeric, text.attention);
     const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
     for (auto& group : optimizer->param_groups())
@@ -372,9 +417,17 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
   say("kept " + std::to_string(kept.size()) + " with a motion meaning");
   if (kept.empty()) throw std::invalid_argument("trainer: no utterance with a motion meaning");
 
+  const TrainingExamples rows = buildExamples(
+      train, kept, kept_trajectory, {m.config.part_by_part, m.config.magnitude_floor, m.config.position_scale});
+  if (m.config.part_by_part)
+    say(std::to_string(rows.commands.size()) + " rows, " + std::to_string(rows.sequences_split) +
+        " sequences learnt part by part, " + std::to_string(rows.sequences_skipped) +
+        " utterances skipped (segments do not match steps)");
+  if (rows.commands.empty()) throw std::invalid_argument("trainer: no utterance to learn from");
+
   text::TokenizerOptions token_options;
   token_options.max_length = m.config.max_tokens;
-  text::Tokenizer tokenizer = text::Tokenizer::build(kept, token_options);
+  text::Tokenizer tokenizer = text::Tokenizer::build(rows.commands, token_options);
   say("vocabulary of " + std::to_string(tokenizer.size()) + " tokens");
 
   model::ModelConfig model_config;
@@ -382,13 +435,16 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
   model_config.position_scale = m.config.position_scale;
   model_config.time_step = train.time_step;
   model_config.standardize = m.config.standardize;
+  model_config.part_by_part = m.config.part_by_part;
+  model_config.magnitude_floor = m.config.magnitude_floor;
   model_config.provenance = "trained by dlm-train on synthetic::DatasetConfig::training(" +
                             std::to_string(m.config.dataset_seed) + "); config " +
                             json::parse(m.config.toJson()).dump();
   m.model = std::make_shared<model::DirectiveModel>(model_config, std::move(tokenizer), m.config.seed);
   m.model->network()->train();
 
-  const std::int64_t N = static_cast<std::int64_t>(kept.size()), L = static_cast<std::int64_t>(m.config.max_tokens);
+  const std::int64_t N = static_cast<std::int64_t>(rows.commands.size()),
+                     L = static_cast<std::int64_t>(m.config.max_tokens);
   m.ids = torch::empty({N, L}, torch::kLong);
   m.numeric = torch::empty({N, L}, torch::kFloat);
   m.attention = torch::empty({N, L}, torch::kLong);
@@ -396,17 +452,18 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
   auto numeric = m.numeric.accessor<float, 2>();
   auto attention = m.attention.accessor<std::int64_t, 2>();
   for (std::int64_t i = 0; i < N; ++i) {
-    const text::Encoding e = m.model->tokenizer().encode(kept[i]);
+    const text::Encoding e = m.model->tokenizer().encode(rows.commands[std::size_t(i)]);
     for (std::int64_t j = 0; j < L; ++j) {
       ids[i][j] = e.ids[j];
       numeric[i][j] = e.numeric[j];
       attention[i][j] = e.attention[j];
     }
   }
-  m.trajectory = torch::tensor(kept_trajectory, torch::kLong);
-  std::vector<geometry::Path2> poses;
-  for (const synthetic::Trajectory& t : train.trajectories) poses.push_back(t.poses);
-  m.features = m.model->toFeatures(poses);
+  m.trajectory = torch::tensor(rows.trajectory, torch::kLong);
+  std::vector<float> gain;
+  for (double s : rows.scale) gain.push_back(float(1.0 / s));
+  m.position_gain = torch::tensor(gain, torch::kFloat);
+  m.features = m.model->toFeatures(rows.poses, 1.0);
 
   std::vector<double> ab;
   m.schedule = model::DiffusionSchedule(m.model->config().diffusion_steps);  // the T that sample() uses

@@ -1,0 +1,30 @@
+#pragma once
+// A standardized command cut into the parts the model samples one at a time, and the length
+// scale of each part's poses.
+//
+// Contract
+// - splitParts(): one StandardizedCommand per segment of `command` (a sequence's parts, in
+//   order; a single motion gives one), each holding only its own canonical text and numeric
+//   slots, status kOk. Words say what they say about their own part ("turn left", "go forward
+//   two meters"), so each part is encoded and sampled on its own words, and a sequence of any
+//   length is as easy as its hardest part.
+// - partScale(): metres per unit of the network's position features for one part: the larger of
+//   `floor` and the part's first spoken distance (metres). A part's final position is then near
+//   unit length whatever its size (a 12 m walk has the shape of a 3 m one), so accuracy in metres
+//   does not depend on a fixed scale that long commands overflow. Turns, stops and vague amounts
+//   ("a few meters": no number) get `floor`. The same rule serves training and sampling.
+// Pure functions of their arguments; thread-safe.
+
+#include <vector>
+
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::model {
+
+/// The parts of a standardized command (see the contract). Empty for a command with no segment.
+std::vector<text::StandardizedCommand> splitParts(const text::StandardizedCommand& command);
+
+/// Metres per position unit for one part: max(floor, first distance slot in metres).
+double partScale(const text::StandardizedCommand& part, double floor);
+
+}  // namespace s2t::dlm::model
