@@ -6,6 +6,7 @@ add_library(s2t_dlm_synthetic
   src/driver.cpp
   src/demonstrator.cpp
   src/leader.cpp
+  src/composer.cpp
   src/paraphraser.cpp
   src/corruption.cpp
   src/dataset.cpp
