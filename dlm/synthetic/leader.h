@@ -7,7 +7,9 @@
 // directive under ../shared/COMMANDS.md: a distance is said in a unit in which
 // its value is exact (so a leader who thinks in feet must be given a distance
 // in whole or half feet: use chooseDistance()), numbers in digits or words,
-// filler and politeness carry no motion. 14 styles are for training and 10
+// filler and politeness carry no motion. Training styles say a fraction
+// (`compositional`) of their utterances through the composer (src/composer.h),
+// which covers 1 to 3 steps, 0.1 to 12 m and turns up to 180 degrees. 14 styles are for training and 10
 // for the test set; test styles also use templates and words that no training
 // style ever produces (heldOutWords()); blindLeaders() are the test styles with
 // yet another set (blindWords()). Units in: metres; angles: radians.
@@ -35,8 +37,12 @@ struct LeaderStyle {
   double implicit = 0.05;                 ///< probability a translation is said as a place ("I'm on your left, 3 m")
   double vague = 0.1;                     ///< probability of "a little", "a couple", no magnitude, ...
   double sequence = 0.1;                  ///< probability of a two-part command
-  bool held_out = false;                  ///< a test style: also speaks the held-out templates and words
-  bool blind = false;                     ///< with held_out: the blind set's templates and words instead
+  /// Probability an utterance is built by the composer (src/composer.h) rather than from the
+  /// templates: training styles only; test and blind styles never compose, so what they say
+  /// stays what every earlier evaluation heard.
+  double compositional = 0.0;
+  bool held_out = false;  ///< a test style: also speaks the held-out templates and words
+  bool blind = false;     ///< with held_out: the blind set's templates and words instead
 };
 
 constexpr int kTrainingLeaders = 14;
@@ -64,7 +70,8 @@ std::string speak(const Directive& directive, const LeaderStyle& style, std::uin
 
 /// The distance (m) this leader would actually say for a rough wish of
 /// `rough` metres: rounded in the unit the leader thinks in (half metres,
-/// tens of centimetres, whole feet, whole inches), never below 0.25 m.
+/// tens of centimetres, whole feet, whole inches), never below 0.1 m (COMMANDS.md's smallest
+/// translation).
 double chooseDistance(double rough, const LeaderStyle& style, std::uint64_t seed);
 
 /// The turn angle (rad, magnitude) this leader would say for a rough wish:

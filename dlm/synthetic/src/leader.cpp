@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "core/random.h"
+#include "dlm/synthetic/src/composer.h"
 #include "dlm/text/spoken_numbers.h"
 #include "geometry/pose.h"
 
@@ -383,6 +384,7 @@ LeaderStyle make(const char* name, Register reg, double words, double filler, st
   s.vague = vague;
   s.sequence = sequence;
   s.held_out = held;
+  s.compositional = held ? 0.0 : 0.6;
   return s;
 }
 
@@ -456,6 +458,12 @@ std::string numberInWords(double v, int variant) {
 
 std::string speak(const Directive& d, const LeaderStyle& st, std::uint64_t seed) {
   if (d.steps.empty()) throw std::invalid_argument("dlm::synthetic::speak: empty directive");
+  // Test and blind styles never reach the composer (nor draw for it): their bytes are frozen.
+  if (!st.held_out && st.compositional > 0) {
+    core::SplitMix64 choose(seed ^ 0xC0B0C0B0ull);
+    if (choose.chance(st.compositional))
+      if (auto said = detail::compose(d, st, seed)) return *said;
+  }
   core::SplitMix64 r = makeRng(seed);
   std::string body;
   for (std::size_t i = 0; i < d.steps.size(); ++i) {
@@ -490,7 +498,7 @@ double chooseDistance(double rough, const LeaderStyle& st, std::uint64_t seed) {
       d = rough < 1.0 && r.chance(0.3) ? std::round(rough * 4) / 4 : std::round(rough * 2) / 2;
       break;
   }
-  return std::max(d, 0.25);
+  return std::max(d, 0.1);
 }
 
 double chooseAngle(double rough, const LeaderStyle&, std::uint64_t seed) {

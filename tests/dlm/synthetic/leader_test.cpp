@@ -199,7 +199,7 @@ TEST(Leader, ChosenDistancesAreExactInTheLeadersUnit) {
   int in_feet = 0;
   for (int s = 0; s < 200; ++s) {
     const double d = chooseDistance(0.3 + s * 0.02, feet, std::uint64_t(s));
-    ASSERT_GE(d, 0.25);
+    ASSERT_GE(d, 0.1);
     const double ft = d / 0.3048, cm = d * 100, in = d / 0.0254;
     const bool exact = std::abs(ft - std::round(ft)) < 1e-6 || std::abs(cm - std::round(cm)) < 1e-6 ||
                        std::abs(in - std::round(in)) < 1e-6;
@@ -216,7 +216,8 @@ TEST(Leader, ChosenDistancesAreExactInTheLeadersUnit) {
       const bool feet_said = has(n) && (t.find("feet") != std::string::npos || t.find("ft") != std::string::npos ||
                                         t.find("foot") != std::string::npos);
       const bool inches_said = has(12 * n) && t.find("inch") != std::string::npos;
-      EXPECT_TRUE(feet_said || inches_said) << d << " m: " << t;
+      const bool yards_said = n % 3 == 0 && has(n / 3) && t.find("yard") != std::string::npos;  // the composer's
+      EXPECT_TRUE(feet_said || inches_said || yards_said) << d << " m: " << t;
     }
   }
   EXPECT_GT(in_feet, 50);
