@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <stdexcept>
 #include <unordered_set>
 
 namespace s2t::dlm::synthetic {
@@ -66,8 +67,21 @@ const char* toString(CorruptionKind kind) {
       return "truncation";
     case CorruptionKind::kMixedSpeaker:
       return "mixed speaker";
+    case CorruptionKind::kPaperDropout:
+      return "paper single word dropout";
+    case CorruptionKind::kPaperTruncation:
+      return "paper truncation";
+    case CorruptionKind::kPaperMixedSpeaker:
+      return "paper mixed speaker";
   }
   return "unknown";
+}
+
+const std::vector<CorruptionKind>& allCorruptionKinds() {
+  static const std::vector<CorruptionKind> kinds = {
+      CorruptionKind::kWordDropout,  CorruptionKind::kTruncation,      CorruptionKind::kMixedSpeaker,
+      CorruptionKind::kPaperDropout, CorruptionKind::kPaperTruncation, CorruptionKind::kPaperMixedSpeaker};
+  return kinds;
 }
 
 const std::vector<std::string>& defaultIrrelevantWords() {
@@ -147,6 +161,62 @@ Corrupted mixSpeaker(const std::string& text, std::uint64_t seed, const Corrupti
   return c;
 }
 
+Corrupted dropAnyWord(const std::string& text, std::uint64_t seed, const CorruptionOptions&) {
+  auto words = splitWords(text);
+  if (words.empty()) return unchanged(CorruptionKind::kPaperDropout, words);
+  core::SplitMix64 rng = streamFor(seed, CorruptionKind::kPaperDropout);
+  const std::size_t victim = rng.below(words.size());
+  Corrupted c;
+  c.kind = CorruptionKind::kPaperDropout;
+  c.removed.push_back(words[victim]);
+  words.erase(words.begin() + static_cast<std::ptrdiff_t>(victim));
+  c.text = joinWords(words);
+  c.changed = true;
+  return c;
+}
+
+Corrupted truncatePaper(const std::string& text, std::uint64_t seed, const CorruptionOptions&) {
+  auto words = splitWords(text);
+  if (words.size() < 2) return unchanged(CorruptionKind::kPaperTruncation, words);
+  core::SplitMix64 rng = streamFor(seed, CorruptionKind::kPaperTruncation);
+  const std::size_t keep = 1 + rng.below(words.size() - 1);
+  Corrupted c;
+  c.kind = CorruptionKind::kPaperTruncation;
+  c.removed.assign(words.begin() + static_cast<std::ptrdiff_t>(keep), words.end());
+  words.resize(keep);
+  c.text = joinWords(words);
+  c.changed = true;
+  return c;
+}
+
+Corrupted mixOtherSpeaker(const std::string& text, std::uint64_t seed, const CorruptionOptions& options) {
+  auto words = splitWords(text);
+  if (words.empty()) return unchanged(CorruptionKind::kPaperMixedSpeaker, words);
+  // Compared as word lists so that "turn  left" is not "another speaker" of "turn left".
+  std::vector<std::vector<std::string>> others;
+  for (const auto& o : options.other_commands) {
+    auto w = splitWords(o);
+    if (!w.empty() && w != words) others.push_back(std::move(w));
+  }
+  if (others.empty())
+    throw std::invalid_argument("mixOtherSpeaker: no other command to take words from (other_commands)");
+  core::SplitMix64 rng = streamFor(seed, CorruptionKind::kPaperMixedSpeaker);
+  const auto& other = others[rng.below(others.size())];
+  const std::size_t lo = std::max<std::size_t>(1, std::min(options.insert_min_words, options.insert_max_words));
+  const std::size_t hi = std::max(lo, std::max(options.insert_min_words, options.insert_max_words));
+  const std::size_t count = std::min(other.size(), lo + rng.below(hi - lo + 1));
+  const std::size_t from = rng.below(other.size() - count + 1);
+  const std::size_t at = rng.below(words.size() + 1);
+  Corrupted c;
+  c.kind = CorruptionKind::kPaperMixedSpeaker;
+  c.inserted.assign(other.begin() + static_cast<std::ptrdiff_t>(from),
+                    other.begin() + static_cast<std::ptrdiff_t>(from + count));
+  words.insert(words.begin() + static_cast<std::ptrdiff_t>(at), c.inserted.begin(), c.inserted.end());
+  c.text = joinWords(words);
+  c.changed = true;
+  return c;
+}
+
 Corrupted corrupt(const std::string& text, CorruptionKind kind, std::uint64_t seed, const CorruptionOptions& options) {
   switch (kind) {
     case CorruptionKind::kWordDropout:
@@ -155,6 +225,12 @@ Corrupted corrupt(const std::string& text, CorruptionKind kind, std::uint64_t se
       return truncateSentence(text, seed, options);
     case CorruptionKind::kMixedSpeaker:
       return mixSpeaker(text, seed, options);
+    case CorruptionKind::kPaperDropout:
+      return dropAnyWord(text, seed, options);
+    case CorruptionKind::kPaperTruncation:
+      return truncatePaper(text, seed, options);
+    case CorruptionKind::kPaperMixedSpeaker:
+      return mixOtherSpeaker(text, seed, options);
   }
   return unchanged(kind, splitWords(text));
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,133 @@ TEST(Corruption, KindsUseIndependentStreams) {
     if (d.removed[0] == t.removed[0]) ++same;
   }
   EXPECT_LT(same, 50);
+}
+
+TEST(Corruption, OurKindsKeepTheirBytesBesideThePaperKinds) {
+  // Outputs of the three original kinds before the paper's kinds were added: appending kinds
+  // must not move their random streams (datasets and reported robustness numbers depend on it).
+  EXPECT_EQ(dropWord(kCommand, 1).text, "please move five meters then turn left");
+  EXPECT_EQ(dropWord(kCommand, 2).text, "please move forward five then turn left");
+  EXPECT_EQ(truncateSentence(kCommand, 1).text, "please move forward");
+  EXPECT_EQ(truncateSentence(kCommand, 2).text, "please move forward five meters");
+  EXPECT_EQ(mixSpeaker(kCommand, 1).text, "please move lunch forward five printer meters then turn left");
+  EXPECT_EQ(mixSpeaker(kCommand, 7).text, "please maybe move forward five meters then turn left");
+}
+
+CorruptionOptions otherSpeakers() {
+  CorruptionOptions o;
+  o.other_commands = {"go right two meters", "turn around", kCommand};
+  return o;
+}
+
+TEST(PaperCorruption, SameSeedSameOutputDifferentSeedsVary) {
+  for (auto kind :
+       {CorruptionKind::kPaperDropout, CorruptionKind::kPaperTruncation, CorruptionKind::kPaperMixedSpeaker}) {
+    SCOPED_TRACE(toString(kind));
+    std::set<std::string> outputs;
+    for (std::uint64_t seed = 0; seed < 50; ++seed) {
+      const auto a = corrupt(kCommand, kind, seed, otherSpeakers());
+      const auto b = corrupt(kCommand, kind, seed, otherSpeakers());
+      EXPECT_EQ(a.text, b.text);
+      EXPECT_EQ(a.kind, kind);
+      EXPECT_TRUE(a.changed);
+      outputs.insert(a.text);
+    }
+    EXPECT_GT(outputs.size(), 3u);
+  }
+}
+
+TEST(PaperCorruption, SingleWordDropoutMayDropAnyWordFunctionWordsIncluded) {
+  const auto before = words(kCommand);
+  std::set<std::string> dropped;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const auto c = dropAnyWord(kCommand, seed);
+    ASSERT_EQ(c.removed.size(), 1u);
+    auto expected = before;
+    expected.erase(std::find(expected.begin(), expected.end(), c.removed[0]));
+    EXPECT_EQ(words(c.text), expected);
+    dropped.insert(c.removed[0]);
+  }
+  // Unlike dropWord, "please" and "then" go too: every word of the command is reachable.
+  EXPECT_EQ(dropped, std::set<std::string>(before.begin(), before.end()));
+  EXPECT_EQ(dropAnyWord("stop", 3).text, "");
+  EXPECT_TRUE(dropAnyWord("stop", 3).changed);
+}
+
+TEST(PaperCorruption, TruncationKeepsAPrefixOfAnyLengthButTheWhole) {
+  const auto before = words(kCommand);
+  std::set<std::size_t> lengths;
+  for (std::uint64_t seed = 0; seed < 400; ++seed) {
+    const auto c = truncatePaper(kCommand, seed);
+    const auto after = words(c.text);
+    ASSERT_GE(after.size(), 1u);
+    ASSERT_LT(after.size(), before.size());
+    EXPECT_TRUE(std::equal(after.begin(), after.end(), before.begin()));
+    EXPECT_EQ(std::vector<std::string>(before.begin() + after.size(), before.end()), c.removed);
+    lengths.insert(after.size());
+  }
+  // Every length from one word to all but the last (no fraction window, unlike ours).
+  EXPECT_EQ(lengths.size(), before.size() - 1);
+  // Two words: the only partial command is the first word.
+  EXPECT_EQ(truncatePaper("go left", 9).text, "go");
+}
+
+TEST(PaperCorruption, MixedSpeakerInsertsARunOfAnotherCommandsWords) {
+  const auto before = words(kCommand);
+  std::set<std::string> sources;
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    const auto c = mixOtherSpeaker(kCommand, seed, otherSpeakers());
+    ASSERT_GE(c.inserted.size(), 1u);
+    ASSERT_LE(c.inserted.size(), 3u);
+    const auto after = words(c.text);
+    ASSERT_EQ(after.size(), before.size() + c.inserted.size());
+    // The run is contiguous in the text and in one of the other commands (never the text itself).
+    const auto at = std::search(after.begin(), after.end(), c.inserted.begin(), c.inserted.end());
+    ASSERT_NE(at, after.end());
+    std::string source;
+    for (const std::string other : {"go right two meters", "turn around"}) {
+      const auto ow = words(other);
+      if (std::search(ow.begin(), ow.end(), c.inserted.begin(), c.inserted.end()) != ow.end()) source = other;
+    }
+    ASSERT_FALSE(source.empty()) << c.text;
+    sources.insert(source);
+    // Taking the run out gives the command back.
+    bool restores = false;
+    for (auto it = after.begin(); it + c.inserted.size() <= after.end(); ++it) {
+      if (!std::equal(c.inserted.begin(), c.inserted.end(), it)) continue;
+      std::vector<std::string> rest(after.begin(), it);
+      rest.insert(rest.end(), it + c.inserted.size(), after.end());
+      restores = restores || rest == before;
+    }
+    EXPECT_TRUE(restores) << c.text;
+  }
+  EXPECT_EQ(sources.size(), 2u);
+  CorruptionOptions one = otherSpeakers();
+  one.insert_min_words = one.insert_max_words = 5;  // longer than "turn around": capped at it
+  one.other_commands = {"turn around"};
+  EXPECT_EQ(mixOtherSpeaker("stop", 4, one).inserted, (std::vector<std::string>{"turn", "around"}));
+}
+
+TEST(PaperCorruption, DegenerateInputIsLeftAloneAndNoOtherSpeakerIsAnError) {
+  for (auto kind :
+       {CorruptionKind::kPaperDropout, CorruptionKind::kPaperTruncation, CorruptionKind::kPaperMixedSpeaker}) {
+    const auto c = corrupt(" \t ", kind, 1, otherSpeakers());
+    EXPECT_FALSE(c.changed);
+    EXPECT_EQ(c.text, "");
+  }
+  EXPECT_FALSE(truncatePaper("stop", 1).changed);
+  EXPECT_EQ(truncatePaper("stop", 1).text, "stop");
+  EXPECT_THROW(mixOtherSpeaker("go left", 1, {}), std::invalid_argument);
+  CorruptionOptions self;
+  self.other_commands = {"go  left", "   "};  // the text itself, respaced, and nothing
+  EXPECT_THROW(mixOtherSpeaker("go left", 1, self), std::invalid_argument);
+}
+
+TEST(PaperCorruption, EveryKindHasADistinctName) {
+  std::set<std::string> names;
+  for (auto kind : allCorruptionKinds()) names.insert(toString(kind));
+  EXPECT_EQ(names.size(), 6u);
+  EXPECT_EQ(names.count("unknown"), 0u);
 }
 
 }  // namespace
