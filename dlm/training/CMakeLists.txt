@@ -2,7 +2,8 @@
 # only the training, evaluation and dataset programs (and tests) link it.
 add_library(s2t_dlm_training
   src/trainer.cpp
-  src/evaluation.cpp)
+  src/evaluation.cpp
+  src/command_set.cpp)
 target_link_libraries(s2t_dlm_training
   PUBLIC s2t::dlm_model s2t::dlm_synthetic s2t::dlm_text
   PRIVATE nlohmann_json::nlohmann_json)

@@ -13,6 +13,12 @@
 // pose. SR alone cannot see a turn's angle (a turn in place always ends where
 // it started), so a 15-degree turn made as 90 counts as a success there.
 // A command the model refuses counts as a failure that never moved.
+// Breakdowns: on a dataset, the pose SR by the directive's largest translation
+// and by its number of steps; on a command set (command_set.h, no
+// demonstration, so no RMSE or MAOE), the SRs by the rows' kind and parts.
+// Corruptions are seeded by the command's index, so the same options corrupt
+// the same command the same way in every run; kPaperMixedSpeaker takes its
+// other speaker's words from the rest of the set being evaluated.
 // Pure reporting; the model is only read.
 
 #include <cstdint>
@@ -24,6 +30,7 @@
 #include "dlm/model/directive_model.h"
 #include "dlm/synthetic/corruption.h"
 #include "dlm/synthetic/dataset.h"
+#include "dlm/training/command_set.h"
 
 namespace s2t::dlm::training {
 
@@ -52,6 +59,28 @@ struct CommandResult {
   double maoe_deg = 0;
 };
 
+/// One row of a breakdown: the commands whose directive (or row) falls in `bin`.
+struct BinResult {
+  std::string bin;  ///< "0-2" (m), "turn/stop", "2" (steps), a command set's kind, ...
+  std::size_t commands = 0;
+  std::size_t refused = 0;
+  std::size_t successes = 0;       ///< position within the radius
+  std::size_t pose_successes = 0;  ///< and heading within the tolerance
+  double success_rate = 0;         ///< fraction; 0 for an empty bin
+  double pose_success_rate = 0;    ///< fraction; 0 for an empty bin
+};
+
+/// The magnitude bin of a directive: its largest translation in (0, 2], (2, 4], (4, 6], (6, 9]
+/// or above 9 m ("0-2" ... "9-12"; the conventions stop at 12 m, so a larger one is counted in
+/// "9-12"), or "turn/stop" when no step translates.
+std::string magnitudeBin(const synthetic::Directive& directive);
+/// The bins of magnitudeBin(), in table order.
+const std::vector<std::string>& magnitudeBins();
+/// The step-count bin of a directive: "1", "2" or "3+".
+std::string stepsBin(const synthetic::Directive& directive);
+/// The bins of stepsBin(), in table order.
+const std::vector<std::string>& stepsBins();
+
 struct EvaluationResult {
   std::size_t commands = 0;
   std::size_t refused = 0;       ///< not a motion, or empty, by the model's standardization
@@ -63,7 +92,46 @@ struct EvaluationResult {
   double median_inference_ms = 0;
   double p95_inference_ms = 0;
   std::vector<CommandResult> per_command;  ///< every command, in test order
+  std::vector<BinResult> by_magnitude;     ///< every magnitudeBins() entry, empty ones too
+  std::vector<BinResult> by_steps;         ///< every stepsBins() entry, empty ones too
 };
+
+/// One evaluated row of a command set.
+struct CommandSetEntry {
+  std::size_t row = 0;       ///< index in CommandSet::cases
+  std::size_t line = 0;      ///< its line in the file
+  std::string text;          ///< as given to the model (after corruption, if any)
+  std::string standardized;  ///< what the model saw ("" when refused)
+  std::string kind;
+  int parts = 1;
+  bool refused = false;
+  geometry::Pose2 expected;  ///< the row's pose
+  geometry::Pose2 reached;   ///< final pose of the consensus (the origin when refused)
+  double final_error = 0;    ///< m
+  bool success = false;
+  double final_heading_error = 0;  ///< rad, wrapped
+  bool pose_success = false;
+};
+
+struct CommandSetResult {
+  std::size_t commands = 0;
+  std::size_t refused = 0;
+  double success_rate = 0;
+  double pose_success_rate = 0;
+  double median_final_error_cm = 0;
+  double median_inference_ms = 0;
+  double p95_inference_ms = 0;
+  std::vector<CommandSetEntry> per_command;  ///< in file order
+  std::vector<BinResult> by_kind;            ///< kinds in order of first appearance
+  std::vector<BinResult> by_parts;           ///< parts ascending ("1", "2", ...)
+};
+
+/// Scores the model's consensus final pose on each row of `set`: row i samples with
+/// options.seed + i (K = options.sampling.samples); limit, stride, radius, tolerance and
+/// corruption as for evaluate().
+CommandSetResult evaluateCommandSet(const model::DirectiveModel& model, const CommandSet& set,
+                                    const EvaluationOptions& options = {},
+                                    const std::function<void(double)>& progress = {});
 
 /// Evaluates the model on utterances of `test`. `progress` gets the fraction done.
 EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::Dataset& test,

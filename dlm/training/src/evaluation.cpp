@@ -19,7 +19,90 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * v.size())))];
 }
 
+/// Counts commands into named bins, keeping the bins' order (given, or first seen).
+class BinTable {
+ public:
+  explicit BinTable(const std::vector<std::string>& bins = {}) {
+    for (const auto& b : bins) row(b);
+  }
+  void add(const std::string& bin, bool refused, bool success, bool pose_success) {
+    BinResult& r = row(bin);
+    ++r.commands;
+    r.refused += refused;
+    r.successes += success;
+    r.pose_successes += pose_success;
+  }
+  std::vector<BinResult> finish() {
+    for (BinResult& r : rows_) {
+      if (r.commands == 0) continue;
+      r.success_rate = double(r.successes) / r.commands;
+      r.pose_success_rate = double(r.pose_successes) / r.commands;
+    }
+    return rows_;
+  }
+
+ private:
+  BinResult& row(const std::string& bin) {
+    for (BinResult& r : rows_)
+      if (r.bin == bin) return r;
+    rows_.push_back({});
+    rows_.back().bin = bin;
+    return rows_.back();
+  }
+  std::vector<BinResult> rows_;
+};
+
+/// The picked indices of a set of `size` entries.
+std::vector<std::size_t> picksOf(std::size_t size, const EvaluationOptions& o) {
+  std::vector<std::size_t> picks;
+  for (std::size_t i = 0; i < size; i += std::max<std::size_t>(o.stride, 1)) {
+    if (o.limit && picks.size() >= o.limit) break;
+    picks.push_back(i);
+  }
+  return picks;
+}
+
+/// The knobs of a corruption over a whole set: the paper's mixed speaker hears the other
+/// commands of the set, all of them, so that a command's corruption does not depend on the
+/// slice (limit, stride) evaluated. The other kinds keep the defaults they always had.
+synthetic::CorruptionOptions corruptionOptionsFor(const EvaluationOptions& o, std::vector<std::string> texts) {
+  synthetic::CorruptionOptions c;
+  if (o.corruption == synthetic::CorruptionKind::kPaperMixedSpeaker) c.other_commands = std::move(texts);
+  return c;
+}
+
 }  // namespace
+
+const std::vector<std::string>& magnitudeBins() {
+  static const std::vector<std::string> bins = {"0-2", "2-4", "4-6", "6-9", "9-12", "turn/stop"};
+  return bins;
+}
+
+std::string magnitudeBin(const synthetic::Directive& directive) {
+  double largest = 0;
+  bool translates = false;
+  for (const synthetic::Step& step : directive.steps) {
+    if (!synthetic::isTranslation(step.action)) continue;
+    translates = true;
+    largest = std::max(largest, step.distance);
+  }
+  if (!translates) return "turn/stop";
+  if (largest <= 2) return "0-2";
+  if (largest <= 4) return "2-4";
+  if (largest <= 6) return "4-6";
+  if (largest <= 9) return "6-9";
+  return "9-12";
+}
+
+const std::vector<std::string>& stepsBins() {
+  static const std::vector<std::string> bins = {"1", "2", "3+"};
+  return bins;
+}
+
+std::string stepsBin(const synthetic::Directive& directive) {
+  const std::size_t n = directive.steps.size();
+  return n <= 1 ? "1" : n == 2 ? "2" : "3+";
+}
 
 geometry::Path2 holdToHorizon(const geometry::Path2& trajectory, std::size_t horizon) {
   geometry::Path2 out(trajectory.begin(), trajectory.begin() + std::min(trajectory.size(), horizon));
@@ -40,11 +123,12 @@ struct Answer {
 EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& o,
                        const std::function<Answer(std::size_t utterance, const std::string& text)>& answer,
                        const std::function<void(double)>& progress) {
-  std::vector<std::size_t> picks;
-  for (std::size_t i = 0; i < test.utterances.size(); i += std::max<std::size_t>(o.stride, 1)) {
-    if (o.limit && picks.size() >= o.limit) break;
-    picks.push_back(i);
-  }
+  const std::vector<std::size_t> picks = picksOf(test.utterances.size(), o);
+  std::vector<std::string> texts;
+  if (o.corruption == synthetic::CorruptionKind::kPaperMixedSpeaker)
+    for (const synthetic::Utterance& u : test.utterances) texts.push_back(u.text);
+  const synthetic::CorruptionOptions corruption = corruptionOptionsFor(o, std::move(texts));
+  BinTable by_magnitude(magnitudeBins()), by_steps(stepsBins());
   EvaluationResult r;
   std::vector<double> times, finals;
   double rmse_sum = 0, maoe_sum = 0;
@@ -52,7 +136,7 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
   for (std::size_t n = 0; n < picks.size(); ++n) {
     const synthetic::Utterance& u = test.utterances[picks[n]];
     const synthetic::Trajectory& truth = test.trajectories[u.trajectory];
-    const std::string text = o.corruption ? corrupt(u.text, *o.corruption, o.seed + picks[n]).text : u.text;
+    const std::string text = o.corruption ? corrupt(u.text, *o.corruption, o.seed + picks[n], corruption).text : u.text;
     const Answer a = answer(picks[n], text);
     const model::MotionSamples& m = a.samples;
     times.push_back(a.ms);
@@ -67,6 +151,8 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
     const double heading_error = std::abs(geometry::wrapAngle(ours.back().theta - goal.theta));
     const bool pose_success = success && heading_error <= o.heading_tolerance;
     pose_successes += pose_success;
+    by_magnitude.add(magnitudeBin(truth.directive), !m.ok(), success, pose_success);
+    by_steps.add(stepsBin(truth.directive), !m.ok(), success, pose_success);
     double se = 0, ae = 0;
     for (std::size_t i = 0; i < ours.size(); ++i) {
       se += std::pow(geometry::distance(ours[i], truth.poses[i]), 2);
@@ -80,6 +166,8 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
     if (progress) progress(double(n + 1) / picks.size());
   }
   r.commands = picks.size();
+  r.by_magnitude = by_magnitude.finish();
+  r.by_steps = by_steps.finish();
   if (r.commands == 0) return r;
   r.success_rate = double(successes) / r.commands;
   r.pose_success_rate = double(pose_successes) / r.commands;
@@ -106,6 +194,69 @@ EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::D
         return a;
       },
       progress);
+}
+
+CommandSetResult evaluateCommandSet(const model::DirectiveModel& model, const CommandSet& set,
+                                    const EvaluationOptions& o, const std::function<void(double)>& progress) {
+  const std::vector<std::size_t> picks = picksOf(set.cases.size(), o);
+  std::vector<std::string> texts;
+  if (o.corruption == synthetic::CorruptionKind::kPaperMixedSpeaker)
+    for (const CommandCase& c : set.cases) texts.push_back(c.command);
+  const synthetic::CorruptionOptions corruption = corruptionOptionsFor(o, std::move(texts));
+  std::vector<int> parts;
+  for (const std::size_t i : picks) parts.push_back(set.cases[i].parts);
+  std::sort(parts.begin(), parts.end());
+  parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+  std::vector<std::string> parts_bins;
+  for (const int p : parts) parts_bins.push_back(std::to_string(p));
+  BinTable by_kind, by_parts(parts_bins);
+
+  CommandSetResult r;
+  std::vector<double> times, finals;
+  std::size_t successes = 0, pose_successes = 0;
+  for (std::size_t n = 0; n < picks.size(); ++n) {
+    const CommandCase& c = set.cases[picks[n]];
+    const std::string text =
+        o.corruption ? corrupt(c.command, *o.corruption, o.seed + picks[n], corruption).text : c.command;
+    model::SampleOptions sampling = o.sampling;
+    sampling.seed = o.seed + picks[n];
+    const auto start = std::chrono::steady_clock::now();
+    const model::MotionSamples m = model.sample(text, sampling);
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+
+    CommandSetEntry e;
+    e.row = picks[n];
+    e.line = c.line;
+    e.text = text;
+    e.standardized = m.standardized;
+    e.kind = c.kind;
+    e.parts = c.parts;
+    e.refused = !m.ok() || m.consensus.empty();
+    e.expected = c.expected;
+    e.reached = e.refused ? geometry::Pose2{} : m.consensus.back();
+    e.final_error = geometry::distance(e.reached, e.expected);
+    e.success = e.final_error <= o.success_radius;
+    e.final_heading_error = std::abs(geometry::wrapAngle(e.reached.theta - e.expected.theta));
+    e.pose_success = e.success && e.final_heading_error <= o.heading_tolerance;
+    r.refused += e.refused;
+    successes += e.success;
+    pose_successes += e.pose_success;
+    finals.push_back(e.final_error);
+    by_kind.add(e.kind, e.refused, e.success, e.pose_success);
+    by_parts.add(std::to_string(e.parts), e.refused, e.success, e.pose_success);
+    r.per_command.push_back(std::move(e));
+    if (progress) progress(double(n + 1) / picks.size());
+  }
+  r.commands = picks.size();
+  r.by_kind = by_kind.finish();
+  r.by_parts = by_parts.finish();
+  if (r.commands == 0) return r;
+  r.success_rate = double(successes) / r.commands;
+  r.pose_success_rate = double(pose_successes) / r.commands;
+  r.median_final_error_cm = 100.0 * percentile(finals, 0.5);
+  r.median_inference_ms = percentile(times, 0.5);
+  r.p95_inference_ms = percentile(times, 0.95);
+  return r;
 }
 
 EvaluationResult evaluateDriverFloor(const synthetic::Dataset& test, const EvaluationOptions& o, int demos_per_driver,
