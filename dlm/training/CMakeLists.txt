@@ -3,7 +3,8 @@
 add_library(s2t_dlm_training
   src/trainer.cpp
   src/training_examples.cpp
-  src/evaluation.cpp)
+  src/evaluation.cpp
+  src/command_set.cpp)
 target_link_libraries(s2t_dlm_training
   PUBLIC s2t::dlm_model s2t::dlm_synthetic s2t::dlm_text
   PRIVATE nlohmann_json::nlohmann_json)
