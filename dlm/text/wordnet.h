@@ -28,11 +28,30 @@ namespace s2t::dlm::text {
 /// The four WordNet parts of speech (values match wn.h's NOUN..ADV).
 enum class PartOfSpeech { kNoun = 1, kVerb = 2, kAdjective = 3, kAdverb = 4 };
 
-/// One sense (synset) of a word: the words it shares the sense with and its hypernyms.
+/// Identity of a synset: words are shared by many senses, so "is this the same meaning" is
+/// only answered by the synset itself (its part of speech and place in WordNet's data file).
+struct SynsetId {
+  int pos = 0;       ///< a PartOfSpeech value; 0 for none
+  long offset = -1;  ///< byte offset in the part of speech's data file
+  bool operator==(const SynsetId& o) const { return pos == o.pos && offset == o.offset; }
+  bool operator!=(const SynsetId& o) const { return !(*this == o); }
+};
+
+/// One sense (synset) of a word: the words it shares the sense with, its hypernyms, its
+/// definition and the senses WordNet says are near it.
 struct WordSense {
   std::vector<std::string> synonyms;  ///< words of the synset, the query word included
   /// hypernyms[d] holds the words of the hypernym synsets at depth d + 1 (nearest first).
   std::vector<std::vector<std::string>> hypernyms;
+  SynsetId id;
+  std::vector<std::vector<SynsetId>> hypernym_ids;  ///< same levels as `hypernyms`
+  std::string gloss;                                ///< the definition, lower case, without its example sentences
+  /// Similar-to and also-see synsets, and the adjective the word is derived from (pertainym,
+  /// for this word of the synset only): one step, in WordNet's order.
+  std::vector<SynsetId> related;
+  /// Times this sense of the word was seen in WordNet's tagged corpus (Semcor): how common
+  /// the sense is, compared with the word's other senses; 0 for untagged senses.
+  int tagged = 0;
 };
 
 /// How an unknown word was found related to a known one (see WordNet::relate()).

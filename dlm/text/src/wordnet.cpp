@@ -58,23 +58,51 @@ std::vector<std::string> synsetWords(SynsetPtr synset) {
   return words;
 }
 
-// Breadth-first over the recursive hypernym tree that findtheinfo_ds(-HYPERPTR) builds.
-std::vector<std::vector<std::string>> hypernymLevels(SynsetPtr first) {
-  std::vector<std::vector<std::string>> levels;
+// Breadth-first over the recursive hypernym tree that findtheinfo_ds(-HYPERPTR) builds: the
+// words and the synsets of each level.
+void hypernymLevels(SynsetPtr first, int pos, WordSense& sense) {
   std::vector<SynsetPtr> frontier;
   for (SynsetPtr h = first; h != nullptr; h = h->nextss) frontier.push_back(h);
-  while (!frontier.empty() && levels.size() < WordNet::kMaxHypernymDepth) {
+  while (!frontier.empty() && sense.hypernyms.size() < WordNet::kMaxHypernymDepth) {
     std::vector<std::string> words;
+    std::vector<SynsetId> ids;
     std::unordered_set<std::string> seen;
     std::vector<SynsetPtr> next;
     for (SynsetPtr h : frontier) {
       for (const auto& w : synsetWords(h)) appendUnique(words, seen, w);
+      ids.push_back({pos, h->hereiam});
       for (SynsetPtr c = h->ptrlist; c != nullptr; c = c->nextss) next.push_back(c);
     }
-    levels.push_back(std::move(words));
+    sense.hypernyms.push_back(std::move(words));
+    sense.hypernym_ids.push_back(std::move(ids));
     frontier.swap(next);
   }
-  return levels;
+}
+
+// "(walk leisurely; \"example\")" -> "walk leisurely".
+std::string definitionOf(const char* defn) {
+  std::string out;
+  if (defn == nullptr) return out;
+  const char* p = defn;
+  if (*p == '(') ++p;
+  for (; *p != '\0' && *p != ';' && *p != '"'; ++p)
+    out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(*p))));
+  while (!out.empty() && (out.back() == ' ' || out.back() == ')')) out.pop_back();
+  return out;
+}
+
+// Similar-to, also-see and pertainym pointers of a synset; a lexical pointer (pfrm != 0) only
+// when it leaves the word that was looked up.
+std::vector<SynsetId> relatedSynsets(SynsetPtr s) {
+  std::vector<SynsetId> out;
+  for (int i = 0; i < s->ptrcount; ++i) {
+    const int type = s->ptrtyp[i];
+    if (type != SIMPTR && type != SEEALSOPTR && type != PERTPTR) continue;
+    if (s->pfrm[i] != 0 && s->pfrm[i] != s->whichword) continue;
+    const SynsetId id{s->ppos[i] == SATELLITE ? ADJ : s->ppos[i], s->ptroff[i]};
+    if (std::find(out.begin(), out.end(), id) == out.end()) out.push_back(id);
+  }
+  return out;
 }
 
 }  // namespace
@@ -125,9 +153,20 @@ struct WordNet::Impl {
       std::array<char, kMaxWordLength + 1> buffer{};
       std::copy(base.begin(), base.end(), buffer.begin());
       SynsetPtr list = findtheinfo_ds(buffer.data(), static_cast<int>(pos), -HYPERPTR, ALLSENSES);
+      IndexPtr index = index_lookup(buffer.data(), static_cast<int>(pos));
+      int number = 0;
       for (SynsetPtr s = list; s != nullptr; s = s->nextss) {
-        result.push_back({synsetWords(s), hypernymLevels(s->ptrlist)});
+        WordSense sense;
+        ++number;
+        if (index != nullptr && number <= index->off_cnt) sense.tagged = GetTagcnt(index, number);
+        sense.synonyms = synsetWords(s);
+        sense.id = {static_cast<int>(pos), s->hereiam};
+        sense.gloss = definitionOf(s->defn);
+        sense.related = relatedSynsets(s);
+        hypernymLevels(s->ptrlist, static_cast<int>(pos), sense);
+        result.push_back(std::move(sense));
       }
+      if (index != nullptr) free_index(index);
       if (list != nullptr) free_syns(list);
     }
     bound(sense_cache);
