@@ -127,14 +127,21 @@ std::optional<Mapping> mapPairByWordNet(const std::string& pair, const Vocabular
 }
 
 // Concrete nouns the vocabulary does not list become a class word through their WordNet
-// hypernyms, so "the crate is 3 m to your left" keeps its shape: "the object is ...".
+// hypernyms, so "the crate is 3 m to your left" keeps its shape: "the object is ...". Only the
+// common senses count: the first, and one seen at least a third as often in WordNet's tagged
+// corpus ("table": a tabular array 52 times, furniture 25), never a rare one ("hand": a hired
+// hand 5 times against 215 for the limb; "way": an artifact in its sixth sense). An object is
+// an artifact or a natural object (a rock), not any "physical object": places ("direction": a
+// path, a line, a location) and living things (a dog, a tree) are physical objects too. A
+// banana, a fruit, is a natural object: "the banana is 2 m left" is a goal, not a motion.
 std::optional<Mapping> mapByNounClass(const std::string& w) {
-  static const std::vector<std::pair<std::string, std::string>> classes = {{"small indefinite quantity", "bit"},
-                                                                           {"person", "person"},
-                                                                           {"physical object", "object"},
-                                                                           {"artifact", "object"}};
-  constexpr std::size_t kMaxSenses = 3;
-  for (const auto& sense : WordNet::instance().senses(w, PartOfSpeech::kNoun, kMaxSenses)) {
+  static const std::vector<std::pair<std::string, std::string>> classes = {
+      {"small indefinite quantity", "bit"}, {"person", "person"}, {"artifact", "object"}, {"natural object", "object"}};
+  constexpr int kCommonFraction = 3;
+  const auto senses = WordNet::instance().senses(w, PartOfSpeech::kNoun);
+  for (std::size_t s = 0; s < senses.size(); ++s) {
+    const auto& sense = senses[s];
+    if (s > 0 && (sense.tagged == 0 || kCommonFraction * sense.tagged < senses[0].tagged)) continue;
     for (const auto& level : sense.hypernyms) {
       for (const auto& [hypernym, word] : classes) {
         if (std::find(level.begin(), level.end(), hypernym) != level.end()) {

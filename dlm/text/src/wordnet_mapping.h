@@ -6,7 +6,8 @@
 // ("rotate" -> "turn", "retreat" -> "move back"; "turn" only in its rotation sense); an adverb
 // synonym that is a motion adverb or "slightly" ("onward" -> "forward"). mapPairByWordNet()
 // maps a two-word WordNet verb ("stay put" -> "stay"). mapByNounClass() maps a concrete noun to
-// its class ("crate" -> "object", "friend" -> "person", "smidge" -> "bit"). Each answers
+// its class by its common senses only ("crate" -> "object", "friend" -> "person", "smidge" ->
+// "bit", "table" -> "object"; "direction", "distance", "hand" stay unknown). Each answers
 // nothing when WordNet is unavailable or has no such relation. Thread-safe (WordNet is).
 
 #include <optional>
