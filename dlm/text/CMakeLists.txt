@@ -10,6 +10,7 @@ add_library(s2t_dlm_text
   src/vocabulary.cpp
   src/spelling.cpp
   src/wordnet_mapping.cpp
+  src/meaning_reader.cpp
   src/word_mapper.cpp
   src/number_slots.cpp
   src/segments.cpp

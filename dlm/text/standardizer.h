@@ -11,11 +11,15 @@
 //   synonyms (go -> move), "-ward" directions (leftward -> left), WordNet lemmas (turning ->
 //   turn), WordNet verb/adverb synonyms and hypernyms (rotate -> turn, retreat -> "move back",
 //   onward -> forward; two-word WordNet verbs such as "stay put"), spelling correction against
-//   the vocabulary (forwrd -> forward; never for a common English word), and finally WordNet
-//   noun classes (crate -> object, friend -> person, smidge -> bit); words with no mapping are
-//   dropped and listed. Then it removes filler and politeness ("um", "please", "hey robot",
-//   "could you"); parses numbers in digits and words ("2.5", "two and a half", "a hundred and
-//   twenty", "one point five", "half a meter", "a meter") into slots; converts units (metres,
+//   the vocabulary (forwrd -> forward; never for a common English word), the meaning reader
+//   (a word no table names, read by its WordNet senses, definitions and their relations:
+//   contraclockwise -> counterclockwise; only on clear evidence, because a wrong motion is
+//   worse than a dropped word), and finally WordNet noun classes by the noun's common senses
+//   only (crate -> object, friend -> person, smidge -> bit; not "direction" or "hand", whose
+//   rare senses are an object and a person); words with no mapping are dropped and listed.
+//   Then it removes filler and politeness ("um", "please", "hey robot", "could you"); parses
+//   numbers in digits and words ("2.5", "two and a half", "a hundred and twenty", "one point
+//   five", "half a meter", "a meter") into slots; converts units (metres,
 //   centimetres, feet, inches, yards, degrees, radians); splits sequences on "then", "and
 //   then", "after that", ... and on "and" or "," before a new motion verb.
 // - Status: kOk when a motion word (verb, direction) or a unit remains; kEmpty when nothing
@@ -57,9 +61,11 @@ enum class StandardizeStatus {
   kNotAMotion,  ///< words remained, but none with a motion meaning ("banana purple")
 };
 
-/// How one input word became a vocabulary word (kept for inspection and tests).
+/// How one input word became a vocabulary word (kept for inspection and tests). kMeaning is a
+/// word no table lists, read by what WordNet says it means: it is the least certain method,
+/// so a caller can tell a learnt word from a guessed one.
 struct WordChange {
-  enum class Method { kCanonical, kLemma, kSynonym, kHypernym, kSpelling };
+  enum class Method { kCanonical, kLemma, kSynonym, kHypernym, kSpelling, kMeaning };
   std::string from;
   std::string to;  ///< may be several words ("move back")
   Method method = Method::kCanonical;
@@ -90,6 +96,8 @@ struct StandardizerOptions {
   std::size_t max_chars = 2000;  ///< bytes read; the rest is ignored (truncated = true)
   std::size_t max_words = 64;    ///< words kept after splitting; the rest ignored
   bool use_wordnet = true;       ///< lemmas and synonym/hypernym mapping
+  /// The meaning reader (needs use_wordnet); off only to measure what it changes.
+  bool read_meanings = true;
   bool spelling_correction = true;
   bool keep_unknown_words = false;  ///< keep unmapped words in the text instead of dropping
   /// Extra known words (e.g. the tokenizer's training vocabulary): kept as they are and used

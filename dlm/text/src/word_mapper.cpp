@@ -4,6 +4,7 @@
 
 #include "dlm/text/spoken_numbers.h"
 #include "dlm/text/src/lexicon.h"
+#include "dlm/text/src/meaning_reader.h"
 #include "dlm/text/src/spelling.h"
 #include "dlm/text/src/wordnet_mapping.h"
 #include "dlm/text/wordnet.h"
@@ -31,6 +32,7 @@ std::string reported(const std::string& w) {
 WordMapper::WordMapper(const StandardizerOptions& options)
     : use_wordnet_(options.use_wordnet),
       spelling_correction_(options.spelling_correction),
+      read_meanings_(options.read_meanings),
       keep_unknown_words_(options.keep_unknown_words),
       vocabulary_(options.extra_vocabulary) {}
 
@@ -45,7 +47,11 @@ Mapping WordMapper::computeMapping(const std::string& w) const {
   if (spelling_correction_) {
     if (auto m = correctSpelling(w, vocabulary_, use_wordnet_)) return *m;
   }
+  // Meaning after spelling: "forwrd" is a typo of a known word, not a word to read.
   if (use_wordnet_) {
+    if (read_meanings_) {
+      if (auto m = readMeaning(w, vocabulary_)) return *m;
+    }
     if (auto m = mapByNounClass(w)) return *m;
   }
   return {};

@@ -3,11 +3,11 @@
 //
 // Contract: mapWords() maps each word, first match wins: a known word to its canonical form
 // ("go" -> "move"); a "-ward(s)" direction ("leftward" -> "left"); WordNet (lemmas, verb and
-// adverb synonyms/hypernyms, two-word verbs such as "stay put"); spelling correction; WordNet
-// noun classes. Digits, "," and kBoundary pass unchanged. A word with no mapping is listed in
-// out.unknown_words and dropped (kept when options.keep_unknown_words); every mapping that
-// changed a word is listed in out.changes. Mappings are cached (bounded); the cache is guarded
-// by a shared mutex, so mapWords() may be called from many threads at once.
+// adverb synonyms/hypernyms, two-word verbs such as "stay put"); spelling correction; the
+// meaning reader (src/meaning_reader.h); WordNet noun classes. Digits, "," and kBoundary pass unchanged. A word with no
+// mapping is listed in out.unknown_words and dropped (kept when options.keep_unknown_words); every mapping that changed
+// a word is listed in out.changes. Mappings are cached (bounded); the cache is guarded by a shared mutex, so mapWords()
+// may be called from many threads at once.
 
 #include <optional>
 #include <shared_mutex>
@@ -36,6 +36,7 @@ class WordMapper {
 
   bool use_wordnet_;
   bool spelling_correction_;
+  bool read_meanings_;
   bool keep_unknown_words_;
   Vocabulary vocabulary_;
   mutable std::shared_mutex cache_mutex_;
