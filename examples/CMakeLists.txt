@@ -9,6 +9,7 @@ endfunction()
 
 s2t_add_tool(dlm-map dlm_map.cpp s2t::maps)
 s2t_add_tool(dlm-render dlm_render.cpp s2t::render s2t::maps)
+s2t_add_tool(dlm-vocab-report dlm_vocab_report.cpp s2t::dlm_text)
 if(TARGET s2t_dlm_training)
   # The dataset, training and evaluation programs are the only ones that link dlm/training.
   s2t_add_tool(dlm-dataset dlm_dataset.cpp s2t::dlm_training)
