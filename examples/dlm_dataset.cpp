@@ -149,7 +149,12 @@ int writeCommands(const std::string& path, const std::string& out) {
   std::size_t n = 0;
   for (const Utterance& u : ds.utterances) {
     if (u.paraphrase) continue;
-    const Directive& d = ds.trajectories[u.trajectory].directive;
+    Directive d = ds.trajectories[u.trajectory].directive;
+    // Sets made before 2026-12-16 label "a bit to the left" a 0.5 m move to the side; COMMANDS.md
+    // says a slight turn, and the command set carries COMMANDS.md's pose.
+    for (Step& s : d.steps)
+      if (s.magnitude == Magnitude::Small && (s.action == Action::Left || s.action == Action::Right))
+        s = Step::turn(s.action == Action::Left ? 1 : -1, Magnitude::Slight);
     const s2t::geometry::Pose2 g = finalPose(d);
     char row[160];
     std::snprintf(row, sizeof row, "\t%.4f\t%.4f\t%.4f\t%zu\t%s\n", g.x, g.y,

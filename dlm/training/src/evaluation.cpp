@@ -143,12 +143,14 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
     if (!m.ok()) ++r.refused;
 
     const geometry::Path2 ours = holdToHorizon(m.consensus, truth.poses.size());
+    // A sequence sampled part by part may be longer than the horizon: its end is the consensus's.
+    const geometry::Pose2 reached = m.consensus.empty() ? geometry::Pose2{} : m.consensus.back();
     const geometry::Pose2 goal = finalPose(truth.directive);
-    const double final_error = geometry::distance(ours.back(), goal);
+    const double final_error = geometry::distance(reached, goal);
     finals.push_back(final_error);
     const bool success = final_error <= o.success_radius;
     successes += success;
-    const double heading_error = std::abs(geometry::wrapAngle(ours.back().theta - goal.theta));
+    const double heading_error = std::abs(geometry::wrapAngle(reached.theta - goal.theta));
     const bool pose_success = success && heading_error <= o.heading_tolerance;
     pose_successes += pose_success;
     by_magnitude.add(magnitudeBin(truth.directive), !m.ok(), success, pose_success);
@@ -161,7 +163,7 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
     const double rmse = std::sqrt(se / ours.size()), maoe = ae / ours.size();  // m, rad
     rmse_sum += rmse;
     maoe_sum += maoe;
-    r.per_command.push_back({picks[n], text, m.standardized, goal, ours.back(), final_error, success, heading_error,
+    r.per_command.push_back({picks[n], text, m.standardized, goal, reached, final_error, success, heading_error,
                              pose_success, 100.0 * rmse, maoe * 180.0 / M_PI});
     if (progress) progress(double(n + 1) / picks.size());
   }
@@ -274,7 +276,8 @@ EvaluationResult evaluateDriverFloor(const synthetic::Dataset& test, const Evalu
         core::SplitMix64 seeds(o.seed + utterance);
         for (const synthetic::DriverStyle& driver : drivers)
           for (int k = 0; k < demos_per_driver; ++k)
-            demos.push_back(demonstrate(directive, driver, seeds.next(), demo).poses);
+            demos.push_back(
+                demonstrate(directive, driver, seeds.next(), synthetic::demoConfigFor(directive, demo)).poses);
         Answer a;
         a.samples.status = model::MotionSamples::Status::kOk;
         a.samples.standardized = describe(directive);

@@ -1,12 +1,13 @@
-// The accuracy gate of the model that ships in the repository: a fixed slice
-// of 300 commands of the held-out test set, where the shipped model must reach
-// the floor and an untrained model of the same shape must not (so the gate can
-// fail). The issue's gate: SR >= 90 %; the shipped model measures 95.3 % on this
-// slice (docs/RESULTS.md).
+// The accuracy gates of the model that ships in the repository, on fixed slices: 300 commands of
+// the held-out test set, 160 of the fresh blind set (tests/dlm/blind/, written from COMMANDS.md
+// alone) and 160 of the old blind set (the blind leaders' phrasings, as measured before issue 12).
+// The shipped model must reach each floor and an untrained model of the same shape must not, so
+// every gate can fail. Floors sit a few points under the shipped figures of docs/RESULTS.md.
 
 #include <gtest/gtest.h>
 
 #include "dlm/synthetic/dataset.h"
+#include "dlm/training/command_set.h"
 #include "dlm/training/evaluation.h"
 
 namespace s2t::dlm::training {
@@ -14,33 +15,61 @@ using namespace s2t::dlm::synthetic;
 using model::DirectiveModel;
 namespace {
 
-constexpr double kFloor = 0.90;
+constexpr double kTestFloor = 0.90;        // pose SR on the test slice
+constexpr double kFreshBlindFloor = 0.70;  // pose SR on the fresh blind slice
+constexpr double kOldBlindFloor = 0.70;    // pose SR on the old blind slice
 const std::string kModel = std::string(S2T_SOURCE_DIR) + "/" + model::kDefaultModelFile;
+const std::string kBlind = std::string(S2T_SOURCE_DIR) + "/tests/dlm/blind/";
 
 const Dataset& testSet() {
   static const Dataset d = generate(DatasetConfig::testSet(1));
   return d;
 }
 
-EvaluationOptions gateSlice() {
+const DirectiveModel& shipped() {
+  static const auto m = DirectiveModel::load(kModel);
+  return *m;
+}
+
+const DirectiveModel& untrained() {
+  static const DirectiveModel m(shipped().config(), shipped().tokenizer(), 12345);
+  return m;
+}
+
+EvaluationOptions slice(std::size_t size, std::size_t limit) {
   EvaluationOptions o;
-  o.limit = 300;
-  o.stride = testSet().utterances.size() / 300;  // spread over every session and style
+  o.limit = limit;
+  o.stride = size / limit;  // spread over every session, style and kind
   return o;
 }
 
-TEST(ShippedModel, ReachesTheAccuracyFloor) {
-  const auto model = DirectiveModel::load(kModel);
-  const EvaluationResult r = evaluate(*model, testSet(), gateSlice());
+double testSlice(const DirectiveModel& m) {
+  const EvaluationResult r = evaluate(m, testSet(), slice(testSet().utterances.size(), 300));
   EXPECT_EQ(r.commands, 300u);
-  EXPECT_GE(r.success_rate, kFloor) << "RMSE " << r.rmse_cm << " cm, MAOE " << r.maoe_deg << " deg";
+  return r.pose_success_rate;
 }
 
-TEST(ShippedModel, AnUntrainedModelOfTheSameShapeFailsTheGate) {
-  const auto shipped = DirectiveModel::load(kModel);
-  const DirectiveModel untrained(shipped->config(), shipped->tokenizer(), 12345);
-  const EvaluationResult r = evaluate(untrained, testSet(), gateSlice());
-  EXPECT_LT(r.success_rate, kFloor);
+double blindSlice(const DirectiveModel& m, const std::string& file) {
+  const CommandSet set = readCommandSet(kBlind + file);
+  const CommandSetResult r = evaluateCommandSet(m, set, slice(set.cases.size(), 160));
+  EXPECT_EQ(r.commands, 160u);
+  return r.pose_success_rate;
+}
+
+TEST(ShippedModel, ReachesTheTestFloor) {
+  EXPECT_GE(testSlice(shipped()), kTestFloor);
+}
+TEST(ShippedModel, ReachesTheFreshBlindFloor) {
+  EXPECT_GE(blindSlice(shipped(), "fresh_commands.tsv"), kFreshBlindFloor);
+}
+TEST(ShippedModel, ReachesTheOldBlindFloor) {
+  EXPECT_GE(blindSlice(shipped(), "old_blind_commands.tsv"), kOldBlindFloor);
+}
+
+TEST(ShippedModel, AnUntrainedModelOfTheSameShapeFailsEveryGate) {
+  EXPECT_LT(testSlice(untrained()), kTestFloor);
+  EXPECT_LT(blindSlice(untrained(), "fresh_commands.tsv"), kFreshBlindFloor);
+  EXPECT_LT(blindSlice(untrained(), "old_blind_commands.tsv"), kOldBlindFloor);
 }
 
 }  // namespace
