@@ -130,9 +130,7 @@ std::optional<Mapping> mapPairByWordNet(const std::string& pair, const Vocabular
 // hypernyms, so "the crate is 3 m to your left" keeps its shape: "the object is ...". Only the
 // common senses count: the first, and one seen at least a third as often in WordNet's tagged
 // corpus ("table": a tabular array 52 times, furniture 25), never a rare one ("hand": a hired
-// hand 5 times against 215 for the limb; "way": an artifact in its sixth sense). A word Semcor
-// never saw has no frequencies, and its sense order says little: its first three senses count
-// ("pallet" is first a palette's range of colours, second the platform). An object is
+// hand 5 times against 215 for the limb; "way": an artifact in its sixth sense). An object is
 // an artifact or a natural object (a rock), not any "physical object": places ("direction": a
 // path, a line, a location) and living things (a dog, a tree) are physical objects too. A
 // banana, a fruit, is a natural object: "the banana is 2 m left" is a goal, not a motion.
@@ -140,14 +138,10 @@ std::optional<Mapping> mapByNounClass(const std::string& w) {
   static const std::vector<std::pair<std::string, std::string>> classes = {
       {"small indefinite quantity", "bit"}, {"person", "person"}, {"artifact", "object"}, {"natural object", "object"}};
   constexpr int kCommonFraction = 3;
-  constexpr std::size_t kUntaggedSenses = 3;
   const auto senses = WordNet::instance().senses(w, PartOfSpeech::kNoun);
-  const bool untagged = std::all_of(senses.begin(), senses.end(), [](const WordSense& s) { return s.tagged == 0; });
   for (std::size_t s = 0; s < senses.size(); ++s) {
     const auto& sense = senses[s];
-    const bool common = untagged ? s < kUntaggedSenses
-                                 : s == 0 || (sense.tagged > 0 && kCommonFraction * sense.tagged >= senses[0].tagged);
-    if (!common) continue;
+    if (s > 0 && (sense.tagged == 0 || kCommonFraction * sense.tagged < senses[0].tagged)) continue;
     for (const auto& level : sense.hypernyms) {
       for (const auto& [hypernym, word] : classes) {
         if (std::find(level.begin(), level.end(), hypernym) != level.end()) {
