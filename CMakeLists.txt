@@ -58,6 +58,7 @@ add_subdirectory(maps)
 add_subdirectory(constraints)
 add_subdirectory(render)
 add_subdirectory(dlm)
+add_subdirectory(speech)
 add_subdirectory(planning)
 add_subdirectory(guidance)
 

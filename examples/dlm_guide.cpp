@@ -2,8 +2,10 @@
 // prompt; the robot plans each with the planner plugin from where it stands,
 // drives it, and says where it is and how far the target is; the session's
 // PNG is rewritten after every command. EOF or "quit" ends. Reads standard
-// input line by line, so commands may also come from a pipe or a file.
-// A thin shell over guidance/session.h.
+// input line by line, so commands may also come from a pipe or a file; with
+// --audio it listens instead (a raw 16 kHz stream on standard input, or a WAV
+// file) and plans each utterance the voice activity cuts.
+// A thin shell over guidance/session.h and speech/listener.h.
 
 #include <ompl/util/Console.h>
 #include <unistd.h>
@@ -22,6 +24,7 @@
 #include "guidance/trial.h"
 #include "maps/scenario.h"
 #include "render/map_picture.h"
+#include "speech/listener.h"
 
 namespace {
 
@@ -54,12 +57,20 @@ int main(int argc, char** argv) {
       "Guide the robot yourself: type one command after another (\"turn left 30 degrees\", \"go\n"
       "forward two meters\", \"I'm behind you, three meters\"). The robot plans each from where it\n"
       "stands and drives it; it prints where it is and how far the target is, and rewrites the PNG.\n"
-      "EOF or \"quit\" ends; stdin may be a pipe. Exit codes: 0 ended, 1 bad input, 2 usage."};
+      "EOF or \"quit\" ends; stdin may be a pipe.\n\n"
+      "By voice: --audio - reads raw 16 kHz mono S16_LE audio from standard input and plans every\n"
+      "utterance the voice activity detection cuts (pauses of 0.6 s end one), e.g.\n"
+      "  arecord -f S16_LE -r 16000 -c 1 | dlm-guide --audio - --scenario scenarios/single_target_clear.json\n"
+      "--audio FILE.wav does the same with a recording. A transcript less sure than\n"
+      "--min-confidence is answered \"ask to repeat\" and the robot stays.\n\n"
+      "Exit codes: 0 ended, 1 bad input, 2 usage."};
   std::string scenario_path = "scenarios/single_target_clear.json", model_path = s2t::dlm::model::kDefaultModelFile;
   std::string png_path = "guide.png";
   std::uint64_t seed = 0;
   std::int64_t layout_seed = -1;
-  double radius = 0.5, noise = 0.0;
+  double radius = 0.5, noise = 0.0, min_confidence = planning::kDefaultMinTranscriptConfidence;
+  std::string audio_path;
+  speech::RecognizerConfig recognizer_config;
   app.add_option("--scenario", scenario_path, "scenario JSON file (its map, start and targets)")->capture_default_str();
   app.add_option("--model", model_path, "DLM model file")->capture_default_str();
   app.add_option("--png", png_path, "the session's picture, rewritten after every command")->capture_default_str();
@@ -68,6 +79,14 @@ int main(int argc, char** argv) {
                  "place robot and targets at random with this seed (default: as the file)");
   app.add_option("--radius", radius, "a target counts as reached within this distance, m")->capture_default_str();
   app.add_option("--tracking-noise", noise, "drift per metre driven, 1 sigma (0: perfect tracking)")
+      ->capture_default_str();
+  app.add_option("--audio", audio_path, "listen instead of reading lines: - (raw 16 kHz S16_LE on stdin) or FILE.wav");
+  app.add_option("--lm", recognizer_config.language_model, "with --audio: the speech language model")
+      ->capture_default_str();
+  app.add_option("--dict", recognizer_config.dictionary, "with --audio: its pronunciation dictionary")
+      ->capture_default_str();
+  app.add_option("--min-confidence", min_confidence, "with --audio: ask to repeat under this transcript confidence")
+      ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -95,6 +114,18 @@ int main(int argc, char** argv) {
   guidance::SessionOptions options;
   options.seed = seed;
   options.tracking_noise = noise;
+  options.plan.min_transcript_confidence = min_confidence;
+  std::unique_ptr<speech::Listener> listener;
+  speech::Audio recording;
+  if (!audio_path.empty()) {
+    try {
+      if (audio_path != "-") recording = speech::readWav(audio_path);
+      listener = std::make_unique<speech::Listener>(std::make_shared<const speech::Recognizer>(recognizer_config));
+    } catch (const std::exception& e) {
+      std::cerr << "dlm-guide: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   guidance::GuidedSession session(planning::World::fromScenario(layout), model, layout.start, options);
 
   const bool tty = isatty(STDIN_FILENO);
@@ -116,18 +147,13 @@ int main(int argc, char** argv) {
       std::cerr << "dlm-guide: " << e.what() << "\n";
     }
   };
-  std::cout << "Guide the robot to target 1 (radius " << radius << " m). Type commands; \"quit\" ends.\n";
+  std::cout << "Guide the robot to target 1 (radius " << radius << " m). "
+            << (listener ? "Speak commands; the end of the audio ends.\n" : "Type commands; \"quit\" ends.\n");
   report();
   picture();
-  std::string line;
-  while (true) {
-    if (tty) std::cout << "> " << std::flush;
-    if (!std::getline(std::cin, line)) break;
-    const std::string text = trim(line);
-    if (text.empty()) continue;
-    if (text == "quit" || text == "exit") break;
-    if (!tty) std::cout << "> " << text << "\n";
-    const guidance::Leg& leg = session.command(text, target);
+  // One command: plan, drive, report. True when the session is over.
+  auto step = [&](const std::string& text, std::optional<planning::HeardCommand> heard) {
+    const guidance::Leg& leg = session.command(text, target, heard);
     std::cout << "  " << planning::toString(leg.status);
     if (!leg.standardized.empty()) std::cout << " (read as \"" << leg.standardized << "\")";
     if (!leg.ignored_words.empty()) {
@@ -135,12 +161,16 @@ int main(int argc, char** argv) {
       for (const std::string& w : leg.ignored_words) std::cout << " " << w;
       std::cout << ")";
     }
+    if (leg.status == planning::PlanStatus::kAskToRepeat) {
+      std::cout << ": please say it again\n";
+      return false;
+    }
     std::cout << std::fixed << std::setprecision(2) << ", planned in " << leg.planning_s << " s, drove "
               << geometry::pathLength(leg.executed) << " m in " << std::setprecision(1) << leg.driving_s << " s\n";
     if (leg.collision) {
       std::cout << "  COLLISION: the robot hit an obstacle; the session is over.\n";
       picture();
-      break;
+      return true;
     }
     const double err = (layout.targets[target] - Eigen::Vector2d(session.pose().x, session.pose().y)).norm();
     if (err <= radius) {
@@ -149,11 +179,52 @@ int main(int argc, char** argv) {
         --target;
         picture();
         std::cout << "All targets reached in " << session.legs().size() << " commands.\n";
-        break;
+        return true;
       }
     }
     report();
     picture();
+    return false;
+  };
+  // What the listener heard: an utterance without words is not a command.
+  auto hear = [&](const std::vector<speech::HeardUtterance>& heard) {
+    for (const speech::HeardUtterance& h : heard) {
+      if (h.transcript.text.empty()) {
+        std::cout << "(heard a sound at " << std::setprecision(1) << h.start_s << " s, no words)\n";
+        continue;
+      }
+      std::cout << "> " << h.transcript.text << std::setprecision(2) << "   (heard at " << h.start_s
+                << " s, confidence " << h.transcript.confidence << ")\n";
+      if (step(h.transcript.text, planning::HeardCommand{h.transcript.confidence})) return true;
+    }
+    return false;
+  };
+  if (listener && audio_path != "-") {
+    bool over = hear(listener->feed(recording.samples.data(), recording.samples.size()));
+    if (!over) hear(listener->finish());
+  } else if (listener) {
+    // 100 ms blocks from the stream; a trailing odd byte is dropped.
+    std::vector<char> block(3200);
+    bool over = false;
+    while (!over) {
+      std::cin.read(block.data(), static_cast<std::streamsize>(block.size()));
+      const std::streamsize got = std::cin.gcount();
+      if (got <= 0) break;
+      const speech::Audio a = speech::parseRawPcm(std::string(block.data(), static_cast<std::size_t>(got)));
+      over = hear(listener->feed(a.samples.data(), a.samples.size()));
+    }
+    if (!over) hear(listener->finish());
+  } else {
+    std::string line;
+    while (true) {
+      if (tty) std::cout << "> " << std::flush;
+      if (!std::getline(std::cin, line)) break;
+      const std::string text = trim(line);
+      if (text.empty()) continue;
+      if (text == "quit" || text == "exit") break;
+      if (!tty) std::cout << "> " << text << "\n";
+      if (step(text, std::nullopt)) break;
+    }
   }
   std::cout << "wrote " << png_path << "\n";
   return kExitOk;

@@ -1,8 +1,9 @@
-// dlm-plan: a spoken command (as text) and a map in, a collision-free SE(2)
-// path out, as JSON and/or a PNG. A thin shell over planning/planner.h: it
-// loads the map and the model once through their public calls (World,
-// DirectiveModel::load), maps their errors to its statuses and exit codes,
-// configures one Planner and plans every command with it.
+// dlm-plan: a command (typed, or spoken in a WAV file) and a map in, a
+// collision-free SE(2) path out, as JSON and/or a PNG. A thin shell over
+// planning/planner.h: it loads the map and the model once through their public
+// calls (World, DirectiveModel::load), hears a recording with speech/listener.h,
+// maps their errors to its statuses and exit codes, configures one Planner and
+// plans every command with it.
 
 #include <ompl/util/Console.h>
 
@@ -20,6 +21,7 @@
 #include "maps/scenario.h"
 #include "planning/planner.h"
 #include "render/map_picture.h"
+#include "speech/listener.h"
 
 namespace {
 
@@ -34,10 +36,13 @@ int exitCodeOf(planning::PlanStatus s) {
     case planning::PlanStatus::kGoalAdjusted:
       return kExitPath;
     case planning::PlanStatus::kNotAMotion:
+    case planning::PlanStatus::kNoSpeech:
+    case planning::PlanStatus::kAskToRepeat:
       return kExitNotAMotion;
     case planning::PlanStatus::kBadMap:
     case planning::PlanStatus::kBadModel:
     case planning::PlanStatus::kBadRequest:
+    case planning::PlanStatus::kBadAudio:
       return kExitBadInput;
     default:
       return kExitNoPath;
@@ -64,6 +69,10 @@ json resultJson(const planning::PlanResult& r) {
   json j;
   j["status"] = planning::toString(r.status);
   j["command"] = r.command;
+  if (r.transcript) {
+    j["transcript"] = *r.transcript;
+    j["transcript_confidence"] = r.transcript_confidence ? json(*r.transcript_confidence) : json(nullptr);
+  }
   j["standardized"] = r.standardized;
   j["ignored_words"] = r.ignored_words;
   j["mapped_words"] = r.mapped_words;
@@ -124,6 +133,8 @@ std::string joined(const std::vector<std::string>& words) {
 }
 
 void printSummary(const planning::PlanResult& r) {
+  if (r.transcript)
+    std::cout << "heard \"" << *r.transcript << "\" (confidence " << r.transcript_confidence.value_or(0.0) << ")\n";
   std::cout << "\"" << r.command << "\" -> " << planning::toString(r.status);
   if (!r.standardized.empty()) std::cout << " (standardized: \"" << r.standardized << "\")";
   if (!r.ignored_words.empty()) std::cout << " (not understood, ignored: " << joined(r.ignored_words) << ")";
@@ -152,9 +163,11 @@ int badInput(const std::exception& e, planning::PlanStatus otherwise, const std:
   planning::PlanResult r;
   r.command = command;
   r.start = start;
-  r.status = dynamic_cast<const maps::MapError*>(&e)           ? planning::PlanStatus::kBadMap
-             : dynamic_cast<const dlm::model::ModelError*>(&e) ? planning::PlanStatus::kBadModel
-                                                               : otherwise;
+  r.status = dynamic_cast<const maps::MapError*>(&e)                ? planning::PlanStatus::kBadMap
+             : dynamic_cast<const dlm::model::ModelError*>(&e)      ? planning::PlanStatus::kBadModel
+             : dynamic_cast<const speech::RecognizerError*>(&e)     ? planning::PlanStatus::kBadModel
+             : dynamic_cast<const speech::AudioError*>(&e)          ? planning::PlanStatus::kBadAudio
+                                                                    : otherwise;
   r.error = e.what();
   if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
   return kExitBadInput;
@@ -165,22 +178,29 @@ int badInput(const std::exception& e, planning::PlanStatus otherwise, const std:
 int main(int argc, char** argv) {
   setenv("OPENBLAS_NUM_THREADS", "1", 0);  // before LibTorch's first call (DESIGN.md)
   CLI::App app{
-      "Plan a spoken command (as text) on a map: the DLM samples human-like motions, the planner\n"
+      "Plan a command (typed with --command, or spoken in a WAV file with --audio) on a map: the\n"
+      "speech front end (speexdsp noise suppression and voice activity, PocketSphinx with the\n"
+      "domain language model) hears a recording; the DLM samples human-like motions, the planner\n"
       "keeps its consensus when it is collision-free, else plans around the obstacles with OMPL and\n"
       "projects the prior with Ipopt; the path is verified by FCL. Metres and radians.\n\n"
-      "JSON (one object per command): status, command, standardized, ignored_words (words not\n"
+      "JSON (one object per command): status, command, [transcript, transcript_confidence: with\n"
+      "--audio], standardized, ignored_words (words not\n"
       "understood and dropped), mapped_words (unknown words read by meaning, \"from -> to\"),\n"
       "parts [{standardized, goal}] (each part of a sequence, sampled on its own words and\n"
       "chained; one for any other command), start, goal, command_goal,\n"
       "goal_adjusted, path [[x, y, theta], ...], prior, samples (count), prior_was_free,\n"
       "optimizer_iterations, min_clearance_m, timing_ms {dlm, planning, optimization, verification,\n"
       "total}, and error when it failed. Status: ok, goal adjusted, not a motion, start in collision,\n"
-      "no path, timed out, cancelled, bad map, bad model, bad request.\n\n"
+      "no path, timed out, cancelled, bad map, bad model, bad request; with --audio also bad audio,\n"
+      "no speech, ask to repeat (the transcript is less sure than --min-confidence).\n\n"
       "Exit codes: 0 a path (ok or goal adjusted; with --batch: every line was answered),\n"
-      "1 bad input (map, model, start or batch file; the message says which), 2 usage,\n"
-      "3 not a motion, 4 no path (start in collision, no path, timed out)."};
+      "1 bad input (map, model, audio, start or batch file; the message says which), 2 usage,\n"
+      "3 not a motion (or no speech, or ask to repeat), 4 no path (start in collision, no path,\n"
+      "timed out)."};
   std::string command, map_path, scenario_path, start_text, png_path, json_out, batch_path;
-  std::string model_path = s2t::dlm::model::kDefaultModelFile, kinematics = "holonomic";
+  std::string model_path = s2t::dlm::model::kDefaultModelFile, kinematics = "holonomic", audio_path;
+  speech::RecognizerConfig recognizer_config;
+  double min_confidence = planning::kDefaultMinTranscriptConfidence;
   int samples = 16;
   std::uint64_t seed = 0;
   double timeout = 2.0;
@@ -192,8 +212,19 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "random seed: the same seed gives the same path");
   app.add_option("--png", png_path, "write a picture: samples faint, prior, path bold, goal, start");
   app.add_option("--json", json_out, "write the JSON answer to FILE, or - for standard output");
-  app.add_option("--batch", batch_path, "plan every line of FILE (one command a line; one JSON object a line out)")
-      ->excludes(command_opt);
+  auto* batch_opt =
+      app.add_option("--batch", batch_path, "plan every line of FILE (one command a line; one JSON object a line out)")
+          ->excludes(command_opt);
+  app.add_option("--audio", audio_path, "plan the command spoken in this WAV file (any PCM or float WAV)")
+      ->excludes(command_opt)
+      ->excludes(batch_opt);
+  app.add_option("--lm", recognizer_config.language_model, "with --audio: the speech language model")
+      ->capture_default_str();
+  app.add_option("--dict", recognizer_config.dictionary, "with --audio: its pronunciation dictionary")
+      ->capture_default_str();
+  app.add_option("--min-confidence", min_confidence, "with --audio: ask to repeat under this transcript confidence")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--model", model_path, "DLM model file")->capture_default_str();
   app.add_option("--timeout", timeout, "seconds allowed per plan")
       ->check(CLI::Range(0.01, 600.0))
@@ -208,13 +239,14 @@ int main(int argc, char** argv) {
   }
   dlm::model::configureThreads(0);  // one BLAS thread, LibTorch's default (DESIGN.md)
 
-  if (command.empty() && batch_path.empty()) {
-    std::cerr << "dlm-plan: give --command TEXT or --batch FILE (see --help)\n";
+  if (command.empty() && batch_path.empty() && audio_path.empty()) {
+    std::cerr << "dlm-plan: give --command TEXT, --audio FILE.wav or --batch FILE (see --help)\n";
     return kExitUsage;
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
   planning::PlannerOptions options;
+  options.min_transcript_confidence = min_confidence;
   if (kinematics == "differential") options.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
   planning::PlanQuery query;
   query.samples = samples;
@@ -273,6 +305,18 @@ int main(int argc, char** argv) {
   }
 
   query.command = command;
+  if (!audio_path.empty()) {
+    try {
+      // The recording first: the recognizer's models load only for a usable one.
+      const speech::Audio audio = speech::readWav(audio_path);
+      const speech::Listener listener(std::make_shared<const speech::Recognizer>(recognizer_config));
+      const auto heard = listener.hearCommand(audio);
+      query.command = heard ? heard->transcript.text : "";
+      query.heard = planning::HeardCommand{heard ? heard->transcript.confidence : 0.0};
+    } catch (const std::exception& e) {
+      return badInput(e, planning::PlanStatus::kBadAudio, "", query.start, json_out);
+    }
+  }
   const planning::PlanResult r = planner.plan(query);
   emit(resultJson(r), json_out, json_stream);
   if (!quiet) printSummary(r);

@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,8 @@ struct SessionOptions {
 
 /// One command and what came of it.
 struct Leg {
-  std::string command;                     ///< as said
+  std::string command;                     ///< as said (for a spoken command, the transcript)
+  std::optional<double> transcript_confidence;  ///< set for a spoken command: the recognizer's confidence
   std::string standardized;                ///< as the model read it
   std::vector<std::string> ignored_words;  ///< words of the command the model did not understand
   planning::PlanStatus status = planning::PlanStatus::kNoPath;
@@ -88,8 +90,11 @@ class GuidedSession {
   GuidedSession(std::shared_ptr<const planning::World> world, std::shared_ptr<const dlm::model::DirectiveModel> model,
                 const geometry::Pose2& start, SessionOptions options = {});
 
-  /// Plans, drives and checks one command (see the contract above).
-  const Leg& command(const std::string& text, std::size_t target = 0);
+  /// Plans, drives and checks one command (see the contract above). `heard`: the command was
+  /// spoken (planning::PlanQuery::heard); a transcript too unsure is answered kAskToRepeat and
+  /// the robot stays.
+  const Leg& command(const std::string& text, std::size_t target = 0,
+                     std::optional<planning::HeardCommand> heard = std::nullopt);
 
   /// Drives and checks a path planned elsewhere (a replay, another planner),
   /// starting wherever it starts; `label` is recorded as the leg's command.

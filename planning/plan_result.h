@@ -6,6 +6,7 @@
 // Frames and units: world frame of the map, metres and radians; headings are
 // continuous along a path (not wrapped). Plain data.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ enum class PlanStatus {
   kBadMap,            ///< the map cannot be used (a program reports a map file's maps::MapError as this)
   kBadModel,          ///< no model, or it failed (a program reports a model file's ModelError as this)
   kBadRequest,        ///< a non-finite start, a start outside the map, a sample count outside [1, the model's limit]
+  kBadAudio,          ///< the audio cannot be used (a program reports an audio file's speech::AudioError as this)
+  kNoSpeech,          ///< a spoken query in which the recognizer found no words: nothing moves
+  kAskToRepeat,       ///< a spoken query whose transcript is less sure than PlannerOptions::min_transcript_confidence
 };
 
 /// Wall-clock milliseconds of each stage of one plan.
@@ -47,7 +51,10 @@ struct PlanPart {
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
   std::string error;                       ///< why, when not ok (empty when ok)
-  std::string command;                     ///< the text asked
+  std::string command;                     ///< the text asked (for a spoken query, the transcript)
+  /// For a spoken query (PlanQuery::heard): the recognizer's transcript and its confidence.
+  std::optional<std::string> transcript;
+  std::optional<double> transcript_confidence;
   std::string standardized;                ///< the canonical text the model saw
   std::vector<std::string> ignored_words;  ///< words of the command the model did not understand (dropped)
   std::vector<std::string> mapped_words;   ///< unknown words the model read by meaning ("amble -> move")
@@ -70,7 +77,8 @@ struct PlanResult {
 };
 
 /// "ok", "goal adjusted", "not a motion", "start in collision", "no path",
-/// "timed out", "cancelled", "bad map", "bad model", "bad request".
+/// "timed out", "cancelled", "bad map", "bad model", "bad request", "bad audio", "no speech",
+/// "ask to repeat".
 std::string toString(PlanStatus status);
 
 }  // namespace s2t::planning

@@ -52,8 +52,17 @@ class DirectiveModel;
 namespace s2t::planning {
 
 /// One plan.
+/// A command that was heard rather than typed: the speech front end's confidence in its
+/// transcript (planning/ knows no audio; the caller's recognizer fills this in).
+struct HeardCommand {
+  double confidence = 1.0;  ///< in [0, 1]
+};
+
 struct PlanQuery {
-  std::string command;    ///< what the person said, as text
+  std::string command;    ///< what the person said, as text (for a spoken query, the transcript)
+  /// Set when the command was heard: an empty command is then "no speech", and a confidence
+  /// under PlannerOptions::min_transcript_confidence is "ask to repeat"; neither moves.
+  std::optional<HeardCommand> heard;
   geometry::Pose2 start;  ///< the robot's pose, world frame
   /// Deadline and cancel flag: the one stop of every stage. Unset deadline: `timeout_s` after the call starts.
   StopCondition stop;

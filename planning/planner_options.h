@@ -9,6 +9,9 @@
 
 namespace s2t::planning {
 
+/// The confidence under which a transcript is asked to be repeated (see PlannerOptions).
+inline constexpr double kDefaultMinTranscriptConfidence = 0.0;
+
 struct PlannerOptions {
   /// The tube OMPL draws from. Its seed: the DlmPlanner uses it as given; the
   /// Planner replaces it by one derived from each query's seed.
@@ -23,6 +26,9 @@ struct PlannerOptions {
   double goal_tolerance = 0.05;      ///< m, how near OMPL must reach the goal (Planner)
   double max_goal_adjustment = 1.5;  ///< m, farthest a goal inside an obstacle may move (Planner)
   int ddim_steps = 10;               ///< DLM denoising iterations (Planner)
+  /// A heard command (PlanQuery::heard) less sure than this is answered kAskToRepeat, not with
+  /// a motion. Measured on the tuning voices of the spoken set (docs/RESULTS.md, speech).
+  double min_transcript_confidence = kDefaultMinTranscriptConfidence;
 };
 
 }  // namespace s2t::planning

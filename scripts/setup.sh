@@ -15,6 +15,8 @@ PACKAGES=(
   libcairo2-dev fonts-dejavu-core
   libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libspeexdsp-dev
+  irstlm flite espeak-ng sox
 )
 
 missing=()

@@ -23,15 +23,20 @@ endforeach()
 # links LibTorch spends ~0.8 s loading it, once per test case. The model tests
 # also train tiny networks (tests/dlm/tiny_training.h), so they link the trainer.
 set(extra_dlm_model s2t::dlm_training)
-foreach(module dlm/text dlm/synthetic dlm/model dlm/training planning guidance)
+foreach(module dlm/text dlm/synthetic dlm/model dlm/training speech planning guidance)
   string(REPLACE "/" "_" target ${module})
   if(TARGET s2t_${target})
     file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+    list(FILTER tests EXCLUDE REGEX "spoken_plan_test")
     foreach(t ${tests})
       s2t_add_test(${t} s2t::${target} ${extra_${target}} nlohmann_json::nlohmann_json)
     endforeach()
   endif()
 endforeach()
+# Speech into the planner: the one speech test that needs the DLM (and LibTorch).
+if(TARGET s2t_speech AND TARGET s2t_planning)
+  s2t_add_test(${CMAKE_CURRENT_SOURCE_DIR}/speech/spoken_plan_test.cpp s2t::speech s2t::planning)
+endif()
 
 # The exported CMake package: install to a scratch prefix, then build and run
 # a consumer project against it.

@@ -49,9 +49,11 @@ GuidedSession::GuidedSession(std::shared_ptr<const planning::World> world,
   if (!world_) throw std::invalid_argument("guidance::GuidedSession: null world");
 }
 
-const Leg& GuidedSession::command(const std::string& text, std::size_t target) {
+const Leg& GuidedSession::command(const std::string& text, std::size_t target,
+                                  std::optional<planning::HeardCommand> heard) {
   Leg leg;
   leg.command = text;
+  if (heard) leg.transcript_confidence = heard->confidence;
   leg.target = target;
   if (collided_ || !model_) {
     leg.status = collided_ ? planning::PlanStatus::kNoPath : planning::PlanStatus::kBadModel;
@@ -63,6 +65,7 @@ const Leg& GuidedSession::command(const std::string& text, std::size_t target) {
   query.timeout_s = options_.plan_timeout_s;
   query.samples = options_.samples;
   query.seed = mix(options_.seed, legs_.size());
+  query.heard = heard;
   const planning::PlanResult r = planner_.plan(query);
   leg.status = r.status;
   leg.standardized = r.standardized;

@@ -191,6 +191,16 @@ PlanResult Planner::plan(const PlanQuery& query) const {
   PlanResult r;
   r.command = query.command;
   r.start = query.start;
+  if (query.heard) {
+    r.transcript = query.command;
+    r.transcript_confidence = query.heard->confidence;
+    if (query.command.find_first_not_of(" \t\r\n") == std::string::npos)
+      return failure(r, PlanStatus::kNoSpeech, "no speech was heard");
+    if (!(query.heard->confidence >= options_.min_transcript_confidence))
+      return failure(r, PlanStatus::kAskToRepeat,
+                     "please say it again: the transcript \"" + query.command + "\" is too unsure (confidence " +
+                         std::to_string(query.heard->confidence) + ")");
+  }
   if (query.samples < 1) return failure(r, PlanStatus::kBadRequest, "the sample count must be positive");
   if (!geometry::isFinite(query.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
   if (!model_) return failure(r, PlanStatus::kBadModel, "no model: the planner was configured without one");
@@ -221,6 +231,7 @@ PlanResult Planner::plan(const PlanQuery& query) const {
   for (const dlm::model::MotionPart& p : m.parts) parts.push_back({p.standardized, p.final_pose});
   r = planWithPrior(query, {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words, m.mapped_words, parts},
                     stopOf(query, started));
+  if (query.heard) r.transcript = query.command, r.transcript_confidence = query.heard->confidence;
   r.timings.dlm_ms = dlm_ms;
   r.timings.total_ms = msSince(started);
   return r;
@@ -248,6 +259,12 @@ std::string toString(PlanStatus status) {
       return "bad model";
     case PlanStatus::kBadRequest:
       return "bad request";
+    case PlanStatus::kBadAudio:
+      return "bad audio";
+    case PlanStatus::kNoSpeech:
+      return "no speech";
+    case PlanStatus::kAskToRepeat:
+      return "ask to repeat";
   }
   return "unknown";
 }

@@ -1,0 +1,117 @@
+// dlm-speech-lm: builds the speech front end's domain language model and dictionary from a
+// command corpus (the training set's leader commands, as `dlm-dataset commands` writes them).
+// Every command is written as it is said (dlm/text/spoken_form.h: numbers in words, unit
+// names), IRSTLM's tlm estimates an n-gram model from those sentences (ARPA), and the
+// dictionary is the subset of Debian's CMU dictionary for the model's words (compounds composed,
+// words without a pronunciation listed). scripts/build_speech_lm.sh runs it on the shipped data.
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+#include "dlm/text/spoken_form.h"
+#include "speech/pronunciation_dictionary.h"
+#include "speech/recognizer.h"
+
+namespace {
+
+using namespace s2t;
+
+// The ways of saying a number a corpus line gets, in turn: a recognizer should know "a hundred
+// and five" and "one hundred five" alike.
+dlm::text::NumberWording wordingFor(std::size_t line) {
+  dlm::text::NumberWording w;
+  w.a_hundred = line % 2 == 0;
+  w.with_and = line % 3 != 2;
+  w.and_a_half = line % 4 != 3;
+  return w;
+}
+
+std::vector<std::string> readCommands(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the command file");
+  std::vector<std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    const std::string command = line.substr(0, line.find('\t'));
+    if (command.empty() || command == "command") continue;  // the header
+    out.push_back(command);
+  }
+  if (out.empty()) throw std::runtime_error(path + ": no commands");
+  return out;
+}
+
+std::string tlmPath() {
+  for (const char* p : {"/usr/lib/irstlm/bin/tlm", "/usr/bin/tlm"})
+    if (std::filesystem::exists(p)) return p;
+  throw std::runtime_error("IRSTLM's tlm is not installed (bash scripts/setup.sh installs the irstlm package)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Build the speech front end's domain language model and dictionary from a command corpus.\n"
+      "The corpus is a command file (first column; `dlm-dataset commands data/train.s2td --out\n"
+      "FILE.tsv` writes one). Writes OUT/commands.lm (ARPA, IRSTLM's tlm) and OUT/commands.dic\n"
+      "(CMU format); the sentences as said go to --corpus. Deterministic: the same command file\n"
+      "gives the same bytes (scripts/build_speech_lm.sh rebuilds the shipped pair)."};
+  std::string commands_path, out_dir = "models/speech", cmudict = speech::genericDictionary(), smoothing = "wb", corpus_path = "build/speech_corpus.txt";
+  int order = 3;
+  app.add_option("--commands", commands_path, "command file (TSV, the command in the first column)")->required();
+  app.add_option("--out", out_dir, "output folder")->capture_default_str();
+  app.add_option("--cmudict", cmudict, "the general pronunciation dictionary")->capture_default_str();
+  app.add_option("--order", order, "n-gram order")->check(CLI::Range(2, 5))->capture_default_str();
+  app.add_option("--corpus", corpus_path, "where the sentences as said are written")->capture_default_str();
+  app.add_option("--smoothing", smoothing,
+                 "tlm's -lm: wb (Witten-Bell; shift-beta and Kneser-Ney cannot estimate their\n"
+                 "count-of-counts on a corpus this regular)")
+      ->check(CLI::IsMember({"msb", "kn", "wb", "sb"}))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const std::vector<std::string> commands = readCommands(commands_path);
+    const speech::PronunciationDictionary dictionary = speech::PronunciationDictionary::load(cmudict);
+    std::filesystem::create_directories(out_dir);
+    if (std::filesystem::path(corpus_path).has_parent_path())
+      std::filesystem::create_directories(std::filesystem::path(corpus_path).parent_path());
+    std::set<std::string> words;
+    {
+      std::ofstream corpus(corpus_path);
+      for (std::size_t i = 0; i < commands.size(); ++i) {
+        const std::vector<std::string> said = dlm::text::spokenWords(commands[i], wordingFor(i));
+        if (said.empty()) continue;
+        corpus << "<s>";
+        for (const std::string& w : said) corpus << " " << w, words.insert(w);
+        corpus << " </s>\n";
+      }
+      if (!corpus) throw std::runtime_error(corpus_path + ": write failed");
+    }
+    const std::vector<std::string> missing = dictionary.writeSubset(out_dir + "/commands.dic", words);
+    if (!missing.empty()) {
+      std::cerr << "dlm-speech-lm: no pronunciation for " << missing.size() << " word(s):";
+      for (const auto& w : missing) std::cerr << " " << w;
+      std::cerr << "\n  (add them to the corpus's spelling in dlm/text/spoken_form.cpp, or to the dictionary)\n";
+      return 1;
+    }
+    const std::string lm_path = out_dir + "/commands.lm";
+    const std::string cmd = tlmPath() + " -tr=\"" + corpus_path + "\" -n=" + std::to_string(order) + " -lm=" +
+                            smoothing + " -o=\"" + lm_path + "\" > \"" + out_dir + "/tlm.log\" 2>&1";
+    if (std::system(cmd.c_str()) != 0)
+      throw std::runtime_error("tlm failed; its output is in " + out_dir + "/tlm.log");
+    std::filesystem::remove(out_dir + "/tlm.log");
+    std::size_t composed = 0;
+    for (const auto& w : words) composed += !dictionary.contains(w);
+    std::cout << "wrote " << lm_path << " (" << order << "-gram, " << smoothing << ") and " << out_dir
+              << "/commands.dic: " << commands.size() << " commands, " << words.size() << " words ("
+              << composed << " composed from two dictionary words)\n";
+  } catch (const std::exception& e) {
+    std::cerr << "dlm-speech-lm: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,32 @@
+#include "dlm/text/spoken_form.h"
+
+#include <gtest/gtest.h>
+
+namespace s2t::dlm::text {
+namespace {
+
+TEST(SpokenForm, NumbersAreSaidInWordsAndUnitsByName) {
+  EXPECT_EQ(spokenForm("Move forward 2.5m!"), "move forward two and a half meters");
+  NumberWording point;
+  point.and_a_half = false;
+  EXPECT_EQ(spokenForm("Move forward 2.5m!", point), "move forward two point five meters");
+  EXPECT_EQ(spokenForm("turn 165 deg clockwise"), "turn a hundred and sixty five degrees clockwise");
+  EXPECT_EQ(spokenForm("rotate 90° left"), "rotate ninety degrees left");
+  EXPECT_EQ(spokenForm("go 25 ft forward, then 50 cm back"), "go twenty five feet forward then fifty centimeters back");
+  EXPECT_EQ(spokenForm("drive 2 1/2 metres"), "drive two and a half meters");
+}
+
+TEST(SpokenForm, WordsKeepTheirApostrophesAndLoseTheirHyphens) {
+  EXPECT_EQ(spokenForm("Make a U-turn, that's it."), "make a u turn that's it");
+  EXPECT_EQ(spokenForm("I'm standing behind you"), "i'm standing behind you");
+  EXPECT_EQ(spokenForm("go forward-right"), "go forward right");
+}
+
+TEST(SpokenForm, AUnitSymbolAloneIsALetterButASpelledUnitIsNot) {
+  EXPECT_EQ(spokenForm("go to m"), "go to m");
+  EXPECT_EQ(spokenForm("sixty deg right"), "sixty degrees right");
+  EXPECT_EQ(spokenForm("a few metres"), "a few meters");
+}
+
+}  // namespace
+}  // namespace s2t::dlm::text
