@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   std::string png_path = "guide.png";
   std::uint64_t seed = 0;
   std::int64_t layout_seed = -1;
-  double radius = 0.5, noise = 0.0, min_confidence = planning::kDefaultMinTranscriptConfidence;
+  double radius = 0.5, noise = 0.0, min_confidence = speech::kRecommendedMinConfidence;
   std::string audio_path;
   speech::RecognizerConfig recognizer_config;
   app.add_option("--scenario", scenario_path, "scenario JSON file (its map, start and targets)")->capture_default_str();

@@ -163,11 +163,11 @@ int badInput(const std::exception& e, planning::PlanStatus otherwise, const std:
   planning::PlanResult r;
   r.command = command;
   r.start = start;
-  r.status = dynamic_cast<const maps::MapError*>(&e)                ? planning::PlanStatus::kBadMap
-             : dynamic_cast<const dlm::model::ModelError*>(&e)      ? planning::PlanStatus::kBadModel
-             : dynamic_cast<const speech::RecognizerError*>(&e)     ? planning::PlanStatus::kBadModel
-             : dynamic_cast<const speech::AudioError*>(&e)          ? planning::PlanStatus::kBadAudio
-                                                                    : otherwise;
+  r.status = dynamic_cast<const maps::MapError*>(&e)            ? planning::PlanStatus::kBadMap
+             : dynamic_cast<const dlm::model::ModelError*>(&e)  ? planning::PlanStatus::kBadModel
+             : dynamic_cast<const speech::RecognizerError*>(&e) ? planning::PlanStatus::kBadModel
+             : dynamic_cast<const speech::AudioError*>(&e)      ? planning::PlanStatus::kBadAudio
+                                                                : otherwise;
   r.error = e.what();
   if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
   return kExitBadInput;
@@ -200,7 +200,7 @@ int main(int argc, char** argv) {
   std::string command, map_path, scenario_path, start_text, png_path, json_out, batch_path;
   std::string model_path = s2t::dlm::model::kDefaultModelFile, kinematics = "holonomic", audio_path;
   speech::RecognizerConfig recognizer_config;
-  double min_confidence = planning::kDefaultMinTranscriptConfidence;
+  double min_confidence = speech::kRecommendedMinConfidence;
   int samples = 16;
   std::uint64_t seed = 0;
   double timeout = 2.0;

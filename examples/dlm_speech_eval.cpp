@@ -51,6 +51,7 @@ std::vector<SpokenRow> readSpokenSet(const std::string& path) {
 struct Heard {
   std::string text;
   double confidence = 0.0;
+  double min_word_posterior = 0.0;
   bool speech = false;
   double rtf = 0.0;
 };
@@ -87,11 +88,12 @@ int main(int argc, char** argv) {
       "noise level, the word error rate against what was said, the DLM's pose SR (final pose within\n"
       "10 cm and 10 deg of COMMANDS.md) from the audio and from the same commands typed (same seeds),\n"
       "how many recordings gave no speech or a transcript under --min-confidence (asked to repeat;\n"
-      "counted as misses), and the median real-time factor of decoding. At 10 dB and below each\n"
+      "counted as misses), how many transcripts acted on missed the pose (wrong motions), and the\n"
+      "median real-time factor of decoding. At 10 dB and below each\n"
       "recording is also decoded without noise suppression, and --generic adds Debian's generic\n"
       "language model on the clean recordings (the baseline)."};
   std::string set_path, model_path = dlm::model::kDefaultModelFile, json_out, scores_out;
-  double min_confidence = 0.0;
+  double min_confidence = speech::kRecommendedMinConfidence;
   bool generic = false;
   dlm::training::EvaluationOptions o;
   app.add_option("--set", set_path, "spoken_set.tsv of dlm-speech-set")->required();
@@ -102,9 +104,14 @@ int main(int argc, char** argv) {
   speech::RecognizerConfig rc;
   int ns_db = speech::NoiseSuppression{}.max_attenuation_db;
   std::size_t stride = 1;
+  app.add_option("--lm", rc.language_model, "the domain language model")->capture_default_str();
+  app.add_option("--dict", rc.dictionary, "its dictionary")->capture_default_str();
   app.add_option("--lw", rc.language_weight, "PocketSphinx language weight (0: its default)")->capture_default_str();
   app.add_option("--noise-floor", rc.noise_floor, "faint noise added before decoding (sample units)")
       ->capture_default_str();
+  double lead_in = speech::CutterOptions{}.lead_in_s, tail = speech::CutterOptions{}.tail_s;
+  app.add_option("--lead-in", lead_in, "audio kept before the speech onset, s")->capture_default_str();
+  app.add_option("--tail", tail, "audio kept after the last speech, s")->capture_default_str();
   app.add_option("--ns-db", ns_db, "noise suppression: most attenuation, dB (negative)")->capture_default_str();
   std::vector<std::string> ps_options, only;
   app.add_option("--ps", ps_options, "further PocketSphinx options, as -flag=value");
@@ -150,23 +157,27 @@ int main(int argc, char** argv) {
     std::ofstream scores;
     if (!scores_out.empty()) {
       scores.open(scores_out);
-      scores << "wav\tfront_end\tsaid\theard\tconfidence\tword_errors\tpose_success\ttyped_pose_success\n";
+      scores << "wav\tfront_end\tsaid\theard\tconfidence\tmin_word_posterior\tword_errors\tpose_success\ttyped_pose_"
+                "success\n";
     }
     nlohmann::json table = nlohmann::json::array();
-    std::printf("%-10s %-6s %-17s %6s %7s %6s %7s %11s %11s %6s %6s\n", "synth", "noise", "front end", "recs",
-                "WER %", "none", "repeat", "SR audio %", "SR typed %", "gap", "RTF");
+    std::printf("%-10s %-6s %-17s %6s %7s %6s %7s %6s %11s %11s %6s %6s\n", "synth", "noise", "front end", "recs",
+                "WER %", "none", "repeat", "wrong", "SR audio %", "SR typed %", "gap", "RTF");
     std::size_t done = 0, total = 0;
     for (const Condition& c : conditions) total += c.rows.size();
     for (const Condition& c : conditions) {
       speech::CutterOptions co;
       co.suppression.denoise = c.front_end.find("no NS") == std::string::npos;
       co.suppression.max_attenuation_db = ns_db;
+      co.lead_in_s = lead_in;
+      co.tail_s = tail;
       const auto& rec = recognizers[c.front_end.find("generic") == std::string::npos ? "domain LM" : "generic LM"];
       const speech::Listener listener(rec, co);
       speech::WordErrors errors;
       std::vector<std::string> heard_texts, typed_texts;
       std::vector<double> rtfs;
       std::vector<Heard> heard(c.rows.size());
+      std::vector<bool> acted(c.rows.size(), false);
       std::size_t none = 0, repeat = 0;
       for (std::size_t k = 0; k < c.rows.size(); ++k) {
         const SpokenRow& r = rows[c.rows[k]];
@@ -174,11 +185,17 @@ int main(int argc, char** argv) {
         const auto h = listener.hearCommand(audio);
         Heard& x = heard[k];
         x.speech = h.has_value();
-        if (h) x.text = h->transcript.text, x.confidence = h->transcript.confidence,
-               x.rtf = h->transcript.decode_s / std::max(1e-6, audio.seconds());
+        if (h) {
+          x.text = h->transcript.text;
+          x.confidence = h->transcript.confidence;
+          x.min_word_posterior = 1.0;
+          for (const auto& w : h->transcript.words) x.min_word_posterior = std::min(x.min_word_posterior, w.posterior);
+          x.rtf = h->transcript.decode_s / std::max(1e-6, audio.seconds());
+        }
         none += !x.speech;
         const bool asked = x.speech && x.confidence < min_confidence;
         repeat += asked;
+        acted[k] = x.speech && !asked && !x.text.empty();
         errors.add(speech::wordErrors(speech::splitWords(r.said), speech::splitWords(x.text)));
         heard_texts.push_back(asked ? "" : x.text);
         typed_texts.push_back(r.command);
@@ -188,28 +205,39 @@ int main(int argc, char** argv) {
       const auto audio_r = dlm::training::evaluateCommandSet(*model, asSet(rows, c.rows, heard_texts), o);
       const auto typed_r = dlm::training::evaluateCommandSet(*model, asSet(rows, c.rows, typed_texts), o);
       const double sr_audio = 100 * audio_r.pose_success_rate, sr_typed = 100 * typed_r.pose_success_rate;
+      std::size_t wrong = 0;  // transcripts acted on whose motion misses the pose
+      for (std::size_t k = 0; k < c.rows.size(); ++k) wrong += acted[k] && !audio_r.per_command[k].pose_success;
       std::fprintf(stderr, "\r");
-      std::printf("%-10s %-6s %-17s %6zu %7.1f %6zu %7zu %11.1f %11.1f %6.1f %6.3f\n", c.synthesizer.c_str(),
-                  c.snr.c_str(), c.front_end.c_str(), c.rows.size(), 100 * errors.rate(), none, repeat, sr_audio,
+      std::printf("%-10s %-6s %-17s %6zu %7.1f %6zu %7zu %6zu %11.1f %11.1f %6.1f %6.3f\n", c.synthesizer.c_str(),
+                  c.snr.c_str(), c.front_end.c_str(), c.rows.size(), 100 * errors.rate(), none, repeat, wrong, sr_audio,
                   sr_typed, sr_typed - sr_audio, median(rtfs));
       std::fflush(stdout);
-      table.push_back({{"synthesizer", c.synthesizer}, {"snr_db", c.snr}, {"front_end", c.front_end},
-                       {"recordings", c.rows.size()}, {"wer", errors.rate()}, {"no_speech", none},
-                       {"asked_to_repeat", repeat}, {"pose_sr_audio", audio_r.pose_success_rate},
-                       {"pose_sr_typed", typed_r.pose_success_rate}, {"median_rtf", median(rtfs)}});
+      table.push_back({{"synthesizer", c.synthesizer},
+                       {"snr_db", c.snr},
+                       {"front_end", c.front_end},
+                       {"recordings", c.rows.size()},
+                       {"wer", errors.rate()},
+                       {"no_speech", none},
+                       {"asked_to_repeat", repeat},
+                       {"wrong_motions", wrong},
+                       {"pose_sr_audio", audio_r.pose_success_rate},
+                       {"pose_sr_typed", typed_r.pose_success_rate},
+                       {"median_rtf", median(rtfs)}});
       if (scores.is_open())
         for (std::size_t k = 0; k < c.rows.size(); ++k) {
           const SpokenRow& r = rows[c.rows[k]];
           scores << r.wav << '\t' << c.front_end << '\t' << r.said << '\t' << heard[k].text << '\t'
-                 << heard[k].confidence << '\t'
+                 << heard[k].confidence << '\t' << heard[k].min_word_posterior << '\t'
                  << speech::wordErrors(speech::splitWords(r.said), speech::splitWords(heard[k].text)).edits() << '\t'
                  << audio_r.per_command[k].pose_success << '\t' << typed_r.per_command[k].pose_success << '\n';
         }
     }
-    const nlohmann::json j = {{"set", set_path}, {"model", model_path}, {"min_confidence", min_confidence},
-                              {"conditions", table}};
-    if (json_out == "-") std::cout << j.dump(2) << "\n";
-    else if (!json_out.empty()) std::ofstream(json_out) << j.dump(2) << "\n";
+    const nlohmann::json j = {
+        {"set", set_path}, {"model", model_path}, {"min_confidence", min_confidence}, {"conditions", table}};
+    if (json_out == "-")
+      std::cout << j.dump(2) << "\n";
+    else if (!json_out.empty())
+      std::ofstream(json_out) << j.dump(2) << "\n";
   } catch (const std::exception& e) {
     std::cerr << "dlm-speech-eval: " << e.what() << "\n";
     return 1;

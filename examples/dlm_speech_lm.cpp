@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/random.h"
 #include "dlm/text/spoken_form.h"
 #include "speech/pronunciation_dictionary.h"
 #include "speech/recognizer.h"
@@ -60,12 +61,17 @@ int main(int argc, char** argv) {
       "FILE.tsv` writes one). Writes OUT/commands.lm (ARPA, IRSTLM's tlm) and OUT/commands.dic\n"
       "(CMU format); the sentences as said go to --corpus. Deterministic: the same command file\n"
       "gives the same bytes (scripts/build_speech_lm.sh rebuilds the shipped pair)."};
-  std::string commands_path, out_dir = "models/speech", cmudict = speech::genericDictionary(), smoothing = "wb", corpus_path = "build/speech_corpus.txt";
-  int order = 3;
+  std::string commands_path, out_dir = "models/speech", cmudict = speech::genericDictionary(), smoothing = "wb",
+                             corpus_path = "build/speech_corpus.txt";
+  int order = 3, variants = 2;
   app.add_option("--commands", commands_path, "command file (TSV, the command in the first column)")->required();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   app.add_option("--cmudict", cmudict, "the general pronunciation dictionary")->capture_default_str();
   app.add_option("--order", order, "n-gram order")->check(CLI::Range(2, 5))->capture_default_str();
+  app.add_option("--number-variants", variants,
+                 "sentences added per command with its numbers replaced by others (dlm/text/spoken_form.h)")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
   app.add_option("--corpus", corpus_path, "where the sentences as said are written")->capture_default_str();
   app.add_option("--smoothing", smoothing,
                  "tlm's -lm: wb (Witten-Bell; shift-beta and Kneser-Ney cannot estimate their\n"
@@ -82,12 +88,21 @@ int main(int argc, char** argv) {
     std::set<std::string> words;
     {
       std::ofstream corpus(corpus_path);
-      for (std::size_t i = 0; i < commands.size(); ++i) {
-        const std::vector<std::string> said = dlm::text::spokenWords(commands[i], wordingFor(i));
-        if (said.empty()) continue;
+      const auto write = [&](const std::string& sentence) {
+        std::istringstream in(sentence);
         corpus << "<s>";
-        for (const std::string& w : said) corpus << " " << w, words.insert(w);
+        for (std::string w; in >> w;) corpus << " " << w, words.insert(w);
         corpus << " </s>\n";
+      };
+      core::SplitMix64 rng(1);
+      for (std::size_t i = 0; i < commands.size(); ++i) {
+        const std::string said = dlm::text::spokenForm(commands[i], wordingFor(i));
+        if (said.empty()) continue;
+        write(said);
+        for (int v = 0; v < variants; ++v) {
+          const std::string other = dlm::text::withOtherNumbers(said, rng);
+          if (other != said) write(other);
+        }
       }
       if (!corpus) throw std::runtime_error(corpus_path + ": write failed");
     }
@@ -99,16 +114,15 @@ int main(int argc, char** argv) {
       return 1;
     }
     const std::string lm_path = out_dir + "/commands.lm";
-    const std::string cmd = tlmPath() + " -tr=\"" + corpus_path + "\" -n=" + std::to_string(order) + " -lm=" +
-                            smoothing + " -o=\"" + lm_path + "\" > \"" + out_dir + "/tlm.log\" 2>&1";
-    if (std::system(cmd.c_str()) != 0)
-      throw std::runtime_error("tlm failed; its output is in " + out_dir + "/tlm.log");
+    const std::string cmd = tlmPath() + " -tr=\"" + corpus_path + "\" -n=" + std::to_string(order) +
+                            " -lm=" + smoothing + " -o=\"" + lm_path + "\" > \"" + out_dir + "/tlm.log\" 2>&1";
+    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("tlm failed; its output is in " + out_dir + "/tlm.log");
     std::filesystem::remove(out_dir + "/tlm.log");
     std::size_t composed = 0;
     for (const auto& w : words) composed += !dictionary.contains(w);
     std::cout << "wrote " << lm_path << " (" << order << "-gram, " << smoothing << ") and " << out_dir
-              << "/commands.dic: " << commands.size() << " commands, " << words.size() << " words ("
-              << composed << " composed from two dictionary words)\n";
+              << "/commands.dic: " << commands.size() << " commands, " << words.size() << " words (" << composed
+              << " composed from two dictionary words)\n";
   } catch (const std::exception& e) {
     std::cerr << "dlm-speech-lm: " << e.what() << "\n";
     return 1;

@@ -36,13 +36,17 @@ Voices voicesFor(const std::string& role) {
   return {{"awb", "rms", "slt"}, {"en-us 150", "en-us+f3 170", "en-gb-scotland 140", "en-029 160", "en-us+m3 180"}};
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }  // paths made here have no quote
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
+}  // paths made here have no quote
 
 void run(const std::string& command) {
   if (std::system(command.c_str()) != 0) throw std::runtime_error("failed: " + command);
 }
 
-std::string pick(const std::vector<std::string>& list, std::size_t i) { return list[i % list.size()]; }
+std::string pick(const std::vector<std::string>& list, std::size_t i) {
+  return list[i % list.size()];
+}
 
 // `speech` with `noise` (from `offset`) at `snr_db`, and half a second of the noise alone on
 // each side; clean (snr_db infinite): the same layout with silence.
@@ -50,9 +54,9 @@ speech::Audio mixed(const speech::Audio& speech, const speech::Audio& noise, std
   const std::size_t pad = speech::kSampleRate / 2;
   speech::Audio out;
   out.samples.assign(speech.samples.size() + 2 * pad, 0);
-  const double gain = std::isfinite(snr_db)
-                          ? speech::rmsLevel(speech) / std::max(1.0, speech::rmsLevel(noise)) / std::pow(10.0, snr_db / 20)
-                          : 0.0;
+  const double gain = std::isfinite(snr_db) ? speech::rmsLevel(speech) / std::max(1.0, speech::rmsLevel(noise)) /
+                                                  std::pow(10.0, snr_db / 20)
+                                            : 0.0;
   for (std::size_t i = 0; i < out.samples.size(); ++i) {
     double v = i >= pad && i - pad < speech.samples.size() ? speech.samples[i - pad] : 0.0;
     v += gain * noise.samples[(offset + i) % noise.samples.size()];

@@ -53,8 +53,10 @@ int main(int argc, char** argv) {
         j["transcript_confidence"] = t.confidence;
         j["words"] = nlohmann::json::array();
         for (const HeardWord& w : t.words)
-          j["words"].push_back({{"word", w.word}, {"start_s", w.start_s + heard->start_s},
-                                {"end_s", w.end_s + heard->start_s}, {"posterior", w.posterior}});
+          j["words"].push_back({{"word", w.word},
+                                {"start_s", w.start_s + heard->start_s},
+                                {"end_s", w.end_s + heard->start_s},
+                                {"posterior", w.posterior}});
         j["start_s"] = heard->start_s;
         j["end_s"] = heard->end_s;
         j["decode_s"] = t.decode_s;

@@ -54,10 +54,10 @@ struct SessionOptions {
 
 /// One command and what came of it.
 struct Leg {
-  std::string command;                     ///< as said (for a spoken command, the transcript)
+  std::string command;                          ///< as said (for a spoken command, the transcript)
   std::optional<double> transcript_confidence;  ///< set for a spoken command: the recognizer's confidence
-  std::string standardized;                ///< as the model read it
-  std::vector<std::string> ignored_words;  ///< words of the command the model did not understand
+  std::string standardized;                     ///< as the model read it
+  std::vector<std::string> ignored_words;       ///< words of the command the model did not understand
   planning::PlanStatus status = planning::PlanStatus::kNoPath;
   std::size_t target = 0;      ///< which target the person was guiding to
   geometry::Pose2 start, end;  ///< the robot before and after

@@ -50,8 +50,8 @@ struct PlanPart {
 /// The answer of plan().
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
-  std::string error;                       ///< why, when not ok (empty when ok)
-  std::string command;                     ///< the text asked (for a spoken query, the transcript)
+  std::string error;    ///< why, when not ok (empty when ok)
+  std::string command;  ///< the text asked (for a spoken query, the transcript)
   /// For a spoken query (PlanQuery::heard): the recognizer's transcript and its confidence.
   std::optional<std::string> transcript;
   std::optional<double> transcript_confidence;

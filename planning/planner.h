@@ -59,7 +59,7 @@ struct HeardCommand {
 };
 
 struct PlanQuery {
-  std::string command;    ///< what the person said, as text (for a spoken query, the transcript)
+  std::string command;  ///< what the person said, as text (for a spoken query, the transcript)
   /// Set when the command was heard: an empty command is then "no speech", and a confidence
   /// under PlannerOptions::min_transcript_confidence is "ask to repeat"; neither moves.
   std::optional<HeardCommand> heard;

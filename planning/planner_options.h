@@ -9,9 +9,6 @@
 
 namespace s2t::planning {
 
-/// The confidence under which a transcript is asked to be repeated (see PlannerOptions).
-inline constexpr double kDefaultMinTranscriptConfidence = 0.0;
-
 struct PlannerOptions {
   /// The tube OMPL draws from. Its seed: the DlmPlanner uses it as given; the
   /// Planner replaces it by one derived from each query's seed.
@@ -27,8 +24,9 @@ struct PlannerOptions {
   double max_goal_adjustment = 1.5;  ///< m, farthest a goal inside an obstacle may move (Planner)
   int ddim_steps = 10;               ///< DLM denoising iterations (Planner)
   /// A heard command (PlanQuery::heard) less sure than this is answered kAskToRepeat, not with
-  /// a motion. Measured on the tuning voices of the spoken set (docs/RESULTS.md, speech).
-  double min_transcript_confidence = kDefaultMinTranscriptConfidence;
+  /// a motion. 0: every transcript is planned. The speech front end's own recommendation,
+  /// tuned on its tuning voices, is speech::kRecommendedMinConfidence (speech/recognizer.h).
+  double min_transcript_confidence = 0.0;
 };
 
 }  // namespace s2t::planning

@@ -24,8 +24,8 @@ constexpr int kFrameSamples = kSampleRate / 50;
 
 /// What the preprocessor does to the samples.
 struct NoiseSuppression {
-  bool denoise = true;            ///< subtract the noise estimate from the frame
-  int max_attenuation_db = -30;   ///< how far noise may be pushed down (speexdsp's default is -15)
+  bool denoise = true;           ///< subtract the noise estimate from the frame
+  int max_attenuation_db = -30;  ///< how far noise may be pushed down (speexdsp's default is -15)
 };
 
 class NoiseSuppressor {

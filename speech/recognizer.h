@@ -42,6 +42,11 @@ inline constexpr const char* kDefaultLanguageModel = "models/speech/commands.lm"
 /// Where its dictionary ships.
 inline constexpr const char* kDefaultDictionary = "models/speech/commands.dic";
 
+/// The transcript confidence under which a caller should ask to repeat rather than act: chosen
+/// on the tuning voices of the spoken set (never the test voices), where it refuses more wrong
+/// transcripts than right ones (docs/RESULTS.md, speech).
+inline constexpr double kRecommendedMinConfidence = 1e-5;
+
 /// Debian's US-English acoustic model directory.
 std::string defaultAcousticModel();
 /// Debian's generic US-English language model and dictionary (the baseline).
@@ -55,8 +60,11 @@ struct RecognizerConfig {
   double language_weight = 0.0;  ///< PocketSphinx -lw; 0: the decoder's default (6.5)
   /// Amplitude (sample units) of the faint deterministic noise added to every utterance and
   /// its padding: digital silence between synthetic words has no spectrum for the front end.
-  double noise_floor = 0.0;
-  /// Further PocketSphinx options as flag and value ("-remove_noise", "no"), applied last.
+  double noise_floor = 64.0;
+  /// Further PocketSphinx options as flag and value ("-lw", "8"), applied last. PocketSphinx's
+  /// own spectral noise subtraction and silence removal are off (-remove_noise no,
+  /// -remove_silence no): speexdsp and the cutter do both before it, and PocketSphinx's
+  /// estimates start from nothing in every utterance (measured: docs/RESULTS.md, speech).
   std::vector<std::pair<std::string, std::string>> decoder_options;
   std::set<std::string> known_words;  ///< for Transcript::out_of_vocabulary; empty: not checked
 };
@@ -70,8 +78,8 @@ struct HeardWord {
 
 /// What was heard in one utterance.
 struct Transcript {
-  std::string text;                            ///< the words, space-separated; empty: nothing recognised
-  double confidence = 0.0;                     ///< posterior of the whole hypothesis, [0, 1]
+  std::string text;         ///< the words, space-separated; empty: nothing recognised
+  double confidence = 0.0;  ///< posterior of the whole hypothesis, [0, 1]
   std::vector<HeardWord> words;
   std::vector<std::string> out_of_vocabulary;  ///< recognised words outside RecognizerConfig::known_words
   double audio_s = 0.0;                        ///< the utterance's length

@@ -37,7 +37,7 @@ struct CutterOptions {
   double min_snr_db = 6.0;            ///< nor one this close to the noise floor (dB)
   double onset_s = 0.06;              ///< speech frames in a row that start an utterance
   double end_silence_s = 0.6;         ///< non-speech that ends one
-  double lead_in_s = 0.3;             ///< audio kept before the onset
+  double lead_in_s = 0.15;            ///< audio kept before the onset (more: noise read as a word)
   double tail_s = 0.25;               ///< audio kept after the last speech frame
   double min_speech_s = 0.2;          ///< less speech than this is dropped
   double max_utterance_s = 20.0;      ///< an utterance is closed at this length
@@ -76,17 +76,18 @@ class UtteranceCutter {
 
   CutterOptions options_;
   NoiseSuppressor suppressor_;
-  std::vector<std::int16_t> pending_;        // samples short of a frame
-  std::deque<std::vector<std::int16_t>> lead_;  // frames before an onset
+  std::vector<std::int16_t> pending_;            // samples short of a frame
+  std::deque<std::vector<std::int16_t>> lead_;   // frames before an onset
   std::vector<std::vector<std::int16_t>> open_;  // frames of the open utterance
-  std::deque<std::pair<std::size_t, double>> floor_queue_;  // (frame, level): increasing levels, for the window's minimum
+  std::deque<std::pair<std::size_t, double>>
+      floor_queue_;  // (frame, level): increasing levels, for the window's minimum
   double fixed_floor_db_ = 0.0;
   bool floor_fixed_ = false;
   std::size_t frames_seen_ = 0;
   std::size_t open_start_frame_ = 0;
-  int speech_run_ = 0;      // speech frames in a row (before an onset)
-  int silence_run_ = 0;     // non-speech frames in a row (inside an utterance)
-  int speech_frames_ = 0;   // speech frames in the open utterance
+  int speech_run_ = 0;     // speech frames in a row (before an onset)
+  int silence_run_ = 0;    // non-speech frames in a row (inside an utterance)
+  int speech_frames_ = 0;  // speech frames in the open utterance
   bool in_speech_ = false;
 };
 

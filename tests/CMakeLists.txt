@@ -33,6 +33,19 @@ foreach(module dlm/text dlm/synthetic dlm/model dlm/training speech planning gui
     endforeach()
   endif()
 endforeach()
+# The shipped speech language model is rebuilt from the generated training commands.
+if(TARGET dlm-speech-lm AND TARGET dlm-dataset)
+  add_test(NAME Speech.ShippedLanguageModelIsReproducible
+    COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/examples -DSOURCE=${PROJECT_SOURCE_DIR}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/speech_lm_check -P ${CMAKE_CURRENT_SOURCE_DIR}/speech/check_language_model.cmake)
+  set_tests_properties(Speech.ShippedLanguageModelIsReproducible PROPERTIES TIMEOUT 300)
+endif()
+if(TARGET dlm-plan AND TARGET s2t_speech)
+  add_test(NAME Speech.PlanAudioJsonHasTheTypedKeysAndTheTranscript
+    COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/examples -DSOURCE=${PROJECT_SOURCE_DIR}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plan_audio_check -P ${CMAKE_CURRENT_SOURCE_DIR}/speech/check_plan_audio_json.cmake)
+  set_tests_properties(Speech.PlanAudioJsonHasTheTypedKeysAndTheTranscript PROPERTIES TIMEOUT 120)
+endif()
 # Speech into the planner: the one speech test that needs the DLM (and LibTorch).
 if(TARGET s2t_speech AND TARGET s2t_planning)
   s2t_add_test(${CMAKE_CURRENT_SOURCE_DIR}/speech/spoken_plan_test.cpp s2t::speech s2t::planning)

@@ -34,6 +34,8 @@ std::vector<HeardUtterance> Listener::feed(const std::int16_t* samples, std::siz
   return decodeAll(cutter_.push(samples, count));
 }
 
-std::vector<HeardUtterance> Listener::finish() { return decodeAll(cutter_.finish()); }
+std::vector<HeardUtterance> Listener::finish() {
+  return decodeAll(cutter_.finish());
+}
 
 }  // namespace s2t::speech

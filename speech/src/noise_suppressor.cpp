@@ -18,7 +18,9 @@ NoiseSuppressor::NoiseSuppressor(NoiseSuppression options)
   speex_preprocess_ctl(state_, SPEEX_PREPROCESS_SET_DEREVERB, &off);
 }
 
-NoiseSuppressor::~NoiseSuppressor() { speex_preprocess_state_destroy(state_); }
+NoiseSuppressor::~NoiseSuppressor() {
+  speex_preprocess_state_destroy(state_);
+}
 
 double NoiseSuppressor::process(std::int16_t* frame) {
   // speexdsp computes the speech probability only in its full run; with denoise off the

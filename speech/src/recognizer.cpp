@@ -34,7 +34,8 @@ Audio padded(const Audio& audio, double floor) {
   const auto noise = [&] { return static_cast<std::int16_t>(std::lround(rng.uniform(-pad_amplitude, pad_amplitude))); };
   for (std::size_t i = 0; i < pad; ++i) out.samples.push_back(noise());
   for (std::int16_t v : audio.samples)
-    out.samples.push_back(static_cast<std::int16_t>(std::clamp<double>(v + std::lround(rng.uniform(-floor, floor)), -32767, 32767)));
+    out.samples.push_back(
+        static_cast<std::int16_t>(std::clamp<double>(v + std::lround(rng.uniform(-floor, floor)), -32767, 32767)));
   for (std::size_t i = 0; i < pad; ++i) out.samples.push_back(noise());
   return out;
 }
@@ -52,22 +53,30 @@ std::string baseWord(std::string w) {
 
 }  // namespace
 
-std::string defaultAcousticModel() { return std::string(S2T_POCKETSPHINX_MODELDIR) + "/en-us/en-us"; }
-std::string genericLanguageModel() { return std::string(S2T_POCKETSPHINX_MODELDIR) + "/en-us/en-us.lm.bin"; }
-std::string genericDictionary() { return std::string(S2T_POCKETSPHINX_MODELDIR) + "/en-us/cmudict-en-us.dict"; }
+std::string defaultAcousticModel() {
+  return std::string(S2T_POCKETSPHINX_MODELDIR) + "/en-us/en-us";
+}
+std::string genericLanguageModel() {
+  return std::string(S2T_POCKETSPHINX_MODELDIR) + "/en-us/en-us.lm.bin";
+}
+std::string genericDictionary() {
+  return std::string(S2T_POCKETSPHINX_MODELDIR) + "/en-us/cmudict-en-us.dict";
+}
 
 Recognizer::Recognizer(RecognizerConfig config) : config_(std::move(config)) {
   requireFile(config_.acoustic_model + "/mdef", "acoustic model");
   requireFile(config_.language_model, "language model");
   requireFile(config_.dictionary, "dictionary");
-  std::vector<std::string> argv = {"-hmm", config_.acoustic_model, "-lm", config_.language_model,
-                                   "-dict", config_.dictionary, "-logfn", "/dev/null"};
+  std::vector<std::string> argv = {
+      "-hmm",      config_.acoustic_model, "-lm", config_.language_model, "-dict", config_.dictionary, "-logfn",
+      "/dev/null", "-remove_noise",        "no",  "-remove_silence",      "no"};
   if (config_.language_weight > 0) argv.insert(argv.end(), {"-lw", std::to_string(config_.language_weight)});
   for (const auto& [flag, value] : config_.decoder_options) argv.insert(argv.end(), {flag, value});
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
   cmd_ln_t* args = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int>(c_argv.size()), c_argv.data(), TRUE);
-  if (!args) throw RecognizerError(config_.language_model, "PocketSphinx refused the configuration (an unknown option?)");
+  if (!args)
+    throw RecognizerError(config_.language_model, "PocketSphinx refused the configuration (an unknown option?)");
   decoder_ = ps_init(args);
   cmd_ln_free_r(args);  // the decoder keeps its own reference
   if (!decoder_)

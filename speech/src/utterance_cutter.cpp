@@ -8,7 +8,9 @@ namespace {
 
 constexpr double kFrameSeconds = double(kFrameSamples) / kSampleRate;
 
-int framesOf(double seconds) { return std::max(1, static_cast<int>(std::lround(seconds / kFrameSeconds))); }
+int framesOf(double seconds) {
+  return std::max(1, static_cast<int>(std::lround(seconds / kFrameSeconds)));
+}
 
 double levelDb(const std::int16_t* frame) {
   double sum = 0.0;

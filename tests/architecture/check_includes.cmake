@@ -16,7 +16,8 @@ set(rules
   "dlm/text|dlm/synthetic/,dlm/model/,dlm/training/"
   "dlm/model|dlm/synthetic/,dlm/training/"
   "dlm/synthetic|dlm/model/,dlm/training/"
-  "planning|dlm/synthetic/,dlm/training/,guidance/,render/,speech/")
+  "planning|dlm/synthetic/,dlm/training/,guidance/,render/,speech/"
+  "speech|geometry/,maps/,constraints/,dlm/,planning/,guidance/,render/")
 
 set(violations 0)
 set(checked 0)

@@ -41,8 +41,8 @@ TEST(Listener, SilenceAndNoiseAloneAreNoSpeech) {
 
 TEST(Listener, AStreamOfThreeUtterancesGivesThreeTranscriptsInOrder) {
   const Audio stream = testing::silence(0.8) + testing::say("turn left") + testing::silence(1.5) +
-                       testing::say("go forward two meters", "awb") + testing::silence(1.5) +
-                       testing::say("stop") + testing::silence(1.0);
+                       testing::say("go forward two meters", "awb") + testing::silence(1.5) + testing::say("stop") +
+                       testing::silence(1.0);
   Listener listener(domainRecognizer());
   std::vector<HeardUtterance> heard;
   // 100 ms blocks, as a microphone delivers them.

@@ -2,6 +2,7 @@
 // the same planner as typed text.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dlm/model/directive_model.h"
@@ -55,6 +56,34 @@ TEST(SpokenPlan, SilenceAndNoiseGiveNoSpeechAndNoMotion) {
     EXPECT_TRUE(r.path.empty());
     EXPECT_TRUE(r.samples.empty());
   }
+}
+
+TEST(SpokenPlan, AStreamOfThreeUtterancesGivesThreePlans) {
+  namespace t = speech::testing;
+  const speech::Audio stream = t::silence(0.8) + t::say("turn left ninety degrees") + t::silence(1.5) +
+                               t::say("go forward two meters", "awb") + t::silence(1.5) +
+                               t::say("move back one meter", "rms") + t::silence(1.0);
+  speech::Listener l = listener();
+  std::vector<speech::HeardUtterance> heard;
+  for (std::size_t at = 0; at < stream.samples.size(); at += 1600)
+    for (auto& h : l.feed(stream.samples.data() + at, std::min<std::size_t>(1600, stream.samples.size() - at)))
+      heard.push_back(std::move(h));
+  for (auto& h : l.finish()) heard.push_back(std::move(h));
+  ASSERT_EQ(heard.size(), 3u);
+  // Chained as a session would: each plan starts where the last one ended.
+  geometry::Pose2 at;
+  for (const speech::HeardUtterance& h : heard) {
+    planning::PlanQuery q;
+    q.command = h.transcript.text;
+    q.heard = planning::HeardCommand{h.transcript.confidence};
+    q.start = at;
+    q.seed = 1;
+    const planning::PlanResult r = freeSpacePlanner().plan(q);
+    ASSERT_TRUE(r.ok()) << h.transcript.text << ": " << planning::toString(r.status) << " " << r.error;
+    at = r.path.back();
+  }
+  // Left 90 deg, 2 m ahead (now +y), 1 m back (-y): (0, 1, 90 deg), within the DLM's accuracy.
+  EXPECT_LT(std::hypot(at.x, at.y - 1.0), 0.3) << at.x << ", " << at.y;
 }
 
 TEST(SpokenPlan, ALowConfidenceTranscriptIsAskedToBeRepeated) {

@@ -3,11 +3,11 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 #include "speech/audio.h"
 
@@ -15,7 +15,8 @@ namespace s2t::speech::testing {
 
 /// A scratch folder of this test binary.
 inline std::string scratch() {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("s2t_speech_" + std::to_string(::getpid()))).string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / ("s2t_speech_" + std::to_string(::getpid()))).string();
   std::filesystem::create_directories(dir);
   return dir;
 }

@@ -19,7 +19,7 @@ TEST(WordErrors, CountsEachKindOfEdit) {
 
 TEST(WordErrors, ASetRateIsEditsOverWordsNotAMeanOfRates) {
   WordErrors total;
-  total.add(wordErrors(splitWords("go"), splitWords("no")));                        // 1 of 1
+  total.add(wordErrors(splitWords("go"), splitWords("no")));                                        // 1 of 1
   total.add(wordErrors(splitWords("go forward two meters"), splitWords("go forward two meters")));  // 0 of 4
   EXPECT_DOUBLE_EQ(total.rate(), 0.2);
 }

@@ -10,17 +10,32 @@ namespace {
 
 // Unit symbols and spellings, as said (American spelling: one spelling per sound).
 const std::map<std::string, std::string>& unitNames() {
-  static const std::map<std::string, std::string> names = {
-      {"m", "meters"},          {"cm", "centimeters"}, {"mm", "millimeters"},  {"km", "kilometers"},
-      {"ft", "feet"},           {"yd", "yards"},       {"yds", "yards"},       {"deg", "degrees"},
-      {"degs", "degrees"},      {"°", "degrees"},      {"rad", "radians"},     {"metre", "meter"},
-      {"metres", "meters"},     {"centimetre", "centimeter"}, {"centimetres", "centimeters"},
-      {"millimetre", "millimeter"}, {"millimetres", "millimeters"}, {"kilometre", "kilometer"},
-      {"kilometres", "kilometers"}, {"ok", "okay"}};
+  static const std::map<std::string, std::string> names = {{"m", "meters"},
+                                                           {"cm", "centimeters"},
+                                                           {"mm", "millimeters"},
+                                                           {"km", "kilometers"},
+                                                           {"ft", "feet"},
+                                                           {"yd", "yards"},
+                                                           {"yds", "yards"},
+                                                           {"deg", "degrees"},
+                                                           {"degs", "degrees"},
+                                                           {"°", "degrees"},
+                                                           {"rad", "radians"},
+                                                           {"metre", "meter"},
+                                                           {"metres", "meters"},
+                                                           {"centimetre", "centimeter"},
+                                                           {"centimetres", "centimeters"},
+                                                           {"millimetre", "millimeter"},
+                                                           {"millimetres", "millimeters"},
+                                                           {"kilometre", "kilometer"},
+                                                           {"kilometres", "kilometers"},
+                                                           {"ok", "okay"}};
   return names;
 }
 
-bool isDigitish(char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.'; }
+bool isDigitish(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) || c == '.';
+}
 
 // "5.5m" -> "5.5", "m"; "90°" -> "90", "°"; "x2" stays one piece.
 std::vector<std::string> splitNumberAndUnit(const std::string& token) {
@@ -67,8 +82,9 @@ std::vector<std::string> rawTokens(std::string_view written) {
   const auto flush = [&] {
     // Sentence dots and quotes go; a decimal point or an inner apostrophe stays.
     while (!cur.empty() && (cur.back() == '.' || cur.back() == '\'' || cur.back() == '/')) cur.pop_back();
-    while (!cur.empty() && (cur.front() == '\'' || cur.front() == '/' ||
-                            (cur.front() == '.' && (cur.size() < 2 || !std::isdigit(static_cast<unsigned char>(cur[1]))))))
+    while (!cur.empty() &&
+           (cur.front() == '\'' || cur.front() == '/' ||
+            (cur.front() == '.' && (cur.size() < 2 || !std::isdigit(static_cast<unsigned char>(cur[1]))))))
       cur.erase(cur.begin());
     if (cur.find('/') != std::string::npos && fractionWords(cur).empty()) {
       for (char& ch : cur)
@@ -107,9 +123,7 @@ void append(std::vector<std::string>& out, const std::string& words) {
   }
 }
 
-}  // namespace
-
-std::vector<std::string> spokenWords(std::string_view written, const NumberWording& wording) {
+std::vector<std::string> wordsAsSaid(std::string_view written, const NumberWording& wording) {
   const std::vector<std::string> tokens = rawTokens(written);
   std::vector<std::string> out;
   bool after_number = false;
@@ -135,10 +149,56 @@ std::vector<std::string> spokenWords(std::string_view written, const NumberWordi
   return out;
 }
 
+}  // namespace
+
 std::string spokenForm(std::string_view written, const NumberWording& wording) {
+  // One spelling per sound: a hyphenated compound the dictionary also has in one word is said
+  // the same either way, so the recognizer should not have to choose.
+  static const std::vector<std::pair<std::string, std::string>> joined = {{"counter clockwise", "counterclockwise"},
+                                                                          {"anti clockwise", "anticlockwise"}};
   std::string s;
-  for (const std::string& w : spokenWords(written, wording)) s += (s.empty() ? "" : " ") + w;
+  for (const std::string& w : wordsAsSaid(written, wording)) s += (s.empty() ? "" : " ") + w;
+  for (const auto& [apart, together] : joined)
+    for (std::size_t at = s.find(apart); at != std::string::npos; at = s.find(apart, at + together.size())) {
+      const bool starts = at == 0 || s[at - 1] == ' ';
+      const bool ends = at + apart.size() == s.size() || s[at + apart.size()] == ' ';
+      if (starts && ends) s.replace(at, apart.size(), together);
+    }
   return s;
+}
+
+std::vector<std::string> spokenWords(std::string_view written, const NumberWording& wording) {
+  std::vector<std::string> out;
+  append(out, spokenForm(written, wording));
+  return out;
+}
+
+std::string withOtherNumbers(const std::string& spoken, core::SplitMix64& rng) {
+  std::vector<std::string> words;
+  append(words, spoken);
+  std::string out;
+  for (std::size_t i = 0; i < words.size();) {
+    const auto number = readNumber(words, i);
+    std::string said;
+    if (number && number->end > i) {
+      const double kind = rng.uniform();
+      const double value = kind < 0.4    ? double(1 + rng.next() % 20)
+                           : kind < 0.7  ? 5.0 * double(1 + rng.next() % 36)
+                           : kind < 0.85 ? double(rng.next() % 12) + 0.5
+                           : kind < 0.93 ? double(rng.next() % 4) + 0.25
+                                         : 0.1 * double(1 + rng.next() % 9);
+      NumberWording wording;
+      wording.a_hundred = rng.chance(0.5);
+      wording.with_and = rng.chance(0.6);
+      wording.and_a_half = rng.chance(0.5);
+      said = numberInWords(value, wording);
+      i = number->end;
+    } else {
+      said = words[i++];
+    }
+    out += (out.empty() ? "" : " ") + said;
+  }
+  return out;
 }
 
 }  // namespace s2t::dlm::text

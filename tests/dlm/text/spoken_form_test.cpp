@@ -20,12 +20,25 @@ TEST(SpokenForm, WordsKeepTheirApostrophesAndLoseTheirHyphens) {
   EXPECT_EQ(spokenForm("Make a U-turn, that's it."), "make a u turn that's it");
   EXPECT_EQ(spokenForm("I'm standing behind you"), "i'm standing behind you");
   EXPECT_EQ(spokenForm("go forward-right"), "go forward right");
+  EXPECT_EQ(spokenForm("turn counter-clockwise 30 degrees"), "turn counterclockwise thirty degrees");
 }
 
 TEST(SpokenForm, AUnitSymbolAloneIsALetterButASpelledUnitIsNot) {
   EXPECT_EQ(spokenForm("go to m"), "go to m");
   EXPECT_EQ(spokenForm("sixty deg right"), "sixty degrees right");
   EXPECT_EQ(spokenForm("a few metres"), "a few meters");
+}
+
+TEST(SpokenForm, OtherNumbersReplaceEveryNumberAndNothingElse) {
+  core::SplitMix64 rng(3), again(3);
+  const std::string said = "turn a hundred and sixty five degrees left then go two and a half meters";
+  const std::string other = withOtherNumbers(said, rng);
+  EXPECT_EQ(other, withOtherNumbers(said, again));  // the same draws, the same sentence
+  EXPECT_EQ(other.rfind("turn ", 0), 0u) << other;
+  EXPECT_NE(other.find(" degrees left then go "), std::string::npos) << other;
+  EXPECT_NE(other.find(" meters"), std::string::npos) << other;
+  EXPECT_NE(other, said);
+  EXPECT_EQ(withOtherNumbers("make a u turn", rng), "make a u turn");
 }
 
 }  // namespace
