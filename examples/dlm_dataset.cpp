@@ -141,14 +141,14 @@ const char* kindOf(const Directive& d) {
 }
 
 // A dataset's leader utterances as a command set (the format of tests/dlm/blind/README.md).
-int writeCommands(const std::string& path, const std::string& out) {
+int writeCommands(const std::string& path, const std::string& out, bool paraphrases) {
   const Dataset ds = readDataset(path);
   std::ofstream f(out);
   if (!f) throw std::runtime_error("cannot write '" + out + "'");
   f << "command\tx_m\ty_m\ttheta_deg\tparts\tkind\n";
   std::size_t n = 0;
   for (const Utterance& u : ds.utterances) {
-    if (u.paraphrase) continue;
+    if (u.paraphrase && !paraphrases) continue;
     Directive d = ds.trajectories[u.trajectory].directive;
     // Sets made before 2026-12-16 label "a bit to the left" a 0.5 m move to the side; COMMANDS.md
     // says a slight turn, and the command set carries COMMANDS.md's pose.
@@ -163,7 +163,7 @@ int writeCommands(const std::string& path, const std::string& out) {
     ++n;
   }
   if (!f) throw std::runtime_error("could not write '" + out + "'");
-  std::printf("wrote %s: %zu leader commands of %s\n", out.c_str(), n, path.c_str());
+  std::printf("wrote %s: %zu %s of %s\n", out.c_str(), n, paraphrases ? "utterances" : "leader commands", path.c_str());
   return 0;
 }
 
@@ -215,6 +215,9 @@ int main(int argc, char** argv) {
   std::string commands_file, commands_out;
   cmds->add_option("file", commands_file, "a .s2td file")->required();
   cmds->add_option("--out", commands_out, "output .tsv (dlm-eval --commands reads it)")->required();
+  bool with_paraphrases = false;
+  cmds->add_flag("--paraphrases", with_paraphrases,
+                 "the paraphrased utterances too (the whole corpus: the speech language model's text)");
 
   try {
     app.parse(argc, argv);
@@ -225,7 +228,7 @@ int main(int argc, char** argv) {
     if (*gen) return generateSets(dir, seed, scale, quiet);
     if (*dem) return demos(spec, command, count, json_out, demo_seed);
     if (*sh) return show(file, records);
-    if (*cmds) return writeCommands(commands_file, commands_out);
+    if (*cmds) return writeCommands(commands_file, commands_out, with_paraphrases);
   } catch (const std::exception& e) {
     std::cerr << "dlm-dataset: " << e.what() << "\n";
     return 1;

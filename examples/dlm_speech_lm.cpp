@@ -6,15 +6,18 @@
 // words without a pronunciation listed). scripts/build_speech_lm.sh runs it on the shipped data.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "core/random.h"
 #include "dlm/text/spoken_form.h"
+#include "dlm/text/word_variants.h"
 #include "speech/pronunciation_dictionary.h"
 #include "speech/recognizer.h"
 
@@ -52,6 +55,32 @@ std::string tlmPath() {
   throw std::runtime_error("IRSTLM's tlm is not installed (bash scripts/setup.sh installs the irstlm package)");
 }
 
+// Canonical word -> the dictionary's words the standardizer reads as it (plain words of 3 to
+// 14 letters; the rest are names, abbreviations and compounds nobody says to a robot).
+std::map<std::string, std::vector<std::string>> synonymsOf(const speech::PronunciationDictionary& dictionary) {
+  std::vector<std::string> candidates;
+  for (const std::string& w : dictionary.words())
+    if (w.size() >= 3 && w.size() <= 14 && std::all_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; }))
+      candidates.push_back(w);
+  std::cerr << "dlm-speech-lm: reading " << candidates.size() << " dictionary words with the standardizer\n";
+  dlm::text::StandardizerOptions options;
+  options.spelling_correction = false;
+  return dlm::text::wordsReadAs(dlm::text::Standardizer(options), candidates);
+}
+
+// `said` with each word that has variants replaced, half the time, by one of them.
+std::string withOtherWords(const std::string& said, const std::map<std::string, std::vector<std::string>>& readAs,
+                           core::SplitMix64& rng) {
+  std::istringstream in(said);
+  std::string out;
+  for (std::string w; in >> w;) {
+    const auto it = readAs.find(w);
+    if (it != readAs.end() && rng.chance(0.5)) w = it->second[rng.next() % it->second.size()];
+    out += (out.empty() ? "" : " ") + w;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -63,13 +92,18 @@ int main(int argc, char** argv) {
       "gives the same bytes (scripts/build_speech_lm.sh rebuilds the shipped pair)."};
   std::string commands_path, out_dir = "models/speech", cmudict = speech::genericDictionary(), smoothing = "wb",
                              corpus_path = "build/speech_corpus.txt";
-  int order = 3, variants = 2;
+  int order = 3, variants = 2, word_variants = 1;
   app.add_option("--commands", commands_path, "command file (TSV, the command in the first column)")->required();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   app.add_option("--cmudict", cmudict, "the general pronunciation dictionary")->capture_default_str();
   app.add_option("--order", order, "n-gram order")->check(CLI::Range(2, 5))->capture_default_str();
   app.add_option("--number-variants", variants,
                  "sentences added per command with its numbers replaced by others (dlm/text/spoken_form.h)")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  app.add_option("--word-variants", word_variants,
+                 "sentences added per command with words replaced by others the standardizer reads\n"
+                 "the same way (dlm/text/word_variants.h; candidates: the CMU dictionary's words)")
       ->check(CLI::Range(0, 20))
       ->capture_default_str();
   app.add_option("--corpus", corpus_path, "where the sentences as said are written")->capture_default_str();
@@ -95,12 +129,18 @@ int main(int argc, char** argv) {
         corpus << " </s>\n";
       };
       core::SplitMix64 rng(1);
+      const auto readAs =
+          word_variants > 0 ? synonymsOf(dictionary) : std::map<std::string, std::vector<std::string>>{};
       for (std::size_t i = 0; i < commands.size(); ++i) {
         const std::string said = dlm::text::spokenForm(commands[i], wordingFor(i));
         if (said.empty()) continue;
         write(said);
         for (int v = 0; v < variants; ++v) {
           const std::string other = dlm::text::withOtherNumbers(said, rng);
+          if (other != said) write(other);
+        }
+        for (int v = 0; v < word_variants; ++v) {
+          const std::string other = withOtherWords(said, readAs, rng);
           if (other != said) write(other);
         }
       }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "speech/listener.h"
+#include "speech/pronunciation_dictionary.h"
 
 int main(int argc, char** argv) {
   using namespace s2t::speech;
@@ -13,7 +14,8 @@ int main(int argc, char** argv) {
       "Print what was said in a WAV file (any PCM or float WAV; converted to 16 kHz mono).\n"
       "The recording is one command: from its first speech to its last, decoded as one\n"
       "utterance. Prints the transcript alone, or with --json an object {transcript,\n"
-      "transcript_confidence, words [{word, start_s, end_s, posterior}], start_s, end_s,\n"
+      "transcript_confidence, words [{word, start_s, end_s, posterior}], out_of_vocabulary (heard\n"
+      "words the domain dictionary lacks: with --generic or another --lm), start_s, end_s,\n"
       "audio_s, decode_s, real_time_factor}; \"no speech\" (exit code 3) when there is none.\n\n"
       "Exit codes: 0 a transcript, 1 bad input (the audio or a model file; the message says\n"
       "which), 2 usage, 3 no speech."};
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     rc.acoustic_model = hmm;
     rc.language_model = generic ? genericLanguageModel() : lm;
     rc.dictionary = generic ? genericDictionary() : dict;
+    if (rc.dictionary != kDefaultDictionary) rc.known_words = PronunciationDictionary::load(kDefaultDictionary).words();
     CutterOptions co;
     co.suppression.denoise = !no_denoise;
     const Audio audio = readWav(wav);
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
                                 {"start_s", w.start_s + heard->start_s},
                                 {"end_s", w.end_s + heard->start_s},
                                 {"posterior", w.posterior}});
+        j["out_of_vocabulary"] = t.out_of_vocabulary;
         j["start_s"] = heard->start_s;
         j["end_s"] = heard->end_s;
         j["decode_s"] = t.decode_s;

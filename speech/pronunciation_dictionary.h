@@ -31,6 +31,8 @@ class PronunciationDictionary {
   /// A pronunciation for a word the dictionary lacks, from two words it has; empty when none.
   std::string composed(const std::string& word) const;
   std::size_t size() const { return entries_.size(); }
+  /// Every word it pronounces.
+  std::set<std::string> words() const;
 
   /// Writes `words` to `path` (see the contract); returns those without a pronunciation.
   std::vector<std::string> writeSubset(const std::string& path, const std::set<std::string>& words) const;

@@ -38,7 +38,8 @@ if(TARGET dlm-speech-lm AND TARGET dlm-dataset)
   add_test(NAME Speech.ShippedLanguageModelIsReproducible
     COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/examples -DSOURCE=${PROJECT_SOURCE_DIR}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/speech_lm_check -P ${CMAKE_CURRENT_SOURCE_DIR}/speech/check_language_model.cmake)
-  set_tests_properties(Speech.ShippedLanguageModelIsReproducible PROPERTIES TIMEOUT 300)
+  # Minutes, not seconds: dlm-speech-lm reads every word of the CMU dictionary with the standardizer.
+  set_tests_properties(Speech.ShippedLanguageModelIsReproducible PROPERTIES TIMEOUT 1200)
 endif()
 if(TARGET dlm-plan AND TARGET s2t_speech)
   add_test(NAME Speech.PlanAudioJsonHasTheTypedKeysAndTheTranscript

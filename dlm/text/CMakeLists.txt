@@ -4,6 +4,7 @@ add_library(s2t_dlm_text
   src/wordnet.cpp
   src/spoken_numbers.cpp
   src/spoken_form.cpp
+  src/word_variants.cpp
   src/words.cpp
   src/lexicon.cpp
   src/lexing.cpp

@@ -39,6 +39,12 @@ const std::vector<std::string>& PronunciationDictionary::pronunciations(const st
   return it == entries_.end() ? none : it->second;
 }
 
+std::set<std::string> PronunciationDictionary::words() const {
+  std::set<std::string> out;
+  for (const auto& [word, phones] : entries_) out.insert(word);
+  return out;
+}
+
 std::string PronunciationDictionary::composed(const std::string& word) const {
   std::size_t best_split = 0, best_shorter = 0;
   for (std::size_t i = kMinPart; i + kMinPart <= word.size(); ++i) {

@@ -1,0 +1,34 @@
+#include "dlm/text/word_variants.h"
+
+#include <algorithm>
+
+namespace s2t::dlm::text {
+
+std::map<std::string, std::vector<std::string>> wordsReadAs(const Standardizer& standardizer,
+                                                            const std::vector<std::string>& candidates) {
+  std::map<std::string, std::vector<std::string>> out;
+  for (const std::string& word : candidates) {
+    const StandardizedCommand s = standardizer.standardize(word);
+    for (const WordChange& c : s.changes) {
+      // Spelling corrections and lemmas say nothing of meaning ("fives" is not another "five").
+      if (c.from != word || c.method == WordChange::Method::kSpelling || c.method == WordChange::Method::kLemma)
+        continue;
+      if (c.to.empty() || c.to == word || c.to.find(' ') != std::string::npos) continue;
+      out[c.to].push_back(word);
+    }
+  }
+  // Only words that mean a motion by themselves ("move", "left"), not the noun classes of
+  // implicit goals, which WordNet's hypernyms reach from almost any noun.
+  for (auto it = out.begin(); it != out.end();) {
+    if (!standardizer.standardize(it->first).ok()) {
+      it = out.erase(it);
+      continue;
+    }
+    std::sort(it->second.begin(), it->second.end());
+    it->second.erase(std::unique(it->second.begin(), it->second.end()), it->second.end());
+    ++it;
+  }
+  return out;
+}
+
+}  // namespace s2t::dlm::text
