@@ -3,7 +3,7 @@
 # spoken test set (150 commands of the held-out test set and 150 of the old blind set, each said
 # by a flite and an espeak-ng test voice, clean and with pink noise at 20 and 10 dB SNR) and
 # scores it with the shipped DLM and the domain language model, the generic language model on
-# the clean recordings as the baseline. About 30 minutes on a 2-core CPU. The audio is made
+# the clean flite recordings as the baseline. About 30 minutes on a 2-core CPU. The audio is made
 # under out/, never committed.
 #   bash scripts/speech_results.sh [--tuning]   (--tuning: the tuning voices, on training commands)
 set -euo pipefail
@@ -25,5 +25,9 @@ fi
 echo "== the spoken test set"
 "$bin/dlm-speech-set" --commands "$out/test_commands.tsv" tests/dlm/blind/old_blind_commands.tsv --count 150 150 \
   --voices test --seed 1 --out out/spoken_test
-echo "== scored: domain LM (and the generic LM on clean recordings)"
-"$bin/dlm-speech-eval" --set out/spoken_test/spoken_set.tsv --generic --json "$out/speech_test.json"
+echo "== scored: flite voices, domain LM (and the generic LM on the clean recordings)"
+"$bin/dlm-speech-eval" --set out/spoken_test/spoken_set.tsv --generic --only flite:clean --only flite:20 \
+  --only flite:10 --json "$out/speech_test_flite.json" --scores "$out/speech_test_flite_scores.tsv"
+echo "== scored: espeak-ng voices, domain LM"
+"$bin/dlm-speech-eval" --set out/spoken_test/spoken_set.tsv --only espeak-ng:clean --only espeak-ng:20 \
+  --only espeak-ng:10 --json "$out/speech_test_espeak.json" --scores "$out/speech_test_espeak_scores.tsv"

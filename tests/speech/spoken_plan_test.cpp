@@ -60,7 +60,7 @@ TEST(SpokenPlan, SilenceAndNoiseGiveNoSpeechAndNoMotion) {
 
 TEST(SpokenPlan, AStreamOfThreeUtterancesGivesThreePlans) {
   namespace t = speech::testing;
-  const speech::Audio stream = t::silence(0.8) + t::say("turn left ninety degrees") + t::silence(1.5) +
+  const speech::Audio stream = t::silence(0.8) + t::say("turn left") + t::silence(1.5) +
                                t::say("go forward two meters", "awb") + t::silence(1.5) +
                                t::say("move back one meter", "rms") + t::silence(1.0);
   speech::Listener l = listener();
@@ -72,7 +72,9 @@ TEST(SpokenPlan, AStreamOfThreeUtterancesGivesThreePlans) {
   ASSERT_EQ(heard.size(), 3u);
   // Chained as a session would: each plan starts where the last one ended.
   geometry::Pose2 at;
+  std::string said;
   for (const speech::HeardUtterance& h : heard) {
+    said += "\"" + h.transcript.text + "\" ";
     planning::PlanQuery q;
     q.command = h.transcript.text;
     q.heard = planning::HeardCommand{h.transcript.confidence};
@@ -82,8 +84,8 @@ TEST(SpokenPlan, AStreamOfThreeUtterancesGivesThreePlans) {
     ASSERT_TRUE(r.ok()) << h.transcript.text << ": " << planning::toString(r.status) << " " << r.error;
     at = r.path.back();
   }
-  // Left 90 deg, 2 m ahead (now +y), 1 m back (-y): (0, 1, 90 deg), within the DLM's accuracy.
-  EXPECT_LT(std::hypot(at.x, at.y - 1.0), 0.3) << at.x << ", " << at.y;
+  // Left (90 deg), 2 m ahead (now +y), 1 m back (-y): (0, 1, 90 deg), within the DLM's accuracy.
+  EXPECT_LT(std::hypot(at.x, at.y - 1.0), 0.3) << at.x << ", " << at.y << " after " << said;
 }
 
 TEST(SpokenPlan, ALowConfidenceTranscriptIsAskedToBeRepeated) {

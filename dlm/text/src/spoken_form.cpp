@@ -60,6 +60,17 @@ std::string fractionWords(const std::string& w) {
   return "";
 }
 
+void append(std::vector<std::string>& out, const std::string& words) {
+  std::size_t at = 0;
+  while (at < words.size()) {
+    const std::size_t sp = words.find(' ', at);
+    const std::string w = words.substr(at, sp == std::string::npos ? std::string::npos : sp - at);
+    if (!w.empty()) out.push_back(w);
+    if (sp == std::string::npos) break;
+    at = sp + 1;
+  }
+}
+
 // Lower case; hyphens, slashes between words and punctuation to spaces; the degree sign kept apart.
 std::vector<std::string> rawTokens(std::string_view written) {
   std::string s;
@@ -89,14 +100,7 @@ std::vector<std::string> rawTokens(std::string_view written) {
     if (cur.find('/') != std::string::npos && fractionWords(cur).empty()) {
       for (char& ch : cur)
         if (ch == '/') ch = ' ';
-      std::size_t at = 0;
-      while (at < cur.size()) {
-        const std::size_t sp = cur.find(' ', at);
-        const std::string piece = cur.substr(at, sp == std::string::npos ? std::string::npos : sp - at);
-        if (!piece.empty()) out.push_back(piece);
-        if (sp == std::string::npos) break;
-        at = sp + 1;
-      }
+      append(out, cur);
     } else if (!cur.empty()) {
       for (std::string& piece : splitNumberAndUnit(cur)) out.push_back(piece);
     }
@@ -110,17 +114,6 @@ std::vector<std::string> rawTokens(std::string_view written) {
   }
   flush();
   return out;
-}
-
-void append(std::vector<std::string>& out, const std::string& words) {
-  std::size_t at = 0;
-  while (at < words.size()) {
-    const std::size_t sp = words.find(' ', at);
-    const std::string w = words.substr(at, sp == std::string::npos ? std::string::npos : sp - at);
-    if (!w.empty()) out.push_back(w);
-    if (sp == std::string::npos) break;
-    at = sp + 1;
-  }
 }
 
 std::vector<std::string> wordsAsSaid(std::string_view written, const NumberWording& wording) {
