@@ -133,7 +133,9 @@ std::string joined(const std::vector<std::string>& words) {
 }
 
 void printSummary(const planning::PlanResult& r) {
-  if (r.transcript)
+  if (r.transcript && r.transcript->empty())
+    std::cout << "heard no words\n";
+  else if (r.transcript)
     std::cout << "heard \"" << *r.transcript << "\" (confidence " << r.transcript_confidence.value_or(0.0) << ")\n";
   std::cout << "\"" << r.command << "\" -> " << planning::toString(r.status);
   if (!r.standardized.empty()) std::cout << " (standardized: \"" << r.standardized << "\")";
