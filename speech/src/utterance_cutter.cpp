@@ -109,10 +109,7 @@ std::vector<Utterance> UtteranceCutter::finish() {
     processFrame(pending_.data(), out);
     pending_.clear();
   }
-  if (in_speech_) {
-    silence_run_ = std::max(silence_run_, 0);
-    close(out);
-  }
+  if (in_speech_) close(out);
   return out;
 }
 
