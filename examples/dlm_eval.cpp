@@ -107,6 +107,13 @@ int main(int argc, char** argv) {
   app.add_option("--samples", o.sampling.samples, "K samples per command")->capture_default_str();
   app.add_option("--ddim-steps", o.sampling.ddim_steps, "denoising iterations")->capture_default_str();
   app.add_option("--eta", o.sampling.eta, "DDIM stochasticity")->capture_default_str();
+  app.add_option("--temperature", o.sampling.temperature,
+                 "scale of the sampling noise (1: the learnt distribution; below 1: nearer its centre)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 2.0));
+  app.add_flag_function(
+      "--mean-consensus", [&](std::int64_t) { o.sampling.centre = s2t::dlm::model::Centre::kMean; },
+      "take each part's consensus as the samples' mean (default: their median)");
   app.add_flag("!--no-atld", o.sampling.atld, "do not cut the samples with ATLD (ablation)");
   std::vector<std::string> corruption_choices;
   for (const auto& [name, kind] : corruptionNames()) corruption_choices.push_back(name);

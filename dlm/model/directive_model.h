@@ -72,7 +72,11 @@ struct SampleOptions {
   std::uint64_t seed = 0;  ///< same seed, same samples
   int ddim_steps = 10;     ///< denoising iterations, in [1, T]
   double eta = 1.0;        ///< stochasticity of DDIM: 0 deterministic, 1 DDPM-like
-  bool atld = true;        ///< cut each sample where it has converged
+  /// Scale of the starting noise and of every step's fresh noise: 1 samples the learnt
+  /// distribution, below 1 draws nearer its centre (samples and their spread shrink).
+  double temperature = 1.0;
+  Centre centre = Centre::kMedian;  ///< how each part's consensus is taken from the K samples
+  bool atld = true;                 ///< cut each sample where it has converged
   AtldOptions atld_options;
 };
 

@@ -18,13 +18,23 @@ double median(std::vector<double> v) {
 /// early and a few late turners lies between them, where no driver is), and
 /// still right across +-pi, where unwrapped headings of 3.1 and -3.1 would
 /// have a median near 0.
-double circularMedian(const std::vector<geometry::Path2>& trajectories, std::size_t i) {
+double circularMean(const std::vector<geometry::Path2>& trajectories, std::size_t i) {
   double c = 0, s = 0;
   for (const geometry::Path2& t : trajectories) {
     c += std::cos(t[i].theta);
     s += std::sin(t[i].theta);
   }
-  const double mean = std::atan2(s, c);
+  return std::atan2(s, c);
+}
+
+double mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return sum / v.size();
+}
+
+double circularMedian(const std::vector<geometry::Path2>& trajectories, std::size_t i) {
+  const double mean = circularMean(trajectories, i);
   std::vector<double> offsets;
   for (const geometry::Path2& t : trajectories) offsets.push_back(geometry::wrapAngle(t[i].theta - mean));
   return mean + median(offsets);
@@ -32,7 +42,8 @@ double circularMedian(const std::vector<geometry::Path2>& trajectories, std::siz
 
 }  // namespace
 
-geometry::Path2 consensusOf(const std::vector<geometry::Path2>& trajectories, std::vector<double>* spread) {
+geometry::Path2 consensusOf(const std::vector<geometry::Path2>& trajectories, std::vector<double>* spread,
+                            Centre centre) {
   geometry::Path2 out;
   if (trajectories.empty()) return out;
   const std::size_t H = trajectories.front().size();
@@ -43,8 +54,13 @@ geometry::Path2 consensusOf(const std::vector<geometry::Path2>& trajectories, st
       xs.push_back(t[i].x);
       ys.push_back(t[i].y);
     }
-    heading += geometry::wrapAngle(circularMedian(trajectories, i) - heading);
-    out.push_back({median(xs), median(ys), heading});
+    if (centre == Centre::kMean) {
+      heading += geometry::wrapAngle(circularMean(trajectories, i) - heading);
+      out.push_back({mean(xs), mean(ys), heading});
+    } else {
+      heading += geometry::wrapAngle(circularMedian(trajectories, i) - heading);
+      out.push_back({median(xs), median(ys), heading});
+    }
   }
   if (spread) {
     spread->assign(H, 0.0);

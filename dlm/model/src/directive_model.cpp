@@ -167,7 +167,7 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
   mask = mask.expand({K, mask.size(1)});
 
   auto generator = at::detail::createCPUGenerator(seed);
-  torch::Tensor x = torch::randn({K, config_.shape.horizon, kPoseFeatures}, generator);
+  torch::Tensor x = o.temperature * torch::randn({K, config_.shape.horizon, kPoseFeatures}, generator);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const int t = steps[i], t_prev = i + 1 < steps.size() ? steps[i + 1] : -1;
     const torch::Tensor eps = network_.ptr()->predictNoise(x, torch::full({K}, t, torch::kLong), memory, mask);
@@ -176,7 +176,7 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
     const torch::Tensor x0 = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
     const DiffusionSchedule::Update u = schedule.ddimUpdate(t, t_prev, o.eta);
     x = u.signal * x0 + u.direction * eps;
-    if (u.noise > 0 && t_prev >= 0) x = x + u.noise * torch::randn(x.sizes(), generator);
+    if (u.noise > 0 && t_prev >= 0) x = x + (o.temperature * u.noise) * torch::randn(x.sizes(), generator);
   }
   return fromFeatures(x, part.scale);
 }
@@ -204,7 +204,7 @@ MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, con
     // Part 0 keeps the seed, so a one-part command samples as it always did.
     const std::vector<geometry::Path2> full = samplePart(command.parts[p], o, o.seed + p * 0x9E3779B97F4A7C15ull);
     std::vector<double> spread;
-    geometry::Path2 consensus = consensusOf(full, &spread);
+    geometry::Path2 consensus = consensusOf(full, &spread, o.centre);
     if (o.atld) {
       consensus = atldCut(consensus, o.atld_options);
       spread.resize(consensus.size());

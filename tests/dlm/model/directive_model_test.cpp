@@ -140,6 +140,25 @@ TEST(DirectiveModel, ConsensusIsTheMedianOfPositionsAndOfHeadings) {
   EXPECT_NEAR(late[0].theta, 0.0, 1e-9);
 }
 
+TEST(DirectiveModel, MeanConsensusAveragesPositionsAndHeadingsOnTheCircle) {
+  const std::vector<geometry::Path2> t = {{{0, 0, 3.0}}, {{1, 0, -3.0}}, {{5, 0, 3.1}}};
+  const geometry::Path2 c = consensusOf(t, nullptr, Centre::kMean);
+  EXPECT_DOUBLE_EQ(c[0].x, 2.0);  // the median would be 1
+  // The circular mean of 3.0, -3.0 (= 3.28) and 3.1 is near 3.13, not the arithmetic 1.03.
+  EXPECT_NEAR(geometry::wrapAngle(c[0].theta - 3.127), 0.0, 0.01);
+}
+
+TEST(DirectiveModel, ColderSamplesSpreadLess) {
+  const auto model = untrainedModel();
+  SampleOptions warm;
+  warm.atld = false;
+  SampleOptions cold = warm;
+  cold.temperature = 0.25;
+  const MotionSamples a = model->sample("move forward 2 m", warm), b = model->sample("move forward 2 m", cold);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_LT(b.spread.back(), a.spread.back());
+}
+
 TEST(DirectiveModel, PaddingTokensDoNotChangeTheMemoryOfRealOnes) {
   const auto model = untrainedModel();
   const Encoding e = model->tokenizer().encode(Standardizer().standardize("move forward 2 m"));
