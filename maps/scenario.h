@@ -28,6 +28,10 @@ struct Obstacle {
   Eigen::Vector2d size{0.5, 0.5};  ///< box: extent along its own x and y, m
   double radius = 0.25;            ///< cylinder radius, m
   double height = 1.0;             ///< m above the floor
+  /// Present in the world but unknown to the robot at the start: it is left out of the
+  /// robot's first map (ObstacleSet::kKnownAtStart) and found with a range sensor
+  /// (maps/range_sensor.h). JSON key "hidden", written only when true.
+  bool hidden = false;
 
   /// True when the floor point lies inside the obstacle's outline.
   bool containsXY(const Eigen::Vector2d& p) const;
@@ -52,7 +56,7 @@ struct Scenario {
 
 /// Parses scenario JSON text. `source` names the text in errors (a path).
 /// Throws MapError for malformed JSON, an unknown key, a missing or wrong-typed
-/// field, NaN or infinity, a non-positive size, a start or target outside the
+/// field (a "hidden" that is not true or false), NaN or infinity, a non-positive size, a start or target outside the
 /// area, a wrong format or version.
 Scenario parseScenario(const std::string& json_text, const std::string& source = "<scenario JSON>");
 
@@ -63,10 +67,16 @@ Scenario loadScenario(const std::string& path);
 /// The scenario as JSON text that parseScenario reads back to an equal scenario.
 std::string toJson(const Scenario& scenario);
 
-/// Builds the OcTree: every voxel of the area from the floor to the robot's
+/// Which obstacles a tree is built from.
+enum class ObstacleSet {
+  kAll,           ///< the world as it is: every obstacle, hidden ones included
+  kKnownAtStart,  ///< the robot's map at the start: the hidden obstacles left out (their voxels free)
+};
+
+/// Builds the OcTree of `which` obstacles: every voxel of the area from the floor to the robot's
 /// height is known, occupied where its centre lies inside an obstacle and free
 /// elsewhere; obstacles taller than the robot are occupied to their full
-/// height. Inner occupancy is updated and the tree pruned.
-std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& scenario);
+/// height. Inner occupancy is updated and the tree pruned. Deterministic.
+std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& scenario, ObstacleSet which = ObstacleSet::kAll);
 
 }  // namespace s2t::maps

@@ -27,8 +27,11 @@ namespace s2t::planning {
 
 class World {
  public:
-  /// The world of a scenario: its OcTree, area and robot.
-  static std::shared_ptr<const World> fromScenario(const maps::Scenario& scenario);
+  /// The world of a scenario: its OcTree of `which` obstacles (kAll: the world as it is;
+  /// kKnownAtStart: the robot's first map, without the hidden ones), area and robot.
+  /// scenario() keeps every obstacle, hidden ones included, for pictures.
+  static std::shared_ptr<const World> fromScenario(const maps::Scenario& scenario,
+                                                   maps::ObstacleSet which = maps::ObstacleSet::kAll);
   /// A map file: a scenario (.json) or an OctoMap (.bt/.ot, the area is the
   /// tree's bounding box). Throws maps::MapError.
   static std::shared_ptr<const World> load(const std::string& path, const maps::Footprint& robot = {});

@@ -52,6 +52,12 @@ class FieldReader {
     return v.get<std::string>();
   }
 
+  bool boolean(const std::string& key) {
+    const json& v = get(key);
+    if (!v.is_boolean()) fail(path(key), "must be true or false");
+    return v.get<bool>();
+  }
+
   std::vector<double> numbers(const std::string& key, std::size_t count) {
     const json& v = get(key);
     if (!v.is_array() || v.size() != count)
@@ -134,6 +140,7 @@ Obstacle parseObstacle(const json& j, const std::string& where, const std::strin
   const auto c = r.numbers("center", 2);
   o.pose = {c[0], c[1], r.has("yaw") ? r.number("yaw") : 0.0};
   o.height = r.positive("height");
+  o.hidden = r.has("hidden") && r.boolean("hidden");
   if (type == "box") {
     const auto s = r.numbers("size", 2);
     if (!(s[0] > 0.0 && s[1] > 0.0)) r.fail(r.path("size"), "must be positive in both directions");
@@ -269,12 +276,13 @@ std::string toJson(const Scenario& s) {
       jo["type"] = "cylinder";
       jo["radius"] = o.radius;
     }
+    if (o.hidden) jo["hidden"] = true;  // absent means known: files without the key keep their meaning
     j["obstacles"].push_back(jo);
   }
   return j.dump(2) + "\n";
 }
 
-std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& s) {
+std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& s, ObstacleSet which) {
   auto tree = std::make_shared<octomap::OcTree>(s.resolution);
   const double r = s.resolution;
   const double eps = 1e-6;
@@ -287,7 +295,8 @@ std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& s) {
       const octomap::point3d c = tree->keyToCoord(key);
       double column = 0.0;  // tallest obstacle over this voxel column
       for (const Obstacle& o : s.obstacles)
-        if (o.containsXY({c.x(), c.y()})) column = std::max(column, o.height);
+        if ((which == ObstacleSet::kAll || !o.hidden) && o.containsXY({c.x(), c.y()}))
+          column = std::max(column, o.height);
       const double top = std::max(column, s.robot.height());
       for (unsigned kz = lo[2]; (kz - lo[2] + 0.5) * r < top; ++kz) {
         key[2] = static_cast<octomap::key_type>(kz);

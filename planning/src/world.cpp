@@ -47,8 +47,8 @@ std::shared_ptr<const World> World::fromOcTree(std::shared_ptr<const octomap::Oc
   return w;
 }
 
-std::shared_ptr<const World> World::fromScenario(const maps::Scenario& scenario) {
-  return fromOcTree(maps::buildOcTree(scenario), scenario.robot, scenario.area, scenario);
+std::shared_ptr<const World> World::fromScenario(const maps::Scenario& scenario, maps::ObstacleSet which) {
+  return fromOcTree(maps::buildOcTree(scenario, which), scenario.robot, scenario.area, scenario);
 }
 
 std::shared_ptr<const World> World::load(const std::string& path, const maps::Footprint& robot) {

@@ -29,7 +29,7 @@ std::string errorOf(const std::string& json) {
 
 TEST(Scenario, AllBundledScenariosLoad) {
   for (const char* name : {"single_target_clear", "two_targets_clear", "single_target_one_obstacle",
-                           "single_target_three_obstacles", "single_target_implicit"}) {
+                           "single_target_three_obstacles", "single_target_implicit", "single_target_late_obstacle"}) {
     const Scenario s = loadScenario(kScenarios + name + ".json");
     EXPECT_EQ(s.name, name);
     EXPECT_EQ(s.trial, name);
@@ -38,6 +38,13 @@ TEST(Scenario, AllBundledScenariosLoad) {
   }
   EXPECT_EQ(loadScenario(kScenarios + "two_targets_clear.json").targets.size(), 2u);
   EXPECT_EQ(loadScenario(kScenarios + "single_target_three_obstacles.json").obstacles.size(), 3u);
+  // Only the late-obstacle scenario hides anything: the paper's five are known from the start.
+  for (const char* name : {"single_target_clear", "two_targets_clear", "single_target_one_obstacle",
+                           "single_target_three_obstacles", "single_target_implicit"})
+    for (const Obstacle& o : loadScenario(kScenarios + name + ".json").obstacles) EXPECT_FALSE(o.hidden) << name;
+  const Scenario late = loadScenario(kScenarios + "single_target_late_obstacle.json");
+  ASSERT_EQ(late.obstacles.size(), 1u);
+  EXPECT_TRUE(late.obstacles[0].hidden);
 }
 
 TEST(Scenario, JsonRoundTrips) {
@@ -45,6 +52,58 @@ TEST(Scenario, JsonRoundTrips) {
   const Scenario b = parseScenario(toJson(a));
   EXPECT_EQ(toJson(a), toJson(b));
   EXPECT_EQ(b.obstacles[1].shape, Obstacle::Shape::kCylinder);
+}
+
+TEST(Scenario, HiddenRoundTripsAndIsWrittenOnlyWhenTrue) {
+  const Scenario a = parseScenario(minimal(R"(, "obstacles": [
+      {"type": "box", "center": [0.5, 0.5], "size": [0.2, 0.2], "height": 1, "hidden": true},
+      {"type": "cylinder", "center": [1.5, 1.5], "radius": 0.2, "height": 1, "hidden": false},
+      {"type": "cylinder", "center": [1.5, 0.5], "radius": 0.2, "height": 1}])"));
+  ASSERT_EQ(a.obstacles.size(), 3u);
+  EXPECT_TRUE(a.obstacles[0].hidden);
+  EXPECT_FALSE(a.obstacles[1].hidden);
+  EXPECT_FALSE(a.obstacles[2].hidden);
+  const std::string text = toJson(a);
+  std::size_t count = 0;
+  for (std::size_t at = text.find("\"hidden\""); at != std::string::npos; at = text.find("\"hidden\"", at + 1)) ++count;
+  EXPECT_EQ(count, 1u) << text;
+  const Scenario b = parseScenario(text);
+  EXPECT_TRUE(b.obstacles[0].hidden);
+  EXPECT_FALSE(b.obstacles[1].hidden);
+  EXPECT_EQ(toJson(b), text);
+}
+
+TEST(Scenario, AHiddenThatIsNotABooleanIsRefused) {
+  for (const char* value : {"\"yes\"", "1", "null", "[true]"}) {
+    const std::string e = errorOf(minimal(
+        std::string(
+            R"(, "obstacles": [{"type": "box", "center": [1, 1], "size": [0.2, 0.2], "height": 1, "hidden": )") +
+        value + "}]"));
+    EXPECT_NE(e.find("test.json: 'obstacles[0].hidden' must be true or false"), std::string::npos)
+        << value << ": " << e;
+  }
+}
+
+TEST(Scenario, HiddenObstaclesAreLeftOutOfTheMapKnownAtStart) {
+  const Scenario s = parseScenario(minimal(R"(, "obstacles": [
+      {"type": "box", "center": [0.5, 0.5], "size": [0.4, 0.4], "height": 1, "hidden": true},
+      {"type": "cylinder", "center": [1.5, 1.5], "radius": 0.2, "height": 1}])"));
+  const auto all = buildOcTree(s), same = buildOcTree(s, ObstacleSet::kAll);
+  const auto known = buildOcTree(s, ObstacleSet::kKnownAtStart);
+  const auto occupied = [](const octomap::OcTree& t, double x, double y) {
+    const octomap::OcTreeNode* n = t.search(x, y, 0.2);
+    if (!n) ADD_FAILURE() << "unknown voxel at " << x << ", " << y;
+    return n && t.isNodeOccupied(n);
+  };
+  EXPECT_TRUE(occupied(*all, 0.5, 0.5));     // the hidden box is in the world...
+  EXPECT_FALSE(occupied(*known, 0.5, 0.5));  // ...but free in the robot's first map, not unknown
+  EXPECT_TRUE(occupied(*all, 1.5, 1.5));     // the known cylinder is in both
+  EXPECT_TRUE(occupied(*known, 1.5, 1.5));
+  EXPECT_EQ(all->size(), same->size());  // kAll is the default
+  std::size_t in_all = 0, in_known = 0;
+  for (auto it = all->begin_leafs(); it != all->end_leafs(); ++it) in_all += all->isNodeOccupied(*it);
+  for (auto it = known->begin_leafs(); it != known->end_leafs(); ++it) in_known += known->isNodeOccupied(*it);
+  EXPECT_LT(in_known, in_all);
 }
 
 TEST(Scenario, BadInputNamesTheFileAndTheProblem) {
