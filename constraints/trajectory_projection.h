@@ -7,11 +7,10 @@
 // clearance of the robot's footprint (the distance field's circle cover).
 // Output N poses, one per prior pose (the prior is time-aligned with the
 // result): pose 0 is the prior's first pose and pose N-1 its last (both are
-// fixed), every other pose keeps each footprint circle at least `margin` (m)
-// from the obstacles, and the path stays as near the prior as the obstacles
-// allow while being smooth. With the differential-drive option the body-frame
-// lateral velocity between consecutive poses is zero (the nonholonomic
-// constraint); the holonomic default (a quadruped) leaves it free.
+// fixed), every other pose i keeps each footprint circle at least `margins[i]`
+// (m; `margin` everywhere when `margins` is empty) from the obstacles, and the path stays as near the prior as the
+// obstacles allow while being smooth. With the differential-drive option the body-frame lateral velocity between
+// consecutive poses is zero (the nonholonomic constraint); the holonomic default (a quadruped) leaves it free.
 //
 // The prior should be dense (see geometry::densify): clearance is constrained at
 // the poses only, so the margin must cover the motion between two of them;
@@ -31,6 +30,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "constraints/footprint_clearance.h"
 #include "geometry/pose.h"
@@ -46,7 +46,12 @@ enum class Kinematics {
 
 /// Weights, limits and switches of one projection.
 struct ProjectionOptions {
-  double margin = 0.06;               ///< m, least circle clearance; at least one voxel
+  double margin = 0.06;  ///< m, least circle clearance; at least one voxel
+  /// m, per-pose least circle clearance, one per prior pose (0 and N-1, fixed, are not
+  /// constrained), replacing `margin`: a caller ramps it near an end that is itself close to an
+  /// obstacle (planning/safety_margin.h). Empty: `margin` everywhere. Another size, or a
+  /// non-finite value, is kBadInput.
+  std::vector<double> margins;
   double prior_weight = 1.0;          ///< pull towards the time-aligned prior
   double heading_weight = 0.1;        ///< m^2 per rad^2: how much a radian of heading counts
   double smoothness_weight = 1000.0;  ///< penalty on second differences (per pose, at 5 cm spacing)
@@ -77,7 +82,7 @@ enum class ProjectionStatus {
   kTimedOut,       ///< time limit or deadline reached
   kCancelled,      ///< the cancel flag was raised
   kInfeasible,     ///< Ipopt found the constraints infeasible (e.g. a gap narrower than the body)
-  kBadInput,       ///< fewer than 2 prior poses, or a non-finite pose in the prior or the guess
+  kBadInput,       ///< fewer than 2 prior poses, a non-finite pose in the prior or the guess, bad margins
   kFailed,         ///< any other Ipopt failure
 };
 

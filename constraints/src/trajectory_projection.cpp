@@ -56,7 +56,7 @@ class StringJournal : public Ipopt::Journal {
 
 // Variables: (x, y, theta) of each of the N poses; poses 0 and N-1 are fixed
 // by their bounds. Constraints: for each free pose, one per footprint circle
-// (clearance >= margin); then, for differential drive, one per segment
+// (clearance >= that pose's margin); then, for differential drive, one per segment
 // (lateral displacement in the mid-heading frame = 0).
 class ProjectionNlp : public Ipopt::TNLP {
  public:
@@ -103,7 +103,8 @@ class ProjectionNlp : public Ipopt::TNLP {
     }
     for (Index r = 0; r < m; ++r) {
       const bool clearance_row = r < clearanceRows();
-      gl[r] = clearance_row ? o_.margin : 0.0;
+      const double margin = o_.margins.empty() || !clearance_row ? o_.margin : o_.margins[1 + r / circles_];
+      gl[r] = clearance_row ? margin : 0.0;
       gu[r] = clearance_row ? inf : 0.0;
     }
     return true;
@@ -345,6 +346,13 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
   if (prior.size() < 2 || !allFinite(prior) || !allFinite(initial_guess)) {
     result.status = ProjectionStatus::kBadInput;
     result.message = "the prior needs at least 2 finite poses and the guess finite poses";
+    return result;
+  }
+  const auto finite = [](double m) { return std::isfinite(m); };
+  if (!std::isfinite(options.margin) || (!options.margins.empty() && options.margins.size() != prior.size()) ||
+      !std::all_of(options.margins.begin(), options.margins.end(), finite)) {
+    result.status = ProjectionStatus::kBadInput;
+    result.message = "the margin must be finite, and the per-pose margins one finite value per prior pose";
     return result;
   }
   const double radius = clearance_->footprint().boundingRadius();

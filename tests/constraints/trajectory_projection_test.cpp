@@ -71,6 +71,46 @@ TEST(TrajectoryProjection, APriorThroughABoxIsPushedOutAndStaysNearTheRestOfTheP
   EXPECT_GT(r.iterations, 0);
 }
 
+// Per-pose margins replace the scalar one pose by pose: the same values give the same
+// solve, and a pose held farther off keeps its own margin.
+TEST(TrajectoryProjection, PerPoseMarginsHoldPoseByPose) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  const geometry::Path2 prior = straightPrior();
+  const geometry::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.0}, {3.0, 2.8, 0.0}, {3.7, 2.0, 0.0}, {5.5, 2.0, 0.0}};
+  ProjectionOptions scalar;
+  scalar.margin = 0.2;
+  ProjectionOptions uniform;
+  uniform.margin = 0.0;  // not read: the vector replaces it
+  uniform.margins.assign(prior.size(), 0.2);
+  const ProjectionResult a = projection.project(prior, guess, scalar), b = projection.project(prior, guess, uniform);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  EXPECT_EQ(a.path, b.path);
+  EXPECT_GE(b.min_clearance, 0.2 - 1e-3);
+
+  // 0.06 everywhere but 0.3 on the poses beside the box (2.6 < x < 3.4 on the prior).
+  ProjectionOptions ramp;
+  ramp.margins.assign(prior.size(), 0.06);
+  for (std::size_t i = 0; i < prior.size(); ++i)
+    if (std::abs(prior[i].x - 3.0) < 0.4) ramp.margins[i] = 0.3;
+  const ProjectionResult r = projection.project(prior, guess, ramp);
+  ASSERT_TRUE(r.ok()) << r.message;
+  double least_beside = 1e9;
+  for (std::size_t i = 1; i + 1 < r.path.size(); ++i) {
+    const double c = boxWorld().clearance->clearance(r.path[i]);
+    EXPECT_GE(c, ramp.margins[i] - 1e-3) << i;
+    if (ramp.margins[i] > 0.1) least_beside = std::min(least_beside, c);
+  }
+  EXPECT_GE(least_beside, 0.3 - 1e-3);
+  EXPECT_LT(projection.project(prior, guess).min_clearance, 0.2);  // without them it hugs the box closer
+
+  ProjectionOptions wrong;
+  wrong.margins.assign(prior.size() - 1, 0.1);
+  EXPECT_EQ(projection.project(prior, guess, wrong).status, ProjectionStatus::kBadInput);
+  wrong.margins.assign(prior.size(), std::nan(""));
+  EXPECT_EQ(projection.project(prior, guess, wrong).status, ProjectionStatus::kBadInput);
+}
+
 TEST(TrajectoryProjection, DifferentialDriveHasNoSidewaysMotion) {
   const TrajectoryProjection projection(boxWorld().clearance);
   const geometry::Path2 prior = straightPrior();
