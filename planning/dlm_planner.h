@@ -7,17 +7,21 @@
 // and a goal that is a GoalState (or any GoalSampleableRegion: one goal state
 // is sampled). The prior (setPrior: world-frame poses, metres and radians,
 // start first) is the DLM's consensus, its samples and their spread. solve():
-//   1. if the prior is collision-free by the dense FCL check and ends at the
-//      goal, it is the answer as it is;
+//   1. if the prior is collision-free by the dense FCL check, keeps the safety
+//      margin (safety_margin.h: checkMargin) and ends at the goal, it is the
+//      answer as it is;
 //   2. else an inner RRTConnect, whose StateSampler draws around the prior
 //      (prior_sampler.h, the tube widened where the samples spread), finds a
 //      way to the goal;
 //   3. Ipopt projects the prior (start and goal fixed) onto the free space,
+//      keeping the safety margin (ramped near the ends) as a hard constraint,
 //      using that way as its initial guess; with no prior the OMPL path itself
 //      is smoothed the same way;
-//   4. the result is verified by the dense FCL check; a failed projection is
-//      retried once with a wider margin, then the verified OMPL path is
-//      returned rather than nothing.
+//   4. the result is verified by the dense FCL check; where the margin cannot
+//      be met (infeasible, or the check fails) the projection is retried with
+//      the next of marginLevels() down to the floor (at most 3 solves, a 4th
+//      with a wider floor when the floor's clips a corner), then the verified
+//      OMPL path is returned rather than nothing.
 // The answer is the ProblemDefinition's solution path (an exact solution, as
 // OMPL states; toPath() in se2.h gives it back as poses with continuous
 // headings); stats() explains how it was found. The termination condition is
@@ -26,8 +30,9 @@
 //
 // Settings: OMPL parameters (params(), printSettings(), tools::Benchmark):
 // tube_width, heading_width, tube_weight, spread_gain, use_prior_sampler,
-// accept_free_prior, waypoint_step, verify_step, margin; the same fields as
-// options() (planner_options.h). One solve at a time per planner object; Ipopt
+// accept_free_prior, waypoint_step, verify_step, margin (safety_margin),
+// margin_floor (projection.margin); the same fields as options()
+// (planner_options.h). One solve at a time per planner object; Ipopt
 // solves are serialised process-wide.
 
 #include <ompl/base/Planner.h>
@@ -49,7 +54,8 @@ struct DlmPlannerStats {
   bool prior_was_free = false;  ///< step 1 answered
   bool projected = false;       ///< step 3 produced the answer
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;
-  int iterations = 0;  ///< Ipopt iterations, all tries
+  int iterations = 0;       ///< Ipopt iterations, all tries
+  double margin_level = 0;  ///< m, the margin the projected answer was solved for (0 unless projected)
   double planning_ms = 0, optimization_ms = 0, verification_ms = 0;
   geometry::Path2 ompl_path;  ///< step 2's path (headings continuous), empty if it did not run
 };
@@ -90,8 +96,10 @@ class DlmPlanner : public ompl::base::Planner {
   double getWaypointStep() const { return options_.waypoint_step; }
   void setVerifyStep(double v) { options_.verify_step = v; }
   double getVerifyStep() const { return options_.verify_step; }
-  void setMargin(double v) { options_.projection.margin = v; }
-  double getMargin() const { return options_.projection.margin; }
+  void setMargin(double v) { options_.safety_margin = v; }
+  double getMargin() const { return options_.safety_margin; }
+  void setMarginFloor(double v) { options_.projection.margin = v; }
+  double getMarginFloor() const { return options_.projection.margin; }
 
  private:
   geometry::Path2 runOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,

@@ -67,7 +67,12 @@ struct PlanResult {
   geometry::Path2 prior;                 ///< the DLM's consensus in the world frame, start first
   std::vector<geometry::Path2> samples;  ///< the DLM's samples in the world frame, start first
   double min_clearance = 0;              ///< least footprint clearance along the path (distance field), m
-  bool prior_was_free = false;           ///< the consensus itself was the answer (no OMPL, no Ipopt)
+  double safety_margin = 0;              ///< m, the margin asked for (PlannerOptions::safety_margin)
+  /// True when every pose of the path densified at verify_step keeps the margin as ramped
+  /// near the ends (safety_margin.h) within 1 mm; false when only a smaller one could be kept,
+  /// and when there is no path.
+  bool margin_met = false;
+  bool prior_was_free = false;  ///< the consensus itself was the answer (no OMPL, no Ipopt)
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;  ///< when Ipopt ran
   int optimizer_iterations = 0;  ///< Ipopt iterations (0 when it did not run)
   PlanTimings timings;

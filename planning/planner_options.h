@@ -14,8 +14,16 @@ struct PlannerOptions {
   /// Planner replaces it by one derived from each query's seed.
   PriorSamplerOptions sampler;
   /// Ipopt. Its stop fields (deadline, cancel, should_stop) are not read: the
-  /// plan's StopCondition (stop_condition.h) stops the projection too.
+  /// plan's StopCondition (stop_condition.h) stops the projection too. Its `margin`
+  /// (at least one voxel) is the floor under safety_margin; its `margins` are not read
+  /// (the DlmPlanner sets them).
   constraints::ProjectionOptions projection;
+  /// m, the footprint clearance (World::clearance()) every path keeps from every obstacle,
+  /// giving way near an end that is itself closer (safety_margin.h): a hard constraint where
+  /// it can be met; else the largest of marginLevels() that can, down to the floor
+  /// (projection.margin), and PlanResult::margin_met says so. Below the floor: the floor.
+  /// Negative or not finite: kBadRequest.
+  double safety_margin = 0.15;
   bool use_prior_sampler = true;     ///< false: the inner RRTConnect samples uniformly
   bool accept_free_prior = true;     ///< false: always plan and project (benchmarks)
   double waypoint_step = 0.05;       ///< m, most a body point moves between two optimised poses

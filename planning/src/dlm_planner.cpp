@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "planning/safety_margin.h"
 #include "planning/src/stopwatch.h"
 
 namespace s2t::planning {
@@ -30,6 +31,11 @@ geometry::Path2 withoutDuplicates(const geometry::Path2& path) {
       out.push_back(p);
   return out;
 }
+
+// m added to each level above the floor (not to its ramp near the ends): the dips between
+// optimised poses, so the dense path keeps the level itself.
+constexpr double kBetweenPoses = 0.008;
+constexpr int kUpperLevelIterations = 60;
 
 bool sameGoal(const geometry::Pose2& a, const geometry::Pose2& b) {
   return geometry::distance(a, b) < 1e-6 && geometry::angularDistance(a, b) < 1e-6;
@@ -73,7 +79,8 @@ DlmPlanner::DlmPlanner(const ob::SpaceInformationPtr& si, std::shared_ptr<const 
   declareParam<double>("waypoint_step", this, &DlmPlanner::setWaypointStep, &DlmPlanner::getWaypointStep,
                        "0.01:0.01:0.5");
   declareParam<double>("verify_step", this, &DlmPlanner::setVerifyStep, &DlmPlanner::getVerifyStep, "0.005:0.005:0.1");
-  declareParam<double>("margin", this, &DlmPlanner::setMargin, &DlmPlanner::getMargin, "0.:0.01:0.5");
+  declareParam<double>("margin", this, &DlmPlanner::setMargin, &DlmPlanner::getMargin, "0.:0.01:1.");
+  declareParam<double>("margin_floor", this, &DlmPlanner::setMarginFloor, &DlmPlanner::getMarginFloor, "0.:0.01:0.5");
 }
 
 DlmPlanner::~DlmPlanner() = default;
@@ -128,9 +135,23 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
   o.deadline.reset();
   o.cancel = nullptr;
   o.should_stop = [&ptc] { return static_cast<bool>(ptc); };
-  o.margin = std::max(o.margin, world_->resolution());
+  const double floor = marginFloor(options_, *world_);
+  const double c_start = world_->clearance()->clearance(dense.front());
+  const double c_goal = world_->clearance()->clearance(dense.back());
+  // The safety margin first; where it cannot be met (infeasible, or the dense check fails),
+  // the next smaller level, so the path keeps the largest clearance it can.
+  std::vector<double> levels = marginLevels(options_.safety_margin, floor);
   geometry::Path2 seed = guess;
-  for (int attempt = 0; attempt < 2 && !ptc; ++attempt) {
+  for (std::size_t k = 0; k < levels.size() && !ptc; ++k) {
+    // Clearance is constrained at the poses only; between two of them the body may pass a
+    // corner a few millimetres closer, and the dense check (checkMargin) counts those too.
+    // The floor itself is what the projection always kept: no allowance there.
+    const double level = levels[k] > floor ? levels[k] + kBetweenPoses : levels[k];
+    o.margins = requiredClearance(dense, radius, level, floor, c_start, c_goal);
+    // A level above the floor that is out of reach would spend Ipopt's whole budget proving
+    // it: it gets a bounded number of iterations (a feasible one converges in a few dozen).
+    o.max_iterations = k + 1 < levels.size() ? std::min(kUpperLevelIterations, options_.projection.max_iterations)
+                                             : options_.projection.max_iterations;
     auto t0 = Clock::now();
     const constraints::ProjectionResult r = projection.project(dense, seed, o);
     stats_.optimization_ms += msSince(t0);
@@ -140,10 +161,13 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
     t0 = Clock::now();
     const bool free = r.ok() && world_->checker().checkPath(r.path, options_.verify_step).collision_free;
     stats_.verification_ms += msSince(t0);
-    if (free) return r.path;
-    // Between poses the body may still clip a corner: a wider margin covers it.
-    o.margin *= 1.6;
+    if (free) {
+      stats_.margin_level = levels[k];
+      return r.path;
+    }
     if (r.ok()) seed = r.path;
+    // At the floor, a solve whose body still clips a corner between poses gets one wider try.
+    if (r.ok() && k + 1 == levels.size() && levels[k] == floor) levels.push_back(1.6 * floor);
   }
   return {};
 }
@@ -170,7 +194,13 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
     const bool inside = std::all_of(prior_.begin(), prior_.end(), [&](const geometry::Pose2& p) {
       return world_->area().contains({p.x, p.y});
     });
-    const bool free = inside && world_->checker().checkPath(prior_, options_.verify_step).collision_free;
+    // Free by FCL is not enough: the consensus must keep the safety margin too (the distance
+    // field first: it is the cheaper check).
+    const bool free =
+        inside &&
+        checkMargin(*world_, prior_, options_.verify_step, options_.safety_margin, marginFloor(options_, *world_))
+            .met &&
+        world_->checker().checkPath(prior_, options_.verify_step).collision_free;
     stats_.verification_ms += msSince(t0);
     if (free) {
       stats_.prior_was_free = true;

@@ -12,6 +12,7 @@
 
 #include "dlm/model/directive_model.h"
 #include "planning/dlm_planner.h"
+#include "planning/safety_margin.h"
 #include "planning/se2.h"
 #include "planning/src/stopwatch.h"
 
@@ -107,7 +108,10 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
   for (const PlanPart& part : prior.parts)
     r.parts.push_back({part.standardized, geometry::compose(query.start, part.goal)});
   r.start = query.start;
+  r.safety_margin = options_.safety_margin;
   if (!geometry::isFinite(query.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
+  if (!(std::isfinite(options_.safety_margin) && options_.safety_margin >= 0))
+    return failure(r, PlanStatus::kBadRequest, "the safety margin must be a finite distance of at least 0 m");
 
   r.prior = toWorld(query.start, prior.consensus);
   for (const auto& s : prior.samples) r.samples.push_back(toWorld(query.start, s));
@@ -131,9 +135,12 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
   if (world->checker().inCollision(query.start))
     return failure(r, PlanStatus::kStartInCollision, "the robot's body at the start overlaps an obstacle");
 
-  const double margin = std::max(options_.projection.margin, world->resolution());
+  const double floor = marginFloor(options_, *world);
   if (!world->isFree(r.goal)) {
-    const auto moved = nearestFreePose(*world, r.goal, query.start, margin, options_.max_goal_adjustment);
+    // Where the body keeps the safety margin if such a pose is near enough, else the floor.
+    auto moved = nearestFreePose(*world, r.goal, query.start, std::max(options_.safety_margin, floor),
+                                 options_.max_goal_adjustment);
+    if (!moved) moved = nearestFreePose(*world, r.goal, query.start, floor, options_.max_goal_adjustment);
     if (!moved)
       return failure(r, PlanStatus::kNoPath,
                      "the goal is inside an obstacle and no free pose lies within " +
@@ -178,9 +185,9 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
     // The answer is the problem's solution path; its headings continue from the start's.
     r.path = toPath(setup.getSolutionPath().getStates(), query.start.theta);
   }
-  r.min_clearance = std::numeric_limits<double>::infinity();
-  for (const auto& p : geometry::densify(r.path, options_.verify_step, world->robot().boundingRadius()))
-    r.min_clearance = std::min(r.min_clearance, world->clearance()->clearance(p));
+  const MarginCheck kept = checkMargin(*world, r.path, options_.verify_step, options_.safety_margin, floor);
+  r.min_clearance = kept.min_clearance;
+  r.margin_met = kept.met;
   r.status = r.goal_adjusted ? PlanStatus::kGoalAdjusted : PlanStatus::kOk;
   r.timings.total_ms = msSince(started);
   return r;
@@ -191,6 +198,7 @@ PlanResult Planner::plan(const PlanQuery& query) const {
   PlanResult r;
   r.command = query.command;
   r.start = query.start;
+  r.safety_margin = options_.safety_margin;
   if (query.heard) {
     r.transcript = query.command;
     r.transcript_confidence = query.heard->confidence;

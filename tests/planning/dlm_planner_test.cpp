@@ -102,13 +102,18 @@ TEST(DlmPlanner, SettingsAreOmplParameters) {
   const Problem& p = problem();
   DlmPlanner planner(makeSpaceInformation(p.world), p.world);
   for (const char* name : {"tube_width", "heading_width", "tube_weight", "spread_gain", "use_prior_sampler",
-                           "accept_free_prior", "waypoint_step", "verify_step", "margin"})
+                           "accept_free_prior", "waypoint_step", "verify_step", "margin", "margin_floor"})
     EXPECT_TRUE(planner.params().hasParam(name)) << name;
   EXPECT_TRUE(planner.params().setParam("tube_width", "0.5"));
   EXPECT_DOUBLE_EQ(planner.options().sampler.width, 0.5);
   EXPECT_TRUE(planner.params().setParam("accept_free_prior", "0"));
   EXPECT_FALSE(planner.options().accept_free_prior);
   EXPECT_EQ(planner.params().getParam("tube_width")->getValue(), "0.5");
+  // "margin" is the safety margin; the projection's own margin is its floor.
+  EXPECT_TRUE(planner.params().setParam("margin", "0.25"));
+  EXPECT_DOUBLE_EQ(planner.options().safety_margin, 0.25);
+  EXPECT_TRUE(planner.params().setParam("margin_floor", "0.07"));
+  EXPECT_DOUBLE_EQ(planner.options().projection.margin, 0.07);
   std::ostringstream settings;
   planner.printSettings(settings);
   EXPECT_NE(settings.str().find("spread_gain"), std::string::npos) << settings.str();

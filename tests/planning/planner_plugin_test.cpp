@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <thread>
 
 #include "constraints/collision_checker.h"
@@ -170,6 +171,109 @@ TEST(PlannerPlugin, ABoxInTheWayIsAvoidedAndThePathStaysOnThePriorAwayFromIt) {
   EXPECT_GT(r.min_clearance, 0.0);
   EXPECT_GT(r.timings.planning_ms, 0.0);
   EXPECT_GT(r.timings.optimization_ms, 0.0);
+}
+
+// Least clearance of the footprint's rectangle (its outline sampled every centimetre) to any
+// obstacle of the scenario at every pose of the path densified at 1 cm, by the obstacles'
+// analytic distance: a check independent of the distance field the planner uses.
+double analyticClearance(const maps::Scenario& s, const Path2& path) {
+  const double l = s.robot.length() / 2, h = s.robot.width() / 2;
+  std::vector<Eigen::Vector2d> outline;
+  for (double t = -l; t < l; t += 0.01) outline.push_back({t, -h}), outline.push_back({t, h});
+  for (double t = -h; t < h; t += 0.01) outline.push_back({-l, t}), outline.push_back({l, t});
+  outline.push_back({l, h});
+  double least = 1e9;
+  for (const Pose2& p : geometry::densify(path, 0.01, s.robot.boundingRadius()))
+    for (const Eigen::Vector2d& q : outline) {
+      const Eigen::Vector2d w(p.x + std::cos(p.theta) * q.x() - std::sin(p.theta) * q.y(),
+                              p.y + std::sin(p.theta) * q.x() + std::cos(p.theta) * q.y());
+      for (const maps::Obstacle& o : s.obstacles) least = std::min(least, o.signedDistanceXY(w));
+    }
+  return least;
+}
+
+TEST(PlannerPlugin, TheDefaultSafetyMarginIsFifteenCentimetres) {
+  EXPECT_DOUBLE_EQ(PlannerOptions{}.safety_margin, 0.15);
+  const ScenarioWorld& w = oneObstacle();
+  EXPECT_DOUBLE_EQ(w.planner.planWithPrior(queryIn(w), straightPrior(1.0)).safety_margin, 0.15);
+}
+
+// "Move forward five meters" straight through the box: the path keeps 15 cm from it.
+TEST(PlannerPlugin, APathPastABoxKeepsTheSafetyMargin) {
+  const ScenarioWorld& w = oneObstacle();
+  const PlanResult r = w.planner.planWithPrior(queryIn(w), straightPrior(5.0));
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.error;
+  EXPECT_TRUE(r.margin_met);
+  EXPECT_DOUBLE_EQ(r.safety_margin, 0.15);
+  EXPECT_GE(r.min_clearance, 0.15 - 1e-3);
+  EXPECT_GE(analyticClearance(w.scenario, r.path), 0.15 - 1e-3);
+}
+
+// A prior FCL finds free but that passes 12 cm from the box (8 cm by the circle cover) is not
+// the answer as it is: it is planned 15 cm away.
+TEST(PlannerPlugin, AFreePriorTooCloseToABoxIsPlannedAwayFromIt) {
+  const ScenarioWorld& w = oneObstacle();
+  PlanQuery query = queryIn(w);
+  query.start = {1.5, 4.6 + 0.155 + 0.12, 0.0};  // the body's right side 12 cm above the box's top face
+  const PlanResult r = w.planner.planWithPrior(query, straightPrior(5.0));
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.error;
+  EXPECT_FALSE(r.prior_was_free);
+  EXPECT_TRUE(r.margin_met);
+  EXPECT_GE(analyticClearance(w.scenario, r.path), 0.15 - 1e-3);
+  PlannerOptions zero;  // with no margin beyond the floor (6 cm) the same prior is the answer as it is
+  zero.safety_margin = 0.0;
+  const PlanResult z = Planner(w.world, nullptr, zero).planWithPrior(query, straightPrior(5.0));
+  ASSERT_EQ(z.status, PlanStatus::kOk) << z.error;
+  EXPECT_TRUE(z.prior_was_free);
+}
+
+// A gap between two boxes wide enough for the body but not for 15 cm either side: a path
+// through it all the same, keeping what it can, and saying the margin was not met.
+TEST(PlannerPlugin, AGapTooNarrowForTheMarginStillGivesAPathAndSaysSo) {
+  const maps::Scenario s = maps::parseScenario(R"({"format": "s2t-scenario", "version": 1,
+      "area": {"min": [0, 0], "max": [8, 4]}, "start": [1, 2, 0],
+      "obstacles": [{"type": "box", "center": [3.5, 0.85], "size": [0.6, 1.7], "height": 1},
+                    {"type": "box", "center": [3.5, 3.15], "size": [0.6, 1.7], "height": 1}]})");
+  const Planner planner(World::fromScenario(s), nullptr);
+  PlanQuery query;
+  query.start = s.start;
+  query.timeout_s = 10.0;  // up to three solves; room for a loaded machine, not a timing
+  const PlanResult r = planner.planWithPrior(query, straightPrior(5.0));
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.error;
+  EXPECT_FALSE(r.margin_met);
+  EXPECT_GT(r.min_clearance, 0.0);
+  EXPECT_LT(r.min_clearance, 0.15);
+  const double analytic = analyticClearance(s, r.path);
+  EXPECT_GT(analytic, 0.0);
+  EXPECT_LT(analytic, 0.15);
+  const constraints::CollisionChecker checker(maps::buildOcTree(s), s.robot);
+  EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free);
+  EXPECT_LT(geometry::distance(r.path.back(), {6.0, 2.0, 0.0}), 0.10);
+}
+
+// The robot stopped 5 cm from a box (after driving): the margin gives way near the start.
+TEST(PlannerPlugin, AStartCloseToABoxStillPlans) {
+  const ScenarioWorld& w = oneObstacle();
+  PlanQuery query = queryIn(w);
+  query.start = {4.0, 3.4 - 0.155 - 0.05, 0.0};  // the body's left side 5 cm under the box
+  const PlanResult r = w.planner.planWithPrior(query, straightPrior(2.0));
+  ASSERT_EQ(r.status, PlanStatus::kOk) << r.error;
+  EXPECT_EQ(r.path.front(), query.start);
+  EXPECT_GT(r.min_clearance, 0.0);
+  const constraints::CollisionChecker checker(maps::buildOcTree(w.scenario), w.scenario.robot);
+  EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free);
+  EXPECT_NEAR(analyticClearance(w.scenario, {r.path.front()}), 0.05, 1e-3);
+}
+
+TEST(PlannerPlugin, ANegativeOrNonFiniteSafetyMarginIsABadRequest) {
+  const ScenarioWorld& w = oneObstacle();
+  for (double m : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    PlannerOptions o;
+    o.safety_margin = m;
+    const PlanResult r = Planner(w.world, nullptr, o).planWithPrior(queryIn(w), straightPrior(1.0));
+    EXPECT_EQ(r.status, PlanStatus::kBadRequest) << m;
+    EXPECT_FALSE(r.error.empty());
+  }
 }
 
 TEST(PlannerPlugin, AGoalInsideABoxIsAdjustedAndSaysSo) {
