@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   std::int64_t layout_seed = -1;
   double radius = 0.5, noise = 0.0, min_confidence = speech::kRecommendedMinConfidence;
+  double margin = planning::PlannerOptions{}.safety_margin;
   std::string audio_path;
   speech::RecognizerConfig recognizer_config;
   app.add_option("--scenario", scenario_path, "scenario JSON file (its map, start and targets)")->capture_default_str();
@@ -86,6 +87,9 @@ int main(int argc, char** argv) {
   app.add_option("--dict", recognizer_config.dictionary, "with --audio: its pronunciation dictionary")
       ->capture_default_str();
   app.add_option("--min-confidence", min_confidence, "with --audio: ask to repeat under this transcript confidence")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--margin", margin, "safety margin, m: the clearance every plan keeps from obstacles where it can")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   try {
@@ -115,6 +119,7 @@ int main(int argc, char** argv) {
   options.seed = seed;
   options.tracking_noise = noise;
   options.plan.min_transcript_confidence = min_confidence;
+  options.plan.safety_margin = margin;
   std::unique_ptr<speech::Listener> listener;
   speech::Audio recording;
   if (!audio_path.empty()) {

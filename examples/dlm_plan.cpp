@@ -63,7 +63,7 @@ json pathJson(const geometry::Path2& path) {
 // error's type says which status (a MapError "bad map", a ModelError "bad
 // model", anything else `otherwise`); printed as a plan's answer would be.
 int badInput(const std::exception& e, planning::PlanStatus otherwise, const std::string& command,
-             const geometry::Pose2& start, const std::string& json_out);
+             const geometry::Pose2& start, double margin, const std::string& json_out);
 
 json resultJson(const planning::PlanResult& r) {
   json j;
@@ -89,6 +89,8 @@ json resultJson(const planning::PlanResult& r) {
   j["prior_was_free"] = r.prior_was_free;
   j["optimizer_iterations"] = r.optimizer_iterations;
   j["min_clearance_m"] = r.ok() ? json(r.min_clearance) : json(nullptr);
+  j["safety_margin"] = r.safety_margin;
+  j["margin_met"] = r.ok() ? json(r.margin_met) : json(nullptr);
   j["timing_ms"] = {{"dlm", r.timings.dlm_ms},
                     {"planning", r.timings.planning_ms},
                     {"optimization", r.timings.optimization_ms},
@@ -150,8 +152,8 @@ void printSummary(const planning::PlanResult& r) {
     std::cout << "  goal " << r.goal.x << ", " << r.goal.y << ", " << r.goal.theta
               << (r.goal_adjusted ? " (adjusted: the command's goal is inside an obstacle)" : "") << "\n"
               << "  path " << r.path.size() << " poses, " << geometry::pathLength(r.path) << " m, min clearance "
-              << r.min_clearance << " m, " << (r.prior_was_free ? "the DLM prior as it is" : "planned and projected")
-              << "\n";
+              << r.min_clearance << " m (margin " << r.safety_margin << " m " << (r.margin_met ? "kept" : "not kept")
+              << "), " << (r.prior_was_free ? "the DLM prior as it is" : "planned and projected") << "\n";
   } else {
     std::cout << "  " << r.error << "\n";
   }
@@ -160,11 +162,12 @@ void printSummary(const planning::PlanResult& r) {
 }
 
 int badInput(const std::exception& e, planning::PlanStatus otherwise, const std::string& command,
-             const geometry::Pose2& start, const std::string& json_out) {
+             const geometry::Pose2& start, double margin, const std::string& json_out) {
   std::cerr << "dlm-plan: " << e.what() << "\n";
   planning::PlanResult r;
   r.command = command;
   r.start = start;
+  r.safety_margin = margin;
   r.status = dynamic_cast<const maps::MapError*>(&e)            ? planning::PlanStatus::kBadMap
              : dynamic_cast<const dlm::model::ModelError*>(&e)  ? planning::PlanStatus::kBadModel
              : dynamic_cast<const speech::RecognizerError*>(&e) ? planning::PlanStatus::kBadModel
@@ -191,8 +194,10 @@ int main(int argc, char** argv) {
       "parts [{standardized, goal}] (each part of a sequence, sampled on its own words and\n"
       "chained; one for any other command), start, goal, command_goal,\n"
       "goal_adjusted, path [[x, y, theta], ...], prior, samples (count), prior_was_free,\n"
-      "optimizer_iterations, min_clearance_m, timing_ms {dlm, planning, optimization, verification,\n"
-      "total}, and error when it failed. Status: ok, goal adjusted, not a motion, start in collision,\n"
+      "optimizer_iterations, min_clearance_m, safety_margin (m, as asked), margin_met (every pose\n"
+      "keeps it, less only near an end that is itself closer; null without a path), timing_ms {dlm,\n"
+      "planning, optimization, verification, total}, and error when it failed. Status: ok, goal adjusted, not a "
+      "motion, start in collision,\n"
       "no path, timed out, cancelled, bad map, bad model, bad request; with --audio also bad audio,\n"
       "no speech, ask to repeat (the transcript is less sure than --min-confidence).\n\n"
       "Exit codes: 0 a path (ok or goal adjusted; with --batch: every line was answered),\n"
@@ -205,7 +210,7 @@ int main(int argc, char** argv) {
   double min_confidence = speech::kRecommendedMinConfidence;
   int samples = 16;
   std::uint64_t seed = 0;
-  double timeout = 2.0;
+  double timeout = 2.0, margin = planning::PlannerOptions{}.safety_margin;
   auto* command_opt = app.add_option("--command", command, "the command, e.g. \"move forward two meters\"");
   auto* map_opt = app.add_option("--map", map_path, "OctoMap .bt or .ot file (none: free space)");
   app.add_option("--scenario", scenario_path, "scenario JSON file (its map and start)")->excludes(map_opt);
@@ -231,6 +236,12 @@ int main(int argc, char** argv) {
   app.add_option("--timeout", timeout, "seconds allowed per plan")
       ->check(CLI::Range(0.01, 600.0))
       ->capture_default_str();
+  app.add_option("--margin", margin,
+                 "safety margin, m: the clearance the path keeps from every obstacle where it can (less only\n"
+                 "near a start or goal that is itself closer; where it cannot, the largest it can, and\n"
+                 "margin_met says false)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--kinematics", kinematics, "holonomic (a quadruped) or differential")
       ->check(CLI::IsMember({"holonomic", "differential"}))
       ->capture_default_str();
@@ -249,6 +260,7 @@ int main(int argc, char** argv) {
 
   planning::PlannerOptions options;
   options.min_transcript_confidence = min_confidence;
+  options.safety_margin = margin;
   if (kinematics == "differential") options.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
   planning::PlanQuery query;
   query.samples = samples;
@@ -268,13 +280,13 @@ int main(int argc, char** argv) {
     }
     if (!start_text.empty()) query.start = geometry::parsePose(start_text);
   } catch (const std::exception& e) {
-    return badInput(e, planning::PlanStatus::kBadRequest, command, {}, json_out);
+    return badInput(e, planning::PlanStatus::kBadRequest, command, {}, margin, json_out);
   }
   std::shared_ptr<const dlm::model::DirectiveModel> model;
   try {
     model = dlm::model::DirectiveModel::load(model_path);  // once, also for a batch
   } catch (const std::exception& e) {                      // a ModelError naming the file, or the library below failing
-    return badInput(e, planning::PlanStatus::kBadModel, command, query.start, json_out);
+    return badInput(e, planning::PlanStatus::kBadModel, command, query.start, margin, json_out);
   }
   const planning::Planner planner(world, model, options);
 
@@ -316,7 +328,7 @@ int main(int argc, char** argv) {
       query.command = heard ? heard->transcript.text : "";
       query.heard = planning::HeardCommand{heard ? heard->transcript.confidence : 0.0};
     } catch (const std::exception& e) {
-      return badInput(e, planning::PlanStatus::kBadAudio, "", query.start, json_out);
+      return badInput(e, planning::PlanStatus::kBadAudio, "", query.start, margin, json_out);
     }
   }
   const planning::PlanResult r = planner.plan(query);
