@@ -1,5 +1,5 @@
 #pragma once
-// Which of the paper's five real-robot trials a scenario stages. A scenario
+// Which of the paper's five real-robot trials (or this project's one more) a scenario stages. A scenario
 // file names its trial ("trial": "single_target_clear"); the map keeps only
 // the name (maps/scenario.h), and what each trial is lives here, beside the
 // code that runs it. Pure functions; thread-safe.
@@ -10,13 +10,16 @@
 
 namespace s2t::guidance {
 
-/// The paper's real-robot trials, and none.
+/// The paper's real-robot trials, the late-obstacle trial, and none.
 enum class TrialKind {
   kSingleTargetClear,
   kTwoTargetsClear,
   kSingleTargetOneObstacle,
   kSingleTargetThreeObstacles,
   kSingleTargetImplicit,
+  /// Not one of the paper's five: one obstacle between robot and target, as kSingleTargetOneObstacle,
+  /// but hidden (maps::Obstacle::hidden): the robot finds it with its range sensor on the way.
+  kSingleTargetLateObstacle,
   kFree,  ///< no trial attached
 };
 
@@ -24,7 +27,8 @@ enum class TrialKind {
 /// scenario's name) for a name that is none of the trials.
 TrialKind trialKindOf(const maps::Scenario& scenario);
 
-/// The trial's name as scenario files write it ("single_target_clear", ..., "free").
+/// The trial's name as scenario files write it ("single_target_clear", ...,
+/// "single_target_late_obstacle", "free").
 std::string toString(TrialKind kind);
 
 }  // namespace s2t::guidance

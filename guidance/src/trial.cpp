@@ -94,6 +94,7 @@ bool tryLayout(Scenario& s, core::SplitMix64& r) {
       return inside(s.area, t1, kEdge);
     }
     case TrialKind::kSingleTargetOneObstacle:
+    case TrialKind::kSingleTargetLateObstacle:  // the same layout; the box is hidden in the file
       if (!pointNear(s.area, start, 4.0, 6.5, r, &t1)) return false;
       s.targets = {t1};
       return placeBetween(s, start, t1, {0.5}, {0.15}, false, r);

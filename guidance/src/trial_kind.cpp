@@ -13,6 +13,7 @@ const std::pair<TrialKind, const char*> kTrialNames[] = {
     {TrialKind::kSingleTargetOneObstacle, "single_target_one_obstacle"},
     {TrialKind::kSingleTargetThreeObstacles, "single_target_three_obstacles"},
     {TrialKind::kSingleTargetImplicit, "single_target_implicit"},
+    {TrialKind::kSingleTargetLateObstacle, "single_target_late_obstacle"},
     {TrialKind::kFree, "free"},
 };
 

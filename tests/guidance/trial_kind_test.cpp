@@ -1,5 +1,5 @@
-// The trial a scenario names: every bundled scenario names a known trial, the
-// names round-trip, and a name the map accepted but no trial has is refused
+// The trial a scenario names: every bundled scenario (the paper's five and the
+// late-obstacle one) names a known trial, the names round-trip, and a name the map accepted but no trial has is refused
 // with the scenario in the message.
 
 #include "guidance/trial_kind.h"
@@ -16,12 +16,15 @@ namespace {
 const std::string kScenarios = std::string(S2T_SOURCE_DIR) + "/scenarios/";
 
 TEST(TrialKind, EveryBundledScenarioNamesItsTrial) {
-  for (const std::string name : {"single_target_clear", "two_targets_clear", "single_target_one_obstacle",
-                                 "single_target_three_obstacles", "single_target_implicit"}) {
+  for (const std::string name :
+       {"single_target_clear", "two_targets_clear", "single_target_one_obstacle", "single_target_three_obstacles",
+        "single_target_implicit", "single_target_late_obstacle"}) {
     const maps::Scenario s = maps::loadScenario(kScenarios + name + ".json");
     EXPECT_EQ(toString(trialKindOf(s)), name);
   }
   EXPECT_EQ(trialKindOf(maps::Scenario{}), TrialKind::kFree);
+  EXPECT_EQ(trialKindOf(maps::loadScenario(kScenarios + "single_target_late_obstacle.json")),
+            TrialKind::kSingleTargetLateObstacle);
 }
 
 TEST(TrialKind, ANameNoTrialHasIsRefused) {
