@@ -1,8 +1,9 @@
 #pragma once
 // A picture of the robot's world, written as PNG with Cairo: the occupancy
-// slice, obstacle outlines, the start pose and targets as markers, any number
-// of SE(2) paths (many faint ones and one bold, with heading arrows), a metre
-// grid, a scale bar, a legend and a title.
+// slice, obstacle outlines (hidden ones, maps::Obstacle::hidden, dashed), the
+// start pose and targets as markers, any number of SE(2) paths (many faint
+// ones and one bold, with heading arrows), a metre grid, a scale bar, a legend
+// and a title.
 //
 // The caller fills a MapPicture and calls writePng(); nothing is drawn before.
 // World units are metres (x right, y up in the image, REP-103).
@@ -54,7 +55,9 @@ struct MapPicture {
 };
 
 /// The picture of a scenario: its area, obstacles, start and targets, and the
-/// occupancy slice of its OcTree over the robot's height band.
+/// occupancy slice over the robot's height band of the map the robot starts
+/// with (ObstacleSet::kKnownAtStart): a hidden obstacle shows only as its
+/// dashed, lightly filled outline, the robot's map being free there.
 MapPicture pictureOf(const maps::Scenario& scenario);
 
 /// The smallest area that holds all paths, with a margin (m); for pictures

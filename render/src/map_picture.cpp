@@ -15,6 +15,7 @@ constexpr double kLeft = 56, kTop = 48, kBottom = 58, kLegendWidth = 230, kRight
 
 const Color kOccupied{0.30, 0.30, 0.30}, kUnknown{0.90, 0.90, 0.90}, kObstacle{0.90, 0.49, 0.13},
     kStart{0.16, 0.60, 0.25}, kTarget{0.85, 0.15, 0.15}, kFaint{0.25, 0.45, 0.75}, kBold{0.10, 0.18, 0.50};
+const double kHiddenDash[] = {6.0, 4.0};  // px
 const Color kPalette[] = {{0.80, 0.30, 0.55}, {0.15, 0.55, 0.55}, {0.55, 0.35, 0.15}, {0.45, 0.25, 0.70}};
 
 /// World-to-image mapping and the Cairo context, for the drawing helpers.
@@ -116,7 +117,6 @@ void drawFrameAndTicks(const Canvas& c) {
 
 void drawObstacle(const Canvas& c, const maps::Obstacle& o) {
   cairo_set_line_width(c.cr(), 2.0);
-  c.color(kObstacle);
   if (o.shape == maps::Obstacle::Shape::kCylinder) {
     const auto p = c.px(o.pose.x, o.pose.y);
     cairo_new_sub_path(c.cr());
@@ -124,7 +124,14 @@ void drawObstacle(const Canvas& c, const maps::Obstacle& o) {
   } else {
     c.polygon(maps::Footprint(o.size.x(), o.size.y()).cornersAt(o.pose));
   }
+  if (o.hidden) {  // not in the map the robot starts with: a light fill, a dashed outline
+    c.color(kObstacle, 0.18);
+    cairo_fill_preserve(c.cr());
+    cairo_set_dash(c.cr(), kHiddenDash, 2, 0);
+  }
+  c.color(kObstacle);
   cairo_stroke(c.cr());
+  cairo_set_dash(c.cr(), nullptr, 0, 0);
 }
 
 void drawBody(const Canvas& c, const maps::Footprint& robot, const geometry::Pose2& pose, const Color& color,
@@ -184,7 +191,7 @@ void drawHeadings(const Canvas& c, const geometry::Path2& poses, const Color& co
 struct LegendEntry {
   std::string label;
   Color color;
-  enum Kind { kLine, kFaintLine, kBox, kDot, kOutline } kind;
+  enum Kind { kLine, kFaintLine, kBox, kDot, kOutline, kDashedOutline } kind;
 };
 
 void drawLegend(const Canvas& c, const std::vector<LegendEntry>& entries, double x0, double y0) {
@@ -208,6 +215,16 @@ void drawLegend(const Canvas& c, const std::vector<LegendEntry>& entries, double
         cairo_set_line_width(cr, 2.0);
         cairo_rectangle(cr, x0 + 4, y - 10, 16, 12);
         cairo_stroke(cr);
+        break;
+      case LegendEntry::kDashedOutline:
+        cairo_rectangle(cr, x0 + 4, y - 10, 16, 12);
+        c.color(e.color, 0.18);
+        cairo_fill_preserve(cr);
+        c.color(e.color);
+        cairo_set_line_width(cr, 2.0);
+        cairo_set_dash(cr, kHiddenDash, 2, 0);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
         break;
       case LegendEntry::kDot:
         cairo_arc(cr, x0 + 12, y - 4, 6, 0, 2 * M_PI);
@@ -286,8 +303,8 @@ MapPicture pictureOf(const maps::Scenario& scenario) {
   MapPicture pic;
   pic.title = scenario.name;
   pic.area = scenario.area;
-  pic.occupancy = maps::sliceOcTree(*maps::buildOcTree(scenario), scenario.robot.groundClearance(),
-                                    scenario.robot.height(), scenario.area);
+  pic.occupancy = maps::sliceOcTree(*maps::buildOcTree(scenario, maps::ObstacleSet::kKnownAtStart),
+                                    scenario.robot.groundClearance(), scenario.robot.height(), scenario.area);
   pic.obstacles = scenario.obstacles;
   pic.robot = scenario.robot;
   pic.start = scenario.start;
@@ -327,7 +344,11 @@ Eigen::Vector2i writePng(const MapPicture& pic, const std::string& path, const P
     legend.push_back({"occupied (robot height)", kOccupied, LegendEntry::kBox});
   if (pic.occupancy && pic.occupancy->count(maps::Cell::kUnknown) > 0)
     legend.push_back({"unknown", kUnknown, LegendEntry::kBox});
-  if (!pic.obstacles.empty()) legend.push_back({"obstacle outline", kObstacle, LegendEntry::kOutline});
+  const auto hidden = [](const maps::Obstacle& o) { return o.hidden; };
+  if (!std::all_of(pic.obstacles.begin(), pic.obstacles.end(), hidden))
+    legend.push_back({"obstacle outline", kObstacle, LegendEntry::kOutline});
+  if (std::any_of(pic.obstacles.begin(), pic.obstacles.end(), hidden))
+    legend.push_back({"hidden obstacle (seen late)", kObstacle, LegendEntry::kDashedOutline});
   const std::vector<LegendEntry> path_entries = drawPaths(c, pic);
 
   for (std::size_t i = 0; i < pic.targets.size(); ++i) {
