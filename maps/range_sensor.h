@@ -69,10 +69,19 @@ RangeScan scanOcTree(const octomap::OcTree& world, const geometry::Pose2& pose, 
 /// area, so the map's bounding box may grow; give World::fromOcTree the area,
 /// or set a bounding box on `map` (OcTree::useBBXLimit), which the update honours.
 ///
+/// `surface_depth` (m, >= 0): each hit also marks the voxels behind it along its
+/// ray occupied, up to that depth. A range sensor sees surfaces only, and a wall
+/// one voxel thick misleads a planner's distance field: the far side of the
+/// wall reads as free space beyond an obstacle, whose gradient pushes a body
+/// through it. Assuming seen surfaces have some depth (less than the thinnest
+/// real obstacle, or what lies behind stays marked: known occupied voxels are
+/// never freed) keeps the field's gradients pointing out of the obstacle.
+///
 /// Returns how many voxels went from not occupied (free or unknown) to
 /// occupied: 0 means the map's occupancy is unchanged and its World need not be
 /// rebuilt. Throws std::invalid_argument for a non-positive or non-finite range,
-/// ends and hit of different lengths, or a non-finite point.
-std::size_t integrateScan(octomap::OcTree& map, const RangeScan& scan, double range);
+/// a negative or non-finite depth, ends and hit of different lengths, or a
+/// non-finite point.
+std::size_t integrateScan(octomap::OcTree& map, const RangeScan& scan, double range, double surface_depth = 0.0);
 
 }  // namespace s2t::maps

@@ -66,8 +66,9 @@ RangeScan scanOcTree(const octomap::OcTree& world, const geometry::Pose2& pose, 
   return scan;
 }
 
-std::size_t integrateScan(octomap::OcTree& map, const RangeScan& scan, double range) {
+std::size_t integrateScan(octomap::OcTree& map, const RangeScan& scan, double range, double surface_depth) {
   require(std::isfinite(range) && range > 0, "the range must be positive and finite");
+  require(std::isfinite(surface_depth) && surface_depth >= 0, "the surface depth must be finite and not negative");
   require(scan.ends.size() == scan.hit.size(), "a scan needs one hit flag per end");
   require(scan.origin.allFinite(), "the scan's origin must be finite");
   const octomap::point3d origin = toPoint(scan.origin);
@@ -90,6 +91,16 @@ std::size_t integrateScan(octomap::OcTree& map, const RangeScan& scan, double ra
   map.computeUpdate(hits, origin, free_cells, occupied_cells, -1.0);
   map.computeUpdate(misses, origin, free_of_misses, unused, range);
   free_cells.insert(free_of_misses.begin(), free_of_misses.end());
+  // Behind each hit, along its ray: the depth a seen surface is assumed to have.
+  const double step = 0.5 * map.getResolution();
+  for (std::size_t i = 0; i < scan.ends.size() && surface_depth > 0; ++i) {
+    if (!scan.hit[i]) continue;
+    const Eigen::Vector3d d = (scan.ends[i] - scan.origin).normalized();
+    for (double t = step; t <= surface_depth + 1e-9; t += step) {
+      octomap::OcTreeKey k;
+      if (map.coordToKeyChecked(toPoint(scan.ends[i] + t * d), k)) occupied_cells.insert(k);
+    }
+  }
   // As insertPointCloud: a voxel one ray ends in and another crosses is occupied.
   for (const octomap::OcTreeKey& k : occupied_cells) free_cells.erase(k);
 
