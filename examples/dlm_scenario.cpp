@@ -52,10 +52,14 @@ void printSession(const guidance::TrialSession& run, int index) {
   const guidance::SessionResult& s = run.result;
   std::cerr << "  session " << index << " (" << run.leader << "): " << (s.success ? "reached" : "NOT reached")
             << (s.collision ? ", COLLISION" : "") << ", error " << s.meanError() << " m, " << s.directives()
-            << " directives\n";
-  for (const guidance::Leg& l : s.legs)
+            << " directives, " << s.replans << " re-plans\n";
+  for (const guidance::Leg& l : s.legs) {
     std::cerr << "    \"" << l.command << "\" -> " << planning::toString(l.status) << ", at " << l.end.x << ", "
-              << l.end.y << "\n";
+              << l.end.y << ", clearance " << l.min_clearance << " m\n";
+    for (const guidance::Replan& r : l.replans)
+      std::cerr << "      re-plan at " << r.time_s << " s (" << r.reason << "): " << planning::toString(r.status)
+                << ", " << r.latency_ms << " ms\n";
+  }
 }
 
 }  // namespace
@@ -66,12 +70,20 @@ int main(int argc, char** argv) {
       "Run the paper's guidance trials in simulation: for each scenario, N sessions with the robot\n"
       "and targets placed at random, a simulated person (held-out test leader) saying one command\n"
       "at a time, the planner planning each, the robot driving it, FCL checking every executed path.\n"
-      "Prints a Markdown table (error m, directives, planning and driving time s, success, collisions)\n"
-      "beside the paper's real-robot table.\n\n"
+      "Prints a Markdown table (success, collisions, least clearance of the executed paths, re-plans,\n"
+      "error m, directives, planning and driving time s) beside the paper's real-robot table.\n\n"
+      "The robot drives as a robot by default: a unicycle base at 20 Hz (Go2-sized limits: 1.0 m/s,\n"
+      "0.5 m/s reverse, 1.5 rad/s, 1.0 m/s^2, 3 rad/s^2) following each plan with Kanayama's tracking\n"
+      "law from a noisy pose estimate, every step checked by FCL, a 360-ray range sensor (4 m) adding\n"
+      "obstacles it sees to its map (scenarios with hidden obstacles), and re-planning the rest of the\n"
+      "directive from its estimate, with the same DLM prior, when it strays or an obstacle comes near\n"
+      "its path. --as-planned puts the robot exactly where each plan says instead (the perfect-tracking\n"
+      "table).\n\n"
       "JSON: a list, one object per scenario: scenario, trial, sessions, successes, success_rate,\n"
       "collisions, failed_plans, success_radius_m, mean_error_m, median_error_m, max_error_m,\n"
-      "mean_directives, mean_planning_s, mean_driving_s, paper_error_m, paper_directives,\n"
-      "paper_time_s, model, seed.\n\n"
+      "mean_directives, mean_planning_s, mean_driving_s, replans (mean per session),\n"
+      "sessions_with_replans, median_replan_ms, min_clearance_m, paper_error_m, paper_directives,\n"
+      "paper_time_s, model, seed, execution, margin_m.\n\n"
       "Exit codes: 0 every session reached its targets without collision, 1 bad input (scenario or\n"
       "model), 2 usage, 3 some session failed."};
   std::vector<std::string> scenario_files;
@@ -79,8 +91,9 @@ int main(int argc, char** argv) {
               markdown_out;
   int sessions = 20, png_session = 0, max_directives = 15, samples = 16;
   std::uint64_t seed = 0;
-  double radius = 0.5, noise = 0.0, speed = 0.8;
-  bool all = false, verbose = false;
+  double radius = 0.5, noise = 0.0, speed = 0.8, actuation = 0.05, heading_noise = 3.0, localization = 0.02,
+         localization_heading = 1.0, margin = 0.15;
+  bool all = false, verbose = false, as_planned = false, no_replan = false;
   auto* scen = app.add_option("--scenario", scenario_files, "scenario JSON file (repeatable)");
   app.add_flag("--all", all, "every bundled scenario (*.json in --scenarios-dir)")->excludes(scen);
   app.add_option("--scenarios-dir", scenarios_dir, "where --all looks")->capture_default_str();
@@ -99,9 +112,28 @@ int main(int argc, char** argv) {
   app.add_option("--max-directives", max_directives, "the person gives up after this many per target")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  app.add_option("--tracking-noise", noise, "drift per metre driven, 1 sigma (0: perfect tracking)")
+  app.add_flag("--as-planned", as_planned,
+               "the robot is exactly where each plan says (no base, no noise, no re-plans)");
+  app.add_option("--tracking-noise", noise, "with --as-planned: drift per metre driven, 1 sigma (0: perfect tracking)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  app.add_option("--actuation-noise", actuation, "how far the base strays open loop, m per second of driving (1 sigma)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--heading-noise", heading_noise, "its heading drift, degrees per second of driving (1 sigma)")
+      ->check(CLI::Range(0.0, 45.0))
+      ->capture_default_str();
+  app.add_option("--localization-noise", localization, "error of the pose estimate, m per axis (1 sigma)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--localization-heading-noise", localization_heading,
+                 "error of the heading estimate, degrees (1 sigma)")
+      ->check(CLI::Range(0.0, 45.0))
+      ->capture_default_str();
+  app.add_option("--margin", margin, "safety margin every plan keeps from obstacles, m")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_flag("--no-replan", no_replan, "the robot follows each first plan to its end (or into an obstacle)");
   app.add_option("--speed", speed, "robot speed for the driving time, m/s")
       ->check(CLI::Range(0.05, 5.0))
       ->capture_default_str();
@@ -140,6 +172,14 @@ int main(int argc, char** argv) {
   options.session.tracking_noise = noise;
   options.session.speed = speed;
   options.session.samples = samples;
+  options.session.plan.safety_margin = margin;
+  guidance::ExecutionOptions& x = options.session.execution;
+  x.mode = as_planned ? guidance::Execution::kAsPlanned : guidance::Execution::kRobot;
+  x.actuation.actuation_m = actuation;
+  x.actuation.heading_deg = heading_noise;
+  x.localization.position_m = localization;
+  x.localization.heading_deg = localization_heading;
+  x.replan = !no_replan;
 
   std::vector<guidance::TrialStats> trials;
   bool all_reached = true;
@@ -176,6 +216,8 @@ int main(int argc, char** argv) {
     for (auto& o : list) {
       o["model"] = model_path;
       o["seed"] = seed;
+      o["execution"] = as_planned ? "as planned" : no_replan ? "robot, no re-planning" : "robot";
+      o["margin_m"] = margin;
     }
     if (json_out == "-") {
       std::cout << list.dump(2) << "\n";

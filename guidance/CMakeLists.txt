@@ -8,7 +8,11 @@ add_library(s2t_guidance
   src/trial.cpp
   src/report.cpp
   src/session_picture.cpp
-  src/trial_kind.cpp)
+  src/trial_kind.cpp
+  src/unicycle_robot.cpp
+  src/localization.cpp
+  src/path_tracker.cpp
+  src/robot_execution.cpp)
 target_link_libraries(s2t_guidance
   PUBLIC s2t::planning s2t::render s2t::maps s2t::dlm_synthetic
   PRIVATE nlohmann_json::nlohmann_json)

@@ -5,7 +5,9 @@
 // JSON: a list of objects with scenario, trial, sessions, successes,
 // success_rate, collisions, failed_plans, success_radius_m, mean_error_m,
 // median_error_m, max_error_m, mean_directives, mean_planning_s,
-// mean_driving_s, and the paper's values for the same trial (paper_error_m,
+// mean_driving_s, replans (mean per session), sessions_with_replans,
+// median_replan_ms, min_clearance_m (least clearance of the executed paths;
+// null when nothing moved), and the paper's values for the same trial (paper_error_m,
 // paper_directives, paper_time_s; null where the paper has none). Metres and
 // seconds. Pure functions.
 

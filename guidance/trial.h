@@ -10,9 +10,11 @@
 // target crosses them. runTrial() runs `sessions` sessions of
 // runGuidedSession() (session.h) on such layouts, each with a simulated
 // leader of a held-out test style (implicit speech in the implicit scenario),
-// and averages. Units: metres, radians, seconds. Determinism: the same
-// scenario, model, options and seed give the same statistics (wall-clock
-// planning times aside). Thread-safety: pure functions over shared inputs.
+// and averages. A scenario with hidden obstacles gives the robot the map
+// without them (maps::ObstacleSet::kKnownAtStart) when it drives as a robot:
+// its range sensor finds them; driven as planned, it knows them all. Units: metres, radians, seconds. Determinism: the
+// same scenario, model, options and seed give the same statistics (wall-clock planning times aside). Thread-safety:
+// pure functions over shared inputs.
 
 #include <cstdint>
 #include <memory>
@@ -58,6 +60,12 @@ struct TrialStats {
   double mean_directives = 0;
   double mean_planning_s = 0;  ///< wall-clock compute per session
   double mean_driving_s = 0;   ///< simulated driving per session
+  double mean_replans = 0;     ///< re-plans while driving, per session
+  int sessions_with_replans = 0;
+  /// Least footprint clearance of every executed path of every session (the world's distance
+  /// field, m; negative inside an obstacle; +infinity when nothing moved).
+  double min_clearance_m = 0;
+  double median_replan_ms = 0;  ///< wall-clock of one re-plan (0: none)
   std::vector<TrialSession> runs;
 
   double successRate() const { return sessions ? double(successes) / sessions : 0.0; }

@@ -13,7 +13,8 @@ add_library(s2t_planning
   src/se2.cpp
   src/dlm_planner.cpp
   src/planner.cpp
-  src/safety_margin.cpp)
+  src/safety_margin.cpp
+  src/reanchor.cpp)
 target_include_directories(s2t_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIR})
 target_link_libraries(s2t_planning
   PUBLIC s2t::constraints s2t::maps s2t::geometry s2t::dlm_text s2t::dlm_model ${S2T_OMPL_LIBRARY})

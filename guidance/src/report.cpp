@@ -1,5 +1,6 @@
 #include "guidance/report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,14 @@ std::string paperCells(TrialKind kind) {
   const std::optional<PaperRow> p = paperRow(kind);
   if (!p) return " - | - | - |";
   return " " + fixed(p->error_m, 2) + " | " + fixed(p->directives, 2) + " | " + fixed(p->time_s, 0) + " |";
+}
+
+std::string clearanceCell(double c) {
+  return std::isfinite(c) ? fixed(c, 3) : "-";
+}
+
+nlohmann::json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
 }
 
 }  // namespace
@@ -39,13 +48,14 @@ std::optional<PaperRow> paperRow(TrialKind kind) {
 
 std::string markdownTable(const std::vector<TrialStats>& trials) {
   std::string s =
-      "| Scenario | Sessions | Success | Collisions | Error (m) | Num. directives | Planning (s) | Driving (s) "
-      "| Paper error (m) | Paper steps | Paper time (s) |\n"
-      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "| Scenario | Sessions | Success | Collisions | Min. clearance (m) | Re-plans | Error (m) | Num. directives "
+      "| Planning (s) | Driving (s) | Paper error (m) | Paper steps | Paper time (s) |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const TrialStats& t : trials) {
     s += "| " + t.scenario + " | " + std::to_string(t.sessions) + " | " + fixed(100 * t.successRate(), 0) + " % | " +
-         std::to_string(t.collisions) + " | " + fixed(t.mean_error_m, 2) + " | " + fixed(t.mean_directives, 2) + " | " +
-         fixed(t.mean_planning_s, 2) + " | " + fixed(t.mean_driving_s, 1) + " |" + paperCells(t.kind) + "\n";
+         std::to_string(t.collisions) + " | " + clearanceCell(t.min_clearance_m) + " | " + fixed(t.mean_replans, 2) +
+         " | " + fixed(t.mean_error_m, 2) + " | " + fixed(t.mean_directives, 2) + " | " + fixed(t.mean_planning_s, 2) +
+         " | " + fixed(t.mean_driving_s, 1) + " |" + paperCells(t.kind) + "\n";
   }
   return s;
 }
@@ -68,6 +78,10 @@ std::string jsonReport(const std::vector<TrialStats>& trials, int indent) {
                     {"mean_directives", t.mean_directives},
                     {"mean_planning_s", t.mean_planning_s},
                     {"mean_driving_s", t.mean_driving_s},
+                    {"replans", t.mean_replans},
+                    {"sessions_with_replans", t.sessions_with_replans},
+                    {"median_replan_ms", t.median_replan_ms},
+                    {"min_clearance_m", finiteOrNull(t.min_clearance_m)},
                     {"paper_error_m", p ? nlohmann::json(p->error_m) : nlohmann::json(nullptr)},
                     {"paper_directives", p ? nlohmann::json(p->directives) : nlohmann::json(nullptr)},
                     {"paper_time_s", p ? nlohmann::json(p->time_s) : nlohmann::json(nullptr)}});

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
 #include "core/random.h"
 #include "dlm/model/directive_model.h"
+#include "guidance/src/robot_execution.h"
 
 namespace s2t::guidance {
 namespace {
@@ -40,13 +42,25 @@ double SessionResult::drivingSeconds() const {
 
 GuidedSession::GuidedSession(std::shared_ptr<const planning::World> world,
                              std::shared_ptr<const dlm::model::DirectiveModel> model, const geometry::Pose2& start,
-                             SessionOptions options)
+                             SessionOptions options, std::shared_ptr<const octomap::OcTree> map)
     : world_(std::move(world)),
       model_(std::move(model)),
       options_(std::move(options)),
-      planner_(world_, model_, options_.plan),
+      planner_(map ? nullptr : world_, model_, options_.plan),
       pose_(start) {
   if (!world_) throw std::invalid_argument("guidance::GuidedSession: null world");
+  if (map || options_.execution.mode == Execution::kRobot) {
+    // A map of its own needs the robot's loop: only its sensor ever adds to that map.
+    if (options_.execution.mode != Execution::kRobot)
+      throw std::invalid_argument("guidance::GuidedSession: a map of the robot's own needs Execution::kRobot");
+    robot_ = std::make_unique<Robot>(world_, map, model_, options_, start, mix(options_.seed, 0x0b0e));
+  }
+}
+
+GuidedSession::~GuidedSession() = default;
+
+const planning::World& GuidedSession::knownWorld() const {
+  return robot_ ? robot_->known() : *world_;
 }
 
 const Leg& GuidedSession::command(const std::string& text, std::size_t target,
@@ -61,17 +75,44 @@ const Leg& GuidedSession::command(const std::string& text, std::size_t target,
   }
   planning::PlanQuery query;
   query.command = text;
-  query.start = pose_;
+  query.start = robot_ ? robot_->estimate() : pose_;
   query.timeout_s = options_.plan_timeout_s;
   query.samples = options_.samples;
   query.seed = mix(options_.seed, legs_.size());
   query.heard = heard;
-  const planning::PlanResult r = planner_.plan(query);
+  const planning::PlanResult r = (robot_ ? robot_->planner() : planner_).plan(query);
   leg.status = r.status;
   leg.standardized = r.standardized;
   leg.ignored_words = r.ignored_words;
   leg.planning_s = r.timings.total_ms / 1000.0;
+  leg.safety_margin = options_.plan.safety_margin;
+  if (robot_) return recordDriven(std::move(leg), r);
   return record(std::move(leg), r.ok() ? r.path : geometry::Path2{});
+}
+
+// The robot's loop: it drives the plan from its estimate, re-planning as it goes.
+const Leg& GuidedSession::recordDriven(Leg leg, const planning::PlanResult& plan) {
+  leg.start = leg.end = pose_;
+  leg.min_clearance = std::numeric_limits<double>::infinity();
+  if (collided_) {
+    leg.collision = true;
+  } else if (plan.ok()) {
+    leg.planned = plan.path;
+    robot_->drive(plan, leg, mix(options_.seed ^ 0x7f4a7c15ull, legs_.size()));
+    leg.min_clearance = clearanceOf(leg.executed);
+    pose_ = robot_->truth();
+    leg.end = pose_;
+    leg.end.theta = geometry::wrapAngle(leg.end.theta);
+    collided_ = leg.collision;
+  }
+  legs_.push_back(std::move(leg));
+  return legs_.back();
+}
+
+double GuidedSession::clearanceOf(const geometry::Path2& executed) const {
+  double least = std::numeric_limits<double>::infinity();
+  for (const geometry::Pose2& p : executed) least = std::min(least, world_->clearance()->clearance(p));
+  return least;
 }
 
 const Leg& GuidedSession::follow(const geometry::Path2& planned, const std::string& label, std::size_t target) {
@@ -79,18 +120,28 @@ const Leg& GuidedSession::follow(const geometry::Path2& planned, const std::stri
   leg.command = label;
   leg.target = target;
   leg.status = planning::PlanStatus::kOk;
+  if (robot_ && !planned.empty()) {
+    // Driven as a robot, the path is its own prior: a re-plan re-anchors it.
+    planning::PlanResult plan;
+    plan.status = planning::PlanStatus::kOk;
+    plan.command = label;
+    plan.path = plan.prior = planned;
+    return recordDriven(std::move(leg), plan);
+  }
   return record(std::move(leg), planned);
 }
 
 // The one place the robot moves: drive, check, advance.
 const Leg& GuidedSession::record(Leg leg, const geometry::Path2& planned) {
   leg.start = leg.end = pose_;
+  leg.min_clearance = std::numeric_limits<double>::infinity();
   if (collided_) {  // a robot that hit something is stopped for good
     leg.collision = true;
   } else if (!planned.empty()) {
     leg.planned = planned;
     leg.executed = drive(planned, mix(options_.seed ^ 0x5bd1e995ull, legs_.size()));
     leg.collision = !world_->checker().checkPath(leg.executed, options_.check_step).collision_free;
+    leg.min_clearance = clearanceOf(geometry::densify(leg.executed, options_.check_step));
     leg.driving_s = drivingTime(leg.executed);
     leg.end = leg.executed.back();
     leg.end.theta = geometry::wrapAngle(leg.end.theta);
@@ -106,6 +157,11 @@ SessionResult GuidedSession::result(const std::vector<Eigen::Vector2d>& targets,
   out.legs = legs_;
   out.collision = collided_;
   out.final_pose = pose_;
+  out.min_clearance = std::numeric_limits<double>::infinity();
+  for (const Leg& l : legs_) {
+    out.replans += static_cast<int>(l.replans.size());
+    out.min_clearance = std::min(out.min_clearance, l.min_clearance);
+  }
   for (std::size_t t = 0; t < targets.size(); ++t) {
     // Where the robot stood when the person moved on to the next target, or now.
     const auto next = std::find_if(legs_.begin(), legs_.end(), [&](const Leg& l) { return l.target > t; });
@@ -150,8 +206,8 @@ double GuidedSession::drivingTime(const geometry::Path2& path) const {
 SessionResult runGuidedSession(std::shared_ptr<const planning::World> world,
                                std::shared_ptr<const dlm::model::DirectiveModel> model, const geometry::Pose2& start,
                                const std::vector<Eigen::Vector2d>& targets, const LeaderOptions& leader,
-                               const SessionOptions& options) {
-  GuidedSession session(std::move(world), std::move(model), start, options);
+                               const SessionOptions& options, std::shared_ptr<const octomap::OcTree> map) {
+  GuidedSession session(std::move(world), std::move(model), start, options, std::move(map));
   for (std::size_t t = 0; t < targets.size() && !session.collided(); ++t) {
     LeaderOptions lo = leader;
     lo.seed = mix(leader.seed, t);

@@ -1,5 +1,7 @@
 #include "guidance/session_picture.h"
 
+#include <cmath>
+
 namespace s2t::guidance {
 namespace {
 
@@ -33,6 +35,22 @@ render::MapPicture pictureOfSession(const maps::Scenario& layout, const std::vec
     // a turn and of the move after it do not overlap.
     const bool moved = geometry::pathLength(p.poses) > 0.3;
     if (!moved) p.annotation = said;
+    // A robot does not drive its plan exactly: the plan (and each re-plan) faint beneath what it drove.
+    if (!leg.replans.empty() || (!leg.planned.empty() && leg.planned != leg.executed)) {
+      render::StyledPath plan{leg.planned, "planned (and re-planned) paths", render::PathStyle::kFaint, color, ""};
+      pic.paths.push_back(plan);
+      for (const Replan& r : leg.replans) {
+        if (!r.path.empty())
+          pic.paths.push_back({r.path, "planned (and re-planned) paths", render::PathStyle::kFaint, color, ""});
+        const geometry::Pose2 ahead{r.at.x + 0.25 * std::cos(r.at.theta), r.at.y + 0.25 * std::sin(r.at.theta),
+                                    r.at.theta};
+        pic.paths.push_back({{r.at, ahead},
+                             "re-plan points",
+                             render::PathStyle::kNormal,
+                             render::Color{0, 0, 0},
+                             "re-plan: " + r.reason});
+      }
+    }
     pic.paths.push_back(p);
     if (moved) {
       render::StyledPath words;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/random.h"
@@ -119,7 +120,8 @@ double median(std::vector<double> v) {
 }
 
 void summarise(TrialStats& st) {
-  std::vector<double> errors;
+  std::vector<double> errors, replan_ms;
+  st.min_clearance_m = std::numeric_limits<double>::infinity();
   for (const TrialSession& run : st.runs) {
     const SessionResult& s = run.result;
     errors.push_back(s.meanError());
@@ -129,7 +131,14 @@ void summarise(TrialStats& st) {
     st.mean_directives += s.directives();
     st.mean_planning_s += s.planningSeconds();
     st.mean_driving_s += s.drivingSeconds();
+    st.mean_replans += s.replans;
+    st.sessions_with_replans += s.replans > 0;
+    st.min_clearance_m = std::min(st.min_clearance_m, s.min_clearance);
+    for (const Leg& l : s.legs)
+      for (const Replan& r : l.replans) replan_ms.push_back(r.latency_ms);
   }
+  st.median_replan_ms = median(replan_ms);
+  st.mean_replans /= std::max<std::size_t>(st.runs.size(), 1);
   const double n = std::max<std::size_t>(st.runs.size(), 1);
   for (double e : errors) st.mean_error_m += e / n;
   st.median_error_m = median(errors);
@@ -175,8 +184,13 @@ TrialStats runTrial(const Scenario& scenario, std::shared_ptr<const dlm::model::
     SessionOptions session = options.session;
     session.seed = mix(seed, 2);
     run.leader = leader.style.name;
+    std::shared_ptr<const octomap::OcTree> map;
+    const bool hidden = std::any_of(run.layout.obstacles.begin(), run.layout.obstacles.end(),
+                                    [](const maps::Obstacle& o) { return o.hidden; });
+    if (hidden && session.execution.mode == Execution::kRobot)
+      map = maps::buildOcTree(run.layout, maps::ObstacleSet::kKnownAtStart);
     run.result = runGuidedSession(planning::World::fromScenario(run.layout), model, run.layout.start,
-                                  run.layout.targets, leader, session);
+                                  run.layout.targets, leader, session, map);
     st.runs.push_back(std::move(run));
   }
   summarise(st);

@@ -104,5 +104,59 @@ TEST(GuidedSession, TwoTargetsAreScoredWhereTheGuidanceMovedOn) {
   EXPECT_TRUE(r.success);
 }
 
+SessionOptions asARobot(bool replan = true) {
+  SessionOptions o;
+  o.seed = 3;
+  o.execution.mode = Execution::kRobot;
+  o.execution.actuation = {0.05, 3.0, 1.0};
+  o.execution.localization = {0.02, 1.0, 2.0};
+  o.execution.replan = replan;
+  return o;
+}
+
+TEST(GuidedSession, AsARobotItDrivesNearThePlanNotOnIt) {
+  const geometry::Path2 path = line({1.0, 1.0, 0}, {6.0, 1.0, 0}, 100);
+  GuidedSession session(boxWorld(), nullptr, {1.0, 1.0, 0}, asARobot());
+  const Leg& leg = session.follow(path, "east");
+  EXPECT_FALSE(leg.collision);
+  EXPECT_NE(leg.executed, path);
+  EXPECT_LT(geometry::distance(leg.end, path.back()), 0.15);
+  // 20 Hz: 5 m at 0.8 m/s is over a hundred steps, each checked.
+  EXPECT_GT(leg.executed.size(), 100u);
+  EXPECT_GT(leg.driving_s, 5.0 / 0.8);
+  EXPECT_GT(leg.min_clearance, 1.0);
+  // The same seed drives the same way.
+  GuidedSession again(boxWorld(), nullptr, {1.0, 1.0, 0}, asARobot());
+  EXPECT_EQ(again.follow(path, "east").executed, leg.executed);
+}
+
+// The box is in the world but not in the robot's map: its range sensor sees it, and the rest of
+// the path is re-planned around it. Without re-planning the robot drives into it.
+TEST(GuidedSession, AnObstacleSeenLateIsDrivenAroundByReplanning) {
+  maps::Scenario s = boxWorld()->scenario().value();
+  s.obstacles[0].hidden = true;
+  const auto truth = planning::World::fromScenario(s);
+  const std::shared_ptr<const octomap::OcTree> map = maps::buildOcTree(s, maps::ObstacleSet::kKnownAtStart);
+  const geometry::Path2 through = line({1.5, 4.0, 0}, {6.5, 4.0, 0}, 100);
+  GuidedSession session(truth, nullptr, {1.5, 4.0, 0}, asARobot(), map);
+  EXPECT_TRUE(session.knownWorld().isFree({4.0, 4.0, 0}));
+  const Leg& leg = session.follow(through, "straight on");
+  EXPECT_FALSE(leg.collision);
+  ASSERT_FALSE(leg.replans.empty());
+  EXPECT_EQ(leg.replans.front().reason, "obstacle ahead");
+  EXPECT_TRUE(leg.replans.front().status == planning::PlanStatus::kOk);
+  EXPECT_FALSE(session.knownWorld().isFree({4.0, 4.0, 0}));  // the map has it now
+  EXPECT_LT(geometry::distance(leg.end, through.back()), 0.25);
+  EXPECT_GT(leg.min_clearance, 0.0);
+
+  GuidedSession blind(truth, nullptr, {1.5, 4.0, 0}, asARobot(false), map);
+  EXPECT_TRUE(blind.follow(through, "straight on").collision);
+}
+
+TEST(GuidedSession, AMapOfItsOwnNeedsTheRobotsLoop) {
+  const auto world = boxWorld();
+  EXPECT_THROW(GuidedSession(world, nullptr, {1.0, 1.0, 0}, SessionOptions{}, world->tree()), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace s2t::guidance

@@ -1,0 +1,46 @@
+#pragma once
+// How a guided session's robot drives a plan (session.h): as planned (the
+// path itself, optionally with the old end-drift model), or as a robot does
+// it: a unicycle base at a fixed control rate (unicycle_robot.h) following
+// the plan with Kanayama's tracking law (path_tracker.h) from a noisy pose
+// estimate (localization.h), every step of the true motion checked by FCL,
+// and the rest of the directive re-planned from the estimate with the same
+// DLM prior re-anchored (planning/reanchor.h) when the robot strays from the
+// path, when it comes closer to an obstacle than the plan did, or when the
+// map (growing with a range sensor's scans, maps/range_sensor.h) puts an
+// obstacle near what is left of the path.
+//
+// Units: metres, radians (degrees where a name says so), seconds, Hz.
+// Plain data.
+
+#include "guidance/localization.h"
+#include "guidance/path_tracker.h"
+#include "guidance/unicycle_robot.h"
+#include "maps/range_sensor.h"
+
+namespace s2t::guidance {
+
+enum class Execution {
+  kAsPlanned,  ///< the robot is where the plan says (plus SessionOptions::tracking_noise's end drift)
+  kRobot,      ///< the unicycle, the tracker, the noise, the sensor and re-planning below
+};
+
+struct ExecutionOptions {
+  Execution mode = Execution::kAsPlanned;
+  double control_hz = 20.0;  ///< the base's and the tracker's rate
+  RobotLimits limits;        ///< the base
+  ActuationNoise actuation;  ///< how the base strays from its commands
+  LocalizationNoise localization;
+  TrackerOptions tracker;         ///< its speed and turn rate are SessionOptions::speed and turn_rate
+  bool replan = true;             ///< false: the robot follows its first plan to the end (or into an obstacle)
+  double check_hz = 5.0;          ///< how often the sensor scans and the re-plan conditions are checked
+  double stray_distance = 0.25;   ///< m from the nearest pose of the path that counts as straying
+  double clearance_slack = 0.05;  ///< m under the plan's own clearance (or the margin) that triggers a re-plan
+  int max_replans = 20;           ///< per leg; then the robot carries on with what it has
+  bool sense = true;              ///< scan with the range sensor (matters when the map is not the world)
+  maps::RangeSensorOptions sensor;
+  double surface_depth = 0.3;    ///< m each seen surface is assumed deep (maps::integrateScan)
+  double max_overtime_s = 30.0;  ///< s past the plan's own duration after which a leg is given up
+};
+
+}  // namespace s2t::guidance

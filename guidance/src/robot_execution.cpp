@@ -1,0 +1,159 @@
+#include "guidance/src/robot_execution.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/random.h"
+#include "maps/range_sensor.h"
+#include "planning/reanchor.h"
+
+namespace s2t::guidance {
+namespace {
+
+constexpr double kDenseStep = 0.05;  // m between the poses whose clearance is watched
+
+std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
+  return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull)).next();
+}
+
+double msSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::shared_ptr<const planning::World> worldOf(const octomap::OcTree& map, const planning::World& truth) {
+  return planning::World::fromOcTree(std::make_shared<const octomap::OcTree>(map), truth.robot(), truth.area(),
+                                     truth.scenario());
+}
+
+// What the robot watches along the path it follows: dense poses and their clearance when planned.
+struct Watched {
+  geometry::Path2 poses;
+  std::vector<double> clearance;
+  std::size_t progress = 0;
+};
+
+Watched watch(const geometry::Path2& path, const planning::World& known) {
+  Watched w;
+  w.poses = geometry::densify(path, kDenseStep, known.robot().boundingRadius());
+  for (const geometry::Pose2& p : w.poses) w.clearance.push_back(known.clearance()->clearance(p));
+  return w;
+}
+
+}  // namespace
+
+GuidedSession::Robot::Robot(std::shared_ptr<const planning::World> world, std::shared_ptr<const octomap::OcTree> map,
+                            std::shared_ptr<const dlm::model::DirectiveModel> model, const SessionOptions& options,
+                            const geometry::Pose2& start, std::uint64_t seed)
+    : world_(std::move(world)),
+      model_(std::move(model)),
+      options_(options),
+      base_(start, options.execution.limits, options.execution.actuation, mix(seed, 1)),
+      localization_(options.execution.localization, mix(seed, 2)) {
+  if (map) {
+    map_ = std::make_shared<octomap::OcTree>(*map);
+    known_ = worldOf(*map_, *world_);
+  } else {
+    known_ = world_;
+  }
+  planner_ = std::make_unique<planning::Planner>(known_, model_, options_.plan);
+}
+
+bool GuidedSession::Robot::sense(const geometry::Pose2& estimate) {
+  if (!map_ || !options_.execution.sense) return false;
+  const maps::RangeSensorOptions& o = options_.execution.sensor;
+  // The scan is registered where it was taken: the map is as right as the sensor, and only the
+  // controller's estimate is wrong. (Registered at the estimate, every scan would smear the
+  // obstacles by the estimate's error and rebuild the map each time for voxels that are not there.)
+  (void)estimate;
+  const maps::RangeScan scan = maps::scanOcTree(*world_->tree(), base_.pose(), world_->robot(), o);
+  if (maps::integrateScan(*map_, scan, o.range, options_.execution.surface_depth) == 0) return false;
+  known_ = worldOf(*map_, *world_);
+  planner_ = std::make_unique<planning::Planner>(known_, model_, options_.plan);
+  return true;
+}
+
+void GuidedSession::Robot::drive(const planning::PlanResult& plan, Leg& leg, std::uint64_t seed) {
+  const ExecutionOptions& x = options_.execution;
+  const double dt = 1.0 / x.control_hz;
+  const int check_every = std::max(1, static_cast<int>(std::lround(x.control_hz / x.check_hz)));
+  const double margin = std::max(options_.plan.safety_margin, 0.0);
+  const double radius = world_->robot().boundingRadius();
+  TrackerOptions to = x.tracker;
+  to.speed = std::min(options_.speed, x.limits.max_speed);
+  to.turn_rate = std::min(options_.turn_rate, x.limits.max_turn_rate);
+  to.acceleration = std::min(to.acceleration, x.limits.max_acceleration);
+
+  auto tracker = std::make_unique<PathTracker>(plan.path, to);
+  Watched watched = watch(plan.path, *known_);
+  std::size_t prior_progress = 0;
+  double t = 0, overtime = tracker->duration() + to.settle_s + x.max_overtime_s;
+  leg.executed = {base_.pose()};
+  const auto step = [&](double v, double omega) {
+    const geometry::Pose2 before = base_.pose();
+    base_.step(v, omega, dt);
+    leg.executed.push_back(base_.pose());
+    leg.driving_s += dt;
+    if (!world_->checker().checkPath({before, base_.pose()}, options_.check_step).collision_free) leg.collision = true;
+  };
+  for (int i = 0; !leg.collision; ++i) {
+    const geometry::Pose2 estimate = localization_.estimate(base_.pose(), dt);
+    if (tracker->done(estimate, t) || t > overtime) break;
+    if (i % check_every == 0 && i > 0) {
+      const bool changed = sense(estimate);
+      std::string reason;
+      if (x.replan && static_cast<int>(leg.replans.size()) < x.max_replans) {
+        watched.progress = planning::nearestPose(watched.poses, estimate, watched.progress, radius);
+        const std::size_t k = watched.progress;
+        const auto under = [&](std::size_t j) {
+          return known_->clearance()->clearance(watched.poses[j]) <
+                 std::min(margin, watched.clearance[j]) - x.clearance_slack;
+        };
+        if (geometry::distance(watched.poses[k], estimate) > x.stray_distance)
+          reason = "strayed";
+        else if (known_->clearance()->clearance(estimate) < std::min(margin, watched.clearance[k]) - x.clearance_slack)
+          reason = "clearance";
+        else if (changed)
+          for (std::size_t j = k; j < watched.poses.size() && reason.empty(); ++j)
+            if (under(j)) reason = "obstacle ahead";
+      }
+      if (!reason.empty()) {
+        Replan r;
+        r.time_s = leg.driving_s;
+        r.reason = reason;
+        r.at = estimate;
+        planning::PlanQuery q;
+        q.command = plan.command;
+        q.start = estimate;
+        q.timeout_s = options_.plan_timeout_s;
+        q.seed = mix(seed, leg.replans.size());
+        const auto t0 = std::chrono::steady_clock::now();
+        const planning::PlanResult next =
+            planner_->planWithPrior(q, planning::reanchorPrior(plan, estimate, prior_progress));
+        r.latency_ms = msSince(t0);
+        r.status = next.status;
+        leg.planning_s += r.latency_ms / 1000.0;
+        if (next.ok()) {
+          r.path = next.path;
+          tracker = std::make_unique<PathTracker>(next.path, to);
+          watched = watch(next.path, *known_);
+          t = 0;
+          overtime = tracker->duration() + to.settle_s + x.max_overtime_s;
+        }
+        const bool blocked = !next.ok() && reason == "obstacle ahead";
+        leg.replans.push_back(std::move(r));
+        if (blocked) break;  // nothing safe to follow: stop here
+      }
+    }
+    const VelocityCommand c = tracker->command(estimate, t);
+    step(c.v, c.omega);
+    t += dt;
+  }
+  // A real base brakes to a stand before the next command.
+  for (int i = 0; !leg.collision && i < 100 && (std::abs(base_.speed()) > 1e-3 || std::abs(base_.turnRate()) > 1e-3);
+       ++i)
+    step(0.0, 0.0);
+}
+
+}  // namespace s2t::guidance
