@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
   double radius = 0.5, noise = 0.0, speed = 0.8, actuation = 0.05, heading_noise = 3.0, localization = 0.02,
          localization_heading = 1.0, margin = 0.15;
   bool all = false, verbose = false, as_planned = false, no_replan = false;
+  std::string kinematics = "differential";
   auto* scen = app.add_option("--scenario", scenario_files, "scenario JSON file (repeatable)");
   app.add_flag("--all", all, "every bundled scenario (*.json in --scenarios-dir)")->excludes(scen);
   app.add_option("--scenarios-dir", scenarios_dir, "where --all looks")->capture_default_str();
@@ -132,6 +133,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--margin", margin, "safety margin every plan keeps from obstacles, m")
       ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--kinematics", kinematics,
+                 "what the plans assume the base can do: differential (no sideways motion, as the unicycle "
+                 "drives) or holonomic (sideways too; the tracker then turns where a plan steps sideways)")
+      ->check(CLI::IsMember({"holonomic", "differential"}))
       ->capture_default_str();
   app.add_flag("--no-replan", no_replan, "the robot follows each first plan to its end (or into an obstacle)");
   app.add_option("--speed", speed, "robot speed for the driving time, m/s")
@@ -180,6 +186,8 @@ int main(int argc, char** argv) {
   x.localization.position_m = localization;
   x.localization.heading_deg = localization_heading;
   x.replan = !no_replan;
+  if (kinematics == "differential")
+    options.session.plan.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
 
   std::vector<guidance::TrialStats> trials;
   bool all_reached = true;
