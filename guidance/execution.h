@@ -10,6 +10,14 @@
 // map (growing with a range sensor's scans, maps/range_sensor.h) puts an
 // obstacle near what is left of the path.
 //
+// The noise defaults are a real base's order of magnitude (the figures the
+// driving issue measures with): 5 cm and 3 degrees per second of driving,
+// localisation 2 cm and 1 degree. Plan with the differential-drive projection
+// (constraints::Kinematics::kDifferentialDrive in SessionOptions::plan) when
+// the robot drives as a unicycle: a holonomic plan's sideways steps become
+// turns the plan never checked (measured: 7 of 8 sessions collided in the
+// three-obstacle trial with holonomic plans, 1 of 8 with differential ones).
+//
 // Units: metres, radians (degrees where a name says so), seconds, Hz.
 // Plain data.
 

@@ -1,0 +1,70 @@
+// The trials driven as a robot does (guidance/execution.h): with the noise of
+// a real base and its pose estimate, a fixed-seed subset of sessions reaches
+// its targets without a collision; the late-obstacle scenario's hidden box is
+// seen and driven around by re-planning, and with re-planning off the robot
+// drives into it (so this test can fail). The full 20-session table is
+// `dlm-scenario --all` (docs/RESULTS.md).
+
+#include <gtest/gtest.h>
+#include <ompl/util/Console.h>
+
+#include "dlm/model/directive_model.h"
+#include "guidance/trial.h"
+#include "maps/scenario.h"
+
+namespace s2t::guidance {
+namespace {
+
+const std::string kSource = S2T_SOURCE_DIR;
+
+std::shared_ptr<const dlm::model::DirectiveModel> shippedModel() {
+  static const std::shared_ptr<const dlm::model::DirectiveModel> m =
+      dlm::model::DirectiveModel::load(kSource + "/" + dlm::model::kDefaultModelFile);
+  return m;
+}
+
+TrialStats drive(const std::string& scenario, int sessions, bool replan) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  TrialOptions o;
+  o.sessions = sessions;
+  o.seed = 2026;
+  o.session.execution.mode = Execution::kRobot;
+  o.session.execution.replan = replan;
+  o.session.plan.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
+  return runTrial(maps::loadScenario(kSource + "/scenarios/" + scenario + ".json"), shippedModel(), o);
+}
+
+std::string said(const SessionResult& s) {
+  std::string out;
+  for (const Leg& l : s.legs) {
+    out += "\n  \"" + l.command + "\" -> " + planning::toString(l.status);
+    for (const Replan& r : l.replans) out += ", re-plan (" + r.reason + ")";
+  }
+  return out;
+}
+
+TEST(RobotTrial, TheLateObstacleIsSeenAndDrivenAround) {
+  const TrialStats t = drive("single_target_late_obstacle", 3, true);
+  for (const TrialSession& run : t.runs) {
+    EXPECT_FALSE(run.result.collision) << said(run.result);
+    EXPECT_GE(run.result.replans, 1) << said(run.result);
+  }
+  EXPECT_GE(t.successes, 2);
+  EXPECT_GT(t.min_clearance_m, 0.0);
+}
+
+TEST(RobotTrial, WithoutReplanningTheLateObstacleIsHit) {
+  const TrialStats t = drive("single_target_late_obstacle", 3, false);
+  EXPECT_GE(t.collisions, 1);
+  EXPECT_EQ(t.mean_replans, 0.0);
+}
+
+TEST(RobotTrial, ANoisyRobotPassesTheObstacleWithoutTouchingIt) {
+  const TrialStats t = drive("single_target_one_obstacle", 3, true);
+  EXPECT_EQ(t.collisions, 0);
+  EXPECT_GE(t.successes, 2);
+  EXPECT_LT(t.mean_error_m, 0.35);
+}
+
+}  // namespace
+}  // namespace s2t::guidance
