@@ -87,8 +87,10 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--model") model_path = argv[i + 1];
-    else if (a == "--repeat") repeat = std::max(1, std::atoi(argv[i + 1]));
+    if (a == "--model")
+      model_path = argv[i + 1];
+    else if (a == "--repeat")
+      repeat = std::max(1, std::atoi(argv[i + 1]));
     else {
       std::fprintf(stderr, "usage: bench_replan [--model FILE] [--repeat N]\n");
       return 2;
@@ -117,7 +119,8 @@ int main(int argc, char** argv) {
     if (!plan.ok()) return std::fprintf(stderr, "bench_replan: the first plan failed\n"), 1;
     for (int r = 0; r < repeat; ++r)
       for (double f : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6})
-        for (double side : {-0.2, -0.1, 0.1, 0.2}) strayed.push_back(replan(planner, plan, along(plan.path, f, side), r));
+        for (double side : {-0.2, -0.1, 0.1, 0.2})
+          strayed.push_back(replan(planner, plan, along(plan.path, f, side), r));
   }
   // Obstacle ahead: the late-obstacle scenario, the box scanned into the robot's map.
   std::vector<Sample> ahead;
