@@ -41,6 +41,13 @@ Watched watch(const geometry::Path2& path, const planning::World& known) {
   return w;
 }
 
+// Ipopt's own wall-clock limit would let the machine's load change a plan, and so the session;
+// its iteration limit and the plan's generous timeout bound a solve instead.
+SessionOptions deterministic(SessionOptions o) {
+  o.plan.projection.time_limit_s = std::max(o.plan.projection.time_limit_s, o.plan_timeout_s);
+  return o;
+}
+
 }  // namespace
 
 GuidedSession::Robot::Robot(std::shared_ptr<const planning::World> world, std::shared_ptr<const octomap::OcTree> map,
@@ -48,7 +55,7 @@ GuidedSession::Robot::Robot(std::shared_ptr<const planning::World> world, std::s
                             const geometry::Pose2& start, std::uint64_t seed)
     : world_(std::move(world)),
       model_(std::move(model)),
-      options_(options),
+      options_(deterministic(options)),
       base_(start, options.execution.limits, options.execution.actuation, mix(seed, 1)),
       localization_(options.execution.localization, mix(seed, 2)) {
   if (map) {

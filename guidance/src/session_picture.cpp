@@ -18,6 +18,7 @@ render::MapPicture pictureOfSession(const maps::Scenario& layout, const std::vec
   render::MapPicture pic = render::pictureOf(layout);
   pic.title = title;
   std::size_t n = 0, last = legs.size();
+  bool replan_in_legend = false;  // one legend entry for every re-plan point
   for (std::size_t i = 0; i < legs.size(); ++i)
     if (!legs[i].executed.empty()) last = i;
   for (std::size_t i = 0; i < legs.size(); ++i) {
