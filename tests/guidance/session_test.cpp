@@ -111,6 +111,7 @@ SessionOptions asARobot(bool replan = true) {
   o.execution.actuation = {0.05, 3.0, 1.0};
   o.execution.localization = {0.02, 1.0, 2.0};
   o.execution.replan = replan;
+  o.plan.projection.kinematics = constraints::Kinematics::kDifferentialDrive;  // plans a unicycle can drive
   return o;
 }
 
