@@ -16,6 +16,27 @@ endif()
 option(S2T_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(S2T_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(S2T_BUILD_EXAMPLES "Build the command-line programs" ON)
+option(S2T_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only; scripts/fuzz.sh)" OFF)
+set(S2T_SANITIZE "" CACHE STRING
+  "Sanitizers every project target is built with, e.g. address,undefined (scripts/sanitize.sh); empty: none")
+
+# Sanitizers instrument our code only: LibTorch, OpenBLAS, Ipopt and the rest come
+# prebuilt from Debian. UBSan findings abort (no recovery), so a report fails its
+# test instead of scrolling by. The fuzzers need the same build with coverage
+# instrumentation, so one sanitized clang build serves both (scripts/sanitize.sh).
+if(S2T_SANITIZE)
+  add_compile_options(-fsanitize=${S2T_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${S2T_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-gline-tables-only)
+  endif()
+endif()
+if(S2T_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "S2T_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -74,6 +95,9 @@ if(S2T_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(S2T_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 install(EXPORT s2tTargets NAMESPACE s2t:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/s2t)

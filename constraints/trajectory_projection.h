@@ -27,6 +27,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,9 +57,11 @@ struct ProjectionOptions {
   double heading_weight = 0.1;        ///< m^2 per rad^2: how much a radian of heading counts
   double smoothness_weight = 1000.0;  ///< penalty on second differences (per pose, at 5 cm spacing)
   Kinematics kinematics = Kinematics::kHolonomic;
-  int max_iterations = 300;   ///< Ipopt iterations
-  double time_limit_s = 1.0;  ///< wall-clock limit of the solve itself
-  double tolerance = 1e-6;    ///< Ipopt's convergence tolerance
+  int max_iterations = 300;  ///< Ipopt iterations: what bounds a solve by default
+  /// Wall-clock limit of the solve itself; none by default, since a clock makes the answer
+  /// depend on the machine's load (the same prior gave another path under ASan or ctest -j2).
+  double time_limit_s = std::numeric_limits<double>::infinity();
+  double tolerance = 1e-6;  ///< Ipopt's convergence tolerance
   /// Keep x, y inside this rectangle (the map's area); none: unbounded.
   std::optional<geometry::Area> bounds;
   /// Stop early when this is reached (a caller's deadline), as a time limit.

@@ -11,10 +11,12 @@ namespace s2t::core {
 /// FNV-1a's standard 64-bit offset basis.
 inline constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
 
-/// FNV-1a of `n` bytes at `data`, starting from `basis`. The model file's
-/// format (version 1) was written with a basis one digit short of the standard
-/// one (1469598103934665603); it names that value itself, since every shipped
-/// model's checksum depends on it.
+/// The basis the model file's format (version 1) was written with: one digit
+/// short of the standard one, and kept, since every shipped model's checksum
+/// depends on it.
+inline constexpr std::uint64_t kModelFileBasis = 1469598103934665603ull;
+
+/// FNV-1a of `n` bytes at `data`, starting from `basis`.
 inline std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t basis = kFnvOffsetBasis) {
   const auto* p = static_cast<const unsigned char*>(data);
   std::uint64_t h = basis;

@@ -5,6 +5,7 @@ function(s2t_add_tool name file)
   target_link_libraries(${name} PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json ${ARGN})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set_property(GLOBAL APPEND PROPERTY S2T_TOOLS ${name})
 endfunction()
 
 s2t_add_tool(dlm-map dlm_map.cpp s2t::maps)

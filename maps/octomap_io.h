@@ -19,6 +19,10 @@ namespace s2t::maps {
 /// truncated or corrupt file, an unsupported tree type, or an empty map.
 std::shared_ptr<octomap::OcTree> loadOcTree(const std::string& path);
 
+/// The same from the bytes of such a file, already in memory; `source` names
+/// them in errors (a file's path, "<stdin>"). Throws MapError as loadOcTree.
+std::shared_ptr<octomap::OcTree> parseOcTree(const std::string& bytes, const std::string& source);
+
 /// Writes `tree` as `.bt` or `.ot`, chosen by the extension of `path`.
 /// Throws MapError for an unknown extension or a failed write.
 void saveOcTree(const octomap::OcTree& tree, const std::string& path);

@@ -1,14 +1,20 @@
 include(GoogleTest)
 
 # One executable per test file; the file sits in the folder of the module it
-# tests. S2T_SOURCE_DIR lets tests find the bundled scenarios.
+# tests, and its tests carry that module as their CTest label (tests/dlm/text
+# -> dlm_text), so `ctest -L maps` runs one module's. S2T_SOURCE_DIR lets tests
+# find the bundled scenarios.
 function(s2t_add_test file)
   get_filename_component(name ${file} NAME_WE)
+  get_filename_component(dir ${file} DIRECTORY)
+  file(RELATIVE_PATH label ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
+  string(REPLACE "/" "_" label "${label}")
   add_executable(${name} ${file})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE S2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1" LABELS ${label})
+  set_property(GLOBAL APPEND PROPERTY S2T_TESTS_${label} ${name})
 endfunction()
 
 foreach(module core geometry maps constraints render)
@@ -56,7 +62,7 @@ endif()
 # a consumer project against it.
 add_test(NAME Package.FindPackageBuildsAConsumer
   COMMAND ${CMAKE_COMMAND}
-    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(Package.FindPackageBuildsAConsumer PROPERTIES TIMEOUT 300)
@@ -70,3 +76,27 @@ add_test(NAME Architecture.ABrokenRuleIsCaught
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.cmake)
 set_tests_properties(Architecture.ABrokenRuleIsCaught PROPERTIES
   PASS_REGULAR_EXPRESSION "2 include\\(s\\) break the module rules")
+
+# The sanitizer set (scripts/sanitize.sh): the modules whose tests run under
+# ASan + UBSan in CI, and the target that builds just them, the fuzz targets
+# and every program (the bad-input tests call them; the package test installs
+# them). Left out, for CI's time: guidance
+# (minute-long trials), dlm/synthetic and dlm/training (training runs), speech
+# (PocketSphinx decoding); at ASan's ~3x they would double the set's time.
+set(S2T_SANITIZE_LABELS core geometry maps constraints render dlm_text dlm_model planning package architecture fuzz)
+string(REPLACE ";" "|" regex "${S2T_SANITIZE_LABELS}")
+file(WRITE ${PROJECT_BINARY_DIR}/sanitize_labels.txt "^(${regex})$\n")
+add_custom_target(sanitize_set)
+foreach(label ${S2T_SANITIZE_LABELS})
+  get_property(exes GLOBAL PROPERTY S2T_TESTS_${label})
+  if(exes)
+    add_dependencies(sanitize_set ${exes})
+  endif()
+endforeach()
+get_property(tools GLOBAL PROPERTY S2T_TOOLS)
+if(tools)
+  add_dependencies(sanitize_set ${tools})
+endif()
+set_tests_properties(Package.FindPackageBuildsAConsumer PROPERTIES LABELS package)
+set_tests_properties(Architecture.IncludesFollowTheModuleRules Architecture.ABrokenRuleIsCaught PROPERTIES
+  LABELS architecture)

@@ -133,6 +133,8 @@ class DirectiveModel {
 
   /// Reads a model file. Throws ModelError.
   static std::shared_ptr<DirectiveModel> load(const std::string& path);
+  /// The same from a model file's bytes, already in memory; `source` names them in errors.
+  static std::shared_ptr<DirectiveModel> fromBytes(const std::string& bytes, const std::string& source);
   /// Writes the model file. Throws ModelError on an I/O failure.
   void save(const std::string& path) const;
 

@@ -147,7 +147,10 @@ void validateData(const std::string& path, const std::string& bytes, const Heade
 }  // namespace
 
 std::shared_ptr<octomap::OcTree> loadOcTree(const std::string& path) {
-  const std::string bytes = readFile(path);
+  return parseOcTree(readFile(path), path);
+}
+
+std::shared_ptr<octomap::OcTree> parseOcTree(const std::string& bytes, const std::string& path) {
   if (bytes.empty()) throw MapError(path, "the file is empty");
   const Header header = parseHeader(path, bytes);
   validateData(path, bytes, header);

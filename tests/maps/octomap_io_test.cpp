@@ -67,6 +67,19 @@ TEST_F(OctomapIo, FullFormatRoundTrips) {
   expectSameOccupancy(*tree_, *loaded);
 }
 
+// The fuzz target and any caller holding a map in memory read bytes, not a path.
+TEST_F(OctomapIo, BytesInMemoryReadAsTheFileAndNameTheirSource) {
+  const std::string path = testing::TempDir() + "in_memory.bt";
+  saveOcTree(*tree_, path);
+  expectSameOccupancy(*tree_, *parseOcTree(readAll(path), "<memory>"));
+  try {
+    parseOcTree("hello", "<memory>");
+    FAIL() << "five bytes of text read as a map";
+  } catch (const MapError& e) {
+    EXPECT_EQ(e.source(), "<memory>");
+  }
+}
+
 TEST_F(OctomapIo, TruncatedFilesAreRefusedAtEveryLength) {
   for (const char* ext : {".bt", ".ot"}) {
     const std::string path = testing::TempDir() + "whole" + ext;

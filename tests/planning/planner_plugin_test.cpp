@@ -350,22 +350,44 @@ TEST(PlannerPlugin, SameSeedSamePath) {
   EXPECT_EQ(a.path, b.path);
 }
 
-// One configured planner, two threads planning with it at once.
-TEST(PlannerPlugin, TwoThreadsPlanningAtOnceBothSucceed) {
-  const ScenarioWorld& w = oneObstacle();
-  PlanResult a, b;
-  std::thread t1([&] { a = w.planner.planWithPrior(queryIn(w), straightPrior(5.0)); });
-  std::thread t2([&] { b = w.planner.planWithPrior(queryIn(w), straightPrior(5.0)); });
+// One configured planner, two threads planning with it at once, against the
+// same plans made one after the other: the same bytes, since a plan depends on
+// its query and seed alone (docs/RELIABILITY.md, "Deadlines and determinism").
+// A stress test, not ThreadSanitizer: LibTorch and OpenBLAS are not built with
+// TSan, so their thread pools would be reported as races we cannot fix or
+// suppress precisely. Each thread plans several commands, so the two overlap.
+TEST(PlannerPlugin, TwoThreadsPlanningAtOnceGiveTheSequentialResults) {
+  const maps::Scenario scenario = maps::loadScenario(kScenarios + "single_target_one_obstacle.json");
+  const Planner planner(World::fromScenario(scenario), shippedModel());
+  const std::vector<std::string> commands[2] = {
+      {"move forward five meters", "turn left and go two meters", "go back one meter"},
+      {"go a bit to the right", "move forward four meters then turn right", "turn around"}};
+  auto planAll = [&](const std::vector<std::string>& list, std::vector<PlanResult>& out) {
+    for (const std::string& c : list) {
+      PlanQuery q;
+      q.command = c;
+      q.start = scenario.start;
+      q.seed = 3;
+      q.timeout_s = 120;  // the deadline must not decide: this test is about threads, on any load
+      out.push_back(planner.plan(q));
+    }
+  };
+  std::vector<PlanResult> alone[2], together[2];
+  planAll(commands[0], alone[0]);
+  planAll(commands[1], alone[1]);
+  std::thread t0([&] { planAll(commands[0], together[0]); });
+  std::thread t1([&] { planAll(commands[1], together[1]); });
+  t0.join();
   t1.join();
-  t2.join();
-  ASSERT_EQ(a.status, PlanStatus::kOk) << a.error;
-  ASSERT_EQ(b.status, PlanStatus::kOk) << b.error;
-  // Both verified collision-free to the same goal. Not the same bytes: run at once, the two
-  // plans differ in the fourth decimal (seen on a clean-clone CI run of 2026-12-16), so the
-  // seed alone does not fix a plan made beside another one; SameSeedSamePath holds it for
-  // plans made one after the other. Left for the reliability issue.
-  EXPECT_LT(geometry::distance(a.path.back(), b.path.back()), 0.02);
-  EXPECT_NEAR(geometry::pathLength(a.path), geometry::pathLength(b.path), 0.05);
+  for (int t = 0; t < 2; ++t)
+    for (std::size_t i = 0; i < commands[t].size(); ++i) {
+      const PlanResult& a = alone[t][i];
+      const PlanResult& b = together[t][i];
+      EXPECT_TRUE(a.ok()) << commands[t][i] << ": " << a.error;
+      EXPECT_EQ(a.status, b.status) << commands[t][i];
+      EXPECT_EQ(a.path, b.path) << commands[t][i];
+      EXPECT_EQ(a.prior, b.prior) << commands[t][i];
+    }
 }
 
 TEST(PlannerPlugin, DeadlineAndCancellationAreHonoured) {

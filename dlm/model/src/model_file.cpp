@@ -22,11 +22,8 @@ constexpr char kMagic[8] = {'S', '2', 'T', 'D', 'L', 'M', 'M', 'D'};
 constexpr std::uint32_t kVersion = 1;
 constexpr std::size_t kMaxFileBytes = 256u << 20;
 
-// The checksum basis of model file version 1 (see core/hash.h).
-constexpr std::uint64_t kModelChecksumBasis = 1469598103934665603ull;
-
 std::uint64_t checksum(const char* data, std::size_t n) {
-  return core::fnv1a(data, n, kModelChecksumBasis);
+  return core::fnv1a(data, n, core::kModelFileBasis);
 }
 
 json shapeToJson(const NetworkShape& s) {
@@ -145,7 +142,10 @@ std::shared_ptr<DirectiveModel> DirectiveModel::load(const std::string& path) {
   if (!in) throw ModelError(path, "cannot open the model file (missing or unreadable)");
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  const std::string data = buffer.str();
+  return fromBytes(buffer.str(), path);
+}
+
+std::shared_ptr<DirectiveModel> DirectiveModel::fromBytes(const std::string& data, const std::string& path) {
   if (data.size() > kMaxFileBytes) throw ModelError(path, "the file is too large to be a model");
   if (data.size() < sizeof(kMagic) + 4 || std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0)
     throw ModelError(path, "not a DLM model file (wrong magic)");

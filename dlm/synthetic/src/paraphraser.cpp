@@ -298,7 +298,10 @@ struct Paraphraser::Impl {
     if (config.count < 0) throw std::invalid_argument("dlm::synthetic::Paraphraser: count must be >= 0");
     for (const auto& w : config.forbidden_words) forbidden.insert(w);
     const text::WordNet& wn = text::WordNet::instance();
-    for (const auto& [word, src] : kSynonymSources) {
+    for (const auto& source : kSynonymSources) {
+      // Named, not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+      const std::string& word = source.first;
+      const auto& src = source.second;
       Words out;
       auto add = [&](const std::string& s) {
         if (s == word || kRejected.count(s) || forbidden.count(s)) return;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <thread>
 
+#include "core/hash.h"
 #include "dlm/tiny_training.h"
 
 namespace s2t::dlm::model {
@@ -119,12 +120,19 @@ TEST(DirectiveModel, FileRoundTripsAndBadFilesAreRefused) {
   const std::size_t at = reshaped.find("\"width\":32");
   ASSERT_NE(at, std::string::npos);
   reshaped.replace(at, 10, "\"width\":48");
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i + 8 < reshaped.size(); ++i)
-    h = (h ^ static_cast<unsigned char>(reshaped[i])) * 1099511628211ull;
+  const std::uint64_t h = core::fnv1a(reshaped.data(), reshaped.size() - 8, core::kModelFileBasis);
   std::memcpy(&reshaped[reshaped.size() - 8], &h, 8);
   refused(reshaped, "of the wrong shape", "wrong shape");
   EXPECT_THROW(DirectiveModel::load("/nonexistent/model.dlm"), ModelError);
+  // The same bytes from memory: the same model, and errors name the given source.
+  EXPECT_EQ(DirectiveModel::fromBytes(bytes, "<memory>")->sample("turn right", o).samples,
+            model->sample("turn right", o).samples);
+  try {
+    DirectiveModel::fromBytes(flipped, "<memory>");
+    ADD_FAILURE() << "accepted corrupt bytes";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("<memory>"), std::string::npos) << e.what();
+  }
 }
 
 TEST(DirectiveModel, ConsensusIsTheMedianOfPositionsAndOfHeadings) {
