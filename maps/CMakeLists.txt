@@ -3,6 +3,7 @@ add_library(s2t_maps
   src/octomap_io.cpp
   src/scenario.cpp
   src/occupancy_grid.cpp
+  src/grid_octree.cpp
   src/distance_field.cpp
   src/range_sensor.cpp)
 target_link_libraries(s2t_maps
