@@ -358,6 +358,10 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
   const double radius = clearance_->footprint().boundingRadius();
   const geometry::Path2 guess = initial_guess.size() >= 2 ? alignToPrior(initial_guess, prior, radius) : prior;
 
+  // Solves are serialised (MUMPS is not thread-safe): wait first, so that time_limit_s, which the
+  // problem's clock measures from its construction, is the solve's own time and not the queue's
+  // (a plan waiting on another thread's solve would otherwise be cut short, and differ).
+  std::lock_guard<std::mutex> lock(solveMutex());
   Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(*clearance_, prior, guess, options);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(/*create_console_out=*/false);
   if (options.limited_memory_hessian) app->Options()->SetStringValue("hessian_approximation", "limited-memory");
@@ -376,7 +380,6 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
     app->Jnlst()->AddJournal(Ipopt::GetRawPtr(journal));
   }
 
-  std::lock_guard<std::mutex> lock(solveMutex());
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     result.message = "Ipopt failed to initialise";
     return result;
