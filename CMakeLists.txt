@@ -16,6 +16,21 @@ endif()
 option(S2T_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(S2T_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(S2T_BUILD_EXAMPLES "Build the command-line programs" ON)
+# The Python module (python/) is built by default where pybind11 and Python's headers are.
+# Debian's own interpreter is preferred over whatever python3 comes first on PATH (a pyenv or
+# a virtual environment): python3-numpy and python3-pytest, which scripts/setup.sh installs,
+# are its packages. -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the s2t module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(S2T_PYTHON_DEFAULT ON)
+else()
+  set(S2T_PYTHON_DEFAULT OFF)
+endif()
+option(S2T_BUILD_PYTHON "Build the Python module s2t (pybind11)" ${S2T_PYTHON_DEFAULT})
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -61,6 +76,11 @@ add_subdirectory(dlm)
 add_subdirectory(speech)
 add_subdirectory(planning)
 add_subdirectory(guidance)
+if(S2T_BUILD_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
 
 if(S2T_BUILD_EXAMPLES)
   find_package(CLI11 REQUIRED)
@@ -85,3 +105,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/s2tConfigVersion.cm
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/s2tConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/s2tConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/s2t)
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/s2t/scenarios)
+# The shipped model beside them, so an installed program or script can plan without the source tree.
+install(FILES models/dlm.model DESTINATION ${CMAKE_INSTALL_DATADIR}/s2t/models)

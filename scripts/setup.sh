@@ -17,6 +17,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libpocketsphinx-dev libsphinxbase-dev pocketsphinx-en-us libspeexdsp-dev
   irstlm flite espeak-ng sox
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing=()
