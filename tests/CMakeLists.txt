@@ -70,3 +70,24 @@ add_test(NAME Architecture.ABrokenRuleIsCaught
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.cmake)
 set_tests_properties(Architecture.ABrokenRuleIsCaught PROPERTIES
   PASS_REGULAR_EXPRESSION "2 include\\(s\\) break the module rules")
+
+# The Python module's pytest suite (tests/python/), one CTest test per file so they run in
+# parallel; each imports the module from the build tree and finds the CLI programs (which it
+# compares with) and the build (which it installs) through the environment.
+if(TARGET s2t_python)
+  set(python_env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1 OPENBLAS_NUM_THREADS=1
+    S2T_SOURCE_DIR=${PROJECT_SOURCE_DIR} S2T_BUILD_DIR=${PROJECT_BINARY_DIR})
+  if(TARGET dlm-plan)  # the tests that compare with the CLI skip without it
+    list(APPEND python_env S2T_BIN_DIR=${PROJECT_BINARY_DIR}/examples)
+  endif()
+  file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t ${python_tests})
+    get_filename_component(file ${t} NAME)
+    # -p no:cacheprovider and no bytecode: a test run writes nothing into the source tree.
+    add_test(NAME Python.tests/python/${file}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -v -p no:cacheprovider ${t})
+    set_tests_properties(Python.tests/python/${file} PROPERTIES
+      LABELS python TIMEOUT 300
+      ENVIRONMENT "${python_env}")
+  endforeach()
+endif()

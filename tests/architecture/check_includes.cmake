@@ -2,22 +2,27 @@
 # module includes one it must never use (docs/ARCHITECTURE.md). Run as
 #   cmake -DROOT=<source tree> -P check_includes.cmake
 # Each rule: "folder|prefix,prefix,...": the include prefixes its files must not name.
+# python/ (the bindings) may use every module and no module may use it.
 if(NOT ROOT)
   message(FATAL_ERROR "usage: cmake -DROOT=<source tree> -P check_includes.cmake")
 endif()
 
 set(rules
-  "core|geometry/,maps/,constraints/,dlm/,planning/,guidance/,render/,speech/"
-  "geometry|maps/,constraints/,dlm/,planning/,guidance/,render/,speech/"
-  "maps|constraints/,dlm/,planning/,guidance/,render/,speech/"
-  "constraints|dlm/,planning/,guidance/,render/,speech/"
-  "render|constraints/,dlm/,planning/,guidance/,speech/"
-  "dlm|maps/,constraints/,planning/,guidance/,render/,speech/"
+  "core|geometry/,maps/,constraints/,dlm/,planning/,guidance/,render/,speech/,python/"
+  "geometry|maps/,constraints/,dlm/,planning/,guidance/,render/,speech/,python/"
+  "maps|constraints/,dlm/,planning/,guidance/,render/,speech/,python/"
+  "constraints|dlm/,planning/,guidance/,render/,speech/,python/"
+  "render|constraints/,dlm/,planning/,guidance/,speech/,python/"
+  "dlm|maps/,constraints/,planning/,guidance/,render/,speech/,python/"
   "dlm/text|dlm/synthetic/,dlm/model/,dlm/training/"
   "dlm/model|dlm/synthetic/,dlm/training/"
   "dlm/synthetic|dlm/model/,dlm/training/"
-  "planning|dlm/synthetic/,dlm/training/,guidance/,render/,speech/"
-  "speech|geometry/,maps/,constraints/,dlm/,planning/,guidance/,render/")
+  "planning|dlm/synthetic/,dlm/training/,guidance/,render/,speech/,python/"
+  "guidance|python/"
+  "examples|python/"
+  "benchmarks|python/"
+  "tests|python/"
+  "speech|geometry/,maps/,constraints/,dlm/,planning/,guidance/,render/,python/")
 
 set(violations 0)
 set(checked 0)
