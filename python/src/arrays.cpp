@@ -14,7 +14,9 @@ std::string typeName(py::handle value) {
   return Py_TYPE(value.ptr())->tp_name;
 }
 
-std::string dtypeName(const py::dtype& dtype) { return dtype.attr("name").cast<std::string>(); }
+std::string dtypeName(const py::dtype& dtype) {
+  return dtype.attr("name").cast<std::string>();
+}
 
 std::string shapeOf(const py::array& a) {
   std::string s = "(";
