@@ -211,6 +211,7 @@ int main(int argc, char** argv) {
   int samples = 16;
   std::uint64_t seed = 0;
   double timeout = 2.0, margin = planning::PlannerOptions{}.safety_margin;
+  double projection_time_limit = constraints::ProjectionOptions{}.time_limit_s;
   auto* command_opt = app.add_option("--command", command, "the command, e.g. \"move forward two meters\"");
   auto* map_opt = app.add_option("--map", map_path, "OctoMap .bt or .ot file (none: free space)");
   app.add_option("--scenario", scenario_path, "scenario JSON file (its map and start)")->excludes(map_opt);
@@ -242,6 +243,11 @@ int main(int argc, char** argv) {
                  "margin_met says false)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  app.add_option("--projection-time-limit", projection_time_limit,
+                 "seconds Ipopt may take for each solve of the projection: a wall clock, so a solve cut short\n"
+                 "under load gives another path (a long limit makes every run the same)")
+      ->check(CLI::Range(0.01, 600.0))
+      ->capture_default_str();
   app.add_option("--kinematics", kinematics, "holonomic (a quadruped) or differential")
       ->check(CLI::IsMember({"holonomic", "differential"}))
       ->capture_default_str();
@@ -261,6 +267,7 @@ int main(int argc, char** argv) {
   planning::PlannerOptions options;
   options.min_transcript_confidence = min_confidence;
   options.safety_margin = margin;
+  options.projection.time_limit_s = projection_time_limit;
   if (kinematics == "differential") options.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
   planning::PlanQuery query;
   query.samples = samples;

@@ -5,8 +5,8 @@ with the same inputs, and compares every field of the CLI's JSON that does
 not depend on the clock: status, texts and words, parts, start and goals,
 the path, prior and sample count, clearance and margin, the optimiser's
 iterations. Paths compare exactly: JSON carries every double round-trip.
-The cases keep each Ipopt solve well inside its 1 s wall clock (the CLI's,
-which no flag changes), the one limit under which two runs could differ.
+Ipopt's wall clock per solve, the one limit under which two runs could differ
+(a solve cut short under load), is set far on both sides.
 """
 
 import json
@@ -21,7 +21,7 @@ CASES = [
     # (scenario, command, seed, extra CLI flags, the same as Planner options)
     ("single_target_one_obstacle", "move forward five meters", 0, [], {}),
     ("single_target_clear", "turn left and go forward two meters", 0, [], {}),
-    ("single_target_three_obstacles", "go forward three meters", 3, ["--margin", "0.2"], {"safety_margin": 0.2}),
+    ("single_target_three_obstacles", "move forward seven meters", 3, ["--margin", "0.2"], {"safety_margin": 0.2}),
     ("two_targets_clear", "turn right and go forward two meters", 1, ["--kinematics", "differential", "--samples", "8"],
      {"kinematics": "differential", "samples": 8}),
     ("two_targets_clear", "what a lovely day", 0, [], {}),
@@ -31,7 +31,8 @@ CASES = [
 def cli_plan(name, command, seed, flags):
     out = subprocess.run(
         [str(env_path("S2T_BIN_DIR") / "dlm-plan"), "--scenario", scenario(name), "--command", command,
-         "--seed", str(seed), "--json", "-", "--model", str(MODEL), "--timeout", "60", *flags],
+         "--seed", str(seed), "--json", "-", "--model", str(MODEL), "--timeout", "60",
+         "--projection-time-limit", "60", *flags],
         capture_output=True, text=True, check=False)
     assert out.returncode in (0, 3, 4), out.stderr
     return json.loads(out.stdout)
@@ -45,7 +46,7 @@ def pose(value):
 def test_python_plans_as_the_cli(model, name, command, seed, flags, options):
     cli = cli_plan(name, command, seed, flags)
     world = s2t.World.from_scenario(scenario(name))
-    r = s2t.Planner(world, model, timeout_s=60.0, **options).plan(command, seed=seed)
+    r = s2t.Planner(world, model, timeout_s=60.0, projection_time_limit_s=60.0, **options).plan(command, seed=seed)
 
     assert r.status.text == cli["status"]
     assert r.command == cli["command"]

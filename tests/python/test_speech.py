@@ -24,14 +24,15 @@ def spoken(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def speaking_planner(one_obstacle, model):
-    return s2t.Planner(one_obstacle, model, timeout_s=60.0, language_model=str(LM), dictionary=str(DICT))
+    return s2t.Planner(one_obstacle, model, timeout_s=60.0, projection_time_limit_s=60.0, language_model=str(LM),
+                       dictionary=str(DICT))
 
 
 def test_a_recording_is_planned_as_the_cli_plans_it(spoken, speaking_planner):
-    cli = json.loads(subprocess.run(
-        [str(env_path("S2T_BIN_DIR") / "dlm-plan"), "--audio", str(spoken), "--scenario",
-         scenario("single_target_one_obstacle"), "--json", "-", "--seed", "1", "--timeout", "60", "--model",
-         str(MODEL), "--lm", str(LM), "--dict", str(DICT)], capture_output=True, text=True, check=True).stdout)
+    command = [str(env_path("S2T_BIN_DIR") / "dlm-plan"), "--audio", str(spoken), "--scenario",
+               scenario("single_target_one_obstacle"), "--json", "-", "--seed", "1", "--timeout", "60",
+               "--projection-time-limit", "60", "--model", str(MODEL), "--lm", str(LM), "--dict", str(DICT)]
+    cli = json.loads(subprocess.run(command, capture_output=True, text=True, check=True).stdout)
     r = speaking_planner.plan_audio(str(spoken), seed=1)
     assert r.transcript == cli["transcript"]
     assert r.transcript_confidence == cli["transcript_confidence"]
