@@ -84,9 +84,9 @@ if(TARGET s2t_python)
   foreach(t ${python_tests})
     get_filename_component(file ${t} NAME)
     # -p no:cacheprovider and no bytecode: a test run writes nothing into the source tree.
-    add_test(NAME Python.tests/python/${file}
+    add_test(NAME Python.pytest:tests/python/${file}
       COMMAND ${Python3_EXECUTABLE} -m pytest -v -p no:cacheprovider ${t})
-    set_tests_properties(Python.tests/python/${file} PROPERTIES
+    set_tests_properties(Python.pytest:tests/python/${file} PROPERTIES
       LABELS python TIMEOUT 300
       ENVIRONMENT "${python_env}")
   endforeach()
