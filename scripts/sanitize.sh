@@ -18,7 +18,7 @@ launcher=()
 command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 if [ ! -f build-sanitize/CMakeCache.txt ]; then
   cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++ \
-    -DS2T_SANITIZE=address,undefined -DS2T_BUILD_FUZZERS=ON -DS2T_BUILD_BENCHMARKS=OFF "${launcher[@]}"
+    -DS2T_SANITIZE=address,undefined -DS2T_BUILD_FUZZERS=ON -DS2T_BUILD_BENCHMARKS=OFF -DS2T_BUILD_PYTHON=OFF "${launcher[@]}"
 fi
 cmake --build build-sanitize -j "$(nproc)" --target sanitize_set
 [ "${1:-}" = "--build" ] && exit 0
