@@ -6,8 +6,11 @@
 // plans every command with it.
 
 #include <ompl/util/Console.h>
+#include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -19,6 +22,8 @@
 #include "maps/map_error.h"
 #include "maps/occupancy_grid.h"
 #include "maps/scenario.h"
+#include "planning/batch.h"
+#include "planning/plan_json.h"
 #include "planning/planner.h"
 #include "render/map_picture.h"
 #include "speech/listener.h"
@@ -28,7 +33,8 @@ namespace {
 using namespace s2t;
 using nlohmann::json;
 
-constexpr int kExitPath = 0, kExitBadInput = 1, kExitUsage = 2, kExitNotAMotion = 3, kExitNoPath = 4;
+constexpr int kExitPath = 0, kExitBadInput = 1, kExitUsage = 2, kExitNotAMotion = 3, kExitNoPath = 4,
+              kExitDeadlineCut = 5;
 
 int exitCodeOf(planning::PlanStatus s) {
   switch (s) {
@@ -44,19 +50,15 @@ int exitCodeOf(planning::PlanStatus s) {
     case planning::PlanStatus::kBadRequest:
     case planning::PlanStatus::kBadAudio:
       return kExitBadInput;
-    default:
+    case planning::PlanStatus::kDeadlineCut:
+      return kExitDeadlineCut;
+    case planning::PlanStatus::kStartInCollision:
+    case planning::PlanStatus::kNoPath:
+    case planning::PlanStatus::kTimedOut:
+    case planning::PlanStatus::kCancelled:
       return kExitNoPath;
   }
-}
-
-json poseJson(const geometry::Pose2& p) {
-  return json::array({p.x, p.y, p.theta});
-}
-
-json pathJson(const geometry::Path2& path) {
-  json a = json::array();
-  for (const auto& p : path) a.push_back(poseJson(p));
-  return a;
+  return kExitNoPath;
 }
 
 // The answer for an input dlm-plan could not use (a map, model or start): the
@@ -64,41 +66,6 @@ json pathJson(const geometry::Path2& path) {
 // model", anything else `otherwise`); printed as a plan's answer would be.
 int badInput(const std::exception& e, planning::PlanStatus otherwise, const std::string& command,
              const geometry::Pose2& start, double margin, const std::string& json_out);
-
-json resultJson(const planning::PlanResult& r) {
-  json j;
-  j["status"] = planning::toString(r.status);
-  j["command"] = r.command;
-  if (r.transcript) {
-    j["transcript"] = *r.transcript;
-    j["transcript_confidence"] = r.transcript_confidence ? json(*r.transcript_confidence) : json(nullptr);
-  }
-  j["standardized"] = r.standardized;
-  j["ignored_words"] = r.ignored_words;
-  j["mapped_words"] = r.mapped_words;
-  j["parts"] = json::array();
-  for (const planning::PlanPart& p : r.parts)
-    j["parts"].push_back({{"standardized", p.standardized}, {"goal", poseJson(p.goal)}});
-  j["start"] = poseJson(r.start);
-  j["goal"] = r.prior.empty() ? json(nullptr) : poseJson(r.goal);
-  j["command_goal"] = r.prior.empty() ? json(nullptr) : poseJson(r.command_goal);
-  j["goal_adjusted"] = r.goal_adjusted;
-  j["path"] = pathJson(r.path);
-  j["prior"] = pathJson(r.prior);
-  j["samples"] = r.samples.size();
-  j["prior_was_free"] = r.prior_was_free;
-  j["optimizer_iterations"] = r.optimizer_iterations;
-  j["min_clearance_m"] = r.ok() ? json(r.min_clearance) : json(nullptr);
-  j["safety_margin"] = r.safety_margin;
-  j["margin_met"] = r.ok() ? json(r.margin_met) : json(nullptr);
-  j["timing_ms"] = {{"dlm", r.timings.dlm_ms},
-                    {"planning", r.timings.planning_ms},
-                    {"optimization", r.timings.optimization_ms},
-                    {"verification", r.timings.verification_ms},
-                    {"total", r.timings.total_ms}};
-  if (!r.ok()) j["error"] = r.error;
-  return j;
-}
 
 void writePicture(const planning::PlanResult& r, const planning::World* world, const std::string& map_name,
                   const std::string& file) {
@@ -121,11 +88,12 @@ void writePicture(const planning::PlanResult& r, const planning::World* world, c
   render::writePng(pic, file);
 }
 
-void emit(const json& j, const std::string& json_out, std::ostream* file) {
-  if (json_out == "-")
-    std::cout << j.dump() << "\n" << std::flush;
-  else if (file)
-    *file << j.dump() << "\n";
+// False when the answer could not be written (a full disk, /dev/full, a closed pipe).
+bool emit(const json& j, const std::string& json_out, std::ostream* file) {
+  std::ostream* out = json_out == "-" ? &std::cout : file;
+  if (!out) return true;
+  *out << planning::dumpLine(j) << "\n" << std::flush;
+  return static_cast<bool>(*out);
 }
 
 std::string joined(const std::vector<std::string>& words) {
@@ -148,15 +116,16 @@ void printSummary(const planning::PlanResult& r) {
     for (std::size_t i = 0; i < r.parts.size(); ++i)
       std::cout << "  part " << i + 1 << ": \"" << r.parts[i].standardized << "\" ends at (" << r.parts[i].goal.x
                 << ", " << r.parts[i].goal.y << ", " << r.parts[i].goal.theta << ")\n";
-  if (r.ok()) {
+  if (r.hasPath()) {
     std::cout << "  goal " << r.goal.x << ", " << r.goal.y << ", " << r.goal.theta
-              << (r.goal_adjusted ? " (adjusted: the command's goal is inside an obstacle)" : "") << "\n"
+              << (r.goal_adjusted ? " (adjusted: the command's goal is not free: an obstacle or the area's edge)" : "")
+              << "\n"
               << "  path " << r.path.size() << " poses, " << geometry::pathLength(r.path) << " m, min clearance "
               << r.min_clearance << " m (margin " << r.safety_margin << " m " << (r.margin_met ? "kept" : "not kept")
               << "), " << (r.prior_was_free ? "the DLM prior as it is" : "planned and projected") << "\n";
-  } else {
-    std::cout << "  " << r.error << "\n";
   }
+  if (!r.ok()) std::cout << "  " << r.error << "\n";
+  for (const std::string& w : r.warnings) std::cout << "  warning: " << w << "\n";
   std::cout << "  time " << r.timings.total_ms << " ms (DLM " << r.timings.dlm_ms << ", OMPL " << r.timings.planning_ms
             << ", Ipopt " << r.timings.optimization_ms << ", verification " << r.timings.verification_ms << ")\n";
 }
@@ -174,7 +143,7 @@ int badInput(const std::exception& e, planning::PlanStatus otherwise, const std:
              : dynamic_cast<const speech::AudioError*>(&e)      ? planning::PlanStatus::kBadAudio
                                                                 : otherwise;
   r.error = e.what();
-  if (json_out == "-") std::cout << resultJson(r).dump() << "\n";
+  if (json_out == "-") std::cout << planning::dumpLine(planning::toJson(r)) << "\n";
   return kExitBadInput;
 }
 
@@ -194,16 +163,20 @@ int main(int argc, char** argv) {
       "parts [{standardized, goal}] (each part of a sequence, sampled on its own words and\n"
       "chained; one for any other command), start, goal, command_goal,\n"
       "goal_adjusted, path [[x, y, theta], ...], prior, samples (count), prior_was_free,\n"
-      "optimizer_iterations, min_clearance_m, safety_margin (m, as asked), margin_met (every pose\n"
-      "keeps it, less only near an end that is itself closer; null without a path), timing_ms {dlm,\n"
-      "planning, optimization, verification, total}, and error when it failed. Status: ok, goal adjusted, not a "
-      "motion, start in collision,\n"
-      "no path, timed out, cancelled, bad map, bad model, bad request; with --audio also bad audio,\n"
-      "no speech, ask to repeat (the transcript is less sure than --min-confidence).\n\n"
-      "Exit codes: 0 a path (ok or goal adjusted; with --batch: every line was answered),\n"
-      "1 bad input (map, model, audio, start or batch file; the message says which), 2 usage,\n"
-      "3 not a motion (or no speech, or ask to repeat), 4 no path (start in collision, no path,\n"
-      "timed out)."};
+      "optimizer_iterations, min_clearance_m (to the nearest obstacle or the area's edge), safety_margin\n"
+      "(m, as asked), margin_met (every pose keeps it, less only near an end that is itself closer; null\n"
+      "without a path), timing_ms {dlm, planning, optimization, verification, total, map (loading and\n"
+      "building the map, once before the first plan; not part of total)}, warnings [text] (bytes that\n"
+      "were not UTF-8, replaced by U+FFFD; a command cut at a limit), and error when not ok. Status: ok,\n"
+      "goal adjusted, deadline cut (a verified path the deadline stopped before its projection\n"
+      "converged), not a motion, start in collision, no path, timed out, cancelled, bad map, bad model,\n"
+      "bad request (the error names the field: a distance over 12 m, a negative one, 'nan', a command\n"
+      "over 1000 bytes, ...); with --audio also bad audio, no speech, ask to repeat (the transcript is\n"
+      "less sure than --min-confidence). Limits: docs/RELIABILITY.md.\n\n"
+      "Exit codes: 0 a path (ok or goal adjusted; with --batch: every line was answered and written),\n"
+      "1 bad input (map, model, audio, start or batch file, a bad request, an answer that could not be\n"
+      "written; the message says which), 2 usage, 3 not a motion (or no speech, or ask to repeat),\n"
+      "4 no path (start in collision, no path, timed out, cancelled), 5 deadline cut."};
   std::string command, map_path, scenario_path, start_text, png_path, json_out, batch_path;
   std::string model_path = s2t::dlm::model::kDefaultModelFile, kinematics = "holonomic", audio_path;
   speech::RecognizerConfig recognizer_config;
@@ -250,6 +223,11 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
+  // CLI11's Range lets NaN through (every comparison with it is false).
+  if (!std::isfinite(timeout) || !std::isfinite(margin) || !std::isfinite(min_confidence)) {
+    std::cerr << "dlm-plan: --timeout, --margin and --min-confidence must be finite numbers\n";
+    return kExitUsage;
+  }
   dlm::model::configureThreads(0);  // one BLAS thread, LibTorch's default (DESIGN.md)
 
   if (command.empty() && batch_path.empty() && audio_path.empty()) {
@@ -268,6 +246,7 @@ int main(int argc, char** argv) {
   query.timeout_s = timeout;
   std::shared_ptr<const planning::World> world;  // null: free space around the start
   std::string map_name;
+  const auto map_started = std::chrono::steady_clock::now();
   try {
     if (!scenario_path.empty()) {
       const maps::Scenario s = maps::loadScenario(scenario_path);
@@ -282,6 +261,11 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return badInput(e, planning::PlanStatus::kBadRequest, command, {}, margin, json_out);
   }
+  // Building the map is not part of any plan's timing_ms.total: it is reported apart (timing_ms.map).
+  const std::optional<double> map_ms =
+      world ? std::optional<double>(
+                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - map_started).count())
+            : std::nullopt;
   std::shared_ptr<const dlm::model::DirectiveModel> model;
   try {
     model = dlm::model::DirectiveModel::load(model_path);  // once, also for a batch
@@ -302,18 +286,34 @@ int main(int argc, char** argv) {
   const bool quiet = json_out == "-";
 
   if (!batch_path.empty()) {
-    std::ifstream in(batch_path);
-    if (!in) {
-      std::cerr << "dlm-plan: cannot read " << batch_path << "\n";
+    struct stat info {};
+    std::ifstream in;
+    if (::stat(batch_path.c_str(), &info) == 0 && !S_ISDIR(info.st_mode)) in.open(batch_path, std::ios::binary);
+    if (!in.is_open()) {
+      std::cerr << "dlm-plan: cannot read " << batch_path << " (missing, unreadable or a directory)\n";
       return kExitBadInput;
     }
-    std::string line;
-    while (std::getline(in, line)) {
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      query.command = line;
-      const planning::PlanResult r = planner.plan(query);
-      emit(resultJson(r), json_out, json_stream);
-      if (!quiet) printSummary(r);
+    std::ostream* out = quiet ? &std::cout : json_stream;
+    const planning::BatchSummary done = planning::runBatch(
+        in, out,
+        [&](const std::string& line) {
+          planning::PlanQuery q = query;
+          q.command = line;
+          return planner.plan(q);
+        },
+        [&](const planning::PlanResult& r) {
+          if (!quiet) printSummary(r);
+        },
+        map_ms);
+    if (done.write_error) {
+      std::cerr << "dlm-plan: cannot write the answers to " << (quiet ? "standard output" : json_out) << "\n";
+      return kExitBadInput;
+    }
+    if (done.endless_line || done.read_error) {
+      std::cerr << "dlm-plan: " << batch_path << ": "
+                << (done.endless_line ? "a line with no end (over 1 MiB); the batch stopped there" : "read error")
+                << "\n";
+      return kExitBadInput;
     }
     return kExitPath;
   }
@@ -332,7 +332,10 @@ int main(int argc, char** argv) {
     }
   }
   const planning::PlanResult r = planner.plan(query);
-  emit(resultJson(r), json_out, json_stream);
+  if (!emit(planning::toJson(r, map_ms), json_out, json_stream)) {
+    std::cerr << "dlm-plan: cannot write the answer to " << (quiet ? "standard output" : json_out) << "\n";
+    return kExitBadInput;
+  }
   if (!quiet) printSummary(r);
   if (!png_path.empty()) {
     try {

@@ -52,8 +52,18 @@ class OccupancyGrid {
 /// The slice of `tree` over the height band [z_low, z_high] (m): a cell is
 /// occupied when any occupied voxel of the band lies over it, free when only
 /// free voxels do, unknown when none. `bounds` defaults to the tree's metric
-/// bounding box. Throws MapError ("<OcTree>") for an empty tree or an empty band.
+/// bounding box. Throws MapError ("<OcTree>") for an empty tree or an empty band, and
+/// (checkSliceExtent) for a map beyond the limits of core/limits.h.
 OccupancyGrid sliceOcTree(const octomap::OcTree& tree, double z_low, double z_high,
                           const std::optional<geometry::Area>& bounds = std::nullopt);
+
+/// `grid` with one more cell on every side, occupied: the area's edge as a wall, so a
+/// distance field over it measures the way to the nearest obstacle or the edge.
+OccupancyGrid walledIn(const OccupancyGrid& grid);
+
+/// Throws MapError ("<OcTree>", naming the field) unless the tree's resolution lies in
+/// [kMinResolution, kMaxResolution], `area` and the band lie within kMaxVoxelsFromOrigin voxels
+/// of the origin (octomap's 16-bit keys) and the area has at most kMaxCells floor cells.
+void checkSliceExtent(const octomap::OcTree& tree, const geometry::Area& area, double z_low, double z_high);
 
 }  // namespace s2t::maps

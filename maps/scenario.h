@@ -33,6 +33,10 @@ struct Obstacle {
   /// (maps/range_sensor.h). JSON key "hidden", written only when true.
   bool hidden = false;
 
+  /// The centre on the floor, m.
+  Eigen::Vector2d center() const { return {pose.x, pose.y}; }
+  /// Half the size of the outline's axis-aligned bounding box, m.
+  Eigen::Vector2d halfExtentXY() const;
   /// True when the floor point lies inside the obstacle's outline.
   bool containsXY(const Eigen::Vector2d& p) const;
   /// Signed distance (m) from the floor point to the outline: negative inside.
@@ -57,11 +61,14 @@ struct Scenario {
 /// Parses scenario JSON text. `source` names the text in errors (a path).
 /// Throws MapError for malformed JSON, an unknown key, a missing or wrong-typed
 /// field (a "hidden" that is not true or false), NaN or infinity, a non-positive size, a start or target outside the
-/// area, a wrong format or version.
+/// area, a wrong format or version, and a value beyond core/limits.h (resolution in [0.01, 1] m,
+/// an area within OctoMap's range (kMaxVoxelsFromOrigin voxels of the origin) of at most 4e7 floor
+/// cells, at most 1000 obstacles, heights up to 100 m, robot sizes up to 10 m, a tree of at most
+/// 2e7 voxels); the message names the field.
 Scenario parseScenario(const std::string& json_text, const std::string& source = "<scenario JSON>");
 
 /// Reads and parses a scenario file. Throws MapError as parseScenario, and for
-/// a missing or unreadable file.
+/// a missing or unreadable file, a directory, or one larger than 4 MiB (kMaxScenarioFileBytes).
 Scenario loadScenario(const std::string& path);
 
 /// The scenario as JSON text that parseScenario reads back to an equal scenario.
@@ -73,10 +80,15 @@ enum class ObstacleSet {
   kKnownAtStart,  ///< the robot's map at the start: the hidden obstacles left out (their voxels free)
 };
 
+/// The number of voxels buildOcTree() sets for `scenario` (an upper bound: area columns
+/// to the robot's height, plus each obstacle's bounding box above it).
+double treeVoxels(const Scenario& scenario);
+
 /// Builds the OcTree of `which` obstacles: every voxel of the area from the floor to the robot's
 /// height is known, occupied where its centre lies inside an obstacle and free
 /// elsewhere; obstacles taller than the robot are occupied to their full
 /// height. Inner occupancy is updated and the tree pruned. Deterministic.
+/// Throws MapError for a scenario beyond the limits parseScenario enforces (one made in code).
 std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& scenario, ObstacleSet which = ObstacleSet::kAll);
 
 }  // namespace s2t::maps

@@ -14,8 +14,12 @@ add_library(s2t_planning
   src/dlm_planner.cpp
   src/planner.cpp
   src/safety_margin.cpp
-  src/reanchor.cpp)
+  src/reanchor.cpp
+  src/reachability.cpp
+  src/plan_json.cpp
+  src/batch.cpp)
 target_include_directories(s2t_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIR})
 target_link_libraries(s2t_planning
-  PUBLIC s2t::constraints s2t::maps s2t::geometry s2t::dlm_text s2t::dlm_model ${S2T_OMPL_LIBRARY})
+  PUBLIC s2t::constraints s2t::maps s2t::geometry s2t::core s2t::dlm_text s2t::dlm_model ${S2T_OMPL_LIBRARY}
+         nlohmann_json::nlohmann_json)
 s2t_module(planning)

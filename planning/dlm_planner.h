@@ -22,6 +22,10 @@
 //      the next of marginLevels() down to the floor (at most 3 solves, a 4th
 //      with a wider floor when the floor's clips a corner), then the verified
 //      OMPL path is returned rather than nothing.
+// Determinism: iteration budgets (Ipopt's max_iterations) end every solve, never a
+// wall clock (projection.time_limit_s is not read), so the answer depends on the
+// seed alone; the termination condition only decides whether it finished, and
+// when it stopped the projection, stats().deadline_cut says so.
 // The answer is the ProblemDefinition's solution path (an exact solution, as
 // OMPL states; toPath() in se2.h gives it back as poses with continuous
 // headings); stats() explains how it was found. The termination condition is
@@ -56,6 +60,10 @@ struct DlmPlannerStats {
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;
   int iterations = 0;       ///< Ipopt iterations, all tries
   double margin_level = 0;  ///< m, the margin the projected answer was solved for (0 unless projected)
+  /// The termination condition stopped the projection before it finished: a projected answer is
+  /// then Ipopt's last iterate, verified by FCL but not converged; without one, solve() answers
+  /// TIMEOUT rather than the unprojected OMPL path.
+  bool deadline_cut = false;
   double planning_ms = 0, optimization_ms = 0, verification_ms = 0;
   geometry::Path2 ompl_path;  ///< step 2's path (headings continuous), empty if it did not run
 };

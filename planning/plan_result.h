@@ -15,11 +15,11 @@
 
 namespace s2t::planning {
 
-/// How a plan ended. Only kOk and kGoalAdjusted carry a path.
+/// How a plan ended. Only kOk, kGoalAdjusted and kDeadlineCut carry a path (hasPath()).
 enum class PlanStatus {
-  kOk,                ///< a verified collision-free path to the command's goal
-  kGoalAdjusted,      ///< a verified path to the nearest free pose: the goal was inside an obstacle
-  kNotAMotion,        ///< the command has no motion meaning (or is empty): nothing moves
+  kOk,            ///< a verified collision-free path to the command's goal
+  kGoalAdjusted,  ///< a verified path to the nearest free pose: the goal was not free (an obstacle, the area's edge)
+  kNotAMotion,    ///< the command has no motion meaning (or is empty): nothing moves
   kStartInCollision,  ///< the robot's body at the start overlaps an obstacle
   kNoPath,            ///< no collision-free path to the goal (unreachable, or no free pose near it)
   kTimedOut,          ///< the deadline passed before a verified path was found
@@ -30,6 +30,9 @@ enum class PlanStatus {
   kBadAudio,          ///< the audio cannot be used (a program reports an audio file's speech::AudioError as this)
   kNoSpeech,          ///< a spoken query in which the recognizer found no words: nothing moves
   kAskToRepeat,       ///< a spoken query whose transcript is less sure than PlannerOptions::min_transcript_confidence
+  /// A verified collision-free path, but the deadline stopped the projection before it
+  /// converged: not the answer the same query (and seed) gets with time to finish. Not ok().
+  kDeadlineCut,
 };
 
 /// Wall-clock milliseconds of each stage of one plan.
@@ -38,7 +41,7 @@ struct PlanTimings {
   double planning_ms = 0;      ///< OMPL (0 when the prior was free as it was)
   double optimization_ms = 0;  ///< Ipopt
   double verification_ms = 0;  ///< dense FCL checks
-  double total_ms = 0;         ///< the whole call
+  double total_ms = 0;         ///< the whole call (not the map's building: a program reports that apart)
 };
 
 /// One part of a command as the DLM read it (a sequence has several, any other command one).
@@ -66,8 +69,10 @@ struct PlanResult {
   geometry::Path2 path;                  ///< the answer, start first; empty unless ok()
   geometry::Path2 prior;                 ///< the DLM's consensus in the world frame, start first
   std::vector<geometry::Path2> samples;  ///< the DLM's samples in the world frame, start first
-  double min_clearance = 0;              ///< least footprint clearance along the path (distance field), m
-  double safety_margin = 0;              ///< m, the margin asked for (PlannerOptions::safety_margin)
+  /// Least footprint clearance along the path (distance field), m: the distance to the nearest
+  /// obstacle or the area's edge (a wall), so never more than the area allows.
+  double min_clearance = 0;
+  double safety_margin = 0;  ///< m, the margin asked for (PlannerOptions::safety_margin)
   /// True when every pose of the path densified at verify_step keeps the margin as ramped
   /// near the ends (safety_margin.h) within 1 mm; false when only a smaller one could be kept,
   /// and when there is no path.
@@ -76,14 +81,20 @@ struct PlanResult {
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;  ///< when Ipopt ran
   int optimizer_iterations = 0;  ///< Ipopt iterations (0 when it did not run)
   PlanTimings timings;
+  /// What a caller should know about how the command was read, whatever the status: bytes
+  /// that were not UTF-8 (replaced by U+FFFD in `command`), a command cut at the standardizer's
+  /// or the tokenizer's limit. Empty when there is nothing to say.
+  std::vector<std::string> warnings;
 
   /// True for kOk and kGoalAdjusted: `path` is verified collision-free.
   bool ok() const { return status == PlanStatus::kOk || status == PlanStatus::kGoalAdjusted; }
+  /// True when `path` holds a verified collision-free path: ok(), or kDeadlineCut.
+  bool hasPath() const { return ok() || status == PlanStatus::kDeadlineCut; }
 };
 
 /// "ok", "goal adjusted", "not a motion", "start in collision", "no path",
 /// "timed out", "cancelled", "bad map", "bad model", "bad request", "bad audio", "no speech",
-/// "ask to repeat".
+/// "ask to repeat", "deadline cut".
 std::string toString(PlanStatus status);
 
 }  // namespace s2t::planning

@@ -21,8 +21,13 @@
 //
 // Errors are statuses (plan_result.h), never throws and never a silent empty
 // path: no model configured (plan()), or a model producing a non-finite pose,
-// gives kBadModel; a query out of range (a non-positive or too large sample
-// count, a non-finite start, a start outside the map) kBadRequest.
+// gives kBadModel; a query out of range (core/limits.h, docs/RELIABILITY.md: a
+// non-positive or too large sample count, a non-finite start, a start outside
+// the map or, with no map, over 1000 m from the origin, a timeout_s outside
+// (0, 600] s, a command over 1000 bytes, a distance in it over 12 m or
+// negative, "nan") kBadRequest, the error naming the field. A goal provably
+// enclosed (reachability.h) or outside the area is kNoPath at once. Bytes of
+// the command that are not UTF-8 are replaced by U+FFFD (PlanResult::warnings).
 //
 // Stopping: one StopCondition (stop_condition.h) per query, a deadline and a
 // cancel flag, stops every stage; an unset deadline means `timeout_s` after
@@ -30,8 +35,11 @@
 // Thread-safety: plan() and planWithPrior() are const: one configured Planner
 // may serve several threads at once (the world and model are immutable and
 // shared; each call builds its own OMPL problem; Ipopt solves are serialised
-// inside). Determinism: the same query (seed included) gives the same path,
-// unless the stop cuts a stage short.
+// inside). Determinism: the same query (seed included) gives the same path
+// whatever the machine's load: iteration budgets end every stage, never a
+// clock. The deadline only decides whether the plan finished; when it stopped
+// a stage, the status says so (kTimedOut, or kDeadlineCut for a verified path
+// whose projection it cut short). Never kOk for a plan that ran out of time.
 
 #include <cstdint>
 #include <memory>

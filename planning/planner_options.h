@@ -13,8 +13,9 @@ struct PlannerOptions {
   /// The tube OMPL draws from. Its seed: the DlmPlanner uses it as given; the
   /// Planner replaces it by one derived from each query's seed.
   PriorSamplerOptions sampler;
-  /// Ipopt. Its stop fields (deadline, cancel, should_stop) are not read: the
-  /// plan's StopCondition (stop_condition.h) stops the projection too. Its `margin`
+  /// Ipopt. Its stop fields (deadline, cancel, should_stop) and its wall clock (time_limit_s)
+  /// are not read: the plan's StopCondition (stop_condition.h) stops the projection too, and
+  /// max_iterations bounds it, so the answer never depends on the machine's load. Its `margin`
   /// (at least one voxel) is the floor under safety_margin; its `margins` are not read
   /// (the DlmPlanner sets them).
   constraints::ProjectionOptions projection;

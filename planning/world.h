@@ -2,12 +2,16 @@
 // The world one plan needs, bundled: the OcTree, the FCL collision checker of
 // the robot's body against it, the 2-D signed distance field of its slice over
 // the body's height band and the footprint clearance built on that field, and
-// the floor rectangle (area) a plan may use.
+// the floor rectangle (area) a plan may use. The area's edge is a wall: the
+// whole body must stay inside it (isFree, pathFree), and the distance field
+// counts the edge as an obstacle, so a clearance is the distance to the
+// nearest obstacle or the edge.
 //
 // Built from a scenario, from an OctoMap file (.bt/.ot) or a scenario file
 // (.json), or as free space of a default size around a start pose (no map).
 // Frames: world, metres. Errors: the factories throw maps::MapError for a map
-// that cannot be used (missing, corrupt, empty). Immutable after construction;
+// that cannot be used (missing, corrupt, empty, beyond the limits of
+// core/limits.h: resolution, extent, floor cells; maps/occupancy_grid.h). Immutable after construction;
 // share it as std::shared_ptr<const World> between threads.
 
 #include <octomap/OcTree.h>
@@ -56,8 +60,13 @@ class World {
   /// True when the world has no obstacle information (freeSpace()).
   bool isFreeSpace() const { return free_space_; }
 
+  /// True when every corner of the body at `pose` lies inside the area.
+  bool bodyInside(const geometry::Pose2& pose) const;
   /// True when the body at `pose` is inside the area and collides with nothing (FCL).
   bool isFree(const geometry::Pose2& pose) const;
+  /// True when the path densified at `step` (m) keeps the body inside the area and FCL finds
+  /// no collision along it.
+  bool pathFree(const geometry::Path2& path, double step) const;
 
  private:
   World() = default;

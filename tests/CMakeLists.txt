@@ -70,3 +70,11 @@ add_test(NAME Architecture.ABrokenRuleIsCaught
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/architecture/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.cmake)
 set_tests_properties(Architecture.ABrokenRuleIsCaught PROPERTIES
   PASS_REGULAR_EXPRESSION "2 include\\(s\\) break the module rules")
+
+# The command-line programs on issue 16's bad inputs: a status and an exit code for each.
+if(TARGET dlm-plan AND TARGET dlm-render AND TARGET dlm-map)
+  add_test(NAME Examples.BadInputsGetAStatusNeverACrashOrAHang
+    COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/examples -DSOURCE=${PROJECT_SOURCE_DIR}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_inputs_check -P ${CMAKE_CURRENT_SOURCE_DIR}/planning/check_plan_bad_inputs.cmake)
+  set_tests_properties(Examples.BadInputsGetAStatusNeverACrashOrAHang PROPERTIES TIMEOUT 600)
+endif()

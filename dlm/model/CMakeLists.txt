@@ -8,6 +8,7 @@ add_library(s2t_dlm_model
   src/atld.cpp
   src/consensus.cpp
   src/command_parts.cpp
+  src/command_limits.cpp
   src/model_file.cpp
   src/directive_model.cpp)
 target_link_libraries(s2t_dlm_model

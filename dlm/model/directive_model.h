@@ -89,7 +89,8 @@ struct MotionPart {
 
 /// The answer of sample().
 struct MotionSamples {
-  enum class Status { kOk, kNotAMotion, kEmpty };
+  /// kOutOfRange: a magnitude beyond the limits of command_limits.h (the message names it).
+  enum class Status { kOk, kNotAMotion, kEmpty, kOutOfRange };
   Status status = Status::kEmpty;
   std::string message;       ///< why, when not kOk
   std::string standardized;  ///< the canonical text the model saw
@@ -104,6 +105,9 @@ struct MotionSamples {
   geometry::Path2 consensus;      ///< the typical trajectory (each part's consensus, chained), cut by ATLD when asked
   std::vector<double> spread;     ///< per consensus pose: RMS distance of the samples from it, m
   std::vector<MotionPart> parts;  ///< in order; parts.back().end == consensus.size()
+  /// What was not read, whatever the status: the command cut at the standardizer's limits or
+  /// a part cut at the tokenizer's max_length tokens. Empty when all of it was read.
+  std::vector<std::string> warnings;
   bool ok() const { return status == Status::kOk; }
 };
 
@@ -121,6 +125,7 @@ struct PreparedCommand {
   std::string canonical;
   std::vector<std::string> ignored_words;  ///< see MotionSamples
   std::vector<std::string> mapped_words;   ///< see MotionSamples
+  std::vector<std::string> warnings;       ///< see MotionSamples
   /// What the network samples, in order: every part of a sequence for a part-by-part model, the
   /// whole command (at position_scale) otherwise.
   std::vector<PreparedPart> parts;

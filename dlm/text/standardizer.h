@@ -7,6 +7,7 @@
 // - It only normalises words; it never computes a goal or a trajectory (the model's job).
 //   What it does, in order: folds case and punctuation (a sentence end or ';' is a boundary);
 //   maps a few non-ASCII characters ("°" -> deg, curly quotes, dashes) and drops the rest;
+//   drops terminal escape sequences ("\x1b[31m" is formatting, not "31 m") and control bytes;
 //   expands contractions; maps every word to the vocabulary, first match wins: canonical
 //   synonyms (go -> move), "-ward" directions (leftward -> left), WordNet lemmas (turning ->
 //   turn), WordNet verb/adverb synonyms and hypernyms (rotate -> turn, retreat -> "move back",
@@ -94,7 +95,7 @@ const char* toString(StandardizeStatus status);
 /// Configuration of a Standardizer.
 struct StandardizerOptions {
   std::size_t max_chars = 2000;  ///< bytes read; the rest is ignored (truncated = true)
-  std::size_t max_words = 64;    ///< words kept after splitting; the rest ignored
+  std::size_t max_words = 64;    ///< words kept after splitting (filler not counted); the rest ignored
   bool use_wordnet = true;       ///< lemmas and synonym/hypernym mapping
   /// The meaning reader (needs use_wordnet); off only to measure what it changes.
   bool read_meanings = true;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/bounded_read.h"
+#include "core/limits.h"
 #include "maps/map_error.h"
 
 namespace s2t::maps {
@@ -31,12 +33,10 @@ bool endsWith(const std::string& s, const std::string& tail) {
 }
 
 std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MapError(path, "cannot open the file (missing or unreadable)");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) throw MapError(path, "read error");
-  return bytes.str();
+  std::string bytes;
+  const core::ReadOutcome outcome = core::readBounded(path, core::limits::kMaxMapFileBytes, bytes);
+  if (outcome != core::ReadOutcome::kOk) throw MapError(path, core::describe(outcome, core::limits::kMaxMapFileBytes));
+  return bytes;
 }
 
 Header parseHeader(const std::string& path, const std::string& bytes) {
@@ -81,6 +81,12 @@ Header parseHeader(const std::string& path, const std::string& bytes) {
   if (h.id != "OcTree") throw MapError(path, "tree type '" + h.id + "' is not supported; expected OcTree");
   if (!(std::isfinite(h.resolution) && h.resolution > 0.0))
     throw MapError(path, "resolution must be a positive number");
+  // Outside this range octomap's 16-bit keys either cover a few centimetres (the slice's
+  // iterators then fail) or overflow the metric range.
+  if (h.resolution < core::limits::kMinResolution || h.resolution > core::limits::kMaxResolution)
+    throw MapError(path, "res: resolution " + std::to_string(h.resolution) + " m lies outside [" +
+                             std::to_string(core::limits::kMinResolution) + ", " +
+                             std::to_string(core::limits::kMaxResolution) + "] m (the limit)");
   if (h.size < 0) throw MapError(path, "header has no valid 'size'");
   if (h.size == 0) throw MapError(path, "the map is empty (0 nodes)");
   return h;

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/bounded_read.h"
+#include "core/limits.h"
 #include "maps/map_error.h"
 
 namespace s2t::maps {
@@ -17,7 +19,7 @@ namespace {
 
 constexpr const char* kFormat = "s2t-scenario";
 constexpr int kVersion = 1;
-constexpr double kMaxCells = 4.0e7;  // area / resolution^2: keeps a typo from eating memory
+namespace limits = core::limits;
 
 /// Reads one JSON object with a path for messages ("obstacles[1].size") and
 /// refuses keys it was not asked about, so a typo never goes unnoticed.
@@ -125,6 +127,9 @@ Footprint parseRobot(const json& j, const std::string& source) {
   const double length = r.has("length") ? r.positive("length") : d.length();
   const double width = r.has("width") ? r.positive("width") : d.width();
   const double height = r.has("height") ? r.positive("height") : d.height();
+  for (const auto& [key, v] : {std::pair<const char*, double>{"length", length}, {"width", width}, {"height", height}})
+    if (v > limits::kMaxRobotSize)
+      r.fail(r.path(key), "must be at most " + std::to_string(limits::kMaxRobotSize) + " m (the limit)");
   const double clearance = r.has("ground_clearance") ? r.number("ground_clearance") : d.groundClearance();
   const double circles = r.has("circles") ? r.positive("circles") : static_cast<double>(d.circles().size());
   r.rejectUnknownKeys();
@@ -140,6 +145,8 @@ Obstacle parseObstacle(const json& j, const std::string& where, const std::strin
   const auto c = r.numbers("center", 2);
   o.pose = {c[0], c[1], r.has("yaw") ? r.number("yaw") : 0.0};
   o.height = r.positive("height");
+  if (o.height > limits::kMaxObstacleHeight)
+    r.fail(r.path("height"), "must be at most " + std::to_string(limits::kMaxObstacleHeight) + " m (the limit)");
   o.hidden = r.has("hidden") && r.boolean("hidden");
   if (type == "box") {
     const auto s = r.numbers("size", 2);
@@ -170,6 +177,12 @@ json toArray(const Eigen::Vector2d& v) {
 
 }  // namespace
 
+Eigen::Vector2d Obstacle::halfExtentXY() const {
+  if (shape == Shape::kCylinder) return {radius, radius};
+  const double c = std::abs(std::cos(pose.theta)), sn = std::abs(std::sin(pose.theta));
+  return {0.5 * (c * size.x() + sn * size.y()), 0.5 * (sn * size.x() + c * size.y())};
+}
+
 bool Obstacle::containsXY(const Eigen::Vector2d& p) const {
   return signedDistanceXY(p) <= 0.0;
 }
@@ -180,6 +193,20 @@ double Obstacle::signedDistanceXY(const Eigen::Vector2d& p) const {
   const double qx = std::abs(local.x) - size.x() / 2.0, qy = std::abs(local.y) - size.y() / 2.0;
   const double outside = std::hypot(std::max(qx, 0.0), std::max(qy, 0.0));
   return outside + std::min(std::max(qx, qy), 0.0);
+}
+
+double treeVoxels(const Scenario& s) {
+  const double r = s.resolution;
+  const double column = std::ceil(s.robot.height() / r);
+  double voxels = (s.area.size().x() / r + 1) * (s.area.size().y() / r + 1) * column;
+  for (const Obstacle& o : s.obstacles) {
+    const Eigen::Vector2d half = o.halfExtentXY();
+    const Eigen::Vector2d lo = (o.center() - half).cwiseMax(s.area.min), hi = (o.center() + half).cwiseMin(s.area.max);
+    if (!(hi.x() >= lo.x() && hi.y() >= lo.y())) continue;
+    const double above = std::max(0.0, std::ceil(o.height / r) - column);
+    voxels += ((hi.x() - lo.x()) / r + 1) * ((hi.y() - lo.y()) / r + 1) * above;
+  }
+  return voxels;
 }
 
 Scenario parseScenario(const std::string& text, const std::string& source) {
@@ -197,9 +224,15 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   s.trial = r.has("trial") ? parseTrialName(r.string("trial"), r) : "free";
   s.area = parseArea(r.get("area"), source);
   if (r.has("resolution")) s.resolution = r.positive("resolution");
-  if (s.resolution < 0.01 || s.resolution > 1.0) r.fail("resolution", "must lie in [0.01, 1] m");
+  if (s.resolution < limits::kMinResolution || s.resolution > limits::kMaxResolution)
+    r.fail("resolution", "must lie in [0.01, 1] m");
   const Eigen::Vector2d cells = s.area.size() / s.resolution;
-  if (cells.x() * cells.y() > kMaxCells) r.fail("area", "is too large for the resolution (over 4e7 cells)");
+  if (cells.x() * cells.y() > limits::kMaxCells) r.fail("area", "is too large for the resolution (over 4e7 cells)");
+  const double reach = limits::kMaxVoxelsFromOrigin * s.resolution;
+  if (s.area.min.cwiseAbs().maxCoeff() > reach || s.area.max.cwiseAbs().maxCoeff() > reach)
+    r.fail("area", "reaches farther than " + std::to_string(reach) +
+                       " m from the origin, beyond OctoMap's range at this resolution (the limit: " +
+                       std::to_string(limits::kMaxVoxelsFromOrigin) + " voxels)");
   if (r.has("robot")) s.robot = parseRobot(r.get("robot"), source);
 
   const Eigen::Vector2d centre = (s.area.min + s.area.max) / 2.0;
@@ -226,20 +259,27 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
   if (r.has("obstacles")) {
     const json& obstacles = r.get("obstacles");
     if (!obstacles.is_array()) r.fail("obstacles", "must be an array");
+    if (obstacles.size() > limits::kMaxObstacles)
+      r.fail("obstacles", "holds " + std::to_string(obstacles.size()) + " obstacles; at most " +
+                              std::to_string(limits::kMaxObstacles) + " (the limit)");
     for (std::size_t i = 0; i < obstacles.size(); ++i)
       s.obstacles.push_back(parseObstacle(obstacles[i], "obstacles[" + std::to_string(i) + "]", source));
   }
   r.rejectUnknownKeys();
+  if (treeVoxels(s) > limits::kMaxVoxels)
+    r.fail("obstacles", "the map would need more than " + std::to_string(limits::kMaxVoxels) +
+                            " voxels (area, resolution, heights; the limit)");
   return s;
 }
 
 Scenario loadScenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw MapError(path, "cannot open the scenario file (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().empty()) throw MapError(path, "the scenario file is empty");
-  Scenario s = parseScenario(text.str(), path);
+  std::string text;
+  const core::ReadOutcome outcome = core::readBounded(path, limits::kMaxScenarioFileBytes, text);
+  if (outcome == core::ReadOutcome::kCannotOpen)
+    throw MapError(path, "cannot open the scenario file (missing, unreadable or a directory)");
+  if (outcome != core::ReadOutcome::kOk) throw MapError(path, core::describe(outcome, limits::kMaxScenarioFileBytes));
+  if (text.empty()) throw MapError(path, "the scenario file is empty");
+  Scenario s = parseScenario(text, path);
   if (s.name.empty()) {
     const std::size_t slash = path.find_last_of('/');
     s.name = path.substr(slash == std::string::npos ? 0 : slash + 1);
@@ -283,6 +323,31 @@ std::string toJson(const Scenario& s) {
 }
 
 std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& s, ObstacleSet which) {
+  // Scenarios made in code skip parseScenario: the same limits hold here, or the loops below
+  // wrap octomap's 16-bit keys and never end.
+  if (!(s.resolution >= limits::kMinResolution && s.resolution <= limits::kMaxResolution))
+    throw MapError("<scenario>", "resolution must lie in [0.01, 1] m");
+  const double reach = limits::kMaxVoxelsFromOrigin * s.resolution;
+  if (!(s.area.min.allFinite() && s.area.max.allFinite()) || s.area.min.cwiseAbs().maxCoeff() > reach ||
+      s.area.max.cwiseAbs().maxCoeff() > reach)
+    throw MapError("<scenario>", "area: reaches farther than " + std::to_string(reach) +
+                                     " m from the origin, beyond OctoMap's range at this resolution");
+  if (s.obstacles.size() > limits::kMaxObstacles)
+    throw MapError("<scenario>", "obstacles: more than " + std::to_string(limits::kMaxObstacles) + " (the limit)");
+  for (const Obstacle& o : s.obstacles)
+    if (!(o.height > 0 && o.height <= limits::kMaxObstacleHeight))
+      throw MapError("<scenario>", "obstacles: a height outside (0, 100] m (the limit)");
+  if (!(treeVoxels(s) <= limits::kMaxVoxels))
+    throw MapError("<scenario>", "the map would need more than " + std::to_string(limits::kMaxVoxels) + " voxels");
+  // Each obstacle's floor bounding box: most voxel columns are far from most obstacles.
+  std::vector<const Obstacle*> used;
+  std::vector<Eigen::Vector4d> boxes;  // min x, min y, max x, max y
+  for (const Obstacle& o : s.obstacles) {
+    if (which != ObstacleSet::kAll && o.hidden) continue;
+    const Eigen::Vector2d half = o.halfExtentXY();
+    used.push_back(&o);
+    boxes.emplace_back(o.pose.x - half.x(), o.pose.y - half.y(), o.pose.x + half.x(), o.pose.y + half.y());
+  }
   auto tree = std::make_shared<octomap::OcTree>(s.resolution);
   const double r = s.resolution;
   const double eps = 1e-6;
@@ -294,9 +359,11 @@ std::shared_ptr<octomap::OcTree> buildOcTree(const Scenario& s, ObstacleSet whic
       octomap::OcTreeKey key(kx, ky, lo[2]);
       const octomap::point3d c = tree->keyToCoord(key);
       double column = 0.0;  // tallest obstacle over this voxel column
-      for (const Obstacle& o : s.obstacles)
-        if ((which == ObstacleSet::kAll || !o.hidden) && o.containsXY({c.x(), c.y()}))
-          column = std::max(column, o.height);
+      for (std::size_t i = 0; i < used.size(); ++i) {
+        const Eigen::Vector4d& b = boxes[i];
+        if (c.x() < b[0] || c.y() < b[1] || c.x() > b[2] || c.y() > b[3]) continue;
+        if (used[i]->containsXY({c.x(), c.y()})) column = std::max(column, used[i]->height);
+      }
       const double top = std::max(column, s.robot.height());
       for (unsigned kz = lo[2]; (kz - lo[2] + 0.5) * r < top; ++kz) {
         key[2] = static_cast<octomap::key_type>(kz);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "planning/safety_margin.h"
 #include "planning/src/stopwatch.h"
@@ -135,6 +136,9 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
   o.deadline.reset();
   o.cancel = nullptr;
   o.should_stop = [&ptc] { return static_cast<bool>(ptc); };
+  // No wall clock of its own: a clock would make the answer depend on the machine's load.
+  // Iterations bound each solve; the plan's deadline (ptc) only decides whether it finished.
+  o.time_limit_s = std::numeric_limits<double>::infinity();
   const double floor = marginFloor(options_, *world_);
   const double c_start = world_->clearance()->clearance(dense.front());
   const double c_goal = world_->clearance()->clearance(dense.back());
@@ -158,8 +162,19 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
     stats_.iterations += r.iterations;
     stats_.projection = r.status;
     if (r.path.empty()) break;
+    if (r.status == constraints::ProjectionStatus::kCancelled) {
+      // The deadline stopped this solve: its last iterate is an answer only if it is verified,
+      // and the answer then says the deadline cut it short (stats_.deadline_cut).
+      stats_.deadline_cut = true;
+      t0 = Clock::now();
+      const bool free = world_->pathFree(r.path, options_.verify_step);
+      stats_.verification_ms += msSince(t0);
+      if (!free) return {};
+      stats_.margin_level = floor;
+      return r.path;
+    }
     t0 = Clock::now();
-    const bool free = r.ok() && world_->checker().checkPath(r.path, options_.verify_step).collision_free;
+    const bool free = r.ok() && world_->pathFree(r.path, options_.verify_step);
     stats_.verification_ms += msSince(t0);
     if (free) {
       stats_.margin_level = levels[k];
@@ -169,6 +184,7 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
     // At the floor, a solve whose body still clips a corner between poses gets one wider try.
     if (r.ok() && k + 1 == levels.size() && levels[k] == floor) levels.push_back(1.6 * floor);
   }
+  if (ptc) stats_.deadline_cut = true;  // levels were left untried
   return {};
 }
 
@@ -200,7 +216,7 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
         inside &&
         checkMargin(*world_, prior_, options_.verify_step, options_.safety_margin, marginFloor(options_, *world_))
             .met &&
-        world_->checker().checkPath(prior_, options_.verify_step).collision_free;
+        world_->pathFree(prior_, options_.verify_step);
     stats_.verification_ms += msSince(t0);
     if (free) {
       stats_.prior_was_free = true;
@@ -221,10 +237,13 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
     }
     answer = project(reference, stats_.ompl_path, ptc);
     stats_.projected = !answer.empty();
+    // Cut short with nothing projected: the unprojected OMPL path is a different answer than
+    // the same query gets with time to finish, so it is not returned (the plan timed out).
+    if (answer.empty() && stats_.deadline_cut) return ob::PlannerStatus::TIMEOUT;
     if (answer.empty()) {
       // The OMPL path is valid at the motion checker's resolution; confirm it densely.
       t0 = Clock::now();
-      if (world_->checker().checkPath(stats_.ompl_path, options_.verify_step).collision_free) answer = stats_.ompl_path;
+      if (world_->pathFree(stats_.ompl_path, options_.verify_step)) answer = stats_.ompl_path;
       stats_.verification_ms += msSince(t0);
     }
   }

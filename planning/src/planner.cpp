@@ -8,10 +8,14 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
+#include "core/limits.h"
+#include "core/utf8.h"
 #include "dlm/model/directive_model.h"
 #include "planning/dlm_planner.h"
+#include "planning/reachability.h"
 #include "planning/safety_margin.h"
 #include "planning/se2.h"
 #include "planning/src/stopwatch.h"
@@ -46,6 +50,24 @@ geometry::Path2 toWorld(const geometry::Pose2& start, const geometry::Path2& loc
   const geometry::Path2 w = geometry::compose(start, local);
   out.insert(out.end(), w.begin(), w.end());
   return geometry::unwrapHeadings(out);  // compose wraps; the contract is continuous headings
+}
+
+std::string metres(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// The query's own fields, before any work: the limits of core/limits.h, each named.
+std::optional<std::string> badQuery(const PlanQuery& q, bool free_space) {
+  if (!geometry::isFinite(q.start)) return "start: the start pose is not finite";
+  if (!(std::isfinite(q.timeout_s) && q.timeout_s > 0 && q.timeout_s <= core::limits::kMaxTimeout))
+    return "timeout_s: " + metres(q.timeout_s) + " s is not a time in (0, " + metres(core::limits::kMaxTimeout) + "] s";
+  const double far = std::max(std::abs(q.start.x), std::abs(q.start.y));
+  if (free_space && far > core::limits::kMaxFreeSpaceCoordinate)
+    return "start: (" + metres(q.start.x) + ", " + metres(q.start.y) + ") lies farther than " +
+           metres(core::limits::kMaxFreeSpaceCoordinate) + " m from the origin; with no map that is the limit";
+  return std::nullopt;
 }
 
 // No map configured: free space around the start, large enough for every sample.
@@ -101,7 +123,7 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
                                   const StopCondition& stop) const {
   const auto started = Clock::now();
   PlanResult r;
-  r.command = query.command;
+  r.command = core::toValidUtf8(query.command);
   r.standardized = prior.standardized;
   r.ignored_words = prior.ignored_words;
   r.mapped_words = prior.mapped_words;
@@ -109,7 +131,7 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
     r.parts.push_back({part.standardized, geometry::compose(query.start, part.goal)});
   r.start = query.start;
   r.safety_margin = options_.safety_margin;
-  if (!geometry::isFinite(query.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
+  if (auto bad = badQuery(query, !world_)) return failure(r, PlanStatus::kBadRequest, *bad);
   if (!(std::isfinite(options_.safety_margin) && options_.safety_margin >= 0))
     return failure(r, PlanStatus::kBadRequest, "the safety margin must be a finite distance of at least 0 m");
 
@@ -130,10 +152,13 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
     }
   }
   if (!world->area().contains({query.start.x, query.start.y}))
-    return failure(r, PlanStatus::kBadRequest, "the start lies outside the map's area");
+    return failure(r, PlanStatus::kBadRequest, "start: the start lies outside the map's area");
 
   if (world->checker().inCollision(query.start))
     return failure(r, PlanStatus::kStartInCollision, "the robot's body at the start overlaps an obstacle");
+  if (!world->bodyInside(query.start))
+    return failure(r, PlanStatus::kStartInCollision,
+                   "the robot's body at the start crosses the area's edge (the edge is a wall)");
 
   const double floor = marginFloor(options_, *world);
   if (!world->isFree(r.goal)) {
@@ -141,14 +166,22 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
     auto moved = nearestFreePose(*world, r.goal, query.start, std::max(options_.safety_margin, floor),
                                  options_.max_goal_adjustment);
     if (!moved) moved = nearestFreePose(*world, r.goal, query.start, floor, options_.max_goal_adjustment);
-    if (!moved)
-      return failure(r, PlanStatus::kNoPath,
-                     "the goal is inside an obstacle and no free pose lies within " +
-                         std::to_string(options_.max_goal_adjustment) + " m of it");
+    const std::string within = " and no free pose lies within " + metres(options_.max_goal_adjustment) + " m of it";
+    if (!moved && !world->area().contains({r.goal.x, r.goal.y}))
+      return failure(
+          r, PlanStatus::kNoPath,
+          "the goal (" + metres(r.goal.x) + ", " + metres(r.goal.y) + ") lies outside the map's area" + within);
+    if (!moved && !world->bodyInside(r.goal))
+      return failure(r, PlanStatus::kNoPath, "the robot's body at the goal crosses the area's edge" + within);
+    if (!moved) return failure(r, PlanStatus::kNoPath, "the goal is inside an obstacle" + within);
     r.goal = *moved;
     r.goal_adjusted = true;
   }
+  if (r.prior.size() > 1 && provablyUnreachable(*world, query.start, r.goal))
+    return failure(r, PlanStatus::kNoPath,
+                   "no path: the free space around the start does not reach the goal (it is enclosed)");
 
+  bool deadline_cut = false;
   if (r.prior.size() == 1) {  // "stop": the empty motion
     r.path = r.prior;
     r.prior_was_free = true;
@@ -176,9 +209,13 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
     r.prior_was_free = stats.prior_was_free;
     r.projection = stats.projection;
     r.optimizer_iterations = stats.iterations;
+    deadline_cut = stats.deadline_cut;
     if (status != ob::PlannerStatus::EXACT_SOLUTION) {
       r.timings.total_ms = msSince(started);
       if (stop.cancelled()) return failure(r, PlanStatus::kCancelled, "cancelled");
+      if (stop.timedOut() && stats.deadline_cut && !stats.ompl_path.empty())
+        return failure(r, PlanStatus::kTimedOut,
+                       "the deadline passed before the path was projected (OMPL's unprojected path is not returned)");
       if (stop.timedOut()) return failure(r, PlanStatus::kTimedOut, "the deadline passed before a path was found");
       return failure(r, PlanStatus::kNoPath, "no collision-free path to the goal");
     }
@@ -189,6 +226,12 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
   r.min_clearance = kept.min_clearance;
   r.margin_met = kept.met;
   r.status = r.goal_adjusted ? PlanStatus::kGoalAdjusted : PlanStatus::kOk;
+  if (deadline_cut) {
+    r.status = PlanStatus::kDeadlineCut;
+    r.error =
+        "the deadline stopped the projection before it converged: the path is verified collision-free but "
+        "is not the answer this query gets with time to finish";
+  }
   r.timings.total_ms = msSince(started);
   return r;
 }
@@ -196,21 +239,29 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
 PlanResult Planner::plan(const PlanQuery& query) const {
   const auto started = Clock::now();
   PlanResult r;
-  r.command = query.command;
+  // Bytes that are not UTF-8 become U+FFFD, so the command can be written as JSON and shown.
+  r.command = core::toValidUtf8(query.command);
+  if (const std::size_t bad = core::invalidUtf8Bytes(query.command))
+    r.warnings.push_back("command: " + std::to_string(bad) +
+                         " byte(s) that are not UTF-8 were replaced by U+FFFD (and not read)");
   r.start = query.start;
   r.safety_margin = options_.safety_margin;
+  if (query.command.size() > core::limits::kMaxCommandBytes)
+    return failure(r, PlanStatus::kBadRequest,
+                   "command: " + std::to_string(query.command.size()) + " bytes; at most " +
+                       std::to_string(core::limits::kMaxCommandBytes) + " (the limit)");
   if (query.heard) {
-    r.transcript = query.command;
+    r.transcript = r.command;
     r.transcript_confidence = query.heard->confidence;
     if (query.command.find_first_not_of(" \t\r\n") == std::string::npos)
       return failure(r, PlanStatus::kNoSpeech, "no speech was heard");
     if (!(query.heard->confidence >= options_.min_transcript_confidence))
       return failure(r, PlanStatus::kAskToRepeat,
-                     "please say it again: the transcript \"" + query.command + "\" is too unsure (confidence " +
+                     "please say it again: the transcript \"" + r.command + "\" is too unsure (confidence " +
                          std::to_string(query.heard->confidence) + ")");
   }
-  if (query.samples < 1) return failure(r, PlanStatus::kBadRequest, "the sample count must be positive");
-  if (!geometry::isFinite(query.start)) return failure(r, PlanStatus::kBadRequest, "the start pose is not finite");
+  if (query.samples < 1) return failure(r, PlanStatus::kBadRequest, "samples: the sample count must be positive");
+  if (auto bad = badQuery(query, !world_)) return failure(r, PlanStatus::kBadRequest, *bad);
   if (!model_) return failure(r, PlanStatus::kBadModel, "no model: the planner was configured without one");
   dlm::model::SampleOptions so;
   so.samples = query.samples;
@@ -230,16 +281,23 @@ PlanResult Planner::plan(const PlanQuery& query) const {
   r.standardized = m.standardized;
   r.ignored_words = m.ignored_words;
   r.mapped_words = m.mapped_words;
+  r.warnings.insert(r.warnings.end(), m.warnings.begin(), m.warnings.end());
   if (!m.ok()) {
     r.timings.dlm_ms = dlm_ms;
     r.timings.total_ms = msSince(started);
+    if (m.status == dlm::model::MotionSamples::Status::kOutOfRange)
+      return failure(r, PlanStatus::kBadRequest, m.message);
     return failure(r, PlanStatus::kNotAMotion, m.message.empty() ? "the command has no motion meaning" : m.message);
   }
   std::vector<PlanPart> parts;
   for (const dlm::model::MotionPart& p : m.parts) parts.push_back({p.standardized, p.final_pose});
+  const std::vector<std::string> warnings = r.warnings;
+  const std::string command = r.command;
   r = planWithPrior(query, {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words, m.mapped_words, parts},
                     stopOf(query, started));
-  if (query.heard) r.transcript = query.command, r.transcript_confidence = query.heard->confidence;
+  r.command = command;
+  r.warnings = warnings;
+  if (query.heard) r.transcript = command, r.transcript_confidence = query.heard->confidence;
   r.timings.dlm_ms = dlm_ms;
   r.timings.total_ms = msSince(started);
   return r;
@@ -273,6 +331,8 @@ std::string toString(PlanStatus status) {
       return "no speech";
     case PlanStatus::kAskToRepeat:
       return "ask to repeat";
+    case PlanStatus::kDeadlineCut:
+      return "deadline cut";
   }
   return "unknown";
 }

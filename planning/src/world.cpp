@@ -40,8 +40,13 @@ std::shared_ptr<const World> World::fromOcTree(std::shared_ptr<const octomap::Oc
   w->tree_ = tree;
   w->area_ = area ? *area : boundsOf(*tree);
   w->checker_ = std::make_unique<constraints::CollisionChecker>(tree, robot);
+  if (!(w->area_.min.allFinite() && w->area_.max.allFinite() && w->area_.max.x() > w->area_.min.x() &&
+        w->area_.max.y() > w->area_.min.y()))
+    throw maps::MapError("<OcTree>", "area: must be finite with max greater than min");
+  // The area's edge is a wall: the optimiser keeps the body inside, and clearance is the
+  // distance to the nearest obstacle or the edge (never more than the area allows).
   auto field = std::make_shared<const maps::DistanceField>(
-      maps::sliceOcTree(*tree, robot.groundClearance(), robot.height(), w->area_));
+      maps::walledIn(maps::sliceOcTree(*tree, robot.groundClearance(), robot.height(), w->area_)));
   w->clearance_ = std::make_shared<const constraints::FootprintClearance>(field, robot);
   w->scenario_ = std::move(scenario);
   return w;
@@ -71,8 +76,21 @@ std::shared_ptr<const World> World::freeSpace(const geometry::Pose2& center, dou
   return w;
 }
 
+bool World::bodyInside(const geometry::Pose2& pose) const {
+  if (!geometry::isFinite(pose)) return false;
+  for (const Eigen::Vector2d& c : robot().cornersAt(pose))
+    if (!area_.contains(c)) return false;
+  return true;
+}
+
 bool World::isFree(const geometry::Pose2& pose) const {
-  return geometry::isFinite(pose) && area_.contains({pose.x, pose.y}) && !checker_->inCollision(pose);
+  return bodyInside(pose) && !checker_->inCollision(pose);
+}
+
+bool World::pathFree(const geometry::Path2& path, double step) const {
+  for (const geometry::Pose2& p : geometry::densify(path, step, robot().boundingRadius()))
+    if (!bodyInside(p)) return false;
+  return checker_->checkPath(path, step).collision_free;
 }
 
 }  // namespace s2t::planning

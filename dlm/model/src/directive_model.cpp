@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dlm/model/command_limits.h"
 #include "dlm/model/command_parts.h"
 #include "dlm/model/diffusion_schedule.h"
 #include "dlm/model/src/model_file.h"
@@ -90,14 +91,30 @@ PreparedCommand DirectiveModel::prepare(std::string_view command) const {
       out.status = MotionSamples::Status::kEmpty;
       break;
   }
+  if (s.truncated)
+    out.warnings.push_back("command: cut at the standardizer's limit (" +
+                           std::to_string(standardizer_.options().max_chars) + " bytes, " +
+                           std::to_string(standardizer_.options().max_words) + " words): the rest was not read");
   if (out.status != MotionSamples::Status::kOk) return out;
+  auto refuse = [&out](std::string why) {
+    out.status = MotionSamples::Status::kOutOfRange;
+    out.message = std::move(why);
+    return out;
+  };
+  if (auto problem = notANumberProblem(command)) return refuse(*problem);
+  if (auto problem = magnitudeProblem(s)) return refuse(*problem);
   if (!config_.part_by_part) {
     out.parts.push_back({s.text, tokenizer_.encode(s), config_.position_scale});
-    return out;
+  } else {
+    for (const text::StandardizedCommand& part : splitParts(s))
+      out.parts.push_back({part.text, tokenizer_.encode(part), partScale(part, config_.magnitude_floor)});
+    if (out.parts.empty()) out.parts.push_back({s.text, tokenizer_.encode(s), config_.magnitude_floor});
   }
-  for (const text::StandardizedCommand& part : splitParts(s))
-    out.parts.push_back({part.text, tokenizer_.encode(part), partScale(part, config_.magnitude_floor)});
-  if (out.parts.empty()) out.parts.push_back({s.text, tokenizer_.encode(s), config_.magnitude_floor});
+  for (std::size_t i = 0; i < out.parts.size(); ++i)
+    if (out.parts[i].encoding.truncated)
+      out.warnings.push_back("command: part " + std::to_string(i + 1) + " (\"" + out.parts[i].canonical +
+                             "\") was cut at the tokenizer's " + std::to_string(tokenizer_.options().max_length) +
+                             " tokens: its end was not read");
   return out;
 }
 
@@ -144,9 +161,12 @@ MotionSamples DirectiveModel::sample(std::string_view command, const SampleOptio
     out.standardized = prepared.canonical;
     out.ignored_words = prepared.ignored_words;
     out.mapped_words = prepared.mapped_words;
+    out.warnings = prepared.warnings;
     return out;
   }
-  return samplePrepared(prepared, options);
+  MotionSamples out = samplePrepared(prepared, options);
+  out.warnings = prepared.warnings;
+  return out;
 }
 
 std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part, const SampleOptions& o,

@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "core/bounded_read.h"
 #include "core/hash.h"
+#include "core/limits.h"
 #include "dlm/model/directive_model.h"
 
 namespace s2t::dlm::model {
@@ -20,7 +22,7 @@ namespace {
 
 constexpr char kMagic[8] = {'S', '2', 'T', 'D', 'L', 'M', 'M', 'D'};
 constexpr std::uint32_t kVersion = 1;
-constexpr std::size_t kMaxFileBytes = 256u << 20;
+constexpr std::size_t kMaxFileBytes = core::limits::kMaxModelFileBytes;
 
 // The checksum basis of model file version 1 (see core/hash.h).
 constexpr std::uint64_t kModelChecksumBasis = 1469598103934665603ull;
@@ -141,12 +143,14 @@ void DirectiveModel::save(const std::string& path) const {
 }
 
 std::shared_ptr<DirectiveModel> DirectiveModel::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError(path, "cannot open the model file (missing or unreadable)");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string data = buffer.str();
-  if (data.size() > kMaxFileBytes) throw ModelError(path, "the file is too large to be a model");
+  // Bounded: an endless stream (/dev/zero) is refused after kMaxFileBytes, not read to exhaustion.
+  std::string data;
+  const core::ReadOutcome outcome = core::readBounded(path, kMaxFileBytes, data);
+  if (outcome == core::ReadOutcome::kCannotOpen)
+    throw ModelError(path, "cannot open the model file (missing, unreadable or a directory)");
+  if (outcome == core::ReadOutcome::kTooLarge)
+    throw ModelError(path, "the file is too large to be a model (over " + std::to_string(kMaxFileBytes) + " bytes)");
+  if (outcome != core::ReadOutcome::kOk) throw ModelError(path, "read error");
   if (data.size() < sizeof(kMagic) + 4 || std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0)
     throw ModelError(path, "not a DLM model file (wrong magic)");
   if (data.size() < sizeof(kMagic) + 12) throw ModelError(path, "the model file is truncated");

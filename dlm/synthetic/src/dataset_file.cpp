@@ -3,6 +3,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 
 #include "core/hash.h"
 
@@ -41,7 +42,9 @@ class Writer {
 class Reader {
  public:
   Reader(const std::vector<std::uint8_t>& b, std::size_t end) : b_(b), end_(end) {}
+  /// A little-endian unsigned integer of n <= 8 bytes (a wider read would shift past 64 bits).
   std::uint64_t uint(int n, const char* what) {
+    if (n < 0 || n > 8) throw std::logic_error("dlm dataset: an integer of more than 8 bytes");
     need(std::size_t(n), what);
     std::uint64_t v = 0;
     for (int i = 0; i < n; ++i) v |= std::uint64_t(b_[pos_ + std::size_t(i)]) << (8 * i);
@@ -60,6 +63,10 @@ class Reader {
     std::string s(b_.begin() + long(pos_), b_.begin() + long(pos_ + n));
     pos_ += n;
     return s;
+  }
+  void skip(std::size_t n, const char* what) {
+    need(n, what);
+    pos_ += n;
   }
   std::size_t pos() const { return pos_; }
 
@@ -130,7 +137,7 @@ Dataset deserialize(const std::vector<std::uint8_t>& b) {
   std::uint64_t stored = 0;
   for (int i = 0; i < 8; ++i) stored |= std::uint64_t(b[body + std::size_t(i)]) << (8 * i);
   Reader r(b, body);
-  r.uint(12, "magic and version");
+  r.skip(sizeof kMagic + 4, "magic and version");
   Dataset ds;
   const auto split = r.uint(4, "split");
   if (split > std::uint64_t(Split::Blind))

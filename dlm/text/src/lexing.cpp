@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "dlm/text/src/lexicon.h"
+
 namespace s2t::dlm::text::detail {
 namespace {
 
@@ -66,6 +68,26 @@ const char* asciiFor(unsigned code) {
   return nullptr;
 }
 
+// One past an escape sequence starting at text[i] (ESC): CSI "ESC [ params final", OSC
+// "ESC ] ... BEL or ESC \\", or ESC and one more byte.
+std::size_t escapeEnd(std::string_view text, std::size_t i) {
+  if (i + 1 >= text.size()) return i + 1;
+  const char kind = text[i + 1];
+  std::size_t k = i + 2;
+  if (kind == '[') {
+    while (k < text.size() && static_cast<unsigned char>(text[k]) >= 0x20 && static_cast<unsigned char>(text[k]) < 0x40)
+      ++k;  // parameter and intermediate bytes
+    return k < text.size() && static_cast<unsigned char>(text[k]) >= 0x40 && static_cast<unsigned char>(text[k]) < 0x7F
+               ? k + 1
+               : k;
+  }
+  if (kind == ']') {
+    while (k < text.size() && text[k] != '\a' && !(text[k] == 0x1B && k + 1 < text.size() && text[k + 1] == '\\')) ++k;
+    return k >= text.size() ? k : text[k] == '\a' ? k + 1 : k + 2;
+  }
+  return i + 2;
+}
+
 Decoded decode(std::string_view text, std::size_t max_chars) {
   Decoded d;
   if (text.size() > max_chars) {
@@ -77,6 +99,12 @@ Decoded decode(std::string_view text, std::size_t max_chars) {
   d.ascii.reserve(text.size());
   for (std::size_t i = 0; i < text.size();) {
     const auto c = static_cast<unsigned char>(text[i]);
+    if (c == 0x1B) {
+      // A terminal escape sequence ("\x1b[31m") is formatting, not words: its "31m" is no distance.
+      i = escapeEnd(text, i);
+      d.ascii.push_back(' ');
+      continue;
+    }
     if (c < 0x80) {
       d.ascii.push_back(c < 0x20 || c == 0x7F ? ' ' : static_cast<char>(std::tolower(c)));
       ++i;
@@ -212,7 +240,9 @@ Words lexWords(std::string_view text, const StandardizerOptions& options, Standa
   Words words;
   std::size_t count = 0;
   for (const auto& w : lex(d.ascii)) {
-    if (w != kBoundary && w != "," && ++count > options.max_words) {
+    // Hesitations carry no motion and do not count: twenty "um"s must not push the command's
+    // own words past the cap (max_chars still bounds the work).
+    if (w != kBoundary && w != "," && !isFiller(w) && ++count > options.max_words) {
       out.truncated = true;
       break;
     }

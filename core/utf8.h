@@ -1,0 +1,20 @@
+#pragma once
+// Text that must be valid UTF-8 (JSON, messages): bytes that are not are
+// replaced, one U+FFFD REPLACEMENT CHARACTER per bad byte, so a writer never
+// throws on a user's bytes and the reader sees where they were.
+// Pure functions; thread-safe.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+namespace s2t::core {
+
+/// The number of bytes of `text` that are not part of a valid UTF-8 sequence
+/// (overlong forms, surrogates and code points above U+10FFFF are invalid).
+std::size_t invalidUtf8Bytes(std::string_view text);
+
+/// `text` with every invalid byte replaced by U+FFFD (valid text is returned as it is).
+std::string toValidUtf8(std::string_view text);
+
+}  // namespace s2t::core
