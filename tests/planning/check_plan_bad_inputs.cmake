@@ -30,7 +30,7 @@ foreach(res 1e-05 1e-07 1e-09 1e300)
 endforeach()
 
 # With no map, a far start is a bad request naming the start.
-expect(1 "bad request.*start" ${BIN}/dlm-plan --command "move forward" --start 1e4,0,0 --json - ${model})
+expect(1 "start: .*farther than" ${BIN}/dlm-plan --command "move forward" --start 1e4,0,0 --json - ${model})
 # A NaN timeout is a usage error.
 expect(2 "finite" ${BIN}/dlm-plan --command "move forward" --timeout nan ${model})
 

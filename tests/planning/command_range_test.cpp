@@ -53,8 +53,8 @@ TEST(CommandRange, ATerminalEscapeIsNoDistance) {
 }
 
 TEST(CommandRange, ACommandCutAtTheTokenizersLimitSaysSo) {
-  std::string longest = "move forward two meters";
-  for (int i = 0; i < 12; ++i) longest += " and to the left and";
+  std::string longest = "go forward";
+  for (int i = 1; i <= 18; ++i) longest += " " + std::to_string(i % 10 + 1) + " m";  // 38 tokens in one part
   const PlanResult r = planned(longest);
   bool said = false;
   for (const auto& w : r.warnings) said = said || w.find("cut") != std::string::npos;

@@ -30,8 +30,8 @@ std::optional<std::string> magnitudeProblem(const text::StandardizedCommand& com
         return "the distance " + said(slot) +
                " is negative: say the direction in words (\"back 3 meters\"), the distance as a positive number";
       if (slot.value > core::limits::kMaxDistance + 1e-9)
-        return "the distance " + said(slot) + " (" + number(slot.value) + " m) is more than " +
-               number(core::limits::kMaxDistance) + " m, the most one command may ask (COMMANDS.md)";
+        return "the distance " + said(slot) + (slot.spoken_unit == "m" ? "" : " (" + number(slot.value) + " m)") +
+               " is more than " + number(core::limits::kMaxDistance) + " m, the most one command may ask (COMMANDS.md)";
     } else if (slot.kind == text::QuantityKind::kAngle) {
       if (std::abs(slot.value) * kDeg > core::limits::kMaxAngleDeg + 1e-6)
         return "the angle " + said(slot) + " is more than " + number(core::limits::kMaxAngleDeg) +
