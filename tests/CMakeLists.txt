@@ -98,13 +98,21 @@ if(TARGET s2t_python)
   endforeach()
 endif()
 
+# The command-line programs on issue 16's bad inputs: a status and an exit code for each.
+if(TARGET dlm-plan AND TARGET dlm-render AND TARGET dlm-map)
+  add_test(NAME Examples.BadInputsGetAStatusNeverACrashOrAHang
+    COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/examples -DSOURCE=${PROJECT_SOURCE_DIR}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_inputs_check -P ${CMAKE_CURRENT_SOURCE_DIR}/planning/check_plan_bad_inputs.cmake)
+  set_tests_properties(Examples.BadInputsGetAStatusNeverACrashOrAHang PROPERTIES TIMEOUT 600 LABELS examples)
+endif()
+
 # The sanitizer set (scripts/sanitize.sh): the modules whose tests run under
 # ASan + UBSan in CI, and the target that builds just them, the fuzz targets
 # and every program (the bad-input tests call them; the package test installs
 # them). Left out, for CI's time: guidance
 # (minute-long trials), dlm/synthetic and dlm/training (training runs), speech
 # (PocketSphinx decoding); at ASan's ~3x they would double the set's time.
-set(S2T_SANITIZE_LABELS core geometry maps constraints render dlm_text dlm_model planning package architecture fuzz)
+set(S2T_SANITIZE_LABELS core geometry maps constraints render dlm_text dlm_model planning examples package architecture fuzz)
 string(REPLACE ";" "|" regex "${S2T_SANITIZE_LABELS}")
 file(WRITE ${PROJECT_BINARY_DIR}/sanitize_labels.txt "^(${regex})$\n")
 add_custom_target(sanitize_set)

@@ -99,10 +99,6 @@ const std::map<std::string, Setter>& setters() {
        [](Settings& s, py::handle v, const std::string& n) {
          s.options.min_transcript_confidence = number(v, n, 0.0, 1.0);
        }},
-      {"projection_time_limit_s",
-       [](Settings& s, py::handle v, const std::string& n) {
-         s.options.projection.time_limit_s = number(v, n, 1e-3, 3600);
-       }},
       {"timeout_s", [](Settings& s, py::handle v, const std::string& n) { s.timeout_s = number(v, n, 1e-3, 3600); }},
       {"samples",
        [](Settings& s, py::handle v, const std::string& n) {
@@ -218,7 +214,6 @@ py::dict optionsOf(const PlannerHandle& h) {
   d["max_goal_adjustment"] = o.max_goal_adjustment;
   d["ddim_steps"] = o.ddim_steps;
   d["min_transcript_confidence"] = o.min_transcript_confidence;
-  d["projection_time_limit_s"] = o.projection.time_limit_s;
   d["timeout_s"] = h.settings.timeout_s;
   d["samples"] = h.settings.samples;
   d["language_model"] = h.settings.recognizer.language_model;
@@ -234,8 +229,7 @@ void bindPlanner(py::module_& m) {
       "Planner(world, model, **options): world an s2t.World (None: free space around each start), model an "
       "s2t.Model. Options (dlm-plan's defaults): safety_margin=0.15 m, kinematics='holonomic' or 'differential', "
       "use_prior_sampler=True, accept_free_prior=True, waypoint_step=0.05, verify_step=0.02, goal_tolerance=0.05, "
-      "max_goal_adjustment=1.5, ddim_steps=10, min_transcript_confidence=1e-5, projection_time_limit_s=1.0 (Ipopt's "
-      "wall clock per solve), timeout_s=2.0, samples=16, "
+      "max_goal_adjustment=1.5, ddim_steps=10, min_transcript_confidence=1e-5, timeout_s=2.0, samples=16, "
       "language_model and dictionary (plan_audio's, relative to the working directory).")
       .def(py::init(&configure), py::arg("world"), py::arg("model"))
       .def("plan", &plan, py::arg("command"), py::arg("start") = py::none(), py::arg("seed") = 0,

@@ -37,7 +37,7 @@ py::dict timings(const PlanResult& r) {
 }  // namespace
 
 void bindResult(py::module_& m) {
-  py::enum_<PlanStatus>(m, "Status", "How a plan ended; only OK and GOAL_ADJUSTED carry a path.")
+  py::enum_<PlanStatus>(m, "Status", "How a plan ended; OK, GOAL_ADJUSTED and DEADLINE_CUT carry a path.")
       .value("OK", PlanStatus::kOk)
       .value("GOAL_ADJUSTED", PlanStatus::kGoalAdjusted)
       .value("NOT_A_MOTION", PlanStatus::kNotAMotion)
@@ -51,12 +51,17 @@ void bindResult(py::module_& m) {
       .value("BAD_AUDIO", PlanStatus::kBadAudio)
       .value("NO_SPEECH", PlanStatus::kNoSpeech)
       .value("ASK_TO_REPEAT", PlanStatus::kAskToRepeat)
+      .value("DEADLINE_CUT", PlanStatus::kDeadlineCut)
       .def_property_readonly(
           "text", [](PlanStatus s) { return planning::toString(s); }, "as dlm-plan's JSON says it: 'goal adjusted'");
 
   py::class_<PlanResult>(m, "PlanResult", "The answer of Planner.plan() (world frame, m and rad).")
       .def_readonly("status", &PlanResult::status)
       .def_property_readonly("ok", &PlanResult::ok, "True for OK and GOAL_ADJUSTED: path is verified collision-free")
+      .def_property_readonly(
+          "has_path", &PlanResult::hasPath,
+          "True for ok and DEADLINE_CUT: path is verified collision-free (cut short by the deadline)")
+      .def_readonly("warnings", &PlanResult::warnings, "what was changed or cut on the way in (bytes, words, tokens)")
       .def_readonly("error", &PlanResult::error, "why, when not ok (empty when ok)")
       .def_readonly("command", &PlanResult::command)
       .def_readonly("transcript", &PlanResult::transcript, "for plan_audio(): what the recognizer heard")

@@ -32,7 +32,7 @@ def cli_plan(name, command, seed, flags):
     out = subprocess.run(
         [str(env_path("S2T_BIN_DIR") / "dlm-plan"), "--scenario", scenario(name), "--command", command,
          "--seed", str(seed), "--json", "-", "--model", str(MODEL), "--timeout", "60",
-         "--projection-time-limit", "60", *flags],
+         *flags],
         capture_output=True, text=True, check=False)
     assert out.returncode in (0, 3, 4), out.stderr
     return json.loads(out.stdout)
@@ -46,7 +46,7 @@ def pose(value):
 def test_python_plans_as_the_cli(model, name, command, seed, flags, options):
     cli = cli_plan(name, command, seed, flags)
     world = s2t.World.from_scenario(scenario(name))
-    r = s2t.Planner(world, model, timeout_s=60.0, projection_time_limit_s=60.0, **options).plan(command, seed=seed)
+    r = s2t.Planner(world, model, timeout_s=60.0, **options).plan(command, seed=seed)
 
     assert r.status.text == cli["status"]
     assert r.command == cli["command"]

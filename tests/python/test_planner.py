@@ -107,7 +107,6 @@ def test_options_are_kept_and_reported(one_obstacle, model):
     assert p.options["safety_margin"] == 0.2
     assert p.options["kinematics"] == "differential"
     assert p.options["timeout_s"] == 2.0
-    assert p.options["projection_time_limit_s"] == 1.0
     assert p.world is one_obstacle and p.model is model
     r = p.plan("move forward two meters", timeout_s=60.0)
     assert r.ok and r.safety_margin == pytest.approx(0.2)
@@ -157,7 +156,7 @@ QUERIES = [("move forward five meters", 0), ("turn left and go forward two meter
 
 def test_threads_plan_in_parallel_as_they_plan_in_turn(one_obstacle, model):
     # Ipopt's wall clock (1 s a solve by default) is the one limit that load could reach: set far.
-    planner = s2t.Planner(one_obstacle, model, timeout_s=60.0, projection_time_limit_s=60.0)
+    planner = s2t.Planner(one_obstacle, model, timeout_s=60.0)
     alone = [planner.plan(c, seed=s) for c, s in QUERIES]
     with ThreadPoolExecutor(max_workers=3) as pool:
         together = list(pool.map(lambda q: planner.plan(q[0], seed=q[1]), QUERIES))
