@@ -125,7 +125,10 @@ TEST(GuidedSession, AsARobotItDrivesNearThePlanNotOnIt) {
   // 20 Hz: 5 m at 0.8 m/s is over a hundred steps, each checked.
   EXPECT_GT(leg.executed.size(), 100u);
   EXPECT_GT(leg.driving_s, 5.0 / 0.8);
-  EXPECT_GT(leg.min_clearance, 1.0);
+  // Far from the box; the nearest wall is the area's edge, 1 m to the side (issue 16: the edge
+  // counts), less the body's half width and the tracking's sway.
+  EXPECT_GT(leg.min_clearance, 0.4);
+  EXPECT_LT(leg.min_clearance, 1.0);
   // The same seed drives the same way.
   GuidedSession again(boxWorld(), nullptr, {1.0, 1.0, 0}, asARobot());
   EXPECT_EQ(again.follow(path, "east").executed, leg.executed);
