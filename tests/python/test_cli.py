@@ -66,6 +66,7 @@ def test_python_plans_as_the_cli(model, name, command, seed, flags, options):
     assert r.min_clearance_m == cli["min_clearance_m"]
     assert r.safety_margin == cli["safety_margin"]
     assert r.margin_met == cli["margin_met"]
-    assert set(r.timing_ms) == set(cli["timing_ms"])
+    # The CLI also times loading and building its map ("map"): a Python World is built before.
+    assert set(r.timing_ms) == set(cli["timing_ms"]) - {"map"}
     if not r.ok:
         assert r.error == cli["error"]

@@ -23,9 +23,10 @@ def test_is_free_and_clearance_see_the_box(one_obstacle):
     assert not one_obstacle.is_free((9.0, 4.0, 0.0))  # outside the area
     c = one_obstacle.clearance(np.array([[1.5, 4.0, 0.0], [4.0, 4.0, 0.0]]))
     assert c.shape == (2,)
-    # The body's front reaches 0.35 m ahead of (1.5, 4), the box's face is at x = 3.7; the
-    # circle cover holds the body, so it is a little nearer than the box's front.
-    assert 1.6 < c[0] <= 3.7 - 1.85 + 0.03
+    # The nearest wall of (1.5, 4) is the area's edge at x = 0 (a wall since issue 16), not the
+    # box whose face is 1.85 m ahead of the body's front: the body's rear is at 1.15 m, and the
+    # circle cover holds the body, so it is a little nearer than that.
+    assert 1.0 < c[0] <= 1.15 + 0.01
     assert c[1] < 0
 
 
