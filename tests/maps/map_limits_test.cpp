@@ -85,7 +85,9 @@ TEST(MapLimits, ATallObstacleIsRefusedOrBuiltQuickly) {
   const auto t0 = std::chrono::steady_clock::now();
   const Scenario s = parseScenario(scenarioText(R"({"type": "box", "center": [4, 4], "size": [1, 1], "height": 100})"));
   buildOcTree(s);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  // A bound on a hang, not a speed figure: the old builder spun without end at 1e6 m. The
+  // tallest allowed box takes about a second in Release and 6 s under ASan on a loaded CPU.
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60.0);
   Scenario made = s;  // made in code, past the parser: the builder refuses it too
   made.obstacles[0].height = 1e6;
   EXPECT_NE(errorOf([&] { buildOcTree(made); }).find("height"), std::string::npos);
