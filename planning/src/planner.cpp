@@ -40,8 +40,11 @@ PlanResult failure(PlanResult r, PlanStatus status, std::string error) {
 // The query's stop, its deadline set: `timeout_s` after `started` when it had none.
 StopCondition stopOf(const PlanQuery& query, Clock::time_point started) {
   if (query.stop.deadline()) return query.stop;
-  return query.stop.withDeadline(
-      started + std::chrono::microseconds(static_cast<long long>(std::max(0.0, query.timeout_s) * 1e6)));
+  // A timeout outside (0, kMaxTimeout] is answered as a bad request (badQuery); here it only
+  // has to convert: inf or NaN cast to an integer is undefined (UBSan found it).
+  const double timeout =
+      std::isfinite(query.timeout_s) ? std::clamp(query.timeout_s, 0.0, core::limits::kMaxTimeout) : 0.0;
+  return query.stop.withDeadline(started + std::chrono::microseconds(static_cast<long long>(timeout * 1e6)));
 }
 
 // Robot frame (origin implicit) -> world frame at the start, start first.
