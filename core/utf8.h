@@ -10,6 +10,11 @@
 
 namespace s2t::core {
 
+/// The length (1 to 4 bytes) of the valid UTF-8 sequence starting at `text[i]`,
+/// 0 when the byte there starts none; `code` receives its code point when valid.
+/// Requires i < text.size().
+std::size_t utf8SequenceAt(std::string_view text, std::size_t i, unsigned& code);
+
 /// The number of bytes of `text` that are not part of a valid UTF-8 sequence
 /// (overlong forms, surrogates and code points above U+10FFFF are invalid).
 std::size_t invalidUtf8Bytes(std::string_view text);

@@ -19,6 +19,7 @@
 
 #include "dlm/model/directive_model.h"
 #include "dlm/model/threads.h"
+#include "guidance/plan_picture.h"
 #include "maps/map_error.h"
 #include "maps/occupancy_grid.h"
 #include "maps/scenario.h"
@@ -69,23 +70,7 @@ int badInput(const std::exception& e, planning::PlanStatus otherwise, const std:
 
 void writePicture(const planning::PlanResult& r, const planning::World* world, const std::string& map_name,
                   const std::string& file) {
-  render::MapPicture pic;
-  if (world && world->scenario() && !world->isFreeSpace()) {
-    pic = render::pictureOf(*world->scenario());
-  } else if (world && !world->isFreeSpace()) {
-    pic.robot = world->robot();
-    pic.occupancy = maps::sliceOcTree(*world->tree(), pic.robot.groundClearance(), pic.robot.height(), world->area());
-    pic.area = world->area();
-  }
-  pic.title = "\"" + r.command + "\": " + planning::toString(r.status) + (map_name.empty() ? "" : " on " + map_name);
-  pic.start = r.start;
-  pic.targets.clear();
-  if (!r.prior.empty()) pic.targets.push_back({r.goal.x, r.goal.y});
-  for (const auto& s : r.samples) pic.paths.push_back({s, "DLM samples", render::PathStyle::kFaint, {}, ""});
-  if (!r.prior.empty()) pic.paths.push_back({r.prior, "DLM prior (consensus)", render::PathStyle::kNormal, {}, ""});
-  if (!r.path.empty()) pic.paths.push_back({r.path, "planned path", render::PathStyle::kBold, {}, ""});
-  if (!world) pic.area = render::areaAround(pic.paths);
-  render::writePng(pic, file);
+  render::writePng(guidance::pictureOfPlan(r, world, map_name), file);
 }
 
 // False when the answer could not be written (a full disk, /dev/full, a closed pipe).

@@ -8,6 +8,7 @@ add_library(s2t_guidance
   src/trial.cpp
   src/report.cpp
   src/session_picture.cpp
+  src/plan_picture.cpp
   src/trial_kind.cpp
   src/unicycle_robot.cpp
   src/localization.cpp

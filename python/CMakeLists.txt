@@ -17,7 +17,7 @@ pybind11_add_module(s2t_python NO_EXTRAS
   src/result.cpp
   src/planner.cpp
   src/render.cpp)
-target_link_libraries(s2t_python PRIVATE s2t::planning s2t::render s2t::speech)
+target_link_libraries(s2t_python PRIVATE s2t::planning s2t::guidance s2t::speech)
 target_compile_definitions(s2t_python PRIVATE S2T_VERSION="${PROJECT_VERSION}")
 target_compile_options(s2t_python PRIVATE -Wall -Wextra)
 set_target_properties(s2t_python PROPERTIES

@@ -1,23 +1,32 @@
 #include "core/utf8.h"
 
 namespace s2t::core {
+std::size_t utf8SequenceAt(std::string_view s, std::size_t i, unsigned& code) {
+  const auto b0 = static_cast<unsigned char>(s[i]);
+  if (b0 < 0x80) {
+    code = b0;
+    return 1;
+  }
+  const std::size_t len = b0 >= 0xF5 ? 0 : b0 >= 0xF0 ? 4 : b0 >= 0xE0 ? 3 : b0 >= 0xC2 ? 2 : 0;
+  if (len == 0 || i + len > s.size()) return 0;
+  unsigned c = b0 & (0xFFu >> (len + 1));
+  for (std::size_t k = 1; k < len; ++k) {
+    const auto b = static_cast<unsigned char>(s[i + k]);
+    if ((b & 0xC0) != 0x80) return 0;
+    c = (c << 6) | (b & 0x3F);
+  }
+  const bool overlong = (len == 3 && c < 0x800) || (len == 4 && c < 0x10000);
+  if (overlong || c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF)) return 0;
+  code = c;
+  return len;
+}
+
 namespace {
 
 // Length of the valid UTF-8 sequence at s[i], 0 when the byte starts none.
 std::size_t sequenceAt(std::string_view s, std::size_t i) {
-  const auto b0 = static_cast<unsigned char>(s[i]);
-  if (b0 < 0x80) return 1;
-  const std::size_t len = b0 >= 0xF5 ? 0 : b0 >= 0xF0 ? 4 : b0 >= 0xE0 ? 3 : b0 >= 0xC2 ? 2 : 0;
-  if (len == 0 || i + len > s.size()) return 0;
-  unsigned code = b0 & (0xFFu >> (len + 1));
-  for (std::size_t k = 1; k < len; ++k) {
-    const auto b = static_cast<unsigned char>(s[i + k]);
-    if ((b & 0xC0) != 0x80) return 0;
-    code = (code << 6) | (b & 0x3F);
-  }
-  const bool overlong = (len == 3 && code < 0x800) || (len == 4 && code < 0x10000);
-  if (overlong || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
-  return len;
+  unsigned code = 0;
+  return utf8SequenceAt(s, i, code);
 }
 
 }  // namespace

@@ -23,6 +23,20 @@ TEST(Utf8, InvalidBytesAreCountedAndReplacedOneForOne) {
   EXPECT_EQ(invalidUtf8Bytes(toValidUtf8("\xff\xc3")), 0u);
 }
 
+TEST(Utf8, ASequenceGivesItsLengthAndCodePoint) {
+  unsigned code = 0;
+  EXPECT_EQ(utf8SequenceAt("a", 0, code), 1u);
+  EXPECT_EQ(code, 0x61u);
+  EXPECT_EQ(utf8SequenceAt("m\xc3\xa8", 1, code), 2u);  // è
+  EXPECT_EQ(code, 0xE8u);
+  EXPECT_EQ(utf8SequenceAt("\xe2\x80\x99", 0, code), 3u);  // right single quote
+  EXPECT_EQ(code, 0x2019u);
+  EXPECT_EQ(utf8SequenceAt("\xf0\x9f\x98\x80", 0, code), 4u);
+  EXPECT_EQ(code, 0x1F600u);
+  EXPECT_EQ(utf8SequenceAt("\xe2\x80", 0, code), 0u);  // cut short
+  EXPECT_EQ(utf8SequenceAt("\xc0\xaf", 0, code), 0u);  // overlong
+}
+
 TEST(BoundedRead, AFileWithinTheLimitIsReadWhole) {
   const std::string path = testing::TempDir() + "/bounded.txt";
   std::ofstream(path) << "twelve bytes";

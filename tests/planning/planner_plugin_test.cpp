@@ -13,6 +13,7 @@
 #include "maps/octomap_io.h"
 #include "maps/scenario.h"
 #include "planning/planner.h"
+#include "planning/test_priors.h"
 
 namespace s2t::planning {
 namespace {
@@ -30,25 +31,8 @@ std::shared_ptr<const dlm::model::DirectiveModel> shippedModel() {
   return model;
 }
 
-// A human-like straight motion of `d` m in the robot frame: 22 poses, 1 s
-// apart, accelerating, cruising, braking, then holding.
-Path2 straight(double d, double lateral = 0.0) {
-  Path2 p;
-  for (int i = 1; i <= 22; ++i) {
-    const double s = std::min(1.0, i / 14.0);
-    const double smooth = s * s * (3 - 2 * s);
-    p.push_back({d * smooth, lateral * smooth, 0.0});
-  }
-  return p;
-}
-
-RobotFramePrior straightPrior(double d) {
-  RobotFramePrior prior;
-  prior.consensus = straight(d);
-  for (double l : {-0.1, -0.05, 0.0, 0.05, 0.1}) prior.samples.push_back(straight(d * (1 + l), l));
-  prior.standardized = "forward " + std::to_string(d) + " meter";
-  return prior;
-}
+using testing_support::straight;
+using testing_support::straightPrior;
 
 struct ScenarioWorld {
   maps::Scenario scenario;

@@ -13,6 +13,7 @@
 #include "maps/scenario.h"
 #include "planning/plan_json.h"
 #include "planning/planner.h"
+#include "planning/test_priors.h"
 #include "planning/reachability.h"
 
 namespace s2t::planning {
@@ -23,22 +24,8 @@ using geometry::Pose2;
 
 const std::string kScenarios = std::string(S2T_SOURCE_DIR) + "/scenarios/";
 
-Path2 straight(double d, double lateral = 0.0) {
-  Path2 p;
-  for (int i = 1; i <= 22; ++i) {
-    const double s = std::min(1.0, i / 14.0);
-    const double smooth = s * s * (3 - 2 * s);
-    p.push_back({d * smooth, lateral * smooth, 0.0});
-  }
-  return p;
-}
-
-RobotFramePrior straightPrior(double d, double lateral = 0.0) {
-  RobotFramePrior prior;
-  prior.consensus = straight(d, lateral);
-  for (double l : {-0.1, -0.05, 0.0, 0.05, 0.1}) prior.samples.push_back(straight(d * (1 + l), lateral + l));
-  return prior;
-}
+using testing_support::straight;
+using testing_support::straightPrior;
 
 const maps::Scenario& oneObstacle() {
   static const maps::Scenario s = maps::loadScenario(kScenarios + "single_target_one_obstacle.json");

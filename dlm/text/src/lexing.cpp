@@ -7,6 +7,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "core/utf8.h"
 #include "dlm/text/src/lexicon.h"
 
 namespace s2t::dlm::text::detail {
@@ -18,22 +19,6 @@ struct Decoded {
   bool non_ascii = false;
   bool invalid_utf8 = false;
 };
-
-// Length of a valid UTF-8 sequence at s[i], 0 when invalid; `code` receives the code point.
-std::size_t utf8Sequence(std::string_view s, std::size_t i, unsigned& code) {
-  const auto b0 = static_cast<unsigned char>(s[i]);
-  const std::size_t len = b0 >= 0xF5 ? 0 : b0 >= 0xF0 ? 4 : b0 >= 0xE0 ? 3 : b0 >= 0xC2 ? 2 : 0;
-  if (len == 0 || i + len > s.size()) return 0;
-  code = b0 & (0xFF >> (len + 1));
-  for (std::size_t k = 1; k < len; ++k) {
-    const auto b = static_cast<unsigned char>(s[i + k]);
-    if ((b & 0xC0) != 0x80) return 0;
-    code = (code << 6) | (b & 0x3F);
-  }
-  const bool overlong = (len == 3 && code < 0x800) || (len == 4 && code < 0x10000);
-  if (overlong || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
-  return len;
-}
 
 // The handful of non-ASCII characters that carry meaning in a command.
 const char* asciiFor(unsigned code) {
@@ -111,7 +96,7 @@ Decoded decode(std::string_view text, std::size_t max_chars) {
       continue;
     }
     unsigned code = 0;
-    const std::size_t len = utf8Sequence(text, i, code);
+    const std::size_t len = core::utf8SequenceAt(text, i, code);
     if (len == 0) {
       d.invalid_utf8 = true;
       d.ascii.push_back(' ');
