@@ -13,8 +13,8 @@
 #include "maps/scenario.h"
 #include "planning/plan_json.h"
 #include "planning/planner.h"
-#include "planning/test_priors.h"
 #include "planning/reachability.h"
+#include "planning/test_priors.h"
 
 namespace s2t::planning {
 namespace {
