@@ -43,7 +43,7 @@ seed() {
     standardizer|batch)
       local i=0
       while IFS= read -r line; do printf '%s' "$line" > "$dir/command_$i"; i=$((i + 1)); done < fuzz/seeds/commands.txt
-      [ "$1" = batch ] && cp fuzz/seeds/commands.txt "$dir/all_commands" ;;
+      if [ "$1" = batch ]; then cp fuzz/seeds/commands.txt "$dir/all_commands"; fi ;;
     scenario) cp scenarios/*.json "$dir/" ;;
     octomap)
       for s in scenarios/*.json; do
