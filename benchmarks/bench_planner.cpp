@@ -14,8 +14,12 @@
 // p95; the DLM's includes sampling the model), stray of the final path from
 // the DLM prior and from the human demonstration (RMSE of positions at equal
 // arc-length fractions, m), and the latency breakdown (medians).
+// With --ompl-log DIR, each command is also run through OMPL's own
+// tools::Benchmark after the tables (ompl_log.h), one log per command in the
+// format Planner Arena reads; the tables are the same with or without it.
 //
 // Run: build/benchmarks/bench_planner [--model models/dlm.model] [--runs 10] [--png-dir DIR]
+//      [--scenario NAME] [--ompl-log DIR]   (--help says what each option does)
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -41,6 +45,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/ompl_log.h"
 #include "constraints/trajectory_projection.h"
 #include "dlm/model/directive_model.h"
 #include "dlm/model/threads.h"
@@ -216,6 +221,85 @@ void writePng(const maps::Scenario& s, const planning::PlanResult& r,
   render::writePng(pic, file);
 }
 
+const char* const kUsage =
+    "usage: bench_planner [--model FILE] [--runs N] [--scenarios DIR] [--scenario NAME] [--timeout S]\n"
+    "                     [--png-dir DIR] [--ompl-log DIR]\n"
+    "  --model FILE     the DLM model (default: models/dlm.model)\n"
+    "  --runs N         seeds per command (default: 10)\n"
+    "  --scenarios DIR  the folder of scenario files (default: the bundled scenarios/)\n"
+    "  --scenario NAME  only the scenario of that name, e.g. single_target_one_obstacle\n"
+    "  --timeout S      each plan's time limit, seconds (default: 2)\n"
+    "  --png-dir DIR    a picture of each command's first run\n"
+    "  --ompl-log DIR   after the tables, run OMPL's tools::Benchmark (the DLM planner, RRTConnect,\n"
+    "                   RRT*, PRM*; --runs runs of at most --timeout s each) on each command and write\n"
+    "                   DIR/<scenario>_<case>.log, OMPL's log format: ompl_benchmark_statistics.py\n"
+    "                   turns it into the database Planner Arena reads. Its \"time\" is solve() only;\n"
+    "                   the DLM's sampling is the DLM planner's \"dlm sampling time\".\n";
+
+// The DLM's samples of `command` in the world frame at `start`, as
+// Planner::planWithPrior puts them: the start first, then the robot-frame
+// poses composed onto it, headings continuous; the spread gets a 0 for the
+// start, where the samples do not spread.
+bench::DlmPrior worldPrior(const dlm::model::DirectiveModel& model, const std::string& command,
+                           const geometry::Pose2& start, int samples, int ddim_steps) {
+  dlm::model::SampleOptions so;
+  so.samples = samples;
+  so.seed = 0;
+  so.ddim_steps = ddim_steps;
+  const dlm::model::MotionSamples m = model.sample(command, so);
+  const auto toWorld = [&](const geometry::Path2& local) {
+    geometry::Path2 out{start};
+    for (const auto& p : geometry::compose(start, local)) out.push_back(p);
+    return geometry::unwrapHeadings(out);
+  };
+  bench::DlmPrior prior{toWorld(m.consensus), {}, {}};
+  for (const auto& s : m.samples) prior.samples.push_back(toWorld(s));
+  if (!m.spread.empty()) {
+    prior.spread.push_back(0.0);
+    prior.spread.insert(prior.spread.end(), m.spread.begin(), m.spread.end());
+  }
+  return prior;
+}
+
+// The OMPL benchmark of one command: the goal its seed-0 plan went to (the
+// baselines' goal), the prior of seed 0 in every run.
+bench::OmplLogProblem omplLogProblem(const std::string& name, const std::shared_ptr<const planning::World>& world,
+                                     const planning::Planner& planner, const planning::PlanQuery& query,
+                                     const planning::PlanResult& first) {
+  bench::OmplLogProblem p;
+  p.name = name;
+  p.world = world;
+  p.start = query.start;
+  p.goal = first.goal;
+  p.options = planner.options();
+  p.dlm_samples = query.samples;
+  p.ddim_steps = planner.options().ddim_steps;
+  p.sample_prior = [model = planner.model(), command = query.command, start = query.start, k = query.samples,
+                    steps = p.ddim_steps] { return worldPrior(*model, command, start, k, steps); };
+  if (p.sample_prior().consensus != first.prior)
+    std::cerr << "bench_planner: " << name
+              << ": the OMPL log's prior is not the plan's (has Planner's frame changed?)\n";
+  return p;
+}
+
+// False when a log could not be written.
+bool writeOmplLogs(const std::vector<bench::OmplLogProblem>& problems, const std::string& dir, int runs,
+                   double timeout) {
+  std::cout << "\nOMPL benchmark logs (tools::Benchmark, " << runs << " runs per planner, at most " << timeout
+            << " s each; \"time\" is solve() only, the DLM's sampling is \"dlm sampling time\"):\n";
+  bool all = true;
+  for (const bench::OmplLogProblem& p : problems) {
+    const std::string file = dir + "/" + p.name + ".log";
+    if (!bench::writeOmplLog(p, runs, timeout, file)) {
+      std::cerr << "bench_planner: cannot write the OMPL log " << file << "\n";
+      all = false;
+      continue;
+    }
+    std::cout << "  OMPL log: " << file << " (" << std::filesystem::file_size(file) << " bytes)\n";
+  }
+  return all;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -223,11 +307,20 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   std::string model_path = dlm::model::kDefaultModelFile, scenario_dir = std::string(S2T_SOURCE_DIR) + "/scenarios",
-              png_dir;
+              png_dir, only_scenario, ompl_log_dir;
   int runs = 10;
   double timeout = 2.0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i], value = argv[i + 1];
+  for (int i = 1; i < argc; i += 2) {
+    const std::string flag = argv[i];
+    if (flag == "--help" || flag == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (i + 1 == argc) {
+      std::cerr << "bench_planner: " << flag << " needs a value\n" << kUsage;
+      return 2;
+    }
+    const std::string value = argv[i + 1];
     if (flag == "--model")
       model_path = value;
     else if (flag == "--runs")
@@ -238,10 +331,20 @@ int main(int argc, char** argv) {
       timeout = std::atof(value.c_str());
     else if (flag == "--png-dir")
       png_dir = value;
+    else if (flag == "--scenario")
+      only_scenario = value;
+    else if (flag == "--ompl-log")
+      ompl_log_dir = value;
     else {
-      std::cerr << "usage: bench_planner [--model FILE] [--runs N] [--scenarios DIR] [--timeout S] [--png-dir DIR]\n";
+      std::cerr << kUsage;
       return 2;
     }
+  }
+  std::error_code no_dir;
+  if (!ompl_log_dir.empty() && !std::filesystem::is_directory(ompl_log_dir) &&
+      !std::filesystem::create_directories(ompl_log_dir, no_dir)) {  // before the tables' minutes, not after
+    std::cerr << "bench_planner: cannot make the folder " << ompl_log_dir << ": " << no_dir.message() << "\n";
+    return 2;
   }
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   ompl::RNG::setSeed(1);
@@ -265,9 +368,13 @@ int main(int argc, char** argv) {
   const std::vector<std::string> planners{"DLM planner", "RRTConnect", "RRT*", "PRM*"};
   std::map<std::string, std::map<std::string, std::vector<Run>>> results;  // scenario -> planner -> runs
   std::vector<double> dlm_totals;
+  std::vector<bench::OmplLogProblem> ompl_logs;
+  bool scenario_found = only_scenario.empty();
   const dlm::synthetic::DriverStyle driver = dlm::synthetic::testDrivers().front();
   for (const std::string& file : files) {
     const maps::Scenario scenario = maps::loadScenario(file);
+    if (!only_scenario.empty() && scenario.name != only_scenario) continue;
+    scenario_found = true;
     const auto world = planning::World::fromScenario(scenario);
     const planning::Planner planner(world, model);
     // One command per target, and a fixed in-distribution one ("move forward 4
@@ -281,6 +388,7 @@ int main(int argc, char** argv) {
       for (const auto& p : geometry::compose(scenario.start, dlm::synthetic::demonstrate(c.directive, driver, 1).poses))
         demo.push_back(p);
       std::cout << scenario.name << ": \"" << c.command << "\"\n";
+      const std::string case_name = scenario.name + "_" + std::to_string(&c - cases.data());
       for (int k = 0; k < runs; ++k) {
         planning::PlanQuery query;
         query.command = c.command;
@@ -302,6 +410,7 @@ int main(int argc, char** argv) {
         results[scenario.name]["DLM planner"].push_back(d);
         dlm_totals.push_back(r.timings.total_ms);
         if (r.prior.empty()) continue;
+        if (k == 0 && !ompl_log_dir.empty()) ompl_logs.push_back(omplLogProblem(case_name, world, planner, query, r));
         std::vector<std::pair<std::string, geometry::Path2>> others;
         for (std::size_t p = 1; p < planners.size(); ++p) {
           Run b = baseline(planners[p], world, scenario.start, r.goal, timeout);
@@ -314,11 +423,14 @@ int main(int argc, char** argv) {
         }
         if (k == 0 && !png_dir.empty()) {
           std::filesystem::create_directories(png_dir);
-          writePng(scenario, r, others, demo,
-                   png_dir + "/" + scenario.name + "_" + std::to_string(&c - cases.data()) + ".png");
+          writePng(scenario, r, others, demo, png_dir + "/" + case_name + ".png");
         }
       }
     }
+  }
+  if (!scenario_found) {
+    std::cerr << "bench_planner: no scenario named " << only_scenario << " in " << scenario_dir << "\n";
+    return 2;
   }
 
   std::cout << "\n| scenario | planner | success | time to valid path median / p95 (ms) | stray from DLM prior (m) | "
@@ -348,5 +460,6 @@ int main(int argc, char** argv) {
     std::printf("  %-12s %.3f / %.3f\n", name.c_str(), mean(all_prior[name]), mean(all_demo[name]));
   std::printf("DLM planner end to end over %zu plans: median %.1f ms, p95 %.1f ms (targets 150 / 300 ms)\n",
               dlm_totals.size(), median(dlm_totals), percentile(dlm_totals, 0.95));
+  if (!ompl_log_dir.empty() && !writeOmplLogs(ompl_logs, ompl_log_dir, runs, timeout)) return 1;
   return 0;
 }
