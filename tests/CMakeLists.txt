@@ -106,6 +106,24 @@ if(TARGET dlm-plan AND TARGET dlm-render AND TARGET dlm-map)
   set_tests_properties(Examples.BadInputsGetAStatusNeverACrashOrAHang PROPERTIES TIMEOUT 600 LABELS examples)
 endif()
 
+# bench_planner --ompl-log: OMPL's benchmark logs hold what Planner Arena reads (and, where
+# Debian's ompl-demos is installed, its ompl_benchmark_statistics reads them into a database);
+# the second test runs the same check on broken logs, so the check is known to fail when it should.
+if(TARGET bench_planner)
+  find_program(S2T_OMPL_BENCHMARK_STATISTICS NAMES ompl_benchmark_statistics ompl_benchmark_statistics.py)
+  add_test(NAME Benchmarks.OmplLogsHoldWhatPlannerArenaReads
+    COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:bench_planner> -DSOURCE=${PROJECT_SOURCE_DIR}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ompl_log_check -DSTATS=${S2T_OMPL_BENCHMARK_STATISTICS}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/check_ompl_log.cmake)
+  add_test(NAME Benchmarks.ABrokenOmplLogIsCaught
+    COMMAND ${CMAKE_COMMAND} -DLOGS=${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/bad_logs
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/check_ompl_log.cmake)
+  set_tests_properties(Benchmarks.OmplLogsHoldWhatPlannerArenaReads PROPERTIES
+    TIMEOUT 300 LABELS benchmarks ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+  set_tests_properties(Benchmarks.ABrokenOmplLogIsCaught PROPERTIES
+    LABELS benchmarks PASS_REGULAR_EXPRESSION "2 of 2 OMPL log\\(s\\) fail")
+endif()
+
 # The sanitizer set (scripts/sanitize.sh): the modules whose tests run under
 # ASan + UBSan in CI, and the target that builds just them, the fuzz targets
 # and every program (the bad-input tests call them; the package test installs
