@@ -1,31 +1,46 @@
-// Inference latency of the shipped DLM: one sample() call (standardize,
-// tokenize, encode, K DDIM samples, ATLD, consensus) for K = 1, 16, 64 and
-// DDIM steps 5, 10, 20.
-// Run: build/benchmarks/bench_dlm [--model models/dlm.model] [--benchmark_repetitions=5]
+// Inference latency of the shipped DLM: one sample() call (standardize, tokenize, encode, K DDIM
+// samples, ATLD, consensus) for K = 1, 16, 64 and DDIM steps 5, 10, 20 (Google Benchmark), and
+// with --compare, the fast inference path against the straightforward one (SampleOptions::path),
+// timed alternately in one run, with each path's time by stage (SampleTimings).
+// Run: build/benchmarks/bench_dlm [--model models/dlm.model] [--threads N] [--benchmark_repetitions=5]
+//      build/benchmarks/bench_dlm --compare [--rounds 50] [--samples 16] [--ddim 10] [--threads N]
+//      build/benchmarks/bench_dlm --trace FILE [--rounds N]: LibTorch's profiler trace of N fast calls
+// --threads: LibTorch's intra-op threads (default: LibTorch's own choice); BLAS always runs on one.
 
 #include <benchmark/benchmark.h>
 #include <sys/utsname.h>
+#include <torch/torch.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "dlm/model/directive_model.h"
 #include "dlm/model/threads.h"
+#include "torch/csrc/autograd/profiler_legacy.h"
 
 namespace {
 
-std::shared_ptr<s2t::dlm::model::DirectiveModel> g_model;
+namespace model = s2t::dlm::model;
+
+std::shared_ptr<model::DirectiveModel> g_model;
+
+const char* const kCommands[] = {"move forward five meters", "turn slightly right", "go 4 meters to the left",
+                                 "I'm standing behind you, three meters"};
 
 void BM_Sample(benchmark::State& state) {
-  s2t::dlm::model::SampleOptions o;
+  model::SampleOptions o;
   o.samples = static_cast<int>(state.range(0));
   o.ddim_steps = static_cast<int>(state.range(1));
-  const char* commands[] = {"move forward five meters", "turn slightly right", "go 4 meters to the left",
-                            "I'm standing behind you, three meters"};
   std::size_t i = 0;
   for (auto _ : state) {
     o.seed = i;
-    benchmark::DoNotOptimize(g_model->sample(commands[i++ % 4], o));
+    benchmark::DoNotOptimize(g_model->sample(kCommands[i++ % 4], o));
   }
 }
 BENCHMARK(BM_Sample)
@@ -34,26 +49,150 @@ BENCHMARK(BM_Sample)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t mid = v.size() / 2;
+  return v.size() % 2 ? v[mid] : (v[mid - 1] + v[mid]) / 2;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+}
+
+/// Every call's stage times of one path, by stage name, in the order they are printed.
+struct PathTimes {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<double>> stages;
+  void add(const std::string& name, double ms) {
+    if (!stages.count(name)) order.push_back(name);
+    stages[name].push_back(ms);
+  }
+  void add(const model::SampleTimings& t, double wall_ms) {
+    add("standardize + tokenize", t.prepare_ms);
+    add("encode (+ fast path set-up)", t.encode_ms);
+    double network = 0;
+    for (std::size_t i = 0; i < t.step_ms.size(); ++i) {
+      add("network call, DDIM step " + std::to_string(i + 1), t.step_ms[i]);
+      network += t.step_ms[i];
+    }
+    add("network calls, all steps", network);
+    add("DDIM updates + noise, all steps", t.update_ms);
+    add("features -> poses", t.decode_ms);
+    add("consensus", t.consensus_ms);
+    add("ATLD", t.atld_ms);
+    add("sample(), inside", t.total_ms);
+    add("sample(), wall", wall_ms);
+  }
+};
+
+/// Both paths, alternately (the order flips every round, so neither always runs on a warm cache),
+/// on the same commands and seeds; prints a markdown table of medians and the ratios.
+int compare(int rounds, int samples, int ddim) {
+  const std::pair<const char*, model::InferencePath> paths[] = {{"reference", model::InferencePath::kReference},
+                                                                {"fast", model::InferencePath::kFast}};
+  PathTimes times[2];
+  model::SampleOptions o;
+  o.samples = samples;
+  o.ddim_steps = ddim;
+  for (int warm = 0; warm < 4; ++warm)  // first calls allocate and fault in pages: not measured
+    for (const auto& p : paths) {
+      o.path = p.second;
+      g_model->sample(kCommands[warm % 4], o);
+    }
+  for (int r = 0; r < rounds; ++r) {
+    for (int c = 0; c < 4; ++c) {
+      o.seed = static_cast<std::uint64_t>(r * 4 + c);
+      for (int j = 0; j < 2; ++j) {
+        const int which = (r + j) % 2;
+        o.path = paths[which].second;
+        const auto start = std::chrono::steady_clock::now();
+        const model::MotionSamples m = g_model->sample(kCommands[c], o);
+        const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        times[which].add(m.timings, wall);
+      }
+    }
+  }
+  std::printf("\nK = %d, %d DDIM steps, %d calls per path (%d rounds of the 4 commands), medians in ms:\n\n", samples,
+              ddim, rounds * 4, rounds);
+  std::printf("| stage | reference | fast | reference / fast |\n|---|---|---|---|\n");
+  for (const std::string& name : times[0].order) {
+    const double a = median(times[0].stages[name]), b = median(times[1].stages[name]);
+    std::printf("| %s | %.3f | %.3f | %.2f |\n", name.c_str(), a, b, b > 0 ? a / b : 0.0);
+  }
+  const auto& wall_ref = times[0].stages["sample(), wall"];
+  const auto& wall_fast = times[1].stages["sample(), wall"];
+  std::printf("\nsample(), wall: p10 / median / p90 reference %.2f / %.2f / %.2f ms, fast %.2f / %.2f / %.2f ms\n",
+              quantile(wall_ref, 0.1), median(wall_ref), quantile(wall_ref, 0.9), quantile(wall_fast, 0.1),
+              median(wall_fast), quantile(wall_fast, 0.9));
+  return 0;
+}
+
+/// LibTorch's operator-level trace (chrome://tracing JSON) of `calls` fast-path calls, after warm-up.
+int trace(const std::string& file, int calls, int samples, int ddim) {
+  model::SampleOptions o;
+  o.samples = samples;
+  o.ddim_steps = ddim;
+  for (int i = 0; i < 4; ++i) g_model->sample(kCommands[i], o);
+  torch::autograd::profiler::RecordProfile guard(file);
+  for (int i = 0; i < calls; ++i) g_model->sample(kCommands[i % 4], o);
+  std::printf("wrote %s (%d calls)\n", file.c_str(), calls);
+  return 0;
+}
+
+/// Removes `--name value` from argv; returns the value, or `fallback`.
+std::string takeFlag(int& argc, char** argv, const char* name, const std::string& fallback) {
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], name) == 0) {
+      const std::string value = argv[i + 1];
+      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
+      argc -= 2;
+      return value;
+    }
+  return fallback;
+}
+
+bool takeSwitch(int& argc, char** argv, const char* name) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], name) == 0) {
+      for (int j = i; j + 1 <= argc; ++j) argv[j] = argv[j + 1];
+      --argc;
+      return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string command, model = std::string(S2T_SOURCE_DIR) + "/" + s2t::dlm::model::kDefaultModelFile;
+  std::string command;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
-  // Our own flag, removed before Google Benchmark sees the rest.
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--model") == 0) {
-      model = argv[i + 1];
-      for (int j = i; j + 2 <= argc; ++j) argv[j] = argv[j + 2];
-      argc -= 2;
-      break;
-    }
-  s2t::dlm::model::configureThreads(0);
-  g_model = s2t::dlm::model::DirectiveModel::load(model);
+  // Our own flags, removed before Google Benchmark sees the rest.
+  const std::string model_file =
+      takeFlag(argc, argv, "--model", std::string(S2T_SOURCE_DIR) + "/" + model::kDefaultModelFile);
+  const int threads = std::stoi(takeFlag(argc, argv, "--threads", "0"));
+  const bool comparing = takeSwitch(argc, argv, "--compare");
+  const int rounds = std::stoi(takeFlag(argc, argv, "--rounds", "50"));
+  const int samples = std::stoi(takeFlag(argc, argv, "--samples", "16"));
+  const int ddim = std::stoi(takeFlag(argc, argv, "--ddim", "10"));
+  const std::string trace_file = takeFlag(argc, argv, "--trace", "");
+  model::configureThreads(threads);
+  g_model = model::DirectiveModel::load(model_file);
   utsname u{};
   uname(&u);
+  const std::string machine = std::string(u.nodename) + " " + u.sysname + " " + u.release + " " + u.version + " " +
+                              u.machine + ", LibTorch threads " + std::to_string(at::get_num_threads());
+  const std::string model_line = model_file + " (" + std::to_string(g_model->parameterCount()) + " parameters)";
+  if (!trace_file.empty()) return trace(trace_file, rounds, samples, ddim);
+  if (comparing) {
+    std::printf("command: %s\nmachine: %s\nmodel: %s\n", command.c_str(), machine.c_str(), model_line.c_str());
+    return compare(rounds, samples, ddim);
+  }
   benchmark::AddCustomContext("command", command);
-  benchmark::AddCustomContext("machine", std::string(u.nodename) + " " + u.sysname + " " + u.release + " " + u.machine);
-  benchmark::AddCustomContext("model", model + " (" + std::to_string(g_model->parameterCount()) + " parameters)");
+  benchmark::AddCustomContext("machine", machine);
+  benchmark::AddCustomContext("model", model_line);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -4,6 +4,7 @@
 add_library(s2t_dlm_model
   src/threads.cpp
   src/network.cpp
+  src/denoiser.cpp
   src/diffusion_schedule.cpp
   src/atld.cpp
   src/consensus.cpp

@@ -66,6 +66,13 @@ struct ModelConfig {
   double magnitude_floor = 2.0;  ///< m, the smallest part scale (part_by_part only)
 };
 
+/// Which code evaluates the noise predictor at every DDIM step. Both give the same samples
+/// within float rounding (tests/dlm/model/denoiser_test.cpp holds them to 1e-4).
+enum class InferencePath {
+  kFast,       ///< dlm/model/denoiser.h: the text's share of the work done once per command part
+  kReference,  ///< DlmNetworkImpl::predictNoise on K copies of the memory at every step (the training forward)
+};
+
 /// How to sample.
 struct SampleOptions {
   int samples = 16;        ///< K
@@ -78,6 +85,20 @@ struct SampleOptions {
   Centre centre = Centre::kMedian;  ///< how each part's consensus is taken from the K samples
   bool atld = true;                 ///< cut each sample where it has converged
   AtldOptions atld_options;
+  InferencePath path = InferencePath::kFast;
+};
+
+/// Where one sample() call spent its time, stage by stage (steady clock, ms). A sequence's parts
+/// add up; step_ms[i] is the network's call at the i-th DDIM step, summed over the parts.
+struct SampleTimings {
+  double prepare_ms = 0;        ///< standardize, cut into parts, tokenize
+  double encode_ms = 0;         ///< the text encoder, and the fast path's once-per-part set-up
+  std::vector<double> step_ms;  ///< the network's call at each DDIM step
+  double update_ms = 0;         ///< the DDIM updates with their fresh noise, all steps
+  double decode_ms = 0;         ///< network features back to poses
+  double consensus_ms = 0;      ///< consensus and spread of the K samples
+  double atld_ms = 0;           ///< ATLD cuts of the consensus and of every sample
+  double total_ms = 0;          ///< the whole call, the stages above and the rest
 };
 
 /// One part of a sampled command (a sequence has several; any other command one).
@@ -108,6 +129,7 @@ struct MotionSamples {
   /// What was not read, whatever the status: the command cut at the standardizer's limits or
   /// a part cut at the tokenizer's max_length tokens. Empty when all of it was read.
   std::vector<std::string> warnings;
+  SampleTimings timings;  ///< what the call cost (not part of the result: it differs run to run)
   bool ok() const { return status == Status::kOk; }
 };
 
@@ -149,9 +171,10 @@ class DirectiveModel {
   PreparedCommand prepare(std::string_view command) const;
   /// Samples for an already prepared command; its status must be kOk.
   MotionSamples samplePrepared(const PreparedCommand& command, const SampleOptions& options) const;
-  /// K full-horizon trajectories (not cut) of one part, in the part's own frame, from `seed`.
-  std::vector<geometry::Path2> samplePart(const PreparedPart& part, const SampleOptions& options,
-                                          std::uint64_t seed) const;
+  /// K full-horizon trajectories (not cut) of one part, in the part's own frame, from `seed`;
+  /// the stages' times are added to `timings` when given.
+  std::vector<geometry::Path2> samplePart(const PreparedPart& part, const SampleOptions& options, std::uint64_t seed,
+                                          SampleTimings* timings = nullptr) const;
 
   /// Poses (B, H) -> network features (B, H, 4), and back, positions divided (multiplied) by
   /// `scale` metres (ModelConfig::position_scale when <= 0).

@@ -12,7 +12,8 @@
 // decoder layers that self-attend over the trajectory and cross-attend to
 // [step token; text memory] -> epsilon (B, H, 4).
 // Forward passes are const in effect: concurrent calls under InferenceMode are
-// safe; training is single-threaded.
+// safe; training is single-threaded. Sampling evaluates the noise predictor
+// through dlm/model/denoiser.h, which reads these weights and computes the same.
 
 #include <torch/torch.h>
 
@@ -52,6 +53,8 @@ class DlmNetworkImpl : public torch::nn::Module {
   const NetworkShape& shape() const { return shape_; }
 
  private:
+  friend class Denoiser;  // dlm/model/denoiser.h: the same network evaluated for inference, from these weights
+
   torch::Tensor stepEmbedding(const torch::Tensor& steps);
 
   NetworkShape shape_;

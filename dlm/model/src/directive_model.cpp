@@ -4,20 +4,41 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "dlm/model/command_limits.h"
 #include "dlm/model/command_parts.h"
+#include "dlm/model/denoiser.h"
 #include "dlm/model/diffusion_schedule.h"
 #include "dlm/model/src/model_file.h"
 
 namespace s2t::dlm::model {
 
 using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+/// The time since `since` (ms), and `since` moved to now: one stage's share of a call.
+double lap(Clock::time_point& since) {
+  const Clock::time_point now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - since).count();
+  since = now;
+  return ms;
+}
+
+}  // namespace
 
 text::StandardizedCommand rawTokens(std::string_view text) {
   text::StandardizedCommand out;
@@ -153,7 +174,9 @@ std::vector<geometry::Path2> DirectiveModel::fromFeatures(const torch::Tensor& f
 }
 
 MotionSamples DirectiveModel::sample(std::string_view command, const SampleOptions& options) const {
+  const Clock::time_point start = Clock::now();
   const PreparedCommand prepared = prepare(command);
+  const double prepare_ms = msSince(start);
   if (prepared.status != MotionSamples::Status::kOk) {
     MotionSamples out;
     out.status = prepared.status;
@@ -166,39 +189,91 @@ MotionSamples DirectiveModel::sample(std::string_view command, const SampleOptio
   }
   MotionSamples out = samplePrepared(prepared, options);
   out.warnings = prepared.warnings;
+  out.timings.prepare_ms = prepare_ms;
+  out.timings.total_ms = msSince(start);
   return out;
 }
 
-std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part, const SampleOptions& o,
-                                                        std::uint64_t seed) const {
-  const DiffusionSchedule schedule(config_.diffusion_steps);
-  const std::vector<int> steps = schedule.samplingSteps(std::clamp(o.ddim_steps, 1, schedule.steps()));
-  c10::InferenceMode guard;
-  const text::Encoding& e = part.encoding;
-  // Only the real tokens: padding would cost every denoising step's cross-attention.
+namespace {
+
+/// The memory (1, L, d) and its mask of one part's real tokens: padding would cost every
+/// denoising step's cross-attention.
+std::pair<torch::Tensor, torch::Tensor> encodePart(DlmNetworkImpl& network, const text::Encoding& e) {
   const std::int64_t L = static_cast<std::int64_t>(std::clamp<std::size_t>(e.length, 1, e.ids.size()));
   const torch::Tensor ids = torch::from_blob(const_cast<std::int64_t*>(e.ids.data()), {1, L}, torch::kLong).clone();
   const torch::Tensor numeric = torch::from_blob(const_cast<float*>(e.numeric.data()), {1, L}, torch::kFloat).clone();
   torch::Tensor attention = torch::empty({1, L}, torch::kLong);
   for (std::int64_t i = 0; i < L; ++i) attention[0][i] = e.attention[i];
-  auto [memory, mask] = network_.ptr()->encode(ids, numeric, attention);
+  return network.encode(ids, numeric, attention);
+}
+
+/// One DDIM update of `x` in place, with the reference loop's operations in its order (so the
+/// same rounding); `x0`, `scaled` and `noise` are buffers of x's shape. Fresh noise, when
+/// `noise_scale` is given, is drawn from `generator` as the reference loop draws it.
+void ddimUpdateInPlace(torch::Tensor& x, const torch::Tensor& eps, double alpha_bar, const DiffusionSchedule::Update& u,
+                       std::optional<double> noise_scale, at::Generator& generator, torch::Tensor& x0,
+                       torch::Tensor& scaled, torch::Tensor& noise) {
+  at::mul_out(scaled, eps, std::sqrt(1 - alpha_bar));
+  at::sub_out(x0, x, scaled);
+  x0.div_(std::sqrt(alpha_bar)).clamp_(-3.0, 3.0);
+  at::mul_out(x, x0, u.signal);
+  at::mul_out(scaled, eps, u.direction);
+  x.add_(scaled);
+  if (!noise_scale) return;
+  noise.normal_(0, 1, generator);  // what torch::randn(sizes, generator) draws
+  noise.mul_(*noise_scale);
+  x.add_(noise);
+}
+
+}  // namespace
+
+std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part, const SampleOptions& o,
+                                                        std::uint64_t seed, SampleTimings* timings) const {
+  SampleTimings local;
+  SampleTimings& time = timings ? *timings : local;
+  Clock::time_point clock = Clock::now();
+  const DiffusionSchedule schedule(config_.diffusion_steps);
+  const std::vector<int> steps = schedule.samplingSteps(std::clamp(o.ddim_steps, 1, schedule.steps()));
+  if (time.step_ms.size() < steps.size()) time.step_ms.resize(steps.size(), 0.0);
+  c10::InferenceMode guard;
+  DlmNetworkImpl& network = *network_.ptr();
+  auto [memory, mask] = encodePart(network, part.encoding);
   const std::int64_t K = o.samples;
-  memory = memory.expand({K, memory.size(1), memory.size(2)});
-  mask = mask.expand({K, mask.size(1)});
+  std::optional<Denoiser> denoiser;
+  if (o.path == InferencePath::kFast) {
+    denoiser.emplace(network, memory, mask, steps, K);
+  } else {
+    memory = memory.expand({K, memory.size(1), memory.size(2)});
+    mask = mask.expand({K, mask.size(1)});
+  }
+  time.encode_ms += lap(clock);
 
   auto generator = at::detail::createCPUGenerator(seed);
   torch::Tensor x = o.temperature * torch::randn({K, config_.shape.horizon, kPoseFeatures}, generator);
+  torch::Tensor x0 = torch::empty_like(x), scaled = torch::empty_like(x), noise = torch::empty_like(x);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const int t = steps[i], t_prev = i + 1 < steps.size() ? steps[i + 1] : -1;
-    const torch::Tensor eps = network_.ptr()->predictNoise(x, torch::full({K}, t, torch::kLong), memory, mask);
     const double ab = schedule.alphaBar(t);
-    // Clipping x0 keeps early, noisy predictions inside the data's range.
-    const torch::Tensor x0 = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
     const DiffusionSchedule::Update u = schedule.ddimUpdate(t, t_prev, o.eta);
-    x = u.signal * x0 + u.direction * eps;
-    if (u.noise > 0 && t_prev >= 0) x = x + (o.temperature * u.noise) * torch::randn(x.sizes(), generator);
+    std::optional<double> noise_scale;
+    if (u.noise > 0 && t_prev >= 0) noise_scale = o.temperature * u.noise;
+    if (denoiser) {
+      const torch::Tensor& eps = denoiser->predictNoise(x, i);
+      time.step_ms[i] += lap(clock);
+      ddimUpdateInPlace(x, eps, ab, u, noise_scale, generator, x0, scaled, noise);
+    } else {
+      const torch::Tensor eps = network.predictNoise(x, torch::full({K}, t, torch::kLong), memory, mask);
+      time.step_ms[i] += lap(clock);
+      // Clipping x0 keeps early, noisy predictions inside the data's range.
+      const torch::Tensor x0_hat = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
+      x = u.signal * x0_hat + u.direction * eps;
+      if (noise_scale) x = x + *noise_scale * torch::randn(x.sizes(), generator);
+    }
+    time.update_ms += lap(clock);
   }
-  return fromFeatures(x, part.scale);
+  std::vector<geometry::Path2> out = fromFeatures(x, part.scale);
+  time.decode_ms += lap(clock);
+  return out;
 }
 
 namespace {
@@ -220,24 +295,33 @@ MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, con
   out.ignored_words = command.ignored_words;
   out.mapped_words = command.mapped_words;
   out.samples.assign(static_cast<std::size_t>(o.samples), {});
+  const Clock::time_point start = Clock::now();
   for (std::size_t p = 0; p < command.parts.size(); ++p) {
     // Part 0 keeps the seed, so a one-part command samples as it always did.
-    const std::vector<geometry::Path2> full = samplePart(command.parts[p], o, o.seed + p * 0x9E3779B97F4A7C15ull);
+    const std::vector<geometry::Path2> full =
+        samplePart(command.parts[p], o, o.seed + p * 0x9E3779B97F4A7C15ull, &out.timings);
+    Clock::time_point clock = Clock::now();
     std::vector<double> spread;
     geometry::Path2 consensus = consensusOf(full, &spread, o.centre);
+    out.timings.consensus_ms += lap(clock);
+    std::vector<geometry::Path2> cut;
     if (o.atld) {
       consensus = atldCut(consensus, o.atld_options);
       spread.resize(consensus.size());
+      for (const geometry::Path2& sample : full) cut.push_back(atldCut(sample, o.atld_options));
+      out.timings.atld_ms += lap(clock);
     }
+    const std::vector<geometry::Path2>& kept = o.atld ? cut : full;
     const geometry::Pose2 origin = out.consensus.empty() ? geometry::Pose2{} : out.consensus.back();
-    for (std::size_t k = 0; k < full.size(); ++k) {
+    for (std::size_t k = 0; k < kept.size(); ++k) {
       const geometry::Pose2 from = out.samples[k].empty() ? geometry::Pose2{} : out.samples[k].back();
-      appendFrom(from, o.atld ? atldCut(full[k], o.atld_options) : full[k], out.samples[k]);
+      appendFrom(from, kept[k], out.samples[k]);
     }
     appendFrom(origin, consensus, out.consensus);
     out.spread.insert(out.spread.end(), spread.begin(), spread.end());
     out.parts.push_back({command.parts[p].canonical, out.consensus.back(), out.consensus.size()});
   }
+  out.timings.total_ms = msSince(start);
   return out;
 }
 
