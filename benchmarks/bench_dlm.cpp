@@ -72,7 +72,8 @@ struct PathTimes {
   }
   void add(const model::SampleTimings& t, double wall_ms) {
     add("standardize + tokenize", t.prepare_ms);
-    add("encode (+ fast path set-up)", t.encode_ms);
+    add("encode the text", t.encode_ms);
+    add("fast path set-up (once per part)", t.setup_ms);
     double network = 0;
     for (std::size_t i = 0; i < t.step_ms.size(); ++i) {
       add("network call, DDIM step " + std::to_string(i + 1), t.step_ms[i]);

@@ -51,7 +51,7 @@ class Denoiser {
   struct Layer {
     torch::Tensor qkv_weight_t, qkv_bias;  // the query's third scaled by 1/sqrt(head_dim)
     torch::Tensor self_out_weight_t, self_out_bias;
-    torch::Tensor score_weight, score_bias;  // per step: (S, d, heads * n), (S, heads * n)
+    torch::Tensor score_weight_t, score_bias_column;  // per step: (S, heads * n, d), (S, heads * n, 1)
     torch::Tensor value_out, cross_out_bias;  // per step: (S, heads * n, d); (d)
     torch::Tensor ff1_weight_t, ff1_bias, ff2_weight_t, ff2_bias;
     torch::Tensor norm_weight[3], norm_bias[3];
@@ -72,10 +72,12 @@ class Denoiser {
   torch::Tensor input_weight_t_, input_bias_, first_qkv_weight_t_, first_qkv_bias_;
   torch::Tensor out_norm_weight_, out_norm_bias_, pose_out_weight_t_, pose_out_bias_;
   double out_norm_eps_ = 1e-5;
-  // Buffers, (rows = K * H) first, and views of them that the out= kernels write through.
-  torch::Tensor tokens_, qkv_, split_, scores_, probs_, context_, merged_, y_, cross_scores_, cross_probs_, hidden_,
-      noise_;
-  torch::Tensor cross_scores_by_head_, cross_probs_by_head_, noise_rows_;
+  torch::Tensor query_mask_, value_mask_;  // 1 in each head's own columns, 0 elsewhere
+  // Buffers, and views of them that the out= kernels write through.
+  torch::Tensor tokens_, qkv_, masked_queries_, masked_values_, scores_, probs_, merged_, y_, cross_scores_,
+      cross_probs_, hidden_, noise_;
+  torch::Tensor masked_queries_flat_, masked_values_flat_, probs_flat_, merged_by_sample_, cross_scores_by_head_,
+      cross_probs_by_head_, noise_rows_;
 };
 
 }  // namespace s2t::dlm::model

@@ -92,7 +92,8 @@ struct SampleOptions {
 /// add up; step_ms[i] is the network's call at the i-th DDIM step, summed over the parts.
 struct SampleTimings {
   double prepare_ms = 0;        ///< standardize, cut into parts, tokenize
-  double encode_ms = 0;         ///< the text encoder, and the fast path's once-per-part set-up
+  double encode_ms = 0;         ///< the text encoder, once per part
+  double setup_ms = 0;          ///< the fast path's once-per-part set-up (dlm/model/denoiser.h)
   std::vector<double> step_ms;  ///< the network's call at each DDIM step
   double update_ms = 0;         ///< the DDIM updates with their fresh noise, all steps
   double decode_ms = 0;         ///< network features back to poses

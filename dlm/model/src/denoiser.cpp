@@ -20,6 +20,16 @@ std::pair<torch::Tensor, torch::Tensor> scaledInProjection(const nn::MultiheadAt
   return {w, b};
 }
 
+/// (heads, S + L, m), rows by head for the S step tokens then the L memory tokens, to (S, heads,
+/// 1 + L, m): each step's own token, then the memory.
+torch::Tensor perStep(const torch::Tensor& by_head, std::int64_t S) {
+  const std::int64_t heads = by_head.size(0), L = by_head.size(1) - S, m = by_head.size(2);
+  torch::Tensor out = torch::empty({S, heads, 1 + L, m});
+  out.narrow(2, 0, 1).copy_(by_head.narrow(1, 0, S).permute({1, 0, 2}).unsqueeze(2));
+  out.narrow(2, 1, L).copy_(by_head.narrow(1, S, L).unsqueeze(0));
+  return out;
+}
+
 }  // namespace
 
 Denoiser::Denoiser(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& memory_mask,
@@ -65,19 +75,28 @@ Denoiser::Denoiser(DlmNetworkImpl& network, const torch::Tensor& memory, const t
   pose_out_weight_t_ = network.pose_out_->weight.t();
   pose_out_bias_ = network.pose_out_->bias;
 
-  const std::int64_t rows = samples_ * horizon_, d = width_, hd = width_ / heads_;
+  const std::int64_t rows = samples_ * horizon_, d = width_, hd = width_ / heads_, K = samples_, H = horizon_;
   tokens_ = torch::empty({rows, d});
   qkv_ = torch::empty({rows, 3 * d});
-  split_ = torch::empty({3, samples_ * heads_, horizon_, hd});
-  scores_ = torch::empty({samples_ * heads_, horizon_, horizon_});
+  // 1 in each head's own columns, 0 elsewhere, placed for queries (K, heads, H, d) and values (K, H, heads, d).
+  torch::Tensor block = torch::zeros({heads_, d});
+  for (std::int64_t h = 0; h < heads_; ++h) block[h].narrow(0, h * hd, hd).fill_(1.0f);
+  query_mask_ = block.view({1, heads_, 1, d});
+  value_mask_ = block.view({1, 1, heads_, d});
+  masked_queries_ = torch::empty({K, heads_, H, d});
+  masked_values_ = torch::empty({K, H, heads_, d});
+  masked_queries_flat_ = masked_queries_.view({K, heads_ * H, d});
+  masked_values_flat_ = masked_values_.view({K, H * heads_, d});
+  scores_ = torch::empty({K, H, heads_ * H});
   probs_ = torch::empty_like(scores_);
-  context_ = torch::empty({samples_ * heads_, horizon_, hd});
+  probs_flat_ = probs_.view({K, H * heads_, H});
   merged_ = torch::empty({rows, d});
+  merged_by_sample_ = merged_.view({K, H, d});
   y_ = torch::empty({rows, d});
-  cross_scores_ = torch::empty({rows, heads_ * keys_});
+  cross_scores_ = torch::empty({heads_ * keys_, rows});
   cross_probs_ = torch::empty_like(cross_scores_);
-  cross_scores_by_head_ = cross_scores_.view({rows, heads_, keys_});
-  cross_probs_by_head_ = cross_probs_.view({rows, heads_, keys_});
+  cross_scores_by_head_ = cross_scores_.view({heads_, keys_, rows});
+  cross_probs_by_head_ = cross_probs_.view({heads_, keys_, rows});
   hidden_ = torch::empty({rows, layers_.empty() ? 1 : layers_.front().ff1_bias.size(0)});
   noise_ = torch::empty({samples_, horizon_, kPoseFeatures});
   noise_rows_ = noise_.view({rows, kPoseFeatures});
@@ -98,22 +117,19 @@ void Denoiser::prepareCrossAttention(const nn::MultiheadAttentionImpl& attention
                                      const torch::Tensor& step_embeddings, Layer& layer) const {
   const std::int64_t d = width_, hd = width_ / heads_, S = step_embeddings.size(0), n = keys_;
   const torch::Tensor w = attention.in_proj_weight, b = attention.in_proj_bias;
-  // Keys and values of [step token; memory] for every step: (S, n, d) each.
-  auto project = [&](std::int64_t part) {
-    const torch::Tensor wp = w.narrow(0, part * d, d), bp = b.narrow(0, part * d, d);
-    const torch::Tensor step = at::addmm(bp, step_embeddings, wp.t()).unsqueeze(1);
-    const torch::Tensor text = at::addmm(bp, memory, wp.t()).unsqueeze(0).expand({S, n - 1, d});
-    return torch::cat({step, text}, 1).view({S, n, heads_, hd});
-  };
-  const torch::Tensor keys = project(1), values = project(2);
+  // Step s's context is [step token s; memory]: project the S + L' distinct rows once, by head.
+  const torch::Tensor rows = torch::cat({step_embeddings, memory}, 0);
+  const torch::Tensor kv = at::addmm(b.narrow(0, d, 2 * d), rows, w.narrow(0, d, 2 * d).t());
+  const torch::Tensor keys = kv.narrow(1, 0, d).reshape({-1, heads_, hd}).permute({1, 0, 2});
+  const torch::Tensor values = kv.narrow(1, d, d).reshape({-1, heads_, hd}).permute({1, 0, 2});
+  // scores[h n + j, row] = scale q_h . k_hj with q = t Wq^T + bq: (scale k_hj Wq_h) t^T + scale bq_h . k_hj.
   const double scale = 1.0 / std::sqrt(static_cast<double>(hd));
-  // scores[:, h n + j] = scale q_h . k_hj with q = t Wq^T + bq: t (scale Wq_h^T k_hj) + scale bq_h . k_hj.
-  const torch::Tensor wq = w.narrow(0, 0, d).view({heads_, hd, d}), bq = b.narrow(0, 0, d).view({heads_, hd});
-  layer.score_weight = (torch::einsum("hec,sjhe->schj", {wq, keys}) * scale).reshape({S, d, heads_ * n}).contiguous();
-  layer.score_bias = (torch::einsum("he,sjhe->shj", {bq, keys}) * scale).reshape({S, heads_ * n}).contiguous();
-  // out_proj(concat_h p_h V_h) = sum_h p_h (V_h Wo_h^T) + bo: one (rows, heads n) x (heads n, d) product.
-  const torch::Tensor wo = attention.out_proj->weight.view({d, heads_, hd});
-  layer.value_out = torch::einsum("sjhe,che->shjc", {values, wo}).reshape({S, heads_ * n, d}).contiguous();
+  const torch::Tensor wq = w.narrow(0, 0, d).view({heads_, hd, d}), bq = b.narrow(0, 0, d).view({heads_, hd, 1});
+  layer.score_weight_t = perStep(at::bmm(keys, wq).mul_(scale), S).view({S, heads_ * n, d});
+  layer.score_bias_column = perStep(at::bmm(keys, bq).mul_(scale), S).view({S, heads_ * n, 1});
+  // out_proj(concat_h p_h v_h) = sum_h p_h (v_h Wo_h^T) + bo: one (rows, heads n) x (heads n, d) product.
+  const torch::Tensor wo_by_head = attention.out_proj->weight.t().view({heads_, hd, d});
+  layer.value_out = perStep(at::bmm(values, wo_by_head), S).view({S, heads_ * n, d});
   layer.cross_out_bias = attention.out_proj->bias;
 }
 
@@ -123,22 +139,31 @@ torch::Tensor Denoiser::addAndNorm(const Layer& layer, int which, const torch::T
 }
 
 torch::Tensor Denoiser::selfAttention(const Layer& layer, const torch::Tensor& tokens) {
-  const std::int64_t K = samples_, H = horizon_, hd = width_ / heads_;
-  // (K H, 3 d) -> q, k, v as (K heads, H, hd): one copy, then batched products per sample and head.
-  split_.view({3, K, heads_, H, hd}).copy_(qkv_.view({K, H, 3, heads_, hd}).permute({2, 0, 3, 1, 4}));
-  at::bmm_out(scores_, split_[0], split_[1].transpose(1, 2));
-  at::_softmax_out(probs_, scores_, -1, false);
-  at::bmm_out(context_, probs_, split_[2]);
-  merged_.view({K, H, heads_, hd}).copy_(context_.view({K, heads_, H, hd}).permute({0, 2, 1, 3}));
+  const std::int64_t K = samples_, H = horizon_, d = width_;
+  // LibTorch's bmm makes one small BLAS call per batch item, and its cost is the call, not the
+  // arithmetic: rather than K * heads products of (H, hd) matrices, K products of (H, d) ones,
+  // with each head's copy of the queries and values masked to its own columns (the masks), so
+  // that one product per sample gives all its heads (the zeros add exact zeros). The scores come
+  // out transposed, (K, keys, heads * queries), so that the softmax runs along a non-last
+  // dimension with a long inner one (LibTorch's softmax along a last dimension of 22 costs twice
+  // as much), and the values are ordered (key, head), so that the transposed probabilities are
+  // already the left operand of the second product.
+  const torch::Tensor by_part = qkv_.view({K, H, 3, d});
+  at::mul_out(masked_queries_, by_part.select(2, 0).unsqueeze(1), query_mask_);
+  at::mul_out(masked_values_, by_part.select(2, 2).unsqueeze(2), value_mask_);
+  at::bmm_out(scores_, by_part.select(2, 1), masked_queries_flat_.transpose(1, 2));
+  at::_softmax_out(probs_, scores_, 1, false);
+  at::bmm_out(merged_by_sample_, probs_flat_.transpose(1, 2), masked_values_flat_);
   at::addmm_out(y_, layer.self_out_bias, merged_, layer.self_out_weight_t);
   return addAndNorm(layer, 0, tokens);
 }
 
 torch::Tensor Denoiser::crossAttention(const Layer& layer, const torch::Tensor& tokens, std::size_t index) {
   const auto s = static_cast<std::int64_t>(index);
-  at::addmm_out(cross_scores_, layer.score_bias[s], tokens, layer.score_weight[s]);
-  at::_softmax_out(cross_probs_by_head_, cross_scores_by_head_, -1, false);
-  at::addmm_out(y_, layer.cross_out_bias, cross_probs_, layer.value_out[s]);
+  // Transposed, (heads * n, rows): the softmax over each head's n keys runs along a non-last dimension.
+  at::addmm_out(cross_scores_, layer.score_bias_column[s], layer.score_weight_t[s], tokens.t());
+  at::_softmax_out(cross_probs_by_head_, cross_scores_by_head_, 1, false);
+  at::addmm_out(y_, layer.cross_out_bias, cross_probs_.t(), layer.value_out[s]);
   return addAndNorm(layer, 1, tokens);
 }
 

@@ -239,6 +239,7 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
   DlmNetworkImpl& network = *network_.ptr();
   auto [memory, mask] = encodePart(network, part.encoding);
   const std::int64_t K = o.samples;
+  time.encode_ms += lap(clock);
   std::optional<Denoiser> denoiser;
   if (o.path == InferencePath::kFast) {
     denoiser.emplace(network, memory, mask, steps, K);
@@ -246,7 +247,7 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
     memory = memory.expand({K, memory.size(1), memory.size(2)});
     mask = mask.expand({K, mask.size(1)});
   }
-  time.encode_ms += lap(clock);
+  time.setup_ms += lap(clock);
 
   auto generator = at::detail::createCPUGenerator(seed);
   torch::Tensor x = o.temperature * torch::randn({K, config_.shape.horizon, kPoseFeatures}, generator);
