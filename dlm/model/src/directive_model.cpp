@@ -207,22 +207,20 @@ std::pair<torch::Tensor, torch::Tensor> encodePart(DlmNetworkImpl& network, cons
   return network.encode(ids, numeric, attention);
 }
 
-/// One DDIM update of `x` in place, with the reference loop's operations in its order (so the
-/// same rounding); `x0`, `scaled` and `noise` are buffers of x's shape. Fresh noise, when
-/// `noise_scale` is given, is drawn from `generator` as the reference loop draws it.
+/// One DDIM update of `x` in place: the reference loop's arithmetic in fewer kernel calls (two
+/// of its products fused into adds with a scale), so the same up to float rounding; `x0` is a
+/// buffer of x's shape. Fresh noise, when `noise_scale` is given, is drawn from `generator` into
+/// `noise` as torch::randn(sizes, generator) draws it.
 void ddimUpdateInPlace(torch::Tensor& x, const torch::Tensor& eps, double alpha_bar, const DiffusionSchedule::Update& u,
                        std::optional<double> noise_scale, at::Generator& generator, torch::Tensor& x0,
-                       torch::Tensor& scaled, torch::Tensor& noise) {
-  at::mul_out(scaled, eps, std::sqrt(1 - alpha_bar));
-  at::sub_out(x0, x, scaled);
+                       torch::Tensor& noise) {
+  at::sub_out(x0, x, eps, std::sqrt(1 - alpha_bar));
   x0.div_(std::sqrt(alpha_bar)).clamp_(-3.0, 3.0);
-  at::mul_out(x, x0, u.signal);
-  at::mul_out(scaled, eps, u.direction);
-  x.add_(scaled);
+  at::mul_out(x, eps, u.direction);
+  x.add_(x0, u.signal);
   if (!noise_scale) return;
-  noise.normal_(0, 1, generator);  // what torch::randn(sizes, generator) draws
-  noise.mul_(*noise_scale);
-  x.add_(noise);
+  noise.normal_(0, 1, generator);
+  x.add_(noise, *noise_scale);
 }
 
 }  // namespace
@@ -251,7 +249,7 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
 
   auto generator = at::detail::createCPUGenerator(seed);
   torch::Tensor x = o.temperature * torch::randn({K, config_.shape.horizon, kPoseFeatures}, generator);
-  torch::Tensor x0 = torch::empty_like(x), scaled = torch::empty_like(x), noise = torch::empty_like(x);
+  torch::Tensor x0 = torch::empty_like(x), noise = torch::empty_like(x);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const int t = steps[i], t_prev = i + 1 < steps.size() ? steps[i + 1] : -1;
     const double ab = schedule.alphaBar(t);
@@ -261,7 +259,7 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
     if (denoiser) {
       const torch::Tensor& eps = denoiser->predictNoise(x, i);
       time.step_ms[i] += lap(clock);
-      ddimUpdateInPlace(x, eps, ab, u, noise_scale, generator, x0, scaled, noise);
+      ddimUpdateInPlace(x, eps, ab, u, noise_scale, generator, x0, noise);
     } else {
       const torch::Tensor eps = network.predictNoise(x, torch::full({K}, t, torch::kLong), memory, mask);
       time.step_ms[i] += lap(clock);
