@@ -16,8 +16,11 @@
 //   part's few tokens (padding keys are dropped: their softmax weight is exactly 0);
 // - the first layer's self-attention projection folded with the 4-feature input projection, the
 //   positions and the step token (a 4-wide matrix product instead of a 64-wide one).
-// Each step writes into buffers allocated here; the only allocations per step are those inside
-// LibTorch's layer_norm (no out= kernel in LibTorch 1.13; its out variant allocates and copies).
+// And per step, the self-attention of every sample and head takes two batched products of K items
+// instead of K * heads (see selfAttention(): LibTorch's bmm pays one BLAS call per item).
+// Each step writes into buffers allocated here, through out= and in-place kernels; the only tensor
+// data allocated per step is LayerNorm's output (LibTorch 1.13 has no out= kernel for it: its out
+// variant allocates and copies).
 //
 // Units: poses as the network's features (x/S, y/S, cos theta, sin theta); steps are the
 // diffusion schedule's integers in [0, T).

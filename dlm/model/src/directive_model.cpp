@@ -207,10 +207,10 @@ std::pair<torch::Tensor, torch::Tensor> encodePart(DlmNetworkImpl& network, cons
   return network.encode(ids, numeric, attention);
 }
 
-/// One DDIM update of `x` in place: the reference loop's arithmetic in fewer kernel calls (two
-/// of its products fused into adds with a scale), so the same up to float rounding; `x0` is a
-/// buffer of x's shape. Fresh noise, when `noise_scale` is given, is drawn from `generator` into
-/// `noise` as torch::randn(sizes, generator) draws it.
+/// One DDIM update of `x` in place: the reference loop's arithmetic (referenceLoop()) in fewer
+/// kernel calls (two of its products fused into adds with a scale), so the same up to float
+/// rounding; `x0` is a buffer of x's shape. Fresh noise, when `noise_scale` is given, is drawn
+/// from `generator` into `noise` as torch::randn(sizes, generator) draws it.
 void ddimUpdateInPlace(torch::Tensor& x, const torch::Tensor& eps, double alpha_bar, const DiffusionSchedule::Update& u,
                        std::optional<double> noise_scale, at::Generator& generator, torch::Tensor& x0,
                        torch::Tensor& noise) {
@@ -221,6 +221,61 @@ void ddimUpdateInPlace(torch::Tensor& x, const torch::Tensor& eps, double alpha_
   if (!noise_scale) return;
   noise.normal_(0, 1, generator);
   x.add_(noise, *noise_scale);
+}
+
+/// What the DDIM loop of one part needs besides the network: its steps, the options, the random
+/// stream, and where its stages' times go.
+struct DdimLoop {
+  const DiffusionSchedule& schedule;
+  const std::vector<int>& steps;
+  const SampleOptions& options;
+  at::Generator& generator;
+  SampleTimings& time;
+  Clock::time_point& clock;
+
+  DiffusionSchedule::Update update(std::size_t i) const {
+    return schedule.ddimUpdate(steps[i], i + 1 < steps.size() ? steps[i + 1] : -1, options.eta);
+  }
+  std::optional<double> noiseScale(std::size_t i) const {
+    if (update(i).noise > 0 && i + 1 < steps.size()) return options.temperature * update(i).noise;
+    return std::nullopt;
+  }
+};
+
+/// The loop on the fast path: the noise predictor of dlm/model/denoiser.h, updates in place.
+void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask, const DdimLoop& loop,
+              torch::Tensor& x) {
+  Denoiser denoiser(network, memory, mask, loop.steps, x.size(0));
+  loop.time.setup_ms += lap(loop.clock);
+  torch::Tensor x0 = torch::empty_like(x), noise = torch::empty_like(x);
+  for (std::size_t i = 0; i < loop.steps.size(); ++i) {
+    const torch::Tensor& eps = denoiser.predictNoise(x, i);
+    loop.time.step_ms[i] += lap(loop.clock);
+    ddimUpdateInPlace(x, eps, loop.schedule.alphaBar(loop.steps[i]), loop.update(i), loop.noiseScale(i),
+                      loop.generator, x0, noise);
+    loop.time.update_ms += lap(loop.clock);
+  }
+}
+
+/// The loop as training's forward computes it: the network's predictNoise() on K copies of the
+/// memory at every step. The fast path's reference (SampleOptions::path).
+void referenceLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask,
+                   const DdimLoop& loop, torch::Tensor& x) {
+  const std::int64_t K = x.size(0);
+  const torch::Tensor memories = memory.expand({K, memory.size(1), memory.size(2)});
+  const torch::Tensor masks = mask.expand({K, mask.size(1)});
+  for (std::size_t i = 0; i < loop.steps.size(); ++i) {
+    const int t = loop.steps[i];
+    const torch::Tensor eps = network.predictNoise(x, torch::full({K}, t, torch::kLong), memories, masks);
+    loop.time.step_ms[i] += lap(loop.clock);
+    const double ab = loop.schedule.alphaBar(t);
+    const DiffusionSchedule::Update u = loop.update(i);
+    // Clipping x0 keeps early, noisy predictions inside the data's range.
+    const torch::Tensor x0_hat = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
+    x = u.signal * x0_hat + u.direction * eps;
+    if (const auto scale = loop.noiseScale(i)) x = x + *scale * torch::randn(x.sizes(), loop.generator);
+    loop.time.update_ms += lap(loop.clock);
+  }
 }
 
 }  // namespace
@@ -235,41 +290,15 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
   if (time.step_ms.size() < steps.size()) time.step_ms.resize(steps.size(), 0.0);
   c10::InferenceMode guard;
   DlmNetworkImpl& network = *network_.ptr();
-  auto [memory, mask] = encodePart(network, part.encoding);
-  const std::int64_t K = o.samples;
+  const auto [memory, mask] = encodePart(network, part.encoding);
   time.encode_ms += lap(clock);
-  std::optional<Denoiser> denoiser;
-  if (o.path == InferencePath::kFast) {
-    denoiser.emplace(network, memory, mask, steps, K);
-  } else {
-    memory = memory.expand({K, memory.size(1), memory.size(2)});
-    mask = mask.expand({K, mask.size(1)});
-  }
-  time.setup_ms += lap(clock);
-
   auto generator = at::detail::createCPUGenerator(seed);
-  torch::Tensor x = o.temperature * torch::randn({K, config_.shape.horizon, kPoseFeatures}, generator);
-  torch::Tensor x0 = torch::empty_like(x), noise = torch::empty_like(x);
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const int t = steps[i], t_prev = i + 1 < steps.size() ? steps[i + 1] : -1;
-    const double ab = schedule.alphaBar(t);
-    const DiffusionSchedule::Update u = schedule.ddimUpdate(t, t_prev, o.eta);
-    std::optional<double> noise_scale;
-    if (u.noise > 0 && t_prev >= 0) noise_scale = o.temperature * u.noise;
-    if (denoiser) {
-      const torch::Tensor& eps = denoiser->predictNoise(x, i);
-      time.step_ms[i] += lap(clock);
-      ddimUpdateInPlace(x, eps, ab, u, noise_scale, generator, x0, noise);
-    } else {
-      const torch::Tensor eps = network.predictNoise(x, torch::full({K}, t, torch::kLong), memory, mask);
-      time.step_ms[i] += lap(clock);
-      // Clipping x0 keeps early, noisy predictions inside the data's range.
-      const torch::Tensor x0_hat = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
-      x = u.signal * x0_hat + u.direction * eps;
-      if (noise_scale) x = x + *noise_scale * torch::randn(x.sizes(), generator);
-    }
-    time.update_ms += lap(clock);
-  }
+  const DdimLoop loop{schedule, steps, o, generator, time, clock};
+  torch::Tensor x = o.temperature * torch::randn({o.samples, config_.shape.horizon, kPoseFeatures}, generator);
+  if (o.path == InferencePath::kFast)
+    fastLoop(network, memory, mask, loop, x);
+  else
+    referenceLoop(network, memory, mask, loop, x);
   std::vector<geometry::Path2> out = fromFeatures(x, part.scale);
   time.decode_ms += lap(clock);
   return out;
