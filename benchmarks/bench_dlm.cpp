@@ -4,6 +4,7 @@
 // timed alternately in one run, with each path's time by stage (SampleTimings).
 // Run: build/benchmarks/bench_dlm [--model models/dlm.model] [--threads N] [--benchmark_repetitions=5]
 //      build/benchmarks/bench_dlm --compare [--rounds 50] [--samples 16] [--ddim 10] [--threads N]
+//          [--sample-threads N]: SampleOptions::threads of the fast path
 //      build/benchmarks/bench_dlm --trace FILE [--rounds N]: LibTorch's profiler trace of N fast calls
 // --threads: LibTorch's intra-op threads (default: LibTorch's own choice); BLAS always runs on one.
 
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -62,6 +64,14 @@ double quantile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
 }
 
+/// CPU time of this thread (ms): on a loaded machine, what a call cost without the time slices
+/// other processes took (with LibTorch on one thread, all its work runs on the caller's).
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 /// Every call's stage times of one path, by stage name, in the order they are printed.
 struct PathTimes {
   std::vector<std::string> order;
@@ -70,7 +80,7 @@ struct PathTimes {
     if (!stages.count(name)) order.push_back(name);
     stages[name].push_back(ms);
   }
-  void add(const model::SampleTimings& t, double wall_ms) {
+  void add(const model::SampleTimings& t, double wall_ms, double cpu_ms) {
     add("standardize + tokenize", t.prepare_ms);
     add("encode the text", t.encode_ms);
     add("fast path set-up (once per part)", t.setup_ms);
@@ -86,18 +96,20 @@ struct PathTimes {
     add("ATLD", t.atld_ms);
     add("sample(), inside", t.total_ms);
     add("sample(), wall", wall_ms);
+    add("sample(), CPU time of the calling thread", cpu_ms);
   }
 };
 
 /// Both paths, alternately (the order flips every round, so neither always runs on a warm cache),
 /// on the same commands and seeds; prints a markdown table of medians and the ratios.
-int compare(int rounds, int samples, int ddim) {
+int compare(int rounds, int samples, int ddim, int sample_threads) {
   const std::pair<const char*, model::InferencePath> paths[] = {{"reference", model::InferencePath::kReference},
                                                                 {"fast", model::InferencePath::kFast}};
   PathTimes times[2];
   model::SampleOptions o;
   o.samples = samples;
   o.ddim_steps = ddim;
+  o.threads = sample_threads;  // the reference path runs on the calling thread whatever this says
   for (int warm = 0; warm < 4; ++warm)  // first calls allocate and fault in pages: not measured
     for (const auto& p : paths) {
       o.path = p.second;
@@ -109,15 +121,17 @@ int compare(int rounds, int samples, int ddim) {
       for (int j = 0; j < 2; ++j) {
         const int which = (r + j) % 2;
         o.path = paths[which].second;
+        const double cpu_start = threadCpuMs();
         const auto start = std::chrono::steady_clock::now();
         const model::MotionSamples m = g_model->sample(kCommands[c], o);
         const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        times[which].add(m.timings, wall);
+        times[which].add(m.timings, wall, threadCpuMs() - cpu_start);
       }
     }
   }
-  std::printf("\nK = %d, %d DDIM steps, %d calls per path (%d rounds of the 4 commands), medians in ms:\n\n", samples,
-              ddim, rounds * 4, rounds);
+  std::printf("\nK = %d, %d DDIM steps, fast path on %d thread(s), %d calls per path (%d rounds of the 4 commands), "
+              "medians in ms:\n\n",
+              samples, ddim, sample_threads, rounds * 4, rounds);
   std::printf("| stage | reference | fast | reference / fast |\n|---|---|---|---|\n");
   for (const std::string& name : times[0].order) {
     const double a = median(times[0].stages[name]), b = median(times[1].stages[name]);
@@ -125,7 +139,7 @@ int compare(int rounds, int samples, int ddim) {
   }
   const auto& wall_ref = times[0].stages["sample(), wall"];
   const auto& wall_fast = times[1].stages["sample(), wall"];
-  std::printf("\nsample(), wall: p10 / median / p90 reference %.2f / %.2f / %.2f ms, fast %.2f / %.2f / %.2f ms\n",
+  std::printf("\nsample(), wall: p10 / median / p90: reference %.2f / %.2f / %.2f ms, fast %.2f / %.2f / %.2f ms\n",
               quantile(wall_ref, 0.1), median(wall_ref), quantile(wall_ref, 0.9), quantile(wall_fast, 0.1),
               median(wall_fast), quantile(wall_fast, 0.9));
   return 0;
@@ -179,6 +193,7 @@ int main(int argc, char** argv) {
   const int samples = std::stoi(takeFlag(argc, argv, "--samples", "16"));
   const int ddim = std::stoi(takeFlag(argc, argv, "--ddim", "10"));
   const std::string trace_file = takeFlag(argc, argv, "--trace", "");
+  const int sample_threads = std::stoi(takeFlag(argc, argv, "--sample-threads", "1"));
   model::configureThreads(threads);
   g_model = model::DirectiveModel::load(model_file);
   utsname u{};
@@ -189,7 +204,7 @@ int main(int argc, char** argv) {
   if (!trace_file.empty()) return trace(trace_file, rounds, samples, ddim);
   if (comparing) {
     std::printf("command: %s\nmachine: %s\nmodel: %s\n", command.c_str(), machine.c_str(), model_line.c_str());
-    return compare(rounds, samples, ddim);
+    return compare(rounds, samples, ddim, sample_threads);
   }
   benchmark::AddCustomContext("command", command);
   benchmark::AddCustomContext("machine", machine);

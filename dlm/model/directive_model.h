@@ -86,6 +86,10 @@ struct SampleOptions {
   bool atld = true;                 ///< cut each sample where it has converged
   AtldOptions atld_options;
   InferencePath path = InferencePath::kFast;
+  /// Fast path: the K samples split over this many threads (the calling one and threads - 1 more,
+  /// started per part and joined before it returns); the same samples for any count. 1: all on
+  /// the calling thread. More threads than free cores cost more than they give (docs/BENCHMARKS.md).
+  int threads = 1;
 };
 
 /// Where one sample() call spent its time, stage by stage (steady clock, ms). A sequence's parts

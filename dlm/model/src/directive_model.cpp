@@ -7,10 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "dlm/model/command_limits.h"
 #include "dlm/model/command_parts.h"
@@ -209,18 +211,14 @@ std::pair<torch::Tensor, torch::Tensor> encodePart(DlmNetworkImpl& network, cons
 
 /// One DDIM update of `x` in place: the reference loop's arithmetic (referenceLoop()) in fewer
 /// kernel calls (two of its products fused into adds with a scale), so the same up to float
-/// rounding; `x0` is a buffer of x's shape. Fresh noise, when `noise_scale` is given, is drawn
-/// from `generator` into `noise` as torch::randn(sizes, generator) draws it.
+/// rounding; `x0` is a buffer of x's shape, `noise` (when defined) the step's fresh noise.
 void ddimUpdateInPlace(torch::Tensor& x, const torch::Tensor& eps, double alpha_bar, const DiffusionSchedule::Update& u,
-                       std::optional<double> noise_scale, at::Generator& generator, torch::Tensor& x0,
-                       torch::Tensor& noise) {
+                       const torch::Tensor& noise, double noise_scale, torch::Tensor& x0) {
   at::sub_out(x0, x, eps, std::sqrt(1 - alpha_bar));
   x0.div_(std::sqrt(alpha_bar)).clamp_(-3.0, 3.0);
   at::mul_out(x, eps, u.direction);
   x.add_(x0, u.signal);
-  if (!noise_scale) return;
-  noise.normal_(0, 1, generator);
-  x.add_(noise, *noise_scale);
+  if (noise.defined()) x.add_(noise, noise_scale);
 }
 
 /// What the DDIM loop of one part needs besides the network: its steps, the options, the random
@@ -242,19 +240,77 @@ struct DdimLoop {
   }
 };
 
-/// The loop on the fast path: the noise predictor of dlm/model/denoiser.h, updates in place.
-void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask, const DdimLoop& loop,
-              torch::Tensor& x) {
-  Denoiser denoiser(network, memory, mask, loop.steps, x.size(0));
-  loop.time.setup_ms += lap(loop.clock);
-  torch::Tensor x0 = torch::empty_like(x), noise = torch::empty_like(x);
+/// The loop's fresh noise drawn up front, in the order the reference loop draws it (so the same
+/// numbers): per step (K, H, 4), undefined where the step adds none.
+std::vector<torch::Tensor> drawNoise(const DdimLoop& loop, torch::IntArrayRef sizes) {
+  std::vector<torch::Tensor> noise(loop.steps.size());
+  for (std::size_t i = 0; i < loop.steps.size(); ++i)
+    if (loop.noiseScale(i)) noise[i] = torch::randn(sizes, loop.generator);
+  return noise;
+}
+
+/// The fast loop on samples [first, first + K') of the part, `x` (K', H, 4) a view of them.
+void denoiseSamples(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask,
+                    const DdimLoop& loop, const std::vector<torch::Tensor>& noise, torch::Tensor x,
+                    std::int64_t first, SampleTimings& time, Clock::time_point& clock) {
+  const std::int64_t count = x.size(0);
+  Denoiser denoiser(network, memory, mask, loop.steps, count);
+  time.setup_ms += lap(clock);
+  torch::Tensor x0 = torch::empty_like(x);
   for (std::size_t i = 0; i < loop.steps.size(); ++i) {
     const torch::Tensor& eps = denoiser.predictNoise(x, i);
-    loop.time.step_ms[i] += lap(loop.clock);
-    ddimUpdateInPlace(x, eps, loop.schedule.alphaBar(loop.steps[i]), loop.update(i), loop.noiseScale(i),
-                      loop.generator, x0, noise);
-    loop.time.update_ms += lap(loop.clock);
+    time.step_ms[i] += lap(clock);
+    const torch::Tensor step_noise = noise[i].defined() ? noise[i].narrow(0, first, count) : torch::Tensor();
+    ddimUpdateInPlace(x, eps, loop.schedule.alphaBar(loop.steps[i]), loop.update(i), step_noise,
+                      loop.noiseScale(i).value_or(0.0), x0);
+    time.update_ms += lap(clock);
   }
+}
+
+/// Threads joined when it goes, however its scope is left.
+struct Workers {
+  std::vector<std::thread> threads;
+  ~Workers() {
+    for (std::thread& t : threads)
+      if (t.joinable()) t.join();
+  }
+};
+
+/// The loop on the fast path: the noise predictor of dlm/model/denoiser.h, updates in place, the
+/// K samples split over SampleOptions::threads threads (they are independent given the noise,
+/// which is drawn here first). The calling thread takes the first share and times its stages.
+void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask, const DdimLoop& loop,
+              torch::Tensor& x) {
+  const std::vector<torch::Tensor> noise = drawNoise(loop, x.sizes());
+  loop.time.update_ms += lap(loop.clock);
+  const auto count = std::clamp<std::int64_t>(loop.options.threads, 1, x.size(0));
+  const std::vector<torch::Tensor> shares = x.chunk(count, 0);  // views: the updates land in x
+  std::vector<std::exception_ptr> errors(shares.size());
+  {
+    Workers workers;
+    std::int64_t first = shares.front().size(0);
+    for (std::size_t w = 1; w < shares.size(); ++w) {
+      workers.threads.emplace_back([&, w, first] {
+        try {
+          c10::InferenceMode guard;  // thread-local, like samplePart()'s
+          SampleTimings untimed;
+          untimed.step_ms.resize(loop.steps.size());
+          Clock::time_point clock = Clock::now();
+          denoiseSamples(network, memory, mask, loop, noise, shares[w], first, untimed, clock);
+        } catch (...) {
+          errors[w] = std::current_exception();
+        }
+      });
+      first += shares[w].size(0);
+    }
+    try {
+      denoiseSamples(network, memory, mask, loop, noise, shares.front(), 0, loop.time, loop.clock);
+    } catch (...) {
+      errors.front() = std::current_exception();
+    }
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 /// The loop as training's forward computes it: the network's predictNoise() on K copies of the

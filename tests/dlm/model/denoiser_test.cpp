@@ -126,6 +126,19 @@ TEST(Denoiser, WholeSamplesMatchTheReferencePath) {
   }
 }
 
+TEST(Denoiser, SamplesSplitOverThreadsAreTheSame) {
+  SampleOptions one;
+  one.seed = 9;
+  for (int threads : {2, 3}) {
+    SampleOptions split = one;
+    split.threads = threads;  // 16 samples as 8 + 8, and as 6 + 6 + 4
+    for (const char* command : {"go 4 meters to the left", "turn left then move forward 2 meters"})
+      EXPECT_LE(largestPoseDifference(shippedModel()->sample(command, one), shippedModel()->sample(command, split)),
+                kTolerance)
+          << command << ", " << threads << " threads";
+  }
+}
+
 TEST(Denoiser, AnotherShapeMatchesToo) {
   EXPECT_LE(largestNoiseDifference(*otherShapeModel(), "move forward five meters", 0), kTolerance);
   SampleOptions fast;
