@@ -91,6 +91,7 @@ struct PathTimes {
     }
     add("network calls, all steps", network);
     add("DDIM updates + noise, all steps", t.update_ms);
+    add("waiting for the other threads' samples", t.wait_ms);
     add("features -> poses", t.decode_ms);
     add("consensus", t.consensus_ms);
     add("ATLD", t.atld_ms);

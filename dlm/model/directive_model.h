@@ -93,13 +93,15 @@ struct SampleOptions {
 };
 
 /// Where one sample() call spent its time, stage by stage (steady clock, ms). A sequence's parts
-/// add up; step_ms[i] is the network's call at the i-th DDIM step, summed over the parts.
+/// add up; step_ms[i] is the network's call at the i-th DDIM step, summed over the parts. With
+/// SampleOptions::threads > 1 the loop's stages are the calling thread's share.
 struct SampleTimings {
   double prepare_ms = 0;        ///< standardize, cut into parts, tokenize
   double encode_ms = 0;         ///< the text encoder, once per part
   double setup_ms = 0;          ///< the fast path's once-per-part set-up (dlm/model/denoiser.h)
   std::vector<double> step_ms;  ///< the network's call at each DDIM step
   double update_ms = 0;         ///< the DDIM updates with their fresh noise, all steps
+  double wait_ms = 0;           ///< threads > 1: the calling thread waiting for the other shares
   double decode_ms = 0;         ///< network features back to poses
   double consensus_ms = 0;      ///< consensus and spread of the K samples
   double atld_ms = 0;           ///< ATLD cuts of the consensus and of every sample

@@ -309,6 +309,7 @@ void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch:
       errors.front() = std::current_exception();
     }
   }
+  loop.time.wait_ms += lap(loop.clock);
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
 }

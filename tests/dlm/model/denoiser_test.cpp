@@ -157,7 +157,7 @@ TEST(Denoiser, TimesEveryStage) {
   const MotionSamples m = shippedModel()->sample("turn left then move forward 2 meters", o);
   ASSERT_TRUE(m.ok());
   ASSERT_EQ(m.timings.step_ms.size(), 4u);
-  double parts = m.timings.prepare_ms + m.timings.encode_ms + m.timings.setup_ms + m.timings.update_ms + m.timings.decode_ms +
+  double parts = m.timings.prepare_ms + m.timings.encode_ms + m.timings.setup_ms + m.timings.update_ms + m.timings.wait_ms + m.timings.decode_ms +
                  m.timings.consensus_ms + m.timings.atld_ms;
   for (double ms : m.timings.step_ms) {
     EXPECT_GT(ms, 0.0);
