@@ -4,7 +4,7 @@
 // timed alternately in one run, with each path's time by stage (SampleTimings).
 // Run: build/benchmarks/bench_dlm [--model models/dlm.model] [--threads N] [--benchmark_repetitions=5]
 //      build/benchmarks/bench_dlm --compare [--rounds 50] [--samples 16] [--ddim 10] [--threads N]
-//          [--sample-threads N]: SampleOptions::threads of the fast path
+//          [--sample-threads N]: also the fast path with SampleOptions::threads = N
 //      build/benchmarks/bench_dlm --trace FILE [--rounds N]: LibTorch's profiler trace of N fast calls
 // --threads: LibTorch's intra-op threads (default: LibTorch's own choice); BLAS always runs on one.
 
@@ -101,27 +101,38 @@ struct PathTimes {
   }
 };
 
-/// Both paths, alternately (the order flips every round, so neither always runs on a warm cache),
-/// on the same commands and seeds; prints a markdown table of medians and the ratios.
+/// One way of sampling that --compare times: the inference path and the fast path's threads.
+struct Way {
+  std::string name;
+  model::InferencePath path;
+  int threads;
+};
+
+/// The ways one after the other on each command (the order rotating every round, so none always
+/// runs on a warm cache), on the same commands and seeds; prints a markdown table of medians and
+/// each way's ratio to the reference.
 int compare(int rounds, int samples, int ddim, int sample_threads) {
-  const std::pair<const char*, model::InferencePath> paths[] = {{"reference", model::InferencePath::kReference},
-                                                                {"fast", model::InferencePath::kFast}};
-  PathTimes times[2];
+  std::vector<Way> ways = {{"reference", model::InferencePath::kReference, 1}, {"fast", model::InferencePath::kFast, 1}};
+  if (sample_threads > 1)
+    ways.push_back({"fast, " + std::to_string(sample_threads) + " threads", model::InferencePath::kFast, sample_threads});
+  const std::size_t n = ways.size();
+  std::vector<PathTimes> times(n);
   model::SampleOptions o;
   o.samples = samples;
   o.ddim_steps = ddim;
-  o.threads = sample_threads;  // the reference path runs on the calling thread whatever this says
   for (int warm = 0; warm < 4; ++warm)  // first calls allocate and fault in pages: not measured
-    for (const auto& p : paths) {
-      o.path = p.second;
+    for (const Way& w : ways) {
+      o.path = w.path;
+      o.threads = w.threads;
       g_model->sample(kCommands[warm % 4], o);
     }
   for (int r = 0; r < rounds; ++r) {
     for (int c = 0; c < 4; ++c) {
       o.seed = static_cast<std::uint64_t>(r * 4 + c);
-      for (int j = 0; j < 2; ++j) {
-        const int which = (r + j) % 2;
-        o.path = paths[which].second;
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t which = (r + j) % n;
+        o.path = ways[which].path;
+        o.threads = ways[which].threads;
         const double cpu_start = threadCpuMs();
         const auto start = std::chrono::steady_clock::now();
         const model::MotionSamples m = g_model->sample(kCommands[c], o);
@@ -130,19 +141,27 @@ int compare(int rounds, int samples, int ddim, int sample_threads) {
       }
     }
   }
-  std::printf("\nK = %d, %d DDIM steps, fast path on %d thread(s), %d calls per path (%d rounds of the 4 commands), "
-              "medians in ms:\n\n",
-              samples, ddim, sample_threads, rounds * 4, rounds);
-  std::printf("| stage | reference | fast | reference / fast |\n|---|---|---|---|\n");
+  std::printf("\nK = %d, %d DDIM steps, %d calls per way (%d rounds of the 4 commands), medians in ms:\n\n", samples,
+              ddim, rounds * 4, rounds);
+  std::string header = "| stage |", rule = "|---|";
+  for (const Way& w : ways) header += " " + w.name + " |", rule += "---|";
+  for (std::size_t w = 1; w < n; ++w) header += " reference / " + ways[w].name + " |", rule += "---|";
+  std::printf("%s\n%s\n", header.c_str(), rule.c_str());
   for (const std::string& name : times[0].order) {
-    const double a = median(times[0].stages[name]), b = median(times[1].stages[name]);
-    std::printf("| %s | %.3f | %.3f | %.2f |\n", name.c_str(), a, b, b > 0 ? a / b : 0.0);
+    std::printf("| %s |", name.c_str());
+    for (std::size_t w = 0; w < n; ++w) std::printf(" %.3f |", median(times[w].stages[name]));
+    for (std::size_t w = 1; w < n; ++w) {
+      const double a = median(times[0].stages[name]), b = median(times[w].stages[name]);
+      std::printf(" %.2f |", b > 0 ? a / b : 0.0);
+    }
+    std::printf("\n");
   }
-  const auto& wall_ref = times[0].stages["sample(), wall"];
-  const auto& wall_fast = times[1].stages["sample(), wall"];
-  std::printf("\nsample(), wall: p10 / median / p90: reference %.2f / %.2f / %.2f ms, fast %.2f / %.2f / %.2f ms\n",
-              quantile(wall_ref, 0.1), median(wall_ref), quantile(wall_ref, 0.9), quantile(wall_fast, 0.1),
-              median(wall_fast), quantile(wall_fast, 0.9));
+  std::printf("\nsample(), wall, p10 / median / p90 (ms):");
+  for (std::size_t w = 0; w < n; ++w) {
+    const auto& wall = times[w].stages["sample(), wall"];
+    std::printf(" %s %.2f / %.2f / %.2f%s", ways[w].name.c_str(), quantile(wall, 0.1), median(wall),
+                quantile(wall, 0.9), w + 1 < n ? ";" : "\n");
+  }
   return 0;
 }
 
