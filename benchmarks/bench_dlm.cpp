@@ -14,9 +14,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <string>
@@ -112,9 +112,11 @@ struct Way {
 /// runs on a warm cache), on the same commands and seeds; prints a markdown table of medians and
 /// each way's ratio to the reference.
 int compare(int rounds, int samples, int ddim, int sample_threads) {
-  std::vector<Way> ways = {{"reference", model::InferencePath::kReference, 1}, {"fast", model::InferencePath::kFast, 1}};
+  std::vector<Way> ways = {{"reference", model::InferencePath::kReference, 1},
+                           {"fast", model::InferencePath::kFast, 1}};
   if (sample_threads > 1)
-    ways.push_back({"fast, " + std::to_string(sample_threads) + " threads", model::InferencePath::kFast, sample_threads});
+    ways.push_back(
+        {"fast, " + std::to_string(sample_threads) + " threads", model::InferencePath::kFast, sample_threads});
   const std::size_t n = ways.size();
   std::vector<PathTimes> times(n);
   model::SampleOptions o;

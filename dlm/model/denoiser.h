@@ -55,7 +55,7 @@ class Denoiser {
     torch::Tensor qkv_weight_t, qkv_bias;  // the query's third scaled by 1/sqrt(head_dim)
     torch::Tensor self_out_weight_t, self_out_bias;
     torch::Tensor score_weight_t, score_bias_column;  // per step: (S, heads * n, d), (S, heads * n, 1)
-    torch::Tensor value_out, cross_out_bias;  // per step: (S, heads * n, d); (d)
+    torch::Tensor value_out, cross_out_bias;          // per step: (S, heads * n, d); (d)
     torch::Tensor ff1_weight_t, ff1_bias, ff2_weight_t, ff2_bias;
     torch::Tensor norm_weight[3], norm_bias[3];
     double norm_eps[3] = {1e-5, 1e-5, 1e-5};

@@ -251,8 +251,8 @@ std::vector<torch::Tensor> drawNoise(const DdimLoop& loop, torch::IntArrayRef si
 
 /// The fast loop on samples [first, first + K') of the part, `x` (K', H, 4) a view of them.
 void denoiseSamples(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask,
-                    const DdimLoop& loop, const std::vector<torch::Tensor>& noise, torch::Tensor x,
-                    std::int64_t first, SampleTimings& time, Clock::time_point& clock) {
+                    const DdimLoop& loop, const std::vector<torch::Tensor>& noise, torch::Tensor x, std::int64_t first,
+                    SampleTimings& time, Clock::time_point& clock) {
   const std::int64_t count = x.size(0);
   Denoiser denoiser(network, memory, mask, loop.steps, count);
   time.setup_ms += lap(clock);

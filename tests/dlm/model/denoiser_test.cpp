@@ -43,7 +43,8 @@ std::shared_ptr<DirectiveModel> otherShapeModel() {
 std::pair<torch::Tensor, torch::Tensor> encoded(DirectiveModel& model, const text::Encoding& e, std::size_t length) {
   const auto n = static_cast<std::int64_t>(length ? length : e.ids.size());
   const torch::Tensor ids = torch::tensor(std::vector<std::int64_t>(e.ids.begin(), e.ids.begin() + n)).unsqueeze(0);
-  const torch::Tensor numeric = torch::tensor(std::vector<float>(e.numeric.begin(), e.numeric.begin() + n)).unsqueeze(0);
+  const torch::Tensor numeric =
+      torch::tensor(std::vector<float>(e.numeric.begin(), e.numeric.begin() + n)).unsqueeze(0);
   const torch::Tensor attention =
       torch::tensor(std::vector<std::int64_t>(e.attention.begin(), e.attention.begin() + n)).unsqueeze(0);
   return model.network()->encode(ids, numeric, attention);
@@ -82,8 +83,8 @@ double largestPoseDifference(const MotionSamples& a, const MotionSamples& b) {
   auto compare = [&](const geometry::Path2& p, const geometry::Path2& q) {
     EXPECT_EQ(p.size(), q.size());
     for (std::size_t i = 0; i < std::min(p.size(), q.size()); ++i)
-      largest = std::max({largest, std::abs(p[i].x - q[i].x), std::abs(p[i].y - q[i].y),
-                          std::abs(p[i].theta - q[i].theta)});
+      largest =
+          std::max({largest, std::abs(p[i].x - q[i].x), std::abs(p[i].y - q[i].y), std::abs(p[i].theta - q[i].theta)});
   };
   for (std::size_t k = 0; k < std::min(a.samples.size(), b.samples.size()); ++k) compare(a.samples[k], b.samples[k]);
   compare(a.consensus, b.consensus);
@@ -157,8 +158,8 @@ TEST(Denoiser, TimesEveryStage) {
   const MotionSamples m = shippedModel()->sample("turn left then move forward 2 meters", o);
   ASSERT_TRUE(m.ok());
   ASSERT_EQ(m.timings.step_ms.size(), 4u);
-  double parts = m.timings.prepare_ms + m.timings.encode_ms + m.timings.setup_ms + m.timings.update_ms + m.timings.wait_ms + m.timings.decode_ms +
-                 m.timings.consensus_ms + m.timings.atld_ms;
+  double parts = m.timings.prepare_ms + m.timings.encode_ms + m.timings.setup_ms + m.timings.update_ms +
+                 m.timings.wait_ms + m.timings.decode_ms + m.timings.consensus_ms + m.timings.atld_ms;
   for (double ms : m.timings.step_ms) {
     EXPECT_GT(ms, 0.0);
     parts += ms;
