@@ -4,20 +4,43 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "dlm/model/command_limits.h"
 #include "dlm/model/command_parts.h"
+#include "dlm/model/denoiser.h"
 #include "dlm/model/diffusion_schedule.h"
 #include "dlm/model/src/model_file.h"
 
 namespace s2t::dlm::model {
 
 using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+/// The time since `since` (ms), and `since` moved to now: one stage's share of a call.
+double lap(Clock::time_point& since) {
+  const Clock::time_point now = Clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - since).count();
+  since = now;
+  return ms;
+}
+
+}  // namespace
 
 text::StandardizedCommand rawTokens(std::string_view text) {
   text::StandardizedCommand out;
@@ -153,7 +176,9 @@ std::vector<geometry::Path2> DirectiveModel::fromFeatures(const torch::Tensor& f
 }
 
 MotionSamples DirectiveModel::sample(std::string_view command, const SampleOptions& options) const {
+  const Clock::time_point start = Clock::now();
   const PreparedCommand prepared = prepare(command);
+  const double prepare_ms = msSince(start);
   if (prepared.status != MotionSamples::Status::kOk) {
     MotionSamples out;
     out.status = prepared.status;
@@ -166,39 +191,174 @@ MotionSamples DirectiveModel::sample(std::string_view command, const SampleOptio
   }
   MotionSamples out = samplePrepared(prepared, options);
   out.warnings = prepared.warnings;
+  out.timings.prepare_ms = prepare_ms;
+  out.timings.total_ms = msSince(start);
   return out;
 }
 
-std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part, const SampleOptions& o,
-                                                        std::uint64_t seed) const {
-  const DiffusionSchedule schedule(config_.diffusion_steps);
-  const std::vector<int> steps = schedule.samplingSteps(std::clamp(o.ddim_steps, 1, schedule.steps()));
-  c10::InferenceMode guard;
-  const text::Encoding& e = part.encoding;
-  // Only the real tokens: padding would cost every denoising step's cross-attention.
+namespace {
+
+/// The memory (1, L, d) and its mask of one part's real tokens: padding would cost every
+/// denoising step's cross-attention.
+std::pair<torch::Tensor, torch::Tensor> encodePart(DlmNetworkImpl& network, const text::Encoding& e) {
   const std::int64_t L = static_cast<std::int64_t>(std::clamp<std::size_t>(e.length, 1, e.ids.size()));
   const torch::Tensor ids = torch::from_blob(const_cast<std::int64_t*>(e.ids.data()), {1, L}, torch::kLong).clone();
   const torch::Tensor numeric = torch::from_blob(const_cast<float*>(e.numeric.data()), {1, L}, torch::kFloat).clone();
   torch::Tensor attention = torch::empty({1, L}, torch::kLong);
   for (std::int64_t i = 0; i < L; ++i) attention[0][i] = e.attention[i];
-  auto [memory, mask] = network_.ptr()->encode(ids, numeric, attention);
-  const std::int64_t K = o.samples;
-  memory = memory.expand({K, memory.size(1), memory.size(2)});
-  mask = mask.expand({K, mask.size(1)});
+  return network.encode(ids, numeric, attention);
+}
 
-  auto generator = at::detail::createCPUGenerator(seed);
-  torch::Tensor x = o.temperature * torch::randn({K, config_.shape.horizon, kPoseFeatures}, generator);
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    const int t = steps[i], t_prev = i + 1 < steps.size() ? steps[i + 1] : -1;
-    const torch::Tensor eps = network_.ptr()->predictNoise(x, torch::full({K}, t, torch::kLong), memory, mask);
-    const double ab = schedule.alphaBar(t);
-    // Clipping x0 keeps early, noisy predictions inside the data's range.
-    const torch::Tensor x0 = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
-    const DiffusionSchedule::Update u = schedule.ddimUpdate(t, t_prev, o.eta);
-    x = u.signal * x0 + u.direction * eps;
-    if (u.noise > 0 && t_prev >= 0) x = x + (o.temperature * u.noise) * torch::randn(x.sizes(), generator);
+/// One DDIM update of `x` in place: the reference loop's arithmetic (referenceLoop()) in fewer
+/// kernel calls (two of its products fused into adds with a scale), so the same up to float
+/// rounding; `x0` is a buffer of x's shape, `noise` (when defined) the step's fresh noise.
+void ddimUpdateInPlace(torch::Tensor& x, const torch::Tensor& eps, double alpha_bar, const DiffusionSchedule::Update& u,
+                       const torch::Tensor& noise, double noise_scale, torch::Tensor& x0) {
+  at::sub_out(x0, x, eps, std::sqrt(1 - alpha_bar));
+  x0.div_(std::sqrt(alpha_bar)).clamp_(-3.0, 3.0);
+  at::mul_out(x, eps, u.direction);
+  x.add_(x0, u.signal);
+  if (noise.defined()) x.add_(noise, noise_scale);
+}
+
+/// What the DDIM loop of one part needs besides the network: its steps, the options, the random
+/// stream, and where its stages' times go.
+struct DdimLoop {
+  const DiffusionSchedule& schedule;
+  const std::vector<int>& steps;
+  const SampleOptions& options;
+  at::Generator& generator;
+  SampleTimings& time;
+  Clock::time_point& clock;
+
+  DiffusionSchedule::Update update(std::size_t i) const {
+    return schedule.ddimUpdate(steps[i], i + 1 < steps.size() ? steps[i + 1] : -1, options.eta);
   }
-  return fromFeatures(x, part.scale);
+  std::optional<double> noiseScale(std::size_t i) const {
+    if (update(i).noise > 0 && i + 1 < steps.size()) return options.temperature * update(i).noise;
+    return std::nullopt;
+  }
+};
+
+/// The loop's fresh noise drawn up front, in the order the reference loop draws it (so the same
+/// numbers): per step (K, H, 4), undefined where the step adds none.
+std::vector<torch::Tensor> drawNoise(const DdimLoop& loop, torch::IntArrayRef sizes) {
+  std::vector<torch::Tensor> noise(loop.steps.size());
+  for (std::size_t i = 0; i < loop.steps.size(); ++i)
+    if (loop.noiseScale(i)) noise[i] = torch::randn(sizes, loop.generator);
+  return noise;
+}
+
+/// The fast loop on samples [first, first + K') of the part, `x` (K', H, 4) a view of them.
+void denoiseSamples(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask,
+                    const DdimLoop& loop, const std::vector<torch::Tensor>& noise, torch::Tensor x, std::int64_t first,
+                    SampleTimings& time, Clock::time_point& clock) {
+  const std::int64_t count = x.size(0);
+  Denoiser denoiser(network, memory, mask, loop.steps, count);
+  time.setup_ms += lap(clock);
+  torch::Tensor x0 = torch::empty_like(x);
+  for (std::size_t i = 0; i < loop.steps.size(); ++i) {
+    const torch::Tensor& eps = denoiser.predictNoise(x, i);
+    time.step_ms[i] += lap(clock);
+    const torch::Tensor step_noise = noise[i].defined() ? noise[i].narrow(0, first, count) : torch::Tensor();
+    ddimUpdateInPlace(x, eps, loop.schedule.alphaBar(loop.steps[i]), loop.update(i), step_noise,
+                      loop.noiseScale(i).value_or(0.0), x0);
+    time.update_ms += lap(clock);
+  }
+}
+
+/// Threads joined when it goes, however its scope is left.
+struct Workers {
+  std::vector<std::thread> threads;
+  ~Workers() {
+    for (std::thread& t : threads)
+      if (t.joinable()) t.join();
+  }
+};
+
+/// The loop on the fast path: the noise predictor of dlm/model/denoiser.h, updates in place, the
+/// K samples split over SampleOptions::threads threads (they are independent given the noise,
+/// which is drawn here first). The calling thread takes the first share and times its stages.
+void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask, const DdimLoop& loop,
+              torch::Tensor& x) {
+  const std::vector<torch::Tensor> noise = drawNoise(loop, x.sizes());
+  loop.time.update_ms += lap(loop.clock);
+  const auto count = std::clamp<std::int64_t>(loop.options.threads, 1, x.size(0));
+  const std::vector<torch::Tensor> shares = x.chunk(count, 0);  // views: the updates land in x
+  std::vector<std::exception_ptr> errors(shares.size());
+  {
+    Workers workers;
+    std::int64_t first = shares.front().size(0);
+    for (std::size_t w = 1; w < shares.size(); ++w) {
+      workers.threads.emplace_back([&, w, first] {
+        try {
+          c10::InferenceMode guard;  // thread-local, like samplePart()'s
+          SampleTimings untimed;
+          untimed.step_ms.resize(loop.steps.size());
+          Clock::time_point clock = Clock::now();
+          denoiseSamples(network, memory, mask, loop, noise, shares[w], first, untimed, clock);
+        } catch (...) {
+          errors[w] = std::current_exception();
+        }
+      });
+      first += shares[w].size(0);
+    }
+    try {
+      denoiseSamples(network, memory, mask, loop, noise, shares.front(), 0, loop.time, loop.clock);
+    } catch (...) {
+      errors.front() = std::current_exception();
+    }
+  }
+  loop.time.wait_ms += lap(loop.clock);
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+/// The loop as training's forward computes it: the network's predictNoise() on K copies of the
+/// memory at every step. The fast path's reference (SampleOptions::path).
+void referenceLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask,
+                   const DdimLoop& loop, torch::Tensor& x) {
+  const std::int64_t K = x.size(0);
+  const torch::Tensor memories = memory.expand({K, memory.size(1), memory.size(2)});
+  const torch::Tensor masks = mask.expand({K, mask.size(1)});
+  for (std::size_t i = 0; i < loop.steps.size(); ++i) {
+    const int t = loop.steps[i];
+    const torch::Tensor eps = network.predictNoise(x, torch::full({K}, t, torch::kLong), memories, masks);
+    loop.time.step_ms[i] += lap(loop.clock);
+    const double ab = loop.schedule.alphaBar(t);
+    const DiffusionSchedule::Update u = loop.update(i);
+    // Clipping x0 keeps early, noisy predictions inside the data's range.
+    const torch::Tensor x0_hat = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
+    x = u.signal * x0_hat + u.direction * eps;
+    if (const auto scale = loop.noiseScale(i)) x = x + *scale * torch::randn(x.sizes(), loop.generator);
+    loop.time.update_ms += lap(loop.clock);
+  }
+}
+
+}  // namespace
+
+std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part, const SampleOptions& o,
+                                                        std::uint64_t seed, SampleTimings* timings) const {
+  SampleTimings local;
+  SampleTimings& time = timings ? *timings : local;
+  Clock::time_point clock = Clock::now();
+  const DiffusionSchedule schedule(config_.diffusion_steps);
+  const std::vector<int> steps = schedule.samplingSteps(std::clamp(o.ddim_steps, 1, schedule.steps()));
+  if (time.step_ms.size() < steps.size()) time.step_ms.resize(steps.size(), 0.0);
+  c10::InferenceMode guard;
+  DlmNetworkImpl& network = *network_.ptr();
+  const auto [memory, mask] = encodePart(network, part.encoding);
+  time.encode_ms += lap(clock);
+  auto generator = at::detail::createCPUGenerator(seed);
+  const DdimLoop loop{schedule, steps, o, generator, time, clock};
+  torch::Tensor x = o.temperature * torch::randn({o.samples, config_.shape.horizon, kPoseFeatures}, generator);
+  if (o.path == InferencePath::kFast)
+    fastLoop(network, memory, mask, loop, x);
+  else
+    referenceLoop(network, memory, mask, loop, x);
+  std::vector<geometry::Path2> out = fromFeatures(x, part.scale);
+  time.decode_ms += lap(clock);
+  return out;
 }
 
 namespace {
@@ -220,24 +380,33 @@ MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, con
   out.ignored_words = command.ignored_words;
   out.mapped_words = command.mapped_words;
   out.samples.assign(static_cast<std::size_t>(o.samples), {});
+  const Clock::time_point start = Clock::now();
   for (std::size_t p = 0; p < command.parts.size(); ++p) {
     // Part 0 keeps the seed, so a one-part command samples as it always did.
-    const std::vector<geometry::Path2> full = samplePart(command.parts[p], o, o.seed + p * 0x9E3779B97F4A7C15ull);
+    const std::vector<geometry::Path2> full =
+        samplePart(command.parts[p], o, o.seed + p * 0x9E3779B97F4A7C15ull, &out.timings);
+    Clock::time_point clock = Clock::now();
     std::vector<double> spread;
     geometry::Path2 consensus = consensusOf(full, &spread, o.centre);
+    out.timings.consensus_ms += lap(clock);
+    std::vector<geometry::Path2> cut;
     if (o.atld) {
       consensus = atldCut(consensus, o.atld_options);
       spread.resize(consensus.size());
+      for (const geometry::Path2& sample : full) cut.push_back(atldCut(sample, o.atld_options));
+      out.timings.atld_ms += lap(clock);
     }
+    const std::vector<geometry::Path2>& kept = o.atld ? cut : full;
     const geometry::Pose2 origin = out.consensus.empty() ? geometry::Pose2{} : out.consensus.back();
-    for (std::size_t k = 0; k < full.size(); ++k) {
+    for (std::size_t k = 0; k < kept.size(); ++k) {
       const geometry::Pose2 from = out.samples[k].empty() ? geometry::Pose2{} : out.samples[k].back();
-      appendFrom(from, o.atld ? atldCut(full[k], o.atld_options) : full[k], out.samples[k]);
+      appendFrom(from, kept[k], out.samples[k]);
     }
     appendFrom(origin, consensus, out.consensus);
     out.spread.insert(out.spread.end(), spread.begin(), spread.end());
     out.parts.push_back({command.parts[p].canonical, out.consensus.back(), out.consensus.size()});
   }
+  out.timings.total_ms = msSince(start);
   return out;
 }
 
