@@ -3,6 +3,7 @@
 add_library(s2t_dlm_training
   src/trainer.cpp
   src/training_examples.cpp
+  src/word_corruption.cpp
   src/evaluation.cpp
   src/command_set.cpp)
 target_link_libraries(s2t_dlm_training

@@ -51,6 +51,10 @@ struct TrainingConfig {
   /// becomes [UNK]; per command, the probability an [UNK] is inserted at a random place.
   double unknown_replace = 0.0;
   double unknown_insert = 0.0;
+  /// Robustness to a word lost (a speech front end's deletion, a terse speaker): per command,
+  /// the probability that one of its word tokens, chosen uniformly, is removed. The target
+  /// stays the whole command's, so the network learns what the rest of the words imply.
+  double word_dropout = 0.0;
 
   /// Parses the config JSON; unknown keys and wrong types are refused
   /// (std::runtime_error naming `source` and the key).

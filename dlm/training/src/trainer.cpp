@@ -18,6 +18,7 @@
 #include "core/random.h"
 #include "dlm/model/diffusion_schedule.h"
 #include "dlm/training/src/training_examples.h"
+#include "dlm/training/src/word_corruption.h"
 
 namespace s2t::dlm::training {
 
@@ -88,6 +89,7 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
     c.magnitude_floor = take(j, "magnitude_floor", c.magnitude_floor, seen);
     c.unknown_replace = take(j, "unknown_replace", c.unknown_replace, seen);
     c.unknown_insert = take(j, "unknown_insert", c.unknown_insert, seen);
+    c.word_dropout = take(j, "word_dropout", c.word_dropout, seen);
     for (const auto& item : j.items())
       if (!seen.count(item.key())) throw std::runtime_error("'" + item.key() + "' is not a known key");
   } catch (const json::exception& e) {
@@ -103,9 +105,10 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
   if (c.mlm_steps < 0 || !(c.mlm_mask_fraction > 0 && c.mlm_mask_fraction < 1))
     throw TrainingError(source, "mlm_steps must be >= 0 and mlm_mask_fraction in (0, 1)");
   if (!(c.magnitude_floor > 0) || !(c.unknown_replace >= 0 && c.unknown_replace < 1) ||
-      !(c.unknown_insert >= 0 && c.unknown_insert <= 1))
+      !(c.unknown_insert >= 0 && c.unknown_insert <= 1) || !(c.word_dropout >= 0 && c.word_dropout <= 1))
     throw TrainingError(source,
-                        "magnitude_floor must be positive, unknown_replace in [0, 1), unknown_insert in [0, 1]");
+                        "magnitude_floor must be positive, unknown_replace in [0, 1), unknown_insert and "
+                        "word_dropout in [0, 1]");
   if (c.mlm_steps > 0 && c.shape.bag_of_words)
     throw TrainingError(source, "mlm_steps needs the encoder; the bag-of-words ablation has none");
   return c;
@@ -154,6 +157,7 @@ std::string TrainingConfig::toJson() const {
     j["unknown_replace"] = unknown_replace;
     j["unknown_insert"] = unknown_insert;
   }
+  if (word_dropout > 0) j["word_dropout"] = word_dropout;
   return j.dump(2);
 }
 
@@ -225,25 +229,19 @@ struct Trainer::Impl {
             a.narrow(1, 0, length)};
   }
 
-  // Words the standardizer could not read reach the network as [UNK], or not at all: some word
-  // tokens become [UNK] and an [UNK] is put in some commands, so it learns to read the rest.
-  void addUnknowns(TextBatch& t) {
-    if (config.unknown_replace <= 0 && config.unknown_insert <= 0) return;
-    t.ids = t.ids.clone(), t.numeric = t.numeric.clone(), t.attention = t.attention.clone();
-    auto id = t.ids.accessor<std::int64_t, 2>();
-    auto num = t.numeric.accessor<float, 2>();
-    auto att = t.attention.accessor<std::int64_t, 2>();
+  // Words the standardizer could not read, or that were lost, reach the network as [UNK] or
+  // not at all (word_corruption.h), so it learns to read the rest.
+  void corruptWords(TextBatch& t) {
+    const WordCorruption c{config.unknown_replace, config.word_dropout, config.unknown_insert};
+    if (!c.any()) return;
+    t.ids = t.ids.clone().contiguous(), t.numeric = t.numeric.clone().contiguous(),
+    t.attention = t.attention.clone().contiguous();
     const std::int64_t L = t.ids.size(1);
     for (std::int64_t b = 0; b < t.ids.size(0); ++b) {
-      std::int64_t len = 0;
-      while (len < L && att[b][len]) ++len;
-      for (std::int64_t j = 1; j < len; ++j)
-        if (id[b][j] > text::Tokenizer::kNum && batch_rng.chance(config.unknown_replace))
-          id[b][j] = text::Tokenizer::kUnk;
-      if (len < 2 || len >= L || !batch_rng.chance(config.unknown_insert)) continue;
-      const std::int64_t at = 1 + std::int64_t(batch_rng.below(std::size_t(len - 1)));  // after [CLS], before the end
-      for (std::int64_t j = len; j > at; --j) id[b][j] = id[b][j - 1], num[b][j] = num[b][j - 1], att[b][j] = 1;
-      id[b][at] = text::Tokenizer::kUnk, num[b][at] = 0.0f;
+      TokenRow row{t.ids.data_ptr<std::int64_t>() + b * L, t.numeric.data_ptr<float>() + b * L,
+                   t.attention.data_ptr<std::int64_t>() + b * L, L, 0};
+      while (row.length < L && row.attention[row.length]) ++row.length;
+      training::corruptWords(row, c, batch_rng);
     }
   }
 
@@ -286,7 +284,7 @@ struct Trainer::Impl {
 
     model::DlmNetwork net = model->network();
     TextBatch text = textOf(index, config.unknown_insert > 0 ? 1 : 0);
-    addUnknowns(text);
+    corruptWords(text);
     auto [memory, mask] = net->encode(text.ids, text.numeric, text.attention);
     const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
     for (auto& group : optimizer->param_groups())

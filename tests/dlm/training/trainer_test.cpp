@@ -111,5 +111,22 @@ TEST(TrainingConfig, PretrainingNeedsAnEncoder) {
   EXPECT_EQ(TrainingConfig::fromJson("{}", "cfg.json").toJson().find("mlm"), std::string::npos);
 }
 
+TEST(TrainingConfig, WordDropoutIsAProbabilityAndStaysOutOfTheJsonUnused) {
+  EXPECT_THROW(TrainingConfig::fromJson(R"({"word_dropout": 1.5})", "cfg.json"), std::runtime_error);
+  EXPECT_THROW(TrainingConfig::fromJson(R"({"word_dropout": -0.1})", "cfg.json"), std::runtime_error);
+  EXPECT_EQ(TrainingConfig::fromJson("{}", "cfg.json").toJson().find("word_dropout"), std::string::npos);
+  EXPECT_DOUBLE_EQ(
+      TrainingConfig::fromJson(TrainingConfig::fromJson(R"({"word_dropout": 0.1})", "c").toJson(), "c").word_dropout,
+      0.1);
+}
+
+TEST(Trainer, ATinyRunWithWordDropoutLowersTheLoss) {
+  TrainingConfig config = tinyConfig(80);
+  config.word_dropout = 0.3;
+  Trainer trainer(config, smallDataset());
+  EXPECT_EQ(trainer.run(""), 80);
+  EXPECT_LT(trainer.meanLossOfLast(10), 0.7 * trainer.meanLossOfFirst(10));
+}
+
 }  // namespace
 }  // namespace s2t::dlm::training
