@@ -43,13 +43,18 @@ int main(int argc, char** argv) {
       "Exit codes: 0 trained, 1 bad config, dataset or I/O, 2 usage, 130 interrupted."};
   std::string config_path = "models/dlm_config.json", out = s2t::dlm::model::kDefaultModelFile, dataset_path,
               checkpoint;
-  int threads = 0;
+  int threads = 0, batch_threads = 1;
   app.add_option("--config", config_path, "training config JSON")->capture_default_str();
   app.add_option("--out", out, "model file to write")->capture_default_str();
   app.add_option("--dataset", dataset_path,
                  "training set (.s2td from dlm-dataset); default: generate it from the config's dataset_seed");
   app.add_option("--checkpoint", checkpoint, "checkpoint file (default: --out with .ckpt)");
-  app.add_option("--threads", threads, "LibTorch threads (default: all cores)");
+  app.add_option("--threads", threads, "LibTorch intra-op threads (default: LibTorch's own)");
+  app.add_option("--batch-threads", batch_threads,
+                 "split each batch over N threads, each with its own copy of the network (faster where\n"
+                 "cores are free; the weights differ from 1 thread's by rounding; the shipped model: 1)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -70,6 +75,7 @@ int main(int argc, char** argv) {
       train = s2t::dlm::synthetic::generate(s2t::dlm::synthetic::DatasetConfig::training(config.dataset_seed));
     }
     s2t::dlm::training::Trainer trainer(config, train, [](const std::string& line) { std::cerr << line << "\n"; });
+    trainer.setBatchThreads(batch_threads);
     const int step = trainer.run(checkpoint, [](const s2t::dlm::training::TrainingProgress& p) {
       if (p.step % 10 == 0 || p.step == p.total) drawBar(p);
       if (g_interrupted) throw std::runtime_error("interrupted");

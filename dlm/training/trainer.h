@@ -5,7 +5,7 @@
 // average (EMA) of the weights, OpenBLAS at one thread.
 //
 // Deterministic from TrainingConfig::seed: the same config and dataset give
-// the same weights (at the same thread count). Checkpoints hold the weights,
+// the same weights (at the same thread count and batch threads, setBatchThreads). Checkpoints hold the weights,
 // the EMA, the optimiser, the step and every random state, so a resumed run
 // continues exactly where it stopped. The shipped model is the EMA.
 // Not thread-safe; one Trainer per process.
@@ -87,6 +87,13 @@ class Trainer {
   Trainer(TrainingConfig config, const synthetic::Dataset& train,
           const std::function<void(const std::string&)>& log = {});
   ~Trainer();
+
+  /// Splits each diffusion batch over `threads` threads (1 by default), each with its own copy
+  /// of the network, the gradients summed in a fixed order (masked-LM steps stay on one). About
+  /// `threads` times faster where the cores are free. The weights then differ from a one-thread
+  /// run by float rounding only, and are the same on every run with the same count: the shipped
+  /// model is reproduced with 1. Throws std::invalid_argument outside [1, batch].
+  void setBatchThreads(int threads);
 
   /// Continues from `checkpoint` when the file exists (same config required),
   /// then trains to mlm_steps + steps (or the time limit), writing the checkpoint

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <exception>
 #include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -176,7 +177,8 @@ struct Trainer::Impl {
   at::Generator generator;
   core::SplitMix64 batch_rng{0};
   int step = 0;
-  std::vector<float> losses;  // this run's
+  std::vector<float> losses;                // this run's
+  std::vector<model::DlmNetwork> replicas;  // one per batch thread beyond the first (shardedBackward)
 
   int totalSteps() const { return config.mlm_steps + config.steps; }
   bool pretraining() const { return step < config.mlm_steps; }
@@ -285,17 +287,85 @@ struct Trainer::Impl {
     model::DlmNetwork net = model->network();
     TextBatch text = textOf(index, config.unknown_insert > 0 ? 1 : 0);
     corruptWords(text);
-    auto [memory, mask] = net->encode(text.ids, text.numeric, text.attention);
-    const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
-    for (auto& group : optimizer->param_groups())
-      static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
-    optimizer->zero_grad();
-    loss.backward();
+    float loss_value = 0;
+    if (replicas.empty()) {
+      auto [memory, mask] = net->encode(text.ids, text.numeric, text.attention);
+      const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
+      for (auto& group : optimizer->param_groups())
+        static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
+      optimizer->zero_grad();
+      loss.backward();
+      loss_value = loss.item<float>();
+    } else {
+      for (auto& group : optimizer->param_groups())
+        static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
+      loss_value = shardedBackward(noisy, t, eps, text);
+    }
     torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
     optimizer->step();
     updateEma();
+    syncReplicas();
     ++step;
-    return loss.item<float>();
+    return loss_value;
+  }
+
+  /// The batch's rows split into one contiguous shard per thread, each shard's loss (its share
+  /// of the batch mean) back-propagated through its own copy of the network at once; the
+  /// copies' gradients are then added to the network's in shard order, so the sum, and the
+  /// weights, are the same on every run with the same number of threads.
+  float shardedBackward(const torch::Tensor& noisy, const torch::Tensor& t, const torch::Tensor& eps,
+                        const TextBatch& text) {
+    const std::int64_t B = noisy.size(0), S = std::int64_t(replicas.size()) + 1;
+    std::vector<float> losses(static_cast<std::size_t>(S), 0.0f);
+    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(S));
+    auto work = [&](std::int64_t s) {
+      try {
+        model::DlmNetwork net = s == 0 ? model->network() : replicas[std::size_t(s - 1)];
+        const std::int64_t from = B * s / S, rows = B * (s + 1) / S - from;
+        const auto shard = [&](const torch::Tensor& x) { return x.narrow(0, from, rows); };
+        for (auto& p : net->parameters()) p.mutable_grad() = torch::Tensor();
+        auto [memory, mask] = net->encode(shard(text.ids), shard(text.numeric), shard(text.attention));
+        const torch::Tensor loss =
+            torch::mse_loss(net->predictNoise(shard(noisy), shard(t), memory, mask), shard(eps)) * (double(rows) / B);
+        loss.backward();
+        losses[std::size_t(s)] = loss.item<float>();
+      } catch (...) {
+        failures[std::size_t(s)] = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (std::int64_t s = 1; s < S; ++s) pool.emplace_back(work, s);
+    work(0);
+    for (auto& thread : pool) thread.join();
+    for (const auto& failure : failures)
+      if (failure) std::rethrow_exception(failure);
+    torch::NoGradGuard no_grad;
+    const auto params = model->network()->parameters();
+    for (const model::DlmNetwork& replica : replicas) {
+      const auto copies = replica->parameters();
+      for (std::size_t i = 0; i < params.size(); ++i) {
+        const torch::Tensor& g = copies[i].grad();
+        if (!g.defined()) continue;
+        if (params[i].grad().defined())
+          params[i].mutable_grad().add_(g);
+        else
+          params[i].mutable_grad() = g.clone();
+      }
+    }
+    float total = 0;
+    for (float l : losses) total += l;
+    return total;
+  }
+
+  /// The network's weights copied into every replica (after a step, and after a restore).
+  void syncReplicas() {
+    if (replicas.empty()) return;
+    torch::NoGradGuard no_grad;
+    const auto params = model->network()->parameters();
+    for (const model::DlmNetwork& replica : replicas) {
+      const auto copies = replica->parameters();
+      for (std::size_t i = 0; i < params.size(); ++i) copies[i].copy_(params[i]);
+    }
   }
 
   void updateEma() {
@@ -484,9 +554,23 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
 
 Trainer::~Trainer() = default;
 
+void Trainer::setBatchThreads(int threads) {
+  Impl& m = *impl_;
+  if (threads < 1 || threads > m.config.batch)
+    throw std::invalid_argument("trainer: batch threads must be between 1 and the batch size");
+  m.replicas.clear();
+  for (int k = 1; k < threads; ++k) {
+    model::DlmNetwork replica(m.model->network()->shape());
+    replica->train();
+    m.replicas.push_back(replica);
+  }
+  m.syncReplicas();
+}
+
 int Trainer::run(const std::string& checkpoint, const std::function<void(const TrainingProgress&)>& progress) {
   Impl& m = *impl_;
   if (!checkpoint.empty() && std::ifstream(checkpoint).good()) m.restore(checkpoint);
+  m.syncReplicas();
   const auto start = std::chrono::steady_clock::now();
   const int first = m.step;
   std::deque<float> recent;

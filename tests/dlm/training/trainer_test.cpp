@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -102,6 +103,27 @@ TEST(Trainer, MaskedLmPretrainingLearnsAndResumesExactly) {
   Trainer resumed(config, smallDataset());
   EXPECT_EQ(resumed.run(checkpoint), 80);
   expectSameWeights(straight, resumed);
+}
+
+TEST(Trainer, BatchThreadsGiveTheSameWeightsRunToRunAndNearlyOneThreads) {
+  const TrainingConfig config = tinyConfig(40);
+  Trainer one(config, smallDataset()), two(config, smallDataset()), again(config, smallDataset());
+  two.setBatchThreads(2);
+  again.setBatchThreads(2);
+  one.run("");
+  two.run("");
+  again.run("");
+  expectSameWeights(two, again);
+  const auto a = one.emaModel()->network()->parameters(), b = two.emaModel()->network()->parameters();
+  double largest = 0, differs = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    largest = std::max(largest, (a[i] - b[i]).abs().max().item<double>());
+    differs += !torch::equal(a[i], b[i]);
+  }
+  EXPECT_LT(largest, 1e-3);  // rounding, not another batch
+  EXPECT_GT(differs, 0);     // the shards did run apart: a sum in another order
+  EXPECT_LT(two.meanLossOfLast(10), 0.8 * two.meanLossOfFirst(10));
+  EXPECT_THROW(one.setBatchThreads(0), std::invalid_argument);
 }
 
 TEST(TrainingConfig, PretrainingNeedsAnEncoder) {
