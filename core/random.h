@@ -49,4 +49,11 @@ class SplitMix64 {
   std::uint64_t state_;
 };
 
+/// A seed for draw `index` of a stream derived from `seed`: distinct streams (each module picks
+/// its own odd constant) keep, say, a session's noise apart from its trial's layout even where
+/// their seeds and indices coincide.
+inline std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t index, std::uint64_t stream) {
+  return SplitMix64(seed * 0x9E3779B97F4A7C15ull ^ (index + stream)).next();
+}
+
 }  // namespace s2t::core

@@ -14,8 +14,10 @@ namespace {
 
 constexpr double kDenseStep = 0.05;  // m between the poses whose clearance is watched
 
+constexpr std::uint64_t kSeedStream = 0x632BE59BD9B4E019ull;  // this file's draws (core::mixSeed)
+
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x632BE59BD9B4E019ull)).next();
+  return core::mixSeed(a, b, kSeedStream);
 }
 
 double msSince(std::chrono::steady_clock::time_point t0) {

@@ -13,8 +13,10 @@
 namespace s2t::guidance {
 namespace {
 
+constexpr std::uint64_t kSeedStream = 0x2545F4914F6CDD1Dull;  // this file's draws (core::mixSeed)
+
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x2545F4914F6CDD1Dull)).next();
+  return core::mixSeed(a, b, kSeedStream);
 }
 
 double errorTo(const geometry::Pose2& p, const Eigen::Vector2d& t) {

@@ -22,8 +22,10 @@ constexpr int kAttempts = 2000;
 constexpr double kImplicitSpread = 0.1;  // rad
 constexpr double kImplicitSlack = 0.15;  // m
 
+constexpr std::uint64_t kSeedStream = 0x9FB21C651E98DF25ull;  // this file's draws (core::mixSeed)
+
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
-  return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ (b + 0x9FB21C651E98DF25ull)).next();
+  return core::mixSeed(a, b, kSeedStream);
 }
 
 Vec pointIn(const geometry::Area& a, core::SplitMix64& r) {
