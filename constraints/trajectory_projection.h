@@ -7,18 +7,38 @@
 // clearance of the robot's footprint (the distance field's circle cover).
 // Output N poses, one per prior pose (the prior is time-aligned with the
 // result): pose 0 is the prior's first pose and pose N-1 its last (both are
-// fixed), every other pose i keeps each footprint circle at least `margins[i]`
-// (m; `margin` everywhere when `margins` is empty) from the obstacles, and the path stays as near the prior as the
-// obstacles allow while being smooth. With the differential-drive option the body-frame lateral velocity between
-// consecutive poses is zero (the nonholonomic constraint); the holonomic default (a quadruped) leaves it free.
+// fixed), and when ok() every other pose i keeps each footprint circle at least `margins[i]`
+// (m; `margin` everywhere when `margins` is empty; to Ipopt's 1e-5 m) from the obstacles, and the
+// path stays as near the prior as the obstacles allow while being smooth. With the
+// differential-drive option the body-frame lateral velocity between consecutive poses is zero
+// (the nonholonomic constraint); the holonomic default (a quadruped) leaves it free.
 //
-// The prior should be dense (see geometry::densify): clearance is constrained at
-// the poses only, so the margin must cover the motion between two of them;
-// a final dense FCL check of the result is the caller's job.
+// What Ipopt optimises (ProjectionOptions::variables):
+// - kKnots, the default: the (x, y, theta) of a pose every `knot_spacing` m of the prior's
+//   combined length (constraints/knot_path.h; ends fixed), the N output poses being a fixed,
+//   sparse, linear (convex) image of them. Clearance rows are taken at the dense poses near an
+//   obstacle only (the prior's or the start's clearance below margin + `constraint_band`), with
+//   exact first derivatives by the chain rule; after a solve any other dense pose below its margin
+//   joins them and the problem is solved again from the answer (at most `max_rounds` solves, all
+//   within max_iterations). A pose still below its margin after the last round is kFailed. The
+//   start is the prior where the prior keeps its margin and the guess where it crosses an obstacle
+//   (`seed_from_prior`). The solve stops as kAcceptable at a feasible iterate once the objective
+//   has stalled (`stall_tolerance`). Differential drive always uses the dense problem (its
+//   constraint is one per dense segment).
+// - kDensePoses: the (x, y, theta) of every pose, clearance rows at every free pose (the
+//   original problem, kept to compare against).
+// Either way clearance holds at the N poses only, so the prior should be dense (see
+// geometry::densify) and the margin must cover the motion between two of them; a final dense FCL
+// check of the result is the caller's job.
 //
-// Objective: prior_weight * sum_i (|p_i - prior_i|^2 + heading_weight *
-// (theta_i - prior_theta_i)^2) + smoothness_weight * sum_i |second difference
-// of (x, y, sqrt(heading_weight) theta)|^2. Metres and radians throughout.
+// Objective, on the N poses: prior_weight * sum_i (|p_i - prior_i|^2 + heading_weight *
+// (theta_i - prior_theta_i)^2) + smoothness_weight * sum_i |second difference of (x, y,
+// sqrt(heading_weight) theta)|^2; for the knot problem the smoothness weight is scaled by
+// (K-1)/(N-1) (knot_path.h says why). It is quadratic, so its Hessian is exact (A^T Q A for the
+// knots); the clearance rows' curvature is left out. Metres and radians throughout.
+//
+// Determinism: iteration counts, not clocks, end a solve unless a time limit, deadline or stop is
+// set: the same input gives the same output.
 //
 // Thread-safety: project() is const and may be called from several threads,
 // but Ipopt's linear solver (MUMPS) is not thread-safe, so every solve of the
@@ -43,6 +63,12 @@ namespace s2t::constraints {
 enum class Kinematics {
   kHolonomic,          ///< any SE(2) motion (a quadruped, an omni base): the default
   kDifferentialDrive,  ///< no sideways motion in the body frame (nonholonomic)
+};
+
+/// What the projection's Ipopt problem optimises.
+enum class ProjectionVariables {
+  kKnots,       ///< (x, y, theta) of the knots of a KnotPath; the dense poses are their linear image
+  kDensePoses,  ///< (x, y, theta) of every dense pose (the original, larger problem)
 };
 
 /// Weights, limits and switches of one projection.
@@ -75,6 +101,24 @@ struct ProjectionOptions {
   bool limited_memory_hessian = false;
   /// Run Ipopt's first-order derivative test at the initial point (slow; tests).
   bool derivative_test = false;
+  /// What Ipopt optimises (see the contract at the top): the knots (the default), or every
+  /// dense pose (the original problem, kept to compare against; bench_planner --compare-projection).
+  ProjectionVariables variables = ProjectionVariables::kKnots;
+  /// m of combined length (translation + body radius * rotation) between two knots
+  /// (constraints/knot_path.h). Not positive or not finite: every pose a knot.
+  double knot_spacing = 0.25;
+  /// m: a dense pose gets clearance rows when the prior's or the start's clearance there is
+  /// below its margin plus this; infinite: every free pose.
+  double constraint_band = 0.1;
+  /// Knot problem: start from the prior where it keeps its margin and from the guess only where
+  /// the prior crosses an obstacle (blended over two knot spacings each side); false: the guess.
+  bool seed_from_prior = true;
+  /// Knot problem: stop as kAcceptable at a feasible iterate once the objective has changed by
+  /// at most this (relative to max(1, |f|)) for 3 iterations in a row; 0: Ipopt's tolerances only.
+  double stall_tolerance = 1e-4;
+  /// Knot solves at most: after each, a dense pose below its margin joins the constrained ones
+  /// and the problem is solved again from the last answer.
+  int max_rounds = 3;
 };
 
 /// How a projection ended, for a caller to branch on.
@@ -93,7 +137,10 @@ enum class ProjectionStatus {
 struct ProjectionResult {
   ProjectionStatus status = ProjectionStatus::kFailed;
   geometry::Path2 path;        ///< N poses (the last iterate when not converged; empty for kBadInput)
-  int iterations = 0;          ///< Ipopt iterations taken
+  int iterations = 0;          ///< Ipopt iterations taken (all rounds together)
+  int variables = 0;           ///< Ipopt's variables (3 per knot or per dense pose)
+  int constrained_poses = 0;   ///< dense poses with clearance rows, in the last round
+  int rounds = 0;              ///< Ipopt solves (the knot problem's rounds; 1 for dense poses)
   double objective = 0.0;      ///< final objective value
   double min_clearance = 0.0;  ///< least circle clearance over the free poses, m
   double max_lateral = 0.0;    ///< largest |body-frame lateral step|, m (differential drive check)
@@ -118,6 +165,9 @@ class TrajectoryProjection {
   const FootprintClearance& clearance() const { return *clearance_; }
 
  private:
+  bool projectKnots(const geometry::Path2& prior, const geometry::Path2& guess, const ProjectionOptions& options,
+                    ProjectionResult& result) const;
+
   std::shared_ptr<const FootprintClearance> clearance_;
 };
 

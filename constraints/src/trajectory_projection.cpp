@@ -14,6 +14,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "constraints/knot_path.h"
+#include "constraints/src/knot_projection_nlp.h"
+
 namespace s2t::constraints {
 namespace {
 
@@ -35,6 +38,13 @@ std::vector<double> lengthFractions(const geometry::Path2& path, double body_rad
   const double total = s.empty() ? 0.0 : s.back();
   for (std::size_t i = 0; i < s.size(); ++i)
     s[i] = total > 0 ? s[i] / total : (s.size() > 1 ? double(i) / double(s.size() - 1) : 0.0);
+  return s;
+}
+
+double combinedLength(const geometry::Path2& path, double body_radius) {
+  double s = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    s += geometry::distance(path[i - 1], path[i]) + body_radius * std::abs(path[i].theta - path[i - 1].theta);
   return s;
 }
 
@@ -312,7 +322,7 @@ bool allFinite(const geometry::Path2& path) {
   return true;
 }
 
-ProjectionStatus statusOf(Ipopt::ApplicationReturnStatus s, const ProjectionNlp& nlp) {
+ProjectionStatus statusOf(Ipopt::ApplicationReturnStatus s, bool cancelled) {
   switch (s) {
     case Ipopt::Solve_Succeeded:
       return ProjectionStatus::kSolved;
@@ -325,10 +335,54 @@ ProjectionStatus statusOf(Ipopt::ApplicationReturnStatus s, const ProjectionNlp&
     case Ipopt::Infeasible_Problem_Detected:
       return ProjectionStatus::kInfeasible;
     case Ipopt::User_Requested_Stop:
-      return nlp.stopped_by_cancel ? ProjectionStatus::kCancelled : ProjectionStatus::kTimedOut;
+      return cancelled ? ProjectionStatus::kCancelled : ProjectionStatus::kTimedOut;
     default:
       return ProjectionStatus::kFailed;
   }
+}
+
+// One Ipopt solve of either problem, with the projection's settings.
+struct IpoptRun {
+  bool initialised = false;
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  int iterations = 0;
+  bool derivative_test_passed = false;
+};
+
+IpoptRun runIpopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const ProjectionOptions& options, int max_iterations,
+                  bool derivative_test, bool knot_problem) {
+  IpoptRun run;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(/*create_console_out=*/false);
+  if (options.limited_memory_hessian) app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetIntegerValue("max_iter", max_iterations);
+  app->Options()->SetNumericValue("tol", options.tolerance);
+  app->Options()->SetNumericValue("acceptable_tol", 1e-4);
+  app->Options()->SetNumericValue("constr_viol_tol", 1e-5);
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  if (knot_problem) {
+    // Measured on bench_planner's obstacle scenarios: MUMPS's per-call cost dominates these small
+    // solves, so the fewer linear solves per iteration the better: the monotone barrier update
+    // (no quality-function probing), no forced refinement step, no second-order corrections.
+    app->Options()->SetStringValue("mu_strategy", "monotone");
+    app->Options()->SetIntegerValue("min_refinement_steps", 0);
+    app->Options()->SetIntegerValue("max_soc", 0);
+  }
+  Ipopt::SmartPtr<StringJournal> journal;
+  if (derivative_test) {
+    app->Options()->SetStringValue("derivative_test", "first-order");
+    app->Options()->SetNumericValue("derivative_test_perturbation", 1e-7);
+    journal = new StringJournal();
+    app->Jnlst()->AddJournal(Ipopt::GetRawPtr(journal));
+  }
+  if (app->Initialize() != Ipopt::Solve_Succeeded) return run;
+  run.initialised = true;
+  run.status = app->OptimizeTNLP(nlp);
+  if (Ipopt::IsValid(app->Statistics())) run.iterations = app->Statistics()->IterationCount();
+  if (Ipopt::IsValid(journal))
+    run.derivative_test_passed = journal->text.find("No errors detected by derivative checker") != std::string::npos;
+  return run;
 }
 
 }  // namespace
@@ -362,36 +416,28 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
   // problem's clock measures from its construction, is the solve's own time and not the queue's
   // (a plan waiting on another thread's solve would otherwise be cut short, and differ).
   std::lock_guard<std::mutex> lock(solveMutex());
-  Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(*clearance_, prior, guess, options);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(/*create_console_out=*/false);
-  if (options.limited_memory_hessian) app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetIntegerValue("print_level", 0);
-  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetNumericValue("acceptable_tol", 1e-4);
-  app->Options()->SetNumericValue("constr_viol_tol", 1e-5);
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
-  Ipopt::SmartPtr<StringJournal> journal;
-  if (options.derivative_test) {
-    app->Options()->SetStringValue("derivative_test", "first-order");
-    app->Options()->SetNumericValue("derivative_test_perturbation", 1e-7);
-    journal = new StringJournal();
-    app->Jnlst()->AddJournal(Ipopt::GetRawPtr(journal));
-  }
-
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
-    result.message = "Ipopt failed to initialise";
+  // The nonholonomic constraint is one per dense segment, not linear in the knots: differential
+  // drive keeps the dense problem.
+  if (options.variables == ProjectionVariables::kDensePoses || options.kinematics == Kinematics::kDifferentialDrive) {
+    Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(*clearance_, prior, guess, options);
+    const IpoptRun run =
+        runIpopt(Ipopt::GetRawPtr(nlp), options, options.max_iterations, options.derivative_test, false);
+    if (!run.initialised) {
+      result.message = "Ipopt failed to initialise";
+      return result;
+    }
+    result.status = statusOf(run.status, nlp->stopped_by_cancel);
+    result.iterations = run.iterations;
+    result.derivative_test_passed = run.derivative_test_passed;
+    result.variables = 3 * static_cast<int>(prior.size());
+    result.constrained_poses = static_cast<int>(prior.size()) - 2;
+    result.rounds = 1;
+    result.path = nlp->solution.empty() ? guess : nlp->solution;
+    result.objective = nlp->objective;
+  } else if (!projectKnots(prior, guess, options, result)) {
     return result;
   }
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
-  result.status = statusOf(status, *nlp);
-  result.message = toString(result.status);
-  if (Ipopt::IsValid(app->Statistics())) result.iterations = app->Statistics()->IterationCount();
-  result.path = nlp->solution.empty() ? guess : nlp->solution;
-  result.objective = nlp->objective;
-  if (Ipopt::IsValid(journal))
-    result.derivative_test_passed = journal->text.find("No errors detected by derivative checker") != std::string::npos;
+  result.message = toString(result.status) + (result.message.empty() ? "" : ": " + result.message);
 
   result.min_clearance = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i + 1 < result.path.size(); ++i)
@@ -403,6 +449,142 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
         std::max(result.max_lateral, std::abs(-(b.x - a.x) * std::sin(mid) + (b.y - a.y) * std::cos(mid)));
   }
   return result;
+}
+
+namespace {
+
+// The start of the knot problem: the prior where it keeps its margin (the answer there is the
+// prior, or near it), and the collision-free guess where the prior crosses an obstacle. Each
+// stretch of prior poses below margin + 0.05 m, widened by `blend` poses each side, takes the
+// stretch of the guess between its poses nearest the widened ends (the guess is time-aligned
+// only by length fractions, which a detour shifts), blended in and out over the widening.
+geometry::Path2 seedFrom(const geometry::Path2& prior, const geometry::Path2& guess, const std::vector<double>& margins,
+                         const FootprintClearance& clearance, std::size_t blend) {
+  const std::size_t n = prior.size();
+  std::vector<char> blocked(n, 0);
+  bool any = false;
+  for (std::size_t i = 1; i + 1 < n; ++i) any |= (blocked[i] = clearance.clearance(prior[i]) < margins[i] + 0.05);
+  if (!any) return prior;
+  geometry::Path2 seed = prior;
+  const auto nearest = [&](const geometry::Pose2& p, std::size_t from) {
+    std::size_t best = from;
+    for (std::size_t k = from; k < n; ++k)
+      if (geometry::distance(guess[k], p) < geometry::distance(guess[best], p)) best = k;
+    return best;
+  };
+  std::size_t guess_from = 0;
+  for (std::size_t a = 1; a + 1 < n;) {
+    if (!blocked[a]) {
+      ++a;
+      continue;
+    }
+    std::size_t b = a;
+    while (b + 2 < n && blocked[b + 1]) ++b;
+    // Widen, and merge with the next stretch when the widenings meet.
+    std::size_t lo = a > blend ? a - blend : 0, hi = std::min(n - 1, b + blend);
+    for (std::size_t k = b + 1; k < n - 1 && k <= hi + blend; ++k)
+      if (blocked[k]) {
+        b = k;
+        hi = std::min(n - 1, b + blend);
+      }
+    const std::size_t ga = nearest(prior[lo], guess_from), gb = std::max(ga, nearest(prior[hi], ga));
+    for (std::size_t i = lo; i <= hi; ++i) {
+      const double u = hi > lo ? double(i - lo) / double(hi - lo) : 0.0;
+      const double at = ga + u * double(gb - ga);
+      const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(at), n - 2);
+      const geometry::Pose2 g = geometry::interpolate(guess[k], guess[k + 1], std::clamp(at - double(k), 0.0, 1.0));
+      // w: 1 over the blocked stretch, a smoothstep down to 0 at the widened ends.
+      double w = 1.0;
+      if (i < a) w = double(i - lo) / double(a - lo);
+      if (i > b) w = double(hi - i) / double(hi - b);
+      w = w * w * (3 - 2 * w);
+      seed[i] = {prior[i].x + w * (g.x - prior[i].x), prior[i].y + w * (g.y - prior[i].y),
+                 prior[i].theta + w * (g.theta - prior[i].theta)};
+    }
+    guess_from = gb;
+    a = hi + 1;
+  }
+  return seed;
+}
+
+}  // namespace
+
+// The knot problem, solved in rounds: clearance rows first at the dense poses near an obstacle
+// (the prior's or the start's clearance within constraint_band of the margin); after a solve,
+// any other dense pose below its margin joins them, and the problem is solved again from the
+// answer. False when Ipopt could not start (result says so).
+bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geometry::Path2& guess,
+                                        const ProjectionOptions& options, ProjectionResult& result) const {
+  const std::size_t n = prior.size();
+  const KnotPath knots(prior, options.knot_spacing, clearance_->footprint().boundingRadius());
+  const std::vector<double> margins =
+      options.margins.empty() ? std::vector<double>(n, options.margin) : options.margins;
+  // One clock over all rounds: the time limit becomes a deadline.
+  ProjectionOptions o = options;
+  if (std::isfinite(options.time_limit_s)) {
+    const auto limit =
+        std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                               std::chrono::duration<double>(options.time_limit_s));
+    o.deadline = options.deadline ? std::min(*options.deadline, limit) : limit;
+    o.time_limit_s = std::numeric_limits<double>::infinity();
+  }
+  const std::size_t blend = static_cast<std::size_t>(
+      std::max(1.0, std::round(options.knot_spacing * 2 * double(n - 1) /
+                               std::max(1e-9, combinedLength(prior, clearance_->footprint().boundingRadius())))));
+  geometry::Path2 start =
+      knots.knotsOf(options.seed_from_prior ? seedFrom(prior, guess, margins, *clearance_, blend) : guess);
+  start.front() = prior.front();
+  start.back() = prior.back();
+  geometry::Path2 path = knots.expand(start);
+  std::vector<char> rows(n, 0);
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    rows[i] = std::min(clearance_->clearance(prior[i]), clearance_->clearance(path[i])) <
+              margins[i] + options.constraint_band;
+  result.variables = 3 * static_cast<int>(knots.knots());
+  int left = std::max(0, options.max_iterations);
+  for (int round = 0; round < std::max(1, options.max_rounds); ++round) {
+    std::vector<std::size_t> constrained;
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      if (rows[i]) constrained.push_back(i);
+    Ipopt::SmartPtr<detail::KnotProjectionNlp> nlp =
+        new detail::KnotProjectionNlp(*clearance_, knots, prior, start, margins, constrained, o);
+    const IpoptRun run = runIpopt(Ipopt::GetRawPtr(nlp), o, left, options.derivative_test && round == 0, true);
+    if (!run.initialised) {
+      result.message = "Ipopt failed to initialise";
+      return false;
+    }
+    ++result.rounds;
+    result.iterations += run.iterations;
+    result.constrained_poses = static_cast<int>(constrained.size());
+    if (round == 0) result.derivative_test_passed = run.derivative_test_passed;
+    left -= run.iterations;
+    result.status = nlp->stalled && run.status == Ipopt::User_Requested_Stop
+                        ? ProjectionStatus::kAcceptable
+                        : statusOf(run.status, nlp->stopped_by_cancel);
+    if (!nlp->solution.empty()) {
+      start = nlp->solution;
+      result.objective = nlp->objective;
+    }
+    path = knots.expand(start);
+    if (!result.ok()) break;
+    // Ipopt holds its rows to constr_viol_tol; a pose without rows must be as good.
+    bool added = false;
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      if (!rows[i] && clearance_->clearance(path[i]) < margins[i] - 1e-5) {
+        for (std::size_t k = std::max<std::size_t>(1, i - 1); k <= std::min(n - 2, i + 1); ++k) rows[k] = 1;
+        added = true;
+      }
+    if (!added) break;
+    if (round + 1 == std::max(1, options.max_rounds)) {
+      result.status = ProjectionStatus::kFailed;
+      result.message = "a dense pose is below its margin after the last round";
+    } else if (left <= 0) {
+      result.status = ProjectionStatus::kMaxIterations;
+      break;
+    }
+  }
+  result.path = path;
+  return true;
 }
 
 geometry::Path2 alignToPrior(const geometry::Path2& guess, const geometry::Path2& prior, double body_radius) {

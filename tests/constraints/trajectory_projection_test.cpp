@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "constraints/collision_checker.h"
+#include "constraints/knot_path.h"
 #include "maps/distance_field.h"
 #include "maps/scenario.h"
 
@@ -165,6 +167,107 @@ TEST(TrajectoryProjection, ConcurrentSolvesAreSerialisedAndAgree) {
   ASSERT_TRUE(a.ok());
   ASSERT_TRUE(b.ok());
   EXPECT_EQ(a.path, b.path);
+}
+
+// The knot problem (the default): a prior through the box ends collision-free by an independent
+// FCL check at 1 cm, every dense pose keeps the margin, with far fewer variables than the dense
+// problem has, and the same answer twice.
+TEST(TrajectoryProjection, KnotProjectionOfAPriorThroughABoxIsFreeWithFarFewerVariables) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  const geometry::Path2 prior = straightPrior();
+  const geometry::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.0}, {3.0, 2.8, 0.0}, {3.7, 2.0, 0.0}, {5.5, 2.0, 0.0}};
+  const CollisionChecker checker(boxWorld().tree, boxWorld().scenario.robot);
+  ASSERT_FALSE(checker.checkPath(prior, 0.01).collision_free);  // the prior does cross the box
+  for (double margin : {0.06, 0.15}) {
+    ProjectionOptions o;
+    o.margin = margin;
+    const ProjectionResult r = projection.project(prior, guess, o);
+    ASSERT_TRUE(r.ok()) << r.message;
+    ASSERT_EQ(r.path.size(), prior.size());
+    EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free) << margin;
+    for (std::size_t i = 1; i + 1 < r.path.size(); ++i)
+      EXPECT_GE(boxWorld().clearance->clearance(r.path[i]), margin - 1e-4) << i;
+    EXPECT_EQ(r.path.front(), prior.front());
+    EXPECT_EQ(r.path.back(), prior.back());
+    // 5 m at 0.25 m: 21 knots, 63 variables, against 3 per dense pose.
+    EXPECT_LE(r.variables, 3 * 22);
+    EXPECT_LT(r.variables * 4, 3 * static_cast<int>(prior.size()));
+    EXPECT_LT(r.constrained_poses, static_cast<int>(prior.size()) - 2);  // rows only near the box
+    const ProjectionResult again = projection.project(prior, guess, o);
+    EXPECT_EQ(again.path, r.path);
+    EXPECT_EQ(again.iterations, r.iterations);
+  }
+  ProjectionOptions dense;
+  dense.variables = ProjectionVariables::kDensePoses;
+  const ProjectionResult d = projection.project(prior, guess, dense);
+  ASSERT_TRUE(d.ok()) << d.message;
+  EXPECT_EQ(d.variables, 3 * static_cast<int>(prior.size()));
+  // Away from the box both answers are the prior's, near it the knot answer is no farther off.
+  double knot_stray = 0, dense_stray = 0;
+  const ProjectionResult k = projection.project(prior, guess);
+  for (std::size_t i = 0; i < prior.size(); ++i) {
+    knot_stray += geometry::distance(k.path[i], prior[i]);
+    dense_stray += geometry::distance(d.path[i], prior[i]);
+  }
+  EXPECT_LT(knot_stray, 1.25 * dense_stray);
+}
+
+TEST(TrajectoryProjection, KnotProblemPassesIpoptsDerivativeTest) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  geometry::Path2 prior = straightPrior(), guess = prior;
+  for (std::size_t i = 0; i < guess.size(); ++i) {
+    guess[i].y += 0.3 * std::sin(0.2 * double(i));
+    guess[i].theta += 0.4 * std::cos(0.3 * double(i));
+  }
+  ProjectionOptions o;
+  o.derivative_test = true;
+  o.max_iterations = 1;
+  o.seed_from_prior = false;  // start at the wavy guess: every Jacobian entry non-trivial
+  o.constraint_band = std::numeric_limits<double>::infinity();  // every free pose has rows
+  const ProjectionResult r = projection.project(prior, guess, o);
+  EXPECT_TRUE(r.derivative_test_passed);
+  EXPECT_EQ(r.constrained_poses, static_cast<int>(prior.size()) - 2);
+  EXPECT_LT(r.variables, 3 * static_cast<int>(prior.size()) / 4);
+}
+
+// With a band of minus infinity no pose starts with rows: the first solve (no constraints at all)
+// gives the prior back, through the box; its poses below the margin join in the next round, and
+// the answer keeps the margin at every dense pose.
+TEST(TrajectoryProjection, KnotRoundsAddTheDensePosesThatFellBelowTheMargin) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  const geometry::Path2 prior = straightPrior();
+  const geometry::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.0}, {3.0, 2.8, 0.0}, {3.7, 2.0, 0.0}, {5.5, 2.0, 0.0}};
+  ProjectionOptions o;
+  o.margin = 0.15;
+  o.constraint_band = -std::numeric_limits<double>::infinity();
+  const ProjectionResult r = projection.project(prior, guess, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_GE(r.rounds, 2);
+  for (std::size_t i = 1; i + 1 < r.path.size(); ++i)
+    EXPECT_GE(boxWorld().clearance->clearance(r.path[i]), o.margin - 1e-4) << i;
+  // One round only: a pose left below its margin is a failure for the caller's fallback, not ok.
+  o.max_rounds = 1;
+  const ProjectionResult one = projection.project(prior, guess, o);
+  EXPECT_FALSE(one.ok());
+  EXPECT_EQ(one.status, ProjectionStatus::kFailed);
+}
+
+TEST(KnotPath, KnotsAreReferencePosesAndTheMapIsConvex) {
+  const geometry::Path2 dense = straightPrior();  // 5 m at 5 cm: 101 poses
+  const KnotPath knots(dense, 0.25, 0.4);
+  EXPECT_EQ(knots.poses(), dense.size());
+  EXPECT_EQ(knots.knots(), 21u);
+  EXPECT_EQ(knots.knotIndices().front(), 0u);
+  EXPECT_EQ(knots.knotIndices().back(), dense.size() - 1);
+  // The prior is straight, so its knots give it back exactly.
+  const geometry::Path2 back = knots.expand(knots.knotsOf(dense));
+  for (std::size_t i = 0; i < dense.size(); ++i) EXPECT_LT(geometry::distance(back[i], dense[i]), 1e-12) << i;
+  for (std::size_t i = 0; i < dense.size(); ++i) {
+    EXPECT_GE(knots.weight(i), 0.0);
+    EXPECT_LE(knots.weight(i), 1.0);
+  }
+  EXPECT_EQ(KnotPath(dense, 0.0, 0.4).knots(), dense.size());  // no spacing: every pose a knot
+  EXPECT_THROW(KnotPath({{0, 0, 0}}, 0.25, 0.4), std::invalid_argument);
 }
 
 }  // namespace
