@@ -14,12 +14,16 @@
 // p95; the DLM's includes sampling the model), stray of the final path from
 // the DLM prior and from the human demonstration (RMSE of positions at equal
 // arc-length fractions, m), and the latency breakdown (medians).
+// With --compare-projection, each DLM plan is also planned with the original
+// dense-pose Ipopt problem (ProjectionVariables::kDensePoses) in the same run,
+// as the planner row "DLM planner (dense NLP)", and a table compares the two
+// projections (Ipopt time median / p95, iterations, variables, stray).
 // With --ompl-log DIR, each command is also run through OMPL's own
 // tools::Benchmark after the tables (ompl_log.h), one log per command in the
 // format Planner Arena reads; the tables are the same with or without it.
 //
 // Run: build/benchmarks/bench_planner [--model models/dlm.model] [--runs 10] [--png-dir DIR]
-//      [--scenario NAME] [--ompl-log DIR]   (--help says what each option does)
+//      [--scenario NAME] [--ompl-log DIR] [--compare-projection]   (--help says what each option does)
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -136,7 +140,9 @@ struct Run {
   bool success = false;
   double time_ms = 0, dlm_ms = 0, ompl_ms = 0, ipopt_ms = 0, verify_ms = 0;
   double stray_prior = NAN, stray_demo = NAN;
-  geometry::Path2 path;  // the verified final path, empty on failure
+  int iterations = 0;      // Ipopt's, all margin levels
+  bool projected = false;  // Ipopt ran (the prior was not free as it was)
+  geometry::Path2 path;    // the verified final path, empty on failure
 };
 
 // A uniform-sampling baseline to `goal`, first solution, then the same Ipopt
@@ -223,13 +229,15 @@ void writePng(const maps::Scenario& s, const planning::PlanResult& r,
 
 const char* const kUsage =
     "usage: bench_planner [--model FILE] [--runs N] [--scenarios DIR] [--scenario NAME] [--timeout S]\n"
-    "                     [--png-dir DIR] [--ompl-log DIR]\n"
+    "                     [--png-dir DIR] [--ompl-log DIR] [--compare-projection]\n"
     "  --model FILE     the DLM model (default: models/dlm.model)\n"
     "  --runs N         seeds per command (default: 10)\n"
     "  --scenarios DIR  the folder of scenario files (default: the bundled scenarios/)\n"
     "  --scenario NAME  only the scenario of that name, e.g. single_target_one_obstacle\n"
     "  --timeout S      each plan's time limit, seconds (default: 2)\n"
     "  --png-dir DIR    a picture of each command's first run\n"
+    "  --compare-projection  also plan each DLM command with the original dense-pose Ipopt problem\n"
+    "                   (the planner row \"DLM planner (dense NLP)\") and compare the two projections\n"
     "  --ompl-log DIR   after the tables, run OMPL's tools::Benchmark (the DLM planner, RRTConnect,\n"
     "                   RRT*, PRM*; --runs runs of at most --timeout s each) on each command and write\n"
     "                   DIR/<scenario>_<case>.log, OMPL's log format: ompl_benchmark_statistics.py\n"
@@ -310,11 +318,17 @@ int main(int argc, char** argv) {
               png_dir, only_scenario, ompl_log_dir;
   int runs = 10;
   double timeout = 2.0;
+  bool compare_projection = false;
   for (int i = 1; i < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--help" || flag == "-h") {
       std::cout << kUsage;
       return 0;
+    }
+    if (flag == "--compare-projection") {  // a switch: no value
+      compare_projection = true;
+      --i;
+      continue;
     }
     if (i + 1 == argc) {
       std::cerr << "bench_planner: " << flag << " needs a value\n" << kUsage;
@@ -365,7 +379,9 @@ int main(int argc, char** argv) {
     if (entry.path().extension() == ".json") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
 
-  const std::vector<std::string> planners{"DLM planner", "RRTConnect", "RRT*", "PRM*"};
+  std::vector<std::string> planners{"DLM planner", "RRTConnect", "RRT*", "PRM*"};
+  const std::string dense_name = "DLM planner (dense NLP)";
+  if (compare_projection) planners.insert(planners.begin() + 1, dense_name);
   std::map<std::string, std::map<std::string, std::vector<Run>>> results;  // scenario -> planner -> runs
   std::vector<double> dlm_totals;
   std::vector<bench::OmplLogProblem> ompl_logs;
@@ -377,6 +393,9 @@ int main(int argc, char** argv) {
     scenario_found = true;
     const auto world = planning::World::fromScenario(scenario);
     const planning::Planner planner(world, model);
+    planning::PlannerOptions dense_options = planner.options();
+    dense_options.projection.variables = constraints::ProjectionVariables::kDensePoses;
+    const planning::Planner dense_planner(world, model, dense_options);
     // One command per target, and a fixed in-distribution one ("move forward 4
     // meters") that runs into the obstacles of the obstacle scenarios.
     std::vector<Case> cases;
@@ -395,24 +414,31 @@ int main(int argc, char** argv) {
         query.start = scenario.start;
         query.seed = static_cast<std::uint64_t>(k);
         query.timeout_s = timeout;
+        const auto runOf = [&](const planning::PlanResult& r) {
+          Run d;
+          d.success = r.ok();
+          d.time_ms = r.timings.total_ms;
+          d.dlm_ms = r.timings.dlm_ms;
+          d.ompl_ms = r.timings.planning_ms;
+          d.ipopt_ms = r.timings.optimization_ms;
+          d.verify_ms = r.timings.verification_ms;
+          d.iterations = r.optimizer_iterations;
+          d.projected = !r.prior_was_free && r.timings.optimization_ms > 0;
+          if (r.ok()) {
+            d.stray_prior = rmse(r.path, r.prior);
+            d.stray_demo = rmse(r.path, demo);
+          }
+          return d;
+        };
         const planning::PlanResult r = planner.plan(query);
-        Run d;
-        d.success = r.ok();
-        d.time_ms = r.timings.total_ms;
-        d.dlm_ms = r.timings.dlm_ms;
-        d.ompl_ms = r.timings.planning_ms;
-        d.ipopt_ms = r.timings.optimization_ms;
-        d.verify_ms = r.timings.verification_ms;
-        if (r.ok()) {
-          d.stray_prior = rmse(r.path, r.prior);
-          d.stray_demo = rmse(r.path, demo);
-        }
-        results[scenario.name]["DLM planner"].push_back(d);
+        results[scenario.name]["DLM planner"].push_back(runOf(r));
         dlm_totals.push_back(r.timings.total_ms);
+        // The same query (same seed) with the dense problem, right after: side by side.
+        if (compare_projection) results[scenario.name][dense_name].push_back(runOf(dense_planner.plan(query)));
         if (r.prior.empty()) continue;
         if (k == 0 && !ompl_log_dir.empty()) ompl_logs.push_back(omplLogProblem(case_name, world, planner, query, r));
         std::vector<std::pair<std::string, geometry::Path2>> others;
-        for (std::size_t p = 1; p < planners.size(); ++p) {
+        for (std::size_t p = compare_projection ? 2 : 1; p < planners.size(); ++p) {
           Run b = baseline(planners[p], world, scenario.start, r.goal, timeout);
           if (b.success) {
             b.stray_prior = rmse(b.path, r.prior);
@@ -460,6 +486,28 @@ int main(int argc, char** argv) {
     std::printf("  %-12s %.3f / %.3f\n", name.c_str(), mean(all_prior[name]), mean(all_demo[name]));
   std::printf("DLM planner end to end over %zu plans: median %.1f ms, p95 %.1f ms (targets 150 / 300 ms)\n",
               dlm_totals.size(), median(dlm_totals), percentile(dlm_totals, 0.95));
+  if (compare_projection) {
+    std::cout << "\nthe projection, knots (the default) against dense poses, plans that ran Ipopt only:\n"
+                 "| scenario | projection | success | Ipopt median / p95 (ms) | Ipopt iterations median | stray from "
+                 "DLM prior (m) | time to valid path median / p95 (ms) |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& [scenario, by_planner] : results)
+      for (const std::string& name : {std::string("DLM planner"), dense_name}) {
+        const auto it = by_planner.find(name);
+        if (it == by_planner.end()) continue;
+        std::vector<double> ip, it_count, sp, t;
+        int ok = 0, n = 0;
+        for (const Run& r : it->second) {
+          if (!r.projected) continue;
+          ++n, ok += r.success;
+          ip.push_back(r.ipopt_ms), it_count.push_back(r.iterations), sp.push_back(r.stray_prior);
+          if (r.success) t.push_back(r.time_ms);
+        }
+        if (n == 0) continue;
+        std::printf("| %s | %s | %d/%d | %.1f / %.1f | %.0f | %.3f | %.1f / %.1f |\n", scenario.c_str(),
+                    name == dense_name ? "dense poses" : "knots", ok, n, median(ip), percentile(ip, 0.95),
+                    median(it_count), mean(sp), median(t), percentile(t, 0.95));
+      }
+  }
   if (!ompl_log_dir.empty() && !writeOmplLogs(ompl_logs, ompl_log_dir, runs, timeout)) return 1;
   return 0;
 }
