@@ -528,9 +528,12 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
     o.deadline = options.deadline ? std::min(*options.deadline, limit) : limit;
     o.time_limit_s = std::numeric_limits<double>::infinity();
   }
-  const std::size_t blend = static_cast<std::size_t>(
-      std::max(1.0, std::round(options.knot_spacing * 2 * double(n - 1) /
-                               std::max(1e-9, combinedLength(prior, clearance_->footprint().boundingRadius())))));
+  // Two knot spacings in dense poses (clamped: a spacing that is not finite makes every pose a knot).
+  const double poses_per_metre =
+      double(n - 1) / std::max(1e-9, combinedLength(prior, clearance_->footprint().boundingRadius()));
+  const double spacing = options.knot_spacing > 0 && std::isfinite(options.knot_spacing) ? options.knot_spacing : 0.0;
+  const std::size_t blend =
+      static_cast<std::size_t>(std::clamp(std::round(2 * spacing * poses_per_metre), 1.0, double(n)));
   geometry::Path2 start =
       knots.knotsOf(options.seed_from_prior ? seedFrom(prior, guess, margins, *clearance_, blend) : guess);
   start.front() = prior.front();

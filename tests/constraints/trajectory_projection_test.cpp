@@ -210,6 +210,12 @@ TEST(TrajectoryProjection, KnotProjectionOfAPriorThroughABoxIsFreeWithFarFewerVa
     dense_stray += geometry::distance(d.path[i], prior[i]);
   }
   EXPECT_LT(knot_stray, 1.25 * dense_stray);
+  // A spacing that is not finite makes every pose a knot: the dense problem's size, still solved.
+  ProjectionOptions every;
+  every.knot_spacing = std::numeric_limits<double>::infinity();
+  const ProjectionResult e = projection.project(prior, guess, every);
+  EXPECT_TRUE(e.ok()) << e.message;
+  EXPECT_EQ(e.variables, 3 * static_cast<int>(prior.size()));
 }
 
 TEST(TrajectoryProjection, KnotProblemPassesIpoptsDerivativeTest) {
