@@ -147,9 +147,13 @@ TEST(Denoiser, AnotherShapeMatchesToo) {
   fast.atld = false;
   SampleOptions reference = fast;
   reference.path = InferencePath::kReference;
+  // An untrained network's samples: ten DDIM steps amplify the paths' rounding differences more
+  // than the trained model's do, and by the compiler (clang -O1 under ASan measured 2.8e-4 where
+  // the Release build passes 1e-4). A wrong computation differs by about 1.
+  constexpr double kUntrainedTolerance = 1e-3;
   EXPECT_LE(largestPoseDifference(otherShapeModel()->sample("turn left", fast),
                                   otherShapeModel()->sample("turn left", reference)),
-            kTolerance);
+            kUntrainedTolerance);
 }
 
 TEST(Denoiser, TimesEveryStage) {
