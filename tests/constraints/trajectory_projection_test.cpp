@@ -37,15 +37,20 @@ geometry::Path2 straightPrior(double y = 2.0) {
   return geometry::densify({{0.5, y, 0.0}, {5.5, y, 0.0}}, 0.05, 0.4);
 }
 
+/// `prior` moved sideways and turned by smooth waves, so every Jacobian term is non-trivial.
+geometry::Path2 wavy(geometry::Path2 prior) {
+  for (std::size_t i = 0; i < prior.size(); ++i) {
+    prior[i].y += 0.3 * std::sin(0.2 * double(i));
+    prior[i].theta += 0.4 * std::cos(0.3 * double(i));
+  }
+  return prior;
+}
+
 TEST(TrajectoryProjection, JacobianPassesIpoptsDerivativeTest) {
   const TrajectoryProjection projection(boxWorld().clearance);
   for (Kinematics k : {Kinematics::kHolonomic, Kinematics::kDifferentialDrive}) {
     // Start off the prior and turned, so every term of the Jacobian is non-trivial.
-    geometry::Path2 prior = straightPrior(), guess = prior;
-    for (std::size_t i = 0; i < guess.size(); ++i) {
-      guess[i].y += 0.3 * std::sin(0.2 * double(i));
-      guess[i].theta += 0.4 * std::cos(0.3 * double(i));
-    }
+    const geometry::Path2 prior = straightPrior(), guess = wavy(prior);
     ProjectionOptions o;
     o.kinematics = k;
     o.derivative_test = true;
@@ -220,11 +225,7 @@ TEST(TrajectoryProjection, KnotProjectionOfAPriorThroughABoxIsFreeWithFarFewerVa
 
 TEST(TrajectoryProjection, KnotProblemPassesIpoptsDerivativeTest) {
   const TrajectoryProjection projection(boxWorld().clearance);
-  geometry::Path2 prior = straightPrior(), guess = prior;
-  for (std::size_t i = 0; i < guess.size(); ++i) {
-    guess[i].y += 0.3 * std::sin(0.2 * double(i));
-    guess[i].theta += 0.4 * std::cos(0.3 * double(i));
-  }
+  const geometry::Path2 prior = straightPrior(), guess = wavy(prior);
   ProjectionOptions o;
   o.derivative_test = true;
   o.max_iterations = 1;
