@@ -52,7 +52,7 @@ void printSession(const guidance::TrialSession& run, int index) {
   const guidance::SessionResult& s = run.result;
   std::cerr << "  session " << index << " (" << run.leader << "): " << (s.success ? "reached" : "NOT reached")
             << (s.collision ? ", COLLISION" : "") << ", error " << s.meanError() << " m, " << s.directives()
-            << " directives, " << s.replans << " re-plans\n";
+            << " directives, " << s.replans << " re-plans, " << s.stops << " stops\n";
   for (const guidance::Leg& l : s.legs) {
     std::cerr << "    \"" << l.command << "\" -> " << planning::toString(l.status) << ", at " << l.end.x << ", "
               << l.end.y << ", clearance " << l.min_clearance << " m\n";
@@ -77,13 +77,16 @@ int main(int argc, char** argv) {
       "law from a noisy pose estimate, every step checked by FCL, a 360-ray range sensor (4 m) adding\n"
       "obstacles it sees to its map (scenarios with hidden obstacles), and re-planning the rest of the\n"
       "directive from its estimate, with the same DLM prior, when it strays or an obstacle comes near\n"
-      "its path. --as-planned puts the robot exactly where each plan says instead (the perfect-tracking\n"
+      "its path. A collision monitor brakes the base before a command would bring its body within\n"
+      "--stop-clearance of an obstacle on its map; the robot then re-plans from where it stands.\n"
+      "--as-planned puts the robot exactly where each plan says instead (the perfect-tracking\n"
       "table).\n\n"
       "JSON: a list, one object per scenario: scenario, trial, sessions, successes, success_rate,\n"
       "collisions, failed_plans, success_radius_m, mean_error_m, median_error_m, max_error_m,\n"
       "mean_directives, mean_planning_s, mean_driving_s, replans (mean per session),\n"
-      "sessions_with_replans, median_replan_ms, min_clearance_m, paper_error_m, paper_directives,\n"
-      "paper_time_s, model, seed, execution, margin_m.\n\n"
+      "sessions_with_replans, stops (collision-monitor stops, mean per session), median_replan_ms,\n"
+      "min_clearance_m, paper_error_m, paper_directives, paper_time_s, model, seed, execution,\n"
+      "margin_m, monitor.\n\n"
       "Exit codes: 0 every session reached its targets without collision, 1 bad input (scenario or\n"
       "model), 2 usage, 3 some session failed."};
   std::vector<std::string> scenario_files;
@@ -93,7 +96,8 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   double radius = 0.5, noise = 0.0, speed = 0.8, actuation = 0.05, heading_noise = 3.0, localization = 0.02,
          localization_heading = 1.0, margin = 0.15;
-  bool all = false, verbose = false, as_planned = false, no_replan = false;
+  bool all = false, verbose = false, as_planned = false, no_replan = false, no_monitor = false;
+  double stop_clearance = guidance::CollisionMonitorOptions{}.stop_clearance;
   std::string kinematics = "differential";
   auto* scen = app.add_option("--scenario", scenario_files, "scenario JSON file (repeatable)");
   app.add_flag("--all", all, "every bundled scenario (*.json in --scenarios-dir)")->excludes(scen);
@@ -139,7 +143,15 @@ int main(int argc, char** argv) {
                  "drives) or holonomic (sideways too; the tracker then turns where a plan steps sideways)")
       ->check(CLI::IsMember({"holonomic", "differential"}))
       ->capture_default_str();
-  app.add_flag("--no-replan", no_replan, "the robot follows each first plan to its end (or into an obstacle)");
+  app.add_flag("--no-replan", no_replan,
+               "the robot follows each first plan to its end (or into an obstacle, without the monitor)");
+  app.add_flag("--no-monitor", no_monitor,
+               "no collision monitor: the robot does not brake before a command brings it within "
+               "--stop-clearance of an obstacle (it then re-plans from a stand; without re-planning it ends the leg)");
+  app.add_option("--stop-clearance", stop_clearance,
+                 "m of the robot's map the collision monitor keeps the body from obstacles (braking included)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--speed", speed, "robot speed for the driving time, m/s")
       ->check(CLI::Range(0.05, 5.0))
       ->capture_default_str();
@@ -186,6 +198,8 @@ int main(int argc, char** argv) {
   x.localization.position_m = localization;
   x.localization.heading_deg = localization_heading;
   x.replan = !no_replan;
+  x.monitor.enabled = !no_monitor;
+  x.monitor.stop_clearance = stop_clearance;
   if (kinematics == "differential")
     options.session.plan.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
 
@@ -226,6 +240,7 @@ int main(int argc, char** argv) {
       o["seed"] = seed;
       o["execution"] = as_planned ? "as planned" : no_replan ? "robot, no re-planning" : "robot";
       o["margin_m"] = margin;
+      o["monitor"] = !as_planned && !no_monitor;
     }
     if (json_out == "-") {
       std::cout << list.dump(2) << "\n";

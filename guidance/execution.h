@@ -8,7 +8,9 @@
 // DLM prior re-anchored (planning/reanchor.h) when the robot strays from the
 // path, when it comes closer to an obstacle than the plan did, or when the
 // map (growing with a range sensor's scans, maps/range_sensor.h) puts an
-// obstacle near what is left of the path.
+// obstacle near what is left of the path. A collision monitor brakes the
+// base before a command would bring its body nearer an obstacle than a few
+// centimetres; the robot then re-plans from where it stands.
 //
 // The noise defaults are a real base's order of magnitude (the figures the
 // driving issue measures with): 5 cm and 3 degrees per second of driving,
@@ -21,6 +23,7 @@
 // Units: metres, radians (degrees where a name says so), seconds, Hz.
 // Plain data.
 
+#include "guidance/collision_monitor.h"
 #include "guidance/localization.h"
 #include "guidance/path_tracker.h"
 #include "guidance/unicycle_robot.h"
@@ -49,6 +52,10 @@ struct ExecutionOptions {
   maps::RangeSensorOptions sensor;
   double surface_depth = 0.3;    ///< m each seen surface is assumed deep (maps::integrateScan)
   double max_overtime_s = 30.0;  ///< s past the plan's own duration after which a leg is given up
+  /// Brakes the robot before a command would bring its body too near an obstacle of its map
+  /// (collision_monitor.h); the robot then re-plans from where it stands.
+  CollisionMonitorOptions monitor;
+  int max_stops = 3;  ///< monitor stops per leg; one more ends the leg where the robot stands
 };
 
 }  // namespace s2t::guidance

@@ -61,8 +61,10 @@ struct SessionOptions {
 
 /// One re-plan while driving a leg.
 struct Replan {
-  double time_s = 0;   ///< s of driving into the leg when it was made
-  std::string reason;  ///< "strayed", "clearance" (the robot nearer an obstacle than planned), "obstacle ahead"
+  double time_s = 0;  ///< s of driving into the leg when it was made
+  /// "strayed", "clearance" (the robot nearer an obstacle than planned), "obstacle ahead", "stopped"
+  /// (the collision monitor braked the robot)
+  std::string reason;
   geometry::Pose2 at;  ///< the estimated pose it was planned from
   planning::PlanStatus status = planning::PlanStatus::kNoPath;
   double latency_ms = 0;  ///< wall-clock of the re-plan call
@@ -84,6 +86,7 @@ struct Leg {
   double planning_s = 0;        ///< wall-clock compute of the plan call (re-plans included)
   double driving_s = 0;         ///< simulated time to drive `executed`
   std::vector<Replan> replans;  ///< re-plans while driving (a robot's execution only)
+  int stops = 0;                ///< times the collision monitor braked the robot (a robot's execution only)
   /// Least footprint clearance of the executed path in the world (the truth's distance field), m;
   /// +infinity when it did not move.
   double min_clearance = 0;
@@ -99,6 +102,7 @@ struct SessionResult {
   bool success = false;               ///< every target reached and no collision
   geometry::Pose2 final_pose;
   int replans = 0;           ///< over every leg
+  int stops = 0;             ///< collision-monitor stops, over every leg
   double min_clearance = 0;  ///< m, least clearance of every executed path (+inf: none moved)
 
   int directives() const { return static_cast<int>(legs.size()); }  ///< commands said

@@ -62,6 +62,7 @@ struct TrialStats {
   double mean_driving_s = 0;   ///< simulated driving per session
   double mean_replans = 0;     ///< re-plans while driving, per session
   int sessions_with_replans = 0;
+  double mean_stops = 0;  ///< collision-monitor stops, per session
   /// Least footprint clearance of every executed path of every session (the world's distance
   /// field, m; negative inside an obstacle; +infinity when nothing moved).
   double min_clearance_m = 0;

@@ -44,7 +44,10 @@ struct ActuationNoise {
 /// The true state of the simulated base.
 class UnicycleRobot {
  public:
-  UnicycleRobot(const geometry::Pose2& start, RobotLimits limits, ActuationNoise noise, std::uint64_t seed);
+  /// A base at `start`, moving at `speed` (m/s) and `turn_rate` (rad/s): a robot starts at a stand;
+  /// a prediction (collision_monitor.h) starts from the velocities the base has now.
+  UnicycleRobot(const geometry::Pose2& start, RobotLimits limits, ActuationNoise noise, std::uint64_t seed,
+                double speed = 0.0, double turn_rate = 0.0);
 
   /// Applies the command (v m/s, omega rad/s) for dt seconds (see the contract above).
   void step(double v, double omega, double dt);

@@ -48,14 +48,15 @@ std::optional<PaperRow> paperRow(TrialKind kind) {
 
 std::string markdownTable(const std::vector<TrialStats>& trials) {
   std::string s =
-      "| Scenario | Sessions | Success | Collisions | Min. clearance (m) | Re-plans | Error (m) | Num. directives "
+      "| Scenario | Sessions | Success | Collisions | Min. clearance (m) | Re-plans | Stops | Error (m) | Num. "
+      "directives "
       "| Planning (s) | Driving (s) | Paper error (m) | Paper steps | Paper time (s) |\n"
-      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const TrialStats& t : trials) {
     s += "| " + t.scenario + " | " + std::to_string(t.sessions) + " | " + fixed(100 * t.successRate(), 0) + " % | " +
          std::to_string(t.collisions) + " | " + clearanceCell(t.min_clearance_m) + " | " + fixed(t.mean_replans, 2) +
-         " | " + fixed(t.mean_error_m, 2) + " | " + fixed(t.mean_directives, 2) + " | " + fixed(t.mean_planning_s, 2) +
-         " | " + fixed(t.mean_driving_s, 1) + " |" + paperCells(t.kind) + "\n";
+         " | " + fixed(t.mean_stops, 2) + " | " + fixed(t.mean_error_m, 2) + " | " + fixed(t.mean_directives, 2) +
+         " | " + fixed(t.mean_planning_s, 2) + " | " + fixed(t.mean_driving_s, 1) + " |" + paperCells(t.kind) + "\n";
   }
   return s;
 }
@@ -80,6 +81,7 @@ std::string jsonReport(const std::vector<TrialStats>& trials, int indent) {
                     {"mean_driving_s", t.mean_driving_s},
                     {"replans", t.mean_replans},
                     {"sessions_with_replans", t.sessions_with_replans},
+                    {"stops", t.mean_stops},
                     {"median_replan_ms", t.median_replan_ms},
                     {"min_clearance_m", finiteOrNull(t.min_clearance_m)},
                     {"paper_error_m", p ? nlohmann::json(p->error_m) : nlohmann::json(nullptr)},

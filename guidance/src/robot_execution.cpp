@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/random.h"
+#include "guidance/collision_monitor.h"
 #include "maps/range_sensor.h"
 #include "planning/reanchor.h"
 
@@ -50,6 +51,30 @@ SessionOptions deterministic(SessionOptions o) {
   return o;
 }
 
+// How much of `wanted` the robot drives with `driven`, in [0, 1]: how fast the reference may advance.
+double drivenFraction(const VelocityCommand& driven, const VelocityCommand& wanted) {
+  if (std::abs(wanted.v) > 1e-3) return std::clamp(std::abs(driven.v) / std::abs(wanted.v), 0.0, 1.0);
+  if (std::abs(wanted.omega) > 1e-3) return std::clamp(std::abs(driven.omega) / std::abs(wanted.omega), 0.0, 1.0);
+  return 1.0;
+}
+
+// Why the robot should re-plan now, or "" (the stray, clearance and map conditions of execution.h).
+std::string replanReason(Watched& watched, const geometry::Pose2& estimate, bool map_changed,
+                         const planning::World& known, const SessionOptions& options) {
+  const ExecutionOptions& x = options.execution;
+  const double margin = std::max(options.plan.safety_margin, 0.0);
+  const constraints::FootprintClearance& clearance = *known.clearance();
+  watched.progress = planning::nearestPose(watched.poses, estimate, watched.progress, known.robot().boundingRadius());
+  const std::size_t k = watched.progress;
+  if (geometry::distance(watched.poses[k], estimate) > x.stray_distance) return "strayed";
+  if (clearance.clearance(estimate) < std::min(margin, watched.clearance[k]) - x.clearance_slack) return "clearance";
+  if (map_changed)
+    for (std::size_t j = k; j < watched.poses.size(); ++j)
+      if (clearance.clearance(watched.poses[j]) < std::min(margin, watched.clearance[j]) - x.clearance_slack)
+        return "obstacle ahead";
+  return "";
+}
+
 }  // namespace
 
 GuidedSession::Robot::Robot(std::shared_ptr<const planning::World> world, std::shared_ptr<const octomap::OcTree> map,
@@ -83,16 +108,38 @@ bool GuidedSession::Robot::sense(const geometry::Pose2& estimate) {
   return true;
 }
 
+planning::PlanResult GuidedSession::Robot::replan(const planning::PlanResult& plan, const std::string& reason,
+                                                  const geometry::Pose2& estimate, std::size_t& prior_progress,
+                                                  Leg& leg, std::uint64_t seed) {
+  Replan r;
+  r.time_s = leg.driving_s;
+  r.reason = reason;
+  r.at = estimate;
+  planning::PlanQuery q;
+  q.command = plan.command;
+  q.start = estimate;
+  q.timeout_s = options_.plan_timeout_s;
+  q.seed = mix(seed, leg.replans.size());
+  const auto t0 = std::chrono::steady_clock::now();
+  planning::PlanResult next = planner_->planWithPrior(q, planning::reanchorPrior(plan, estimate, prior_progress));
+  r.latency_ms = msSince(t0);
+  r.status = next.status;
+  leg.planning_s += r.latency_ms / 1000.0;
+  if (next.ok()) r.path = next.path;
+  leg.replans.push_back(std::move(r));
+  return next;
+}
+
 void GuidedSession::Robot::drive(const planning::PlanResult& plan, Leg& leg, std::uint64_t seed) {
   const ExecutionOptions& x = options_.execution;
   const double dt = 1.0 / x.control_hz;
   const int check_every = std::max(1, static_cast<int>(std::lround(x.control_hz / x.check_hz)));
-  const double margin = std::max(options_.plan.safety_margin, 0.0);
-  const double radius = world_->robot().boundingRadius();
   TrackerOptions to = x.tracker;
   to.speed = std::min(options_.speed, x.limits.max_speed);
   to.turn_rate = std::min(options_.turn_rate, x.limits.max_turn_rate);
   to.acceleration = std::min(to.acceleration, x.limits.max_acceleration);
+  const CollisionMonitor monitor(x.monitor, x.limits);
+  const double radius = world_->robot().boundingRadius();
 
   auto tracker = std::make_unique<PathTracker>(plan.path, to);
   Watched watched = watch(plan.path, *known_);
@@ -106,63 +153,57 @@ void GuidedSession::Robot::drive(const planning::PlanResult& plan, Leg& leg, std
     leg.driving_s += dt;
     if (!world_->checker().checkPath({before, base_.pose()}, options_.check_step).collision_free) leg.collision = true;
   };
+  // A real base brakes to a stand before the next command (at most 5 s: the limits stop it sooner).
+  const auto brake = [&] {
+    for (int i = 0; !leg.collision && i < 100 && (std::abs(base_.speed()) > 1e-3 || std::abs(base_.turnRate()) > 1e-3);
+         ++i)
+      step(0.0, 0.0);
+  };
+  bool stepped = true;  // false right after a re-plan: no time has passed since the last estimate
   for (int i = 0; !leg.collision; ++i) {
-    const geometry::Pose2 estimate = localization_.estimate(base_.pose(), dt);
+    geometry::Pose2 estimate = stepped ? localization_.estimate(base_.pose(), dt) : localization_.current(base_.pose());
+    stepped = true;
     if (tracker->done(estimate, t) || t > overtime) break;
+    const bool may_replan = x.replan && static_cast<int>(leg.replans.size()) < x.max_replans;
+    std::string reason;
     if (i % check_every == 0 && i > 0) {
       const bool changed = sense(estimate);
-      std::string reason;
-      if (x.replan && static_cast<int>(leg.replans.size()) < x.max_replans) {
-        watched.progress = planning::nearestPose(watched.poses, estimate, watched.progress, radius);
-        const std::size_t k = watched.progress;
-        const auto under = [&](std::size_t j) {
-          return known_->clearance()->clearance(watched.poses[j]) <
-                 std::min(margin, watched.clearance[j]) - x.clearance_slack;
-        };
-        if (geometry::distance(watched.poses[k], estimate) > x.stray_distance)
-          reason = "strayed";
-        else if (known_->clearance()->clearance(estimate) < std::min(margin, watched.clearance[k]) - x.clearance_slack)
-          reason = "clearance";
-        else if (changed)
-          for (std::size_t j = k; j < watched.poses.size() && reason.empty(); ++j)
-            if (under(j)) reason = "obstacle ahead";
-      }
-      if (!reason.empty()) {
-        Replan r;
-        r.time_s = leg.driving_s;
-        r.reason = reason;
-        r.at = estimate;
-        planning::PlanQuery q;
-        q.command = plan.command;
-        q.start = estimate;
-        q.timeout_s = options_.plan_timeout_s;
-        q.seed = mix(seed, leg.replans.size());
-        const auto t0 = std::chrono::steady_clock::now();
-        const planning::PlanResult next =
-            planner_->planWithPrior(q, planning::reanchorPrior(plan, estimate, prior_progress));
-        r.latency_ms = msSince(t0);
-        r.status = next.status;
-        leg.planning_s += r.latency_ms / 1000.0;
-        if (next.ok()) {
-          r.path = next.path;
-          tracker = std::make_unique<PathTracker>(next.path, to);
-          watched = watch(next.path, *known_);
-          t = 0;
-          overtime = tracker->duration() + to.settle_s + x.max_overtime_s;
-        }
-        const bool blocked = !next.ok() && reason == "obstacle ahead";
-        leg.replans.push_back(std::move(r));
-        if (blocked) break;  // nothing safe to follow: stop here
-      }
+      if (may_replan) reason = replanReason(watched, estimate, changed, *known_, options_);
     }
-    const VelocityCommand c = tracker->command(estimate, t);
-    step(c.v, c.omega);
-    t += dt;
+    if (reason.empty()) {
+      const VelocityCommand c = tracker->command(estimate, t);
+      watched.progress = planning::nearestPose(watched.poses, estimate, watched.progress, radius);
+      if (!monitor.mustStop(*known_->clearance(), estimate, base_.speed(), base_.turnRate(), c, dt,
+                            watched.clearance[watched.progress])) {
+        step(c.v, c.omega);
+        t += dt;
+        continue;
+      }
+      // The command would leave no room to stop: brake along the arc for this step, the reference
+      // waiting for the robot (its clock runs at the fraction of the command the robot drives).
+      if (std::abs(base_.speed()) > 1e-3 || std::abs(base_.turnRate()) > 1e-3) {
+        const VelocityCommand b = monitor.brakingCommand(base_.speed(), base_.turnRate(), dt);
+        step(b.v, b.omega);
+        t += dt * drivenFraction(b, c);
+        continue;
+      }
+      // Standing, and the command still brings the body nearer: re-plan from here (or, when
+      // re-planning is off or used up, or the monitor stopped the robot often, end the leg).
+      if (++leg.stops > x.max_stops || !may_replan) break;
+      reason = "stopped";
+    }
+    const planning::PlanResult next = replan(plan, reason, estimate, prior_progress, leg, seed);
+    stepped = false;
+    if (next.ok()) {
+      tracker = std::make_unique<PathTracker>(next.path, to);
+      watched = watch(next.path, *known_);
+      t = 0;
+      overtime = tracker->duration() + to.settle_s + x.max_overtime_s;
+    } else if (reason == "obstacle ahead" || reason == "stopped") {
+      break;  // nothing safe to follow: stop here
+    }
   }
-  // A real base brakes to a stand before the next command.
-  for (int i = 0; !leg.collision && i < 100 && (std::abs(base_.speed()) > 1e-3 || std::abs(base_.turnRate()) > 1e-3);
-       ++i)
-    step(0.0, 0.0);
+  brake();
 }
 
 }  // namespace s2t::guidance

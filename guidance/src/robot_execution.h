@@ -26,6 +26,11 @@ class GuidedSession::Robot {
 
  private:
   bool sense(const geometry::Pose2& estimate);
+  /// Re-plans the rest of `plan`'s directive from `estimate` with its prior re-anchored, and
+  /// records it in the leg.
+  planning::PlanResult replan(const planning::PlanResult& plan, const std::string& reason,
+                              const geometry::Pose2& estimate, std::size_t& prior_progress, Leg& leg,
+                              std::uint64_t seed);
 
   std::shared_ptr<const planning::World> world_;
   std::shared_ptr<const dlm::model::DirectiveModel> model_;

@@ -162,6 +162,7 @@ SessionResult GuidedSession::result(const std::vector<Eigen::Vector2d>& targets,
   out.min_clearance = std::numeric_limits<double>::infinity();
   for (const Leg& l : legs_) {
     out.replans += static_cast<int>(l.replans.size());
+    out.stops += l.stops;
     out.min_clearance = std::min(out.min_clearance, l.min_clearance);
   }
   for (std::size_t t = 0; t < targets.size(); ++t) {

@@ -135,12 +135,14 @@ void summarise(TrialStats& st) {
     st.mean_driving_s += s.drivingSeconds();
     st.mean_replans += s.replans;
     st.sessions_with_replans += s.replans > 0;
+    st.mean_stops += s.stops;
     st.min_clearance_m = std::min(st.min_clearance_m, s.min_clearance);
     for (const Leg& l : s.legs)
       for (const Replan& r : l.replans) replan_ms.push_back(r.latency_ms);
   }
   st.median_replan_ms = median(replan_ms);
   st.mean_replans /= std::max<std::size_t>(st.runs.size(), 1);
+  st.mean_stops /= std::max<std::size_t>(st.runs.size(), 1);
   const double n = std::max<std::size_t>(st.runs.size(), 1);
   for (double e : errors) st.mean_error_m += e / n;
   st.median_error_m = median(errors);

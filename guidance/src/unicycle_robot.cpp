@@ -19,8 +19,9 @@ double markov(double x, double sigma, double dt, double tau, core::SplitMix64& r
 
 }  // namespace
 
-UnicycleRobot::UnicycleRobot(const geometry::Pose2& start, RobotLimits limits, ActuationNoise noise, std::uint64_t seed)
-    : pose_(start), limits_(limits), noise_(noise), rng_(seed) {
+UnicycleRobot::UnicycleRobot(const geometry::Pose2& start, RobotLimits limits, ActuationNoise noise, std::uint64_t seed,
+                             double speed, double turn_rate)
+    : pose_(start), limits_(limits), noise_(noise), rng_(seed), v_(speed), omega_(turn_rate) {
   // Start the disturbance in its stationary state, so the first second drifts as every other.
   along_ = noise_.actuation_m * rng_.normal();
   across_ = noise_.actuation_m * rng_.normal();

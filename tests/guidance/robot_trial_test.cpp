@@ -1,8 +1,9 @@
 // The trials driven as a robot does (guidance/execution.h): with the noise of
 // a real base and its pose estimate, a fixed-seed subset of sessions reaches
 // its targets without a collision; the late-obstacle scenario's hidden box is
-// seen and driven around by re-planning, and with re-planning off the robot
-// drives into it (so this test can fail). The full 20-session table is
+// seen and driven around by re-planning; with re-planning and the collision
+// monitor off the robot drives into it (so this test can fail), and with the
+// monitor alone it stops short of it. The full 20-session table is
 // `dlm-scenario --all` (docs/RESULTS.md).
 
 #include <gtest/gtest.h>
@@ -23,13 +24,14 @@ std::shared_ptr<const dlm::model::DirectiveModel> shippedModel() {
   return m;
 }
 
-TrialStats drive(const std::string& scenario, int sessions, bool replan) {
+TrialStats drive(const std::string& scenario, int sessions, bool replan, bool monitor = true) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   TrialOptions o;
   o.sessions = sessions;
   o.seed = 2026;
   o.session.execution.mode = Execution::kRobot;
   o.session.execution.replan = replan;
+  o.session.execution.monitor.enabled = monitor;
   o.session.plan.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
   return runTrial(maps::loadScenario(kSource + "/scenarios/" + scenario + ".json"), shippedModel(), o);
 }
@@ -53,9 +55,17 @@ TEST(RobotTrial, TheLateObstacleIsSeenAndDrivenAround) {
   EXPECT_GT(t.min_clearance_m, 0.0);
 }
 
-TEST(RobotTrial, WithoutReplanningTheLateObstacleIsHit) {
-  const TrialStats t = drive("single_target_late_obstacle", 3, false);
+TEST(RobotTrial, WithoutReplanningOrTheMonitorTheLateObstacleIsHit) {
+  const TrialStats t = drive("single_target_late_obstacle", 3, false, false);
   EXPECT_GE(t.collisions, 1);
+  EXPECT_EQ(t.mean_replans, 0.0);
+  EXPECT_EQ(t.mean_stops, 0.0);
+}
+
+TEST(RobotTrial, WithoutReplanningTheMonitorStopsTheRobotShortOfTheLateObstacle) {
+  const TrialStats t = drive("single_target_late_obstacle", 3, false, true);
+  EXPECT_EQ(t.collisions, 0);
+  EXPECT_GT(t.mean_stops, 0.0);
   EXPECT_EQ(t.mean_replans, 0.0);
 }
 

@@ -104,13 +104,14 @@ TEST(GuidedSession, TwoTargetsAreScoredWhereTheGuidanceMovedOn) {
   EXPECT_TRUE(r.success);
 }
 
-SessionOptions asARobot(bool replan = true) {
+SessionOptions asARobot(bool replan = true, bool monitor = true) {
   SessionOptions o;
   o.seed = 3;
   o.execution.mode = Execution::kRobot;
   o.execution.actuation = {0.05, 3.0, 1.0};
   o.execution.localization = {0.02, 1.0, 2.0};
   o.execution.replan = replan;
+  o.execution.monitor.enabled = monitor;
   o.plan.projection.kinematics = constraints::Kinematics::kDifferentialDrive;  // plans a unicycle can drive
   return o;
 }
@@ -153,7 +154,13 @@ TEST(GuidedSession, AnObstacleSeenLateIsDrivenAroundByReplanning) {
   EXPECT_LT(geometry::distance(leg.end, through.back()), 0.25);
   EXPECT_GT(leg.min_clearance, 0.0);
 
-  GuidedSession blind(truth, nullptr, {1.5, 4.0, 0}, asARobot(false), map);
+  // Without re-planning the collision monitor stops the robot short of the box; without both it hits it.
+  GuidedSession stopped(truth, nullptr, {1.5, 4.0, 0}, asARobot(false), map);
+  const Leg& short_of_it = stopped.follow(through, "straight on");
+  EXPECT_FALSE(short_of_it.collision);
+  EXPECT_GE(short_of_it.stops, 1);
+  EXPECT_GT(geometry::distance(short_of_it.end, through.back()), 1.0);
+  GuidedSession blind(truth, nullptr, {1.5, 4.0, 0}, asARobot(false, false), map);
   EXPECT_TRUE(blind.follow(through, "straight on").collision);
 }
 

@@ -1,0 +1,116 @@
+// The collision monitor: a base driven at a wall brakes in time and stands off it; a base
+// moving away or along is left alone; a plan that itself passes nearer lowers the floor.
+
+#include "guidance/collision_monitor.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planning/world.h"
+
+namespace s2t::guidance {
+namespace {
+
+constexpr double kDt = 0.05;  // 20 Hz
+
+// An 8 m x 8 m floor with one box at (4, 4), 0.6 m x 1.2 m: its face towards the start is x = 3.7.
+std::shared_ptr<const planning::World> boxWorld() {
+  maps::Scenario s;
+  s.name = "box";
+  s.start = {1.5, 4.0, 0.0};
+  maps::Obstacle o;
+  o.pose = {4.0, 4.0, 0.0};
+  o.size = {0.6, 1.2};
+  o.height = 0.8;
+  s.obstacles = {o};
+  return planning::World::fromScenario(s);
+}
+
+// Drives `command` from `start`, braking whenever the monitor says so (monitor null: never);
+// returns the least clearance on the way and where the base ended.
+double driveAt(const planning::World& world, const CollisionMonitor* monitor, const geometry::Pose2& start,
+               VelocityCommand command, double planned_clearance, geometry::Pose2* end = nullptr) {
+  UnicycleRobot base(start, {}, {}, 1);
+  double least = world.clearance()->clearance(start);
+  for (int i = 0; i < 200; ++i) {
+    VelocityCommand c = command;
+    if (monitor &&
+        monitor->mustStop(*world.clearance(), base.pose(), base.speed(), base.turnRate(), c, kDt, planned_clearance))
+      c = monitor->brakingCommand(base.speed(), base.turnRate(), kDt);
+    base.step(c.v, c.omega, kDt);
+    least = std::min(least, world.clearance()->clearance(base.pose()));
+  }
+  if (end) *end = base.pose();
+  return least;
+}
+
+TEST(CollisionMonitor, ABaseDrivenAtAWallStopsOffItAndWithoutTheMonitorItHitsIt) {
+  const auto world = boxWorld();
+  const CollisionMonitor monitor({}, {});
+  const VelocityCommand full{1.0, 0.0};
+  geometry::Pose2 end;
+  const double least = driveAt(*world, &monitor, {1.5, 4.0, 0.0}, full, 1.0, &end);
+  EXPECT_GE(least, monitor.options().stop_clearance - 0.005);
+  EXPECT_LT(least, monitor.options().stop_clearance + 0.05);  // it got near: it was not stopped early
+  EXPECT_FALSE(world->checker().inCollision(end));
+  EXPECT_LT(driveAt(*world, nullptr, {1.5, 4.0, 0.0}, full, 1.0), 0.0);
+}
+
+TEST(CollisionMonitor, ItBrakesEarlierTheFasterTheBaseGoes) {
+  const auto world = boxWorld();
+  const CollisionMonitor monitor({}, {});
+  const VelocityCommand go{0.8, 0.0};
+  const geometry::Pose2 near{2.9, 4.0, 0.0};  // front 0.45 m from the face
+  EXPECT_FALSE(monitor.mustStop(*world->clearance(), near, 0.0, 0.0, go, kDt, 1.0));
+  EXPECT_TRUE(monitor.mustStop(*world->clearance(), near, 0.8, 0.0, go, kDt, 1.0));
+}
+
+TEST(CollisionMonitor, AwayFromOrAlongAnObstacleItLetsTheBaseGoEvenWhenClose) {
+  const auto world = boxWorld();
+  const CollisionMonitor monitor({}, {});
+  // 3 cm from the face: backing away is free, so is driving along it (heading along y).
+  const geometry::Pose2 facing{3.32, 4.0, 0.0}, along{3.52, 3.0, geometry::kPi / 2};
+  ASSERT_LT(world->clearance()->clearance(facing), monitor.options().stop_clearance);
+  EXPECT_FALSE(monitor.mustStop(*world->clearance(), facing, 0.0, 0.0, {-0.5, 0.0}, kDt, 1.0));
+  EXPECT_TRUE(monitor.mustStop(*world->clearance(), facing, 0.0, 0.0, {0.3, 0.0}, kDt, 1.0));
+  const double beside = world->clearance()->clearance(along);
+  ASSERT_GT(beside, 0.0);
+  ASSERT_LT(beside, 0.3);
+  EXPECT_FALSE(monitor.mustStop(*world->clearance(), {along.x, 1.0, along.theta}, 0.0, 0.0, {0.5, 0.0}, kDt, 1.0));
+}
+
+TEST(CollisionMonitor, APlanThatPassesNearerLowersTheFloor) {
+  const auto world = boxWorld();
+  const CollisionMonitor monitor({}, {});
+  const VelocityCommand slow{0.2, 0.0};
+  // The planned clearance 0.04 m puts the floor 3 cm under it, at least_clearance (0.03 m): the
+  // base gets nearer than the 5 cm stop clearance, and no nearer than the floor.
+  const double least = driveAt(*world, &monitor, {2.8, 4.0, 0.0}, slow, 0.04);
+  EXPECT_LT(least, monitor.options().stop_clearance - 0.01);
+  EXPECT_GE(least, monitor.options().least_clearance - 0.005);
+}
+
+TEST(CollisionMonitor, BrakingKeepsTheArcAndReachesAStandInTheLimitsTime) {
+  const CollisionMonitor monitor({}, {});
+  // 0.8 m/s at 1 m/s^2 takes 0.8 s; 0.4 rad/s at 3 rad/s^2 less: the speed sets the pace.
+  VelocityCommand c{0.8, 0.4};
+  int steps = 0;
+  while ((std::abs(c.v) > 1e-9 || std::abs(c.omega) > 1e-9) && steps < 100) {
+    c = monitor.brakingCommand(c.v, c.omega, kDt);
+    if (std::abs(c.v) > 1e-9) EXPECT_NEAR(c.omega / c.v, 0.5, 1e-9);
+    ++steps;
+  }
+  EXPECT_EQ(steps, 16);
+}
+
+TEST(CollisionMonitor, DisabledItNeverStops) {
+  const auto world = boxWorld();
+  CollisionMonitorOptions off;
+  off.enabled = false;
+  const CollisionMonitor monitor(off, {});
+  EXPECT_LT(driveAt(*world, &monitor, {1.5, 4.0, 0.0}, {1.0, 0.0}, 1.0), 0.0);
+}
+
+}  // namespace
+}  // namespace s2t::guidance
