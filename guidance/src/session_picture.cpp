@@ -46,10 +46,11 @@ render::MapPicture pictureOfSession(const maps::Scenario& layout, const std::vec
         const geometry::Pose2 ahead{r.at.x + 0.25 * std::cos(r.at.theta), r.at.y + 0.25 * std::sin(r.at.theta),
                                     r.at.theta};
         pic.paths.push_back({{r.at, ahead},
-                             "re-plan points",
+                             replan_in_legend ? "" : "re-plan points",
                              render::PathStyle::kNormal,
                              render::Color{0, 0, 0},
                              "re-plan: " + r.reason});
+        replan_in_legend = true;
       }
     }
     pic.paths.push_back(p);
