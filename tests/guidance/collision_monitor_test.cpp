@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "guidance/box_world.h"
 #include "planning/world.h"
 
 namespace s2t::guidance {
@@ -14,18 +15,7 @@ namespace {
 
 constexpr double kDt = 0.05;  // 20 Hz
 
-// An 8 m x 8 m floor with one box at (4, 4), 0.6 m x 1.2 m: its face towards the start is x = 3.7.
-std::shared_ptr<const planning::World> boxWorld() {
-  maps::Scenario s;
-  s.name = "box";
-  s.start = {1.5, 4.0, 0.0};
-  maps::Obstacle o;
-  o.pose = {4.0, 4.0, 0.0};
-  o.size = {0.6, 1.2};
-  o.height = 0.8;
-  s.obstacles = {o};
-  return planning::World::fromScenario(s);
-}
+using test::boxWorld;
 
 // Drives `command` from `start`, braking whenever the monitor says so (monitor null: never);
 // returns the least clearance on the way and where the base ended.

@@ -7,25 +7,14 @@
 
 #include <cmath>
 
+#include "guidance/box_world.h"
 #include "maps/scenario.h"
 #include "planning/world.h"
 
 namespace s2t::guidance {
 namespace {
 
-// An 8 m x 8 m floor with one box at (4, 4), 0.6 m x 1.2 m.
-std::shared_ptr<const planning::World> boxWorld() {
-  maps::Scenario s;
-  s.name = "box";
-  s.start = {1.5, 4.0, 0.0};
-  s.targets = {{6.5, 4.0}};
-  maps::Obstacle o;
-  o.pose = {4.0, 4.0, 0.0};
-  o.size = {0.6, 1.2};
-  o.height = 0.8;
-  s.obstacles = {o};
-  return planning::World::fromScenario(s);
-}
+using test::boxWorld;
 
 geometry::Path2 line(const geometry::Pose2& a, const geometry::Pose2& b, int n = 50) {
   geometry::Path2 p;

@@ -81,13 +81,15 @@ TEST(TrialReport, HoldsTheTableAndTheJsonFields) {
   t.mean_error_m = 0.123;
   const std::string md = markdownTable({t});
   t.mean_replans = 1.5;
+  t.mean_stops = 0.25;
   t.min_clearance_m = 0.1234;
-  EXPECT_NE(md.find("| single_target_clear | 4 | 75 % | 0 | 0.000 | 0.00 | 0.12 |"), std::string::npos) << md;
-  EXPECT_NE(markdownTable({t}).find("| single_target_clear | 4 | 75 % | 0 | 0.123 | 1.50 | 0.12 |"), std::string::npos);
+  EXPECT_NE(md.find("| single_target_clear | 4 | 75 % | 0 | 0.000 | 0.00 | 0.00 | 0.12 |"), std::string::npos) << md;
+  EXPECT_NE(markdownTable({t}).find("| single_target_clear | 4 | 75 % | 0 | 0.123 | 1.50 | 0.25 | 0.12 |"),
+            std::string::npos);
   const std::string js = jsonReport({t});
-  for (const char* key :
-       {"\"scenario\"", "\"sessions\"", "\"success_rate\"", "\"collisions\"", "\"mean_error_m\"", "\"mean_directives\"",
-        "\"mean_planning_s\"", "\"mean_driving_s\"", "\"replans\"", "\"min_clearance_m\"", "\"median_replan_ms\""})
+  for (const char* key : {"\"scenario\"", "\"sessions\"", "\"success_rate\"", "\"collisions\"", "\"mean_error_m\"",
+                          "\"mean_directives\"", "\"mean_planning_s\"", "\"mean_driving_s\"", "\"replans\"",
+                          "\"stops\"", "\"min_clearance_m\"", "\"median_replan_ms\""})
     EXPECT_NE(js.find(key), std::string::npos) << key;
 }
 
