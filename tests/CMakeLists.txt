@@ -39,6 +39,14 @@ foreach(module dlm/text dlm/synthetic dlm/model dlm/training speech planning gui
     endforeach()
   endif()
 endforeach()
+# The comparison models of issue 18 (dlm/training/baseline.h), label dlm_baselines: short
+# training runs, so apart from the trainer's own tests.
+if(TARGET s2t_dlm_training)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dlm/baselines/*_test.cpp)
+  foreach(t ${tests})
+    s2t_add_test(${t} s2t::dlm_training nlohmann_json::nlohmann_json)
+  endforeach()
+endif()
 # The shipped speech language model is rebuilt from the generated training commands.
 if(TARGET dlm-speech-lm AND TARGET dlm-dataset)
   add_test(NAME Speech.ShippedLanguageModelIsReproducible

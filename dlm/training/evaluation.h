@@ -19,6 +19,11 @@
 // Corruptions are seeded by the command's index, so the same options corrupt
 // the same command the same way in every run; kPaperMixedSpeaker takes its
 // other speaker's words from the rest of the set being evaluated.
+// With EvaluationOptions::motion_measures, the measures of motion_measures.h beside them, for
+// every command answered (refusals are left out there: the SRs count them): the consensus's
+// shape distance to the nearest of the held-out drivers' demonstrations of the true directive,
+// and on the style directives the share of arcing samples against the demonstrations' share.
+// evaluateSampler() scores any answerer (a baseline, baseline.h) the same way as the model.
 // Pure reporting; the model is only read.
 
 #include <cstdint>
@@ -42,6 +47,7 @@ struct EvaluationOptions {
   double success_radius = 0.10;   ///< m
   double heading_tolerance = 10.0 * 3.14159265358979323846 / 180.0;  ///< rad, for the pose success rate only
   std::optional<synthetic::CorruptionKind> corruption;  ///< corrupt each command first (seeded by its index)
+  bool motion_measures = false;                         ///< also the shape and style measures (motion_measures.h)
 };
 
 /// One evaluated command.
@@ -57,6 +63,9 @@ struct CommandResult {
   bool pose_success = false;       ///< success, and the final heading within the tolerance
   double rmse_cm = 0;
   double maoe_deg = 0;
+  double shape_cm = -1;        ///< motion measures: to the nearest held-out demonstration; -1 when not measured
+  double arc_share = -1;       ///< motion measures on a style directive: share of arcing samples; -1 otherwise
+  double demo_arc_share = -1;  ///< the same for the held-out demonstrations
 };
 
 /// One row of a breakdown: the commands whose directive (or row) falls in `bin`.
@@ -81,6 +90,17 @@ std::string stepsBin(const synthetic::Directive& directive);
 /// The bins of stepsBin(), in table order.
 const std::vector<std::string>& stepsBins();
 
+/// The motion measures over a set (EvaluationOptions::motion_measures).
+struct MotionMeasures {
+  std::size_t commands = 0;        ///< answered commands measured for shape
+  double shape_cm = 0;             ///< mean shape distance of the consensus to the nearest held-out demonstration
+  std::size_t style_commands = 0;  ///< of them, style directives (motion_measures.h)
+  double arc_share = 0;            ///< mean share of arcing samples among those with a style
+  double demo_arc_share = 0;       ///< the same for the held-out demonstrations
+  double style_gap = 0;            ///< mean |arc_share - demo_arc_share| per command (0: the demonstrations' mix)
+  double both_styles = 0;          ///< fraction of style commands whose K samples hold both styles
+};
+
 struct EvaluationResult {
   std::size_t commands = 0;
   std::size_t refused = 0;       ///< not a motion, or empty, by the model's standardization
@@ -94,6 +114,7 @@ struct EvaluationResult {
   std::vector<CommandResult> per_command;  ///< every command, in test order
   std::vector<BinResult> by_magnitude;     ///< every magnitudeBins() entry, empty ones too
   std::vector<BinResult> by_steps;         ///< every stepsBins() entry, empty ones too
+  MotionMeasures motion;                   ///< when asked for
 };
 
 /// One evaluated row of a command set.
@@ -136,6 +157,14 @@ CommandSetResult evaluateCommandSet(const model::DirectiveModel& model, const Co
 /// Evaluates the model on utterances of `test`. `progress` gets the fraction done.
 EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::Dataset& test,
                           const EvaluationOptions& options = {}, const std::function<void(double)>& progress = {});
+
+/// What answers a command: K samples (options.samples) from options.seed, as DirectiveModel::sample().
+using Sampler = std::function<model::MotionSamples(const std::string& text, const model::SampleOptions& options)>;
+
+/// evaluate() for any answerer: command i answers with options.sampling and seed options.seed + i.
+EvaluationResult evaluateSampler(const Sampler& sampler, const synthetic::Dataset& test,
+                                 const EvaluationOptions& options = {},
+                                 const std::function<void(double)>& progress = {});
 
 /// The same metrics for a "model" that reads every command perfectly and knows the training
 /// drivers: its consensus is that of `demos_per_driver` demonstrations of the test pair's true

@@ -8,6 +8,7 @@
 #include "core/random.h"
 #include "dlm/synthetic/demonstrator.h"
 #include "dlm/synthetic/driver.h"
+#include "dlm/training/motion_measures.h"
 
 namespace s2t::dlm::training {
 
@@ -119,6 +120,57 @@ struct Answer {
   double ms = 0;
 };
 
+/// The share of arcing paths among those with a style, or -1 when none has one.
+double arcShare(const std::vector<geometry::Path2>& paths) {
+  int arcing = 0, styled = 0;
+  for (const geometry::Path2& p : paths) {
+    const DrivingStyle s = drivingStyle(p);
+    styled += s != DrivingStyle::kUndefined;
+    arcing += s == DrivingStyle::kArcing;
+  }
+  return styled ? double(arcing) / styled : -1.0;
+}
+
+/// Sums of the motion measures over a set.
+class MotionTally {
+ public:
+  /// Measures one answered command into `c` and the sums.
+  void add(const synthetic::Dataset& test, const synthetic::Trajectory& truth, const model::MotionSamples& m,
+           std::uint64_t seed, CommandResult& c) {
+    const std::vector<geometry::Path2> demos =
+        heldOutDemonstrations(truth.directive, test.horizon, test.time_step, seed);
+    double nearest = 1e300;
+    for (const geometry::Path2& d : demos) nearest = std::min(nearest, shapeDistance(m.consensus, d));
+    c.shape_cm = 100.0 * nearest;
+    shape_sum_ += c.shape_cm;
+    ++out_.commands;
+    if (!styleDirective(truth.directive)) return;
+    const double model_share = arcShare(m.samples), demo_share = arcShare(demos);
+    if (demo_share < 0) return;
+    // A sample with no style (it never turned, or never left) counts as neither: its share is
+    // of the styled ones, and a command none of whose samples has a style counts as one style.
+    const double share = model_share < 0 ? 0.0 : model_share;
+    c.arc_share = share, c.demo_arc_share = demo_share;
+    ++out_.style_commands;
+    arc_sum_ += share, demo_sum_ += demo_share, gap_sum_ += std::abs(share - demo_share);
+    both_ += share > 0 && share < 1;
+  }
+  MotionMeasures finish() const {
+    MotionMeasures r = out_;
+    if (r.commands) r.shape_cm = shape_sum_ / r.commands;
+    if (r.style_commands) {
+      r.arc_share = arc_sum_ / r.style_commands, r.demo_arc_share = demo_sum_ / r.style_commands;
+      r.style_gap = gap_sum_ / r.style_commands, r.both_styles = double(both_) / r.style_commands;
+    }
+    return r;
+  }
+
+ private:
+  MotionMeasures out_;
+  double shape_sum_ = 0, arc_sum_ = 0, demo_sum_ = 0, gap_sum_ = 0;
+  std::size_t both_ = 0;
+};
+
 /// The metrics over the picked utterances, whatever produced the answers.
 EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& o,
                        const std::function<Answer(std::size_t utterance, const std::string& text)>& answer,
@@ -129,6 +181,7 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
     for (const synthetic::Utterance& u : test.utterances) texts.push_back(u.text);
   const synthetic::CorruptionOptions corruption = corruptionOptionsFor(o, std::move(texts));
   BinTable by_magnitude(magnitudeBins()), by_steps(stepsBins());
+  MotionTally motion;
   EvaluationResult r;
   std::vector<double> times, finals;
   double rmse_sum = 0, maoe_sum = 0;
@@ -165,9 +218,12 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
     maoe_sum += maoe;
     r.per_command.push_back({picks[n], text, m.standardized, goal, reached, final_error, success, heading_error,
                              pose_success, 100.0 * rmse, maoe * 180.0 / M_PI});
+    if (o.motion_measures && m.ok() && !m.consensus.empty())
+      motion.add(test, truth, m, o.seed + picks[n], r.per_command.back());
     if (progress) progress(double(n + 1) / picks.size());
   }
   r.commands = picks.size();
+  r.motion = motion.finish();
   r.by_magnitude = by_magnitude.finish();
   r.by_steps = by_steps.finish();
   if (r.commands == 0) return r;
@@ -192,6 +248,21 @@ EvaluationResult evaluate(const model::DirectiveModel& model, const synthetic::D
         sampling.seed = o.seed + utterance;
         const auto start = std::chrono::steady_clock::now();
         Answer a{model.sample(text, sampling)};
+        a.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        return a;
+      },
+      progress);
+}
+
+EvaluationResult evaluateSampler(const Sampler& sampler, const synthetic::Dataset& test, const EvaluationOptions& o,
+                                 const std::function<void(double)>& progress) {
+  return score(
+      test, o,
+      [&](std::size_t utterance, const std::string& text) {
+        model::SampleOptions sampling = o.sampling;
+        sampling.seed = o.seed + utterance;
+        const auto start = std::chrono::steady_clock::now();
+        Answer a{sampler(text, sampling)};
         a.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         return a;
       },
