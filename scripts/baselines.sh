@@ -3,7 +3,7 @@
 # and evaluates them, and the shipped DLM, on the held-out test and blind sets with the paper's
 # metrics and the motion measures (docs/RESULTS.md, "Model comparison").
 # Budget: 15 minutes of single-thread training per learned baseline (the shipped DLM had 60),
-# one at a time; evaluation on every 20th command (336 of each set's 6,720).
+# one at a time; evaluation on every 19th command (354 of each set's 6,720; 19 is prime to the 28 commands of a session, so every place in a session is visited).
 # Long: about 50 minutes of training and 15 of evaluation on a 2-core CPU.
 #   bash scripts/baselines.sh [--skip-training]
 # Blind set: measured, never read: only the aggregate JSON is written, no per-command file.
@@ -31,11 +31,11 @@ if [ "${1:-}" != "--skip-training" ]; then
 fi
 
 for set in test blind; do
-  echo "== $set set, every 20th command"
-  "$bin/dlm-baseline" eval --dlm --model models/dlm.model --test "data/$set.s2td" --stride 20 \
+  echo "== $set set, every 19th command"
+  "$bin/dlm-baseline" eval --dlm --model models/dlm.model --test "data/$set.s2td" --stride 19 \
     --json "$out/dlm_$set.json"
   for kind in rule regression discrete-action autoregressive; do
-    "$bin/dlm-baseline" eval --model "$models/$kind.baseline" --test "data/$set.s2td" --stride 20 \
+    "$bin/dlm-baseline" eval --model "$models/$kind.baseline" --test "data/$set.s2td" --stride 19 \
       --json "$out/${kind}_$set.json"
   done
 done

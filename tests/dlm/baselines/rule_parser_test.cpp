@@ -17,6 +17,11 @@ struct Case {
   double x, y, theta_deg;
 };
 
+// The command in the test's listing, not the bytes of the struct.
+void PrintTo(const Case& c, std::ostream* out) {
+  *out << '"' << c.command << '"';
+}
+
 class RuleParserPose : public testing::TestWithParam<Case> {};
 
 TEST_P(RuleParserPose, GivesTheCommandsMdPose) {
