@@ -53,6 +53,8 @@ void BaselineFileWriter::write(const std::string& path) {
   archive_.write("header", textTensor(header.dump()));
   try {
     archive_.save_to(path);
+  } catch (const c10::Error& e) {  // LibTorch's what() carries a C++ backtrace: the message alone
+    throw BaselineError(path, std::string("cannot write the baseline file: ") + e.what_without_backtrace());
   } catch (const std::exception& e) {
     throw BaselineError(path, std::string("cannot write the baseline file: ") + e.what());
   }
@@ -70,6 +72,8 @@ BaselineFileReader::BaselineFileReader(const std::string& path) : path_(path) {
     header_ = nlohmann::json::parse(tensorText(header));
   } catch (const BaselineError&) {
     throw;
+  } catch (const c10::Error& e) {  // LibTorch's what() carries a C++ backtrace: the message alone
+    throw BaselineError(path, std::string("cannot read the baseline file: ") + e.what_without_backtrace());
   } catch (const std::exception& e) {
     throw BaselineError(path, std::string("cannot read the baseline file: ") + e.what());
   }
@@ -80,6 +84,8 @@ void BaselineFileReader::load(const std::string& name, torch::nn::Module& module
     torch::serialize::InputArchive sub;
     archive_.read("module." + name, sub);
     module.load(sub);
+  } catch (const c10::Error& e) {  // LibTorch's what() carries a C++ backtrace: the message alone
+    throw BaselineError(path_, "cannot read the weights of '" + name + "': " + e.what_without_backtrace());
   } catch (const std::exception& e) {
     throw BaselineError(path_, "cannot read the weights of '" + name + "': " + e.what());
   }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 namespace s2t::dlm::training {
 namespace {
@@ -75,6 +76,21 @@ TEST(RuleParser, TheFileRoundTrips) {
   EXPECT_EQ(loaded->kind(), BaselineKind::kRuleParser);
   EXPECT_EQ(loaded->parameterCount(), 0);
   EXPECT_NEAR(loaded->sample("move forward 2 m", {}).consensus.back().x, 2.0, 1e-6);
+}
+
+TEST(BaselineFile, AMissingOrCorruptFileIsABaselineErrorNamingItWithoutABacktrace) {
+  const std::string corrupt = testing::TempDir() + "corrupt.baseline";
+  std::ofstream(corrupt) << "not a baseline";
+  for (const std::string& path : {testing::TempDir() + "absent.baseline", corrupt}) {
+    try {
+      loadBaseline(path);
+      ADD_FAILURE() << path << " loaded";
+    } catch (const BaselineError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_EQ(what.find("frame #"), std::string::npos) << what;  // LibTorch's C++ backtrace
+    }
+  }
 }
 
 }  // namespace
