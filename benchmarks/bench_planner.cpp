@@ -22,8 +22,14 @@
 // tools::Benchmark after the tables (ompl_log.h), one log per command in the
 // format Planner Arena reads; the tables are the same with or without it.
 //
+// With --prior-baseline FILE (repeatable), each command is also planned by the same DLM planner
+// with a baseline's answer as its prior (dlm/training/baseline.h, issue 18), as the planner row
+// "DLM planner, <kind> prior": the comparison of the models reaches the planner; its stray from
+// the prior is from that baseline's consensus.
+//
 // Run: build/benchmarks/bench_planner [--model models/dlm.model] [--runs 10] [--png-dir DIR]
-//      [--scenario NAME] [--ompl-log DIR] [--compare-projection]   (--help says what each option does)
+//      [--scenario NAME] [--ompl-log DIR] [--compare-projection] [--prior-baseline FILE]...
+//      (--help says what each option does)
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -56,6 +62,7 @@
 #include "dlm/synthetic/demonstrator.h"
 #include "dlm/synthetic/directive.h"
 #include "dlm/synthetic/driver.h"
+#include "dlm/training/baseline.h"
 #include "maps/scenario.h"
 #include "planning/dlm_planner.h"
 #include "planning/planner.h"
@@ -238,6 +245,8 @@ const char* const kUsage =
     "  --png-dir DIR    a picture of each command's first run\n"
     "  --compare-projection  also plan each DLM command with the original dense-pose Ipopt problem\n"
     "                   (the planner row \"DLM planner (dense NLP)\") and compare the two projections\n"
+    "  --prior-baseline FILE  also plan each command with this baseline's answer as the prior\n"
+    "                   (dlm-baseline's file; repeatable): the row \"DLM planner, <kind> prior\"\n"
     "  --ompl-log DIR   after the tables, run OMPL's tools::Benchmark (the DLM planner, RRTConnect,\n"
     "                   RRT*, PRM*; --runs runs of at most --timeout s each) on each command and write\n"
     "                   DIR/<scenario>_<case>.log, OMPL's log format: ompl_benchmark_statistics.py\n"
@@ -308,6 +317,20 @@ bool writeOmplLogs(const std::vector<bench::OmplLogProblem>& problems, const std
   return all;
 }
 
+// A baseline's answer to `command` as the planner's robot-frame prior (what plan() makes of the
+// DLM's MotionSamples); empty samples when the baseline refused the command.
+planning::RobotFramePrior baselinePrior(const dlm::training::Baseline& baseline, const std::string& command,
+                                        int samples, std::uint64_t seed) {
+  dlm::model::SampleOptions so;
+  so.samples = samples;
+  so.seed = seed;
+  const dlm::model::MotionSamples m = baseline.sample(command, so);
+  if (!m.ok()) return {};
+  std::vector<planning::PlanPart> parts;
+  for (const dlm::model::MotionPart& p : m.parts) parts.push_back({p.standardized, p.final_pose});
+  return {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words, m.mapped_words, parts};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -319,6 +342,7 @@ int main(int argc, char** argv) {
   int runs = 10;
   double timeout = 2.0;
   bool compare_projection = false;
+  std::vector<std::string> prior_baseline_files;
   for (int i = 1; i < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--help" || flag == "-h") {
@@ -349,6 +373,8 @@ int main(int argc, char** argv) {
       only_scenario = value;
     else if (flag == "--ompl-log")
       ompl_log_dir = value;
+    else if (flag == "--prior-baseline")
+      prior_baseline_files.push_back(value);
     else {
       std::cerr << kUsage;
       return 2;
@@ -374,6 +400,16 @@ int main(int argc, char** argv) {
     std::cerr << "bench_planner: " << e.what() << "\n";
     return 1;
   }
+  std::vector<std::pair<std::string, std::shared_ptr<const dlm::training::Baseline>>> prior_baselines;
+  try {
+    for (const std::string& f : prior_baseline_files) {
+      std::shared_ptr<const dlm::training::Baseline> b = dlm::training::loadBaseline(f);
+      prior_baselines.emplace_back(std::string("DLM planner, ") + dlm::training::baselineName(b->kind()) + " prior", b);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "bench_planner: " << e.what() << "\n";
+    return 1;
+  }
   std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(scenario_dir))
     if (entry.path().extension() == ".json") files.push_back(entry.path().string());
@@ -382,6 +418,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> planners{"DLM planner", "RRTConnect", "RRT*", "PRM*"};
   const std::string dense_name = "DLM planner (dense NLP)";
   if (compare_projection) planners.insert(planners.begin() + 1, dense_name);
+  std::vector<std::string> rows = planners;  // the tables' rows: the planners, then the baseline priors
+  for (const auto& pb : prior_baselines) rows.push_back(pb.first);
   std::map<std::string, std::map<std::string, std::vector<Run>>> results;  // scenario -> planner -> runs
   std::vector<double> dlm_totals;
   std::vector<bench::OmplLogProblem> ompl_logs;
@@ -435,6 +473,11 @@ int main(int argc, char** argv) {
         dlm_totals.push_back(r.timings.total_ms);
         // The same query (same seed) with the dense problem, right after: side by side.
         if (compare_projection) results[scenario.name][dense_name].push_back(runOf(dense_planner.plan(query)));
+        for (const auto& [row, b] : prior_baselines) {
+          const planning::RobotFramePrior prior = baselinePrior(*b, c.command, query.samples, query.seed);
+          results[scenario.name][row].push_back(prior.samples.empty() ? Run{}
+                                                                      : runOf(planner.planWithPrior(query, prior)));
+        }
         if (r.prior.empty()) continue;
         if (k == 0 && !ompl_log_dir.empty()) ompl_logs.push_back(omplLogProblem(case_name, world, planner, query, r));
         std::vector<std::pair<std::string, geometry::Path2>> others;
@@ -464,7 +507,7 @@ int main(int argc, char** argv) {
                "|---|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<double>> all_prior, all_demo;
   for (const auto& [scenario, by_planner] : results)
-    for (const std::string& name : planners) {
+    for (const std::string& name : rows) {
       const auto it = by_planner.find(name);
       if (it == by_planner.end()) continue;
       const std::vector<Run>& rs = it->second;
@@ -481,8 +524,9 @@ int main(int argc, char** argv) {
                   name.c_str(), ok, rs.size(), median(t), percentile(t, 0.95), mean(sp), mean(sd), median(dl),
                   median(om), median(ip), median(ve));
     }
-  std::cout << "\nall scenarios, mean stray from the DLM prior / from the human demonstration (m):\n";
-  for (const std::string& name : planners)
+  std::cout << "\nall scenarios, mean stray from the DLM prior (a baseline row: from its own prior) / from the "
+               "human demonstration (m):\n";
+  for (const std::string& name : rows)
     std::printf("  %-12s %.3f / %.3f\n", name.c_str(), mean(all_prior[name]), mean(all_demo[name]));
   std::printf("DLM planner end to end over %zu plans: median %.1f ms, p95 %.1f ms (targets 150 / 300 ms)\n",
               dlm_totals.size(), median(dlm_totals), percentile(dlm_totals, 0.95));

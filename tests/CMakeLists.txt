@@ -132,6 +132,16 @@ if(TARGET bench_planner)
     LABELS benchmarks PASS_REGULAR_EXPRESSION "2 of 2 OMPL log\\(s\\) fail")
 endif()
 
+# bench_planner --prior-baseline: a baseline's answer planned as the DLM planner's prior (issue 18).
+if(TARGET bench_planner AND TARGET dlm-baseline)
+  add_test(NAME Benchmarks.ABaselinesPriorIsPlannedAndABadFileRefused
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:bench_planner> -DBASELINE=$<TARGET_FILE:dlm-baseline>
+      -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/prior_baseline_check
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/check_prior_baseline.cmake)
+  set_tests_properties(Benchmarks.ABaselinesPriorIsPlannedAndABadFileRefused PROPERTIES
+    TIMEOUT 300 LABELS benchmarks ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endif()
+
 # The sanitizer set (scripts/sanitize.sh): the modules whose tests run under
 # ASan + UBSan in CI, and the target that builds just them, the fuzz targets
 # and every program (the bad-input tests call them; the package test installs
