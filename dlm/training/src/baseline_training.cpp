@@ -17,26 +17,6 @@
 namespace s2t::dlm::training {
 namespace {
 
-/// Every distinct text standardized once (paraphrases repeat), on every core.
-std::vector<text::StandardizedCommand> standardizeAll(const std::vector<std::string>& texts) {
-  std::unordered_map<std::string, std::size_t> first;
-  std::vector<std::size_t> unique;
-  for (std::size_t i = 0; i < texts.size(); ++i)
-    if (first.emplace(texts[i], i).second) unique.push_back(i);
-  std::vector<text::StandardizedCommand> done(texts.size());
-  const text::Standardizer standardizer;
-  const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      for (std::size_t u = w; u < unique.size(); u += workers)
-        done[unique[u]] = standardizer.standardize(texts[unique[u]]);
-    });
-  for (std::thread& t : pool) t.join();
-  for (std::size_t i = 0; i < texts.size(); ++i) done[i] = done[first.at(texts[i])];
-  return done;
-}
-
 /// The training rows as tensors: tokens per row, targets per trajectory in metres, the row's
 /// trajectory and 1 / scale.
 struct Rows {

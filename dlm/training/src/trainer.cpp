@@ -34,21 +34,6 @@ std::string tensorText(const torch::Tensor& t) {
   return std::string(p, p + bytes.numel());
 }
 
-/// Standardizes every text once (many utterances repeat), on all cores.
-std::vector<text::StandardizedCommand> standardizeAll(const std::vector<std::string>& texts, bool standardize) {
-  std::vector<text::StandardizedCommand> out(texts.size());
-  const text::Standardizer standardizer;
-  const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < workers; ++w)
-    pool.emplace_back([&, w] {
-      for (std::size_t i = w; i < texts.size(); i += workers)
-        out[i] = standardize ? standardizer.standardize(texts[i]) : model::rawTokens(texts[i]);
-    });
-  for (auto& t : pool) t.join();
-  return out;
-}
-
 template <typename T>
 T take(const json& j, const std::string& key, T fallback, std::set<std::string>& seen) {
   seen.insert(key);

@@ -1,11 +1,15 @@
 #include "dlm/training/src/training_examples.h"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
+#include <thread>
+#include <unordered_map>
 #include <utility>
 
 #include "core/random.h"
 #include "dlm/model/command_parts.h"
+#include "dlm/model/directive_model.h"
 #include "dlm/synthetic/demonstrator.h"
 #include "dlm/synthetic/driver.h"
 
@@ -88,6 +92,27 @@ TrainingExamples buildExamples(const synthetic::Dataset& dataset,
   Builder b(dataset, settings);
   for (std::size_t i = 0; i < utterances.size(); ++i) b.add(utterances[i], trajectory_of[i]);
   return b.take();
+}
+
+std::vector<text::StandardizedCommand> standardizeAll(const std::vector<std::string>& texts, bool standardize) {
+  std::unordered_map<std::string, std::size_t> first;
+  std::vector<std::size_t> unique;
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    if (first.emplace(texts[i], i).second) unique.push_back(i);
+  std::vector<text::StandardizedCommand> done(texts.size());
+  const text::Standardizer standardizer;
+  const unsigned workers = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < workers; ++w)
+    pool.emplace_back([&, w] {
+      for (std::size_t u = w; u < unique.size(); u += workers) {
+        const std::string& text = texts[unique[u]];
+        done[unique[u]] = standardize ? standardizer.standardize(text) : model::rawTokens(text);
+      }
+    });
+  for (std::thread& t : pool) t.join();
+  for (std::size_t i = 0; i < texts.size(); ++i) done[i] = done[first.at(texts[i])];
+  return done;
 }
 
 }  // namespace s2t::dlm::training

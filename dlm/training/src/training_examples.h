@@ -16,6 +16,7 @@
 // Deterministic; not thread-safe (one builder at a time).
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "dlm/synthetic/dataset.h"
@@ -39,6 +40,10 @@ struct TrainingExamples {
   std::size_t sequences_split = 0;                  ///< utterances learnt part by part
   std::size_t sequences_skipped = 0;                ///< utterances whose segments did not match their steps
 };
+
+/// Every text standardized, or with `standardize` false split into raw tokens (the ablation):
+/// each distinct text once (paraphrases repeat), on every core. Deterministic.
+std::vector<text::StandardizedCommand> standardizeAll(const std::vector<std::string>& texts, bool standardize = true);
 
 /// Rows from `utterances` (standardized, all ok) of `dataset`, `trajectory_of[i]` the dataset
 /// trajectory of utterance i.
