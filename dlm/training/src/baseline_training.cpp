@@ -64,21 +64,6 @@ Rows rowsOf(const synthetic::Dataset& train, const BaselineTrainingConfig& confi
   return r;
 }
 
-void encodeRows(Rows& r, const text::Tokenizer& tokenizer, std::int64_t L) {
-  const std::int64_t N = std::int64_t(r.commands.size());
-  r.ids = torch::empty({N, L}, torch::kLong);
-  r.numeric = torch::empty({N, L}, torch::kFloat);
-  r.attention = torch::empty({N, L}, torch::kLong);
-  auto ids = r.ids.accessor<std::int64_t, 2>();
-  auto numeric = r.numeric.accessor<float, 2>();
-  auto attention = r.attention.accessor<std::int64_t, 2>();
-  for (std::int64_t i = 0; i < N; ++i) {
-    const text::Encoding e = tokenizer.encode(r.commands[std::size_t(i)]);
-    for (std::int64_t j = 0; j < L; ++j)
-      ids[i][j] = e.ids[j], numeric[i][j] = e.numeric[j], attention[i][j] = e.attention[j];
-  }
-}
-
 std::shared_ptr<LearnedBaseline> makeLearned(const BaselineTrainingConfig& c,
                                              std::shared_ptr<model::DirectiveModel> front) {
   torch::manual_seed(c.seed ^ 0xBA5Eull);  // the head's initial weights, from the run's seed
@@ -131,7 +116,10 @@ std::shared_ptr<Baseline> trainBaseline(const BaselineTrainingConfig& c, const s
   text::TokenizerOptions token_options;
   token_options.max_length = c.max_tokens;
   text::Tokenizer tokenizer = text::Tokenizer::build(rows.commands, token_options);
-  encodeRows(rows, tokenizer, std::int64_t(c.max_tokens));
+  EncodedRows encoded = encodeRows(rows.commands, tokenizer, std::int64_t(c.max_tokens));
+  rows.ids = std::move(encoded.ids);
+  rows.numeric = std::move(encoded.numeric);
+  rows.attention = std::move(encoded.attention);
   say("vocabulary of " + std::to_string(tokenizer.size()) + " tokens");
 
   model::ModelConfig mc;

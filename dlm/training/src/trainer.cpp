@@ -496,22 +496,10 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
   m.model = std::make_shared<model::DirectiveModel>(model_config, std::move(tokenizer), m.config.seed);
   m.model->network()->train();
 
-  const std::int64_t N = static_cast<std::int64_t>(rows.commands.size()),
-                     L = static_cast<std::int64_t>(m.config.max_tokens);
-  m.ids = torch::empty({N, L}, torch::kLong);
-  m.numeric = torch::empty({N, L}, torch::kFloat);
-  m.attention = torch::empty({N, L}, torch::kLong);
-  auto ids = m.ids.accessor<std::int64_t, 2>();
-  auto numeric = m.numeric.accessor<float, 2>();
-  auto attention = m.attention.accessor<std::int64_t, 2>();
-  for (std::int64_t i = 0; i < N; ++i) {
-    const text::Encoding e = m.model->tokenizer().encode(rows.commands[std::size_t(i)]);
-    for (std::int64_t j = 0; j < L; ++j) {
-      ids[i][j] = e.ids[j];
-      numeric[i][j] = e.numeric[j];
-      attention[i][j] = e.attention[j];
-    }
-  }
+  EncodedRows encoded = encodeRows(rows.commands, m.model->tokenizer(), static_cast<std::int64_t>(m.config.max_tokens));
+  m.ids = std::move(encoded.ids);
+  m.numeric = std::move(encoded.numeric);
+  m.attention = std::move(encoded.attention);
   m.trajectory = torch::tensor(rows.trajectory, torch::kLong);
   std::vector<float> gain;
   for (double s : rows.scale) gain.push_back(float(1.0 / s));

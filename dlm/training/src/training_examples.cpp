@@ -115,4 +115,23 @@ std::vector<text::StandardizedCommand> standardizeAll(const std::vector<std::str
   return done;
 }
 
+EncodedRows encodeRows(const std::vector<text::StandardizedCommand>& commands, const text::Tokenizer& tokenizer,
+                       std::int64_t max_tokens) {
+  const std::int64_t n = static_cast<std::int64_t>(commands.size()), l = max_tokens;
+  EncodedRows r{torch::empty({n, l}, torch::kLong), torch::empty({n, l}, torch::kFloat),
+                torch::empty({n, l}, torch::kLong)};
+  auto ids = r.ids.accessor<std::int64_t, 2>();
+  auto numeric = r.numeric.accessor<float, 2>();
+  auto attention = r.attention.accessor<std::int64_t, 2>();
+  for (std::int64_t i = 0; i < n; ++i) {
+    const text::Encoding e = tokenizer.encode(commands[static_cast<std::size_t>(i)]);
+    for (std::int64_t j = 0; j < l; ++j) {
+      ids[i][j] = e.ids[j];
+      numeric[i][j] = e.numeric[j];
+      attention[i][j] = e.attention[j];
+    }
+  }
+  return r;
+}
+
 }  // namespace s2t::dlm::training

@@ -15,12 +15,15 @@
 // - Poses are robot-frame at the row's start, metres and radians, H per trajectory.
 // Deterministic; not thread-safe (one builder at a time).
 
+#include <torch/torch.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "dlm/synthetic/dataset.h"
 #include "dlm/text/standardizer.h"
+#include "dlm/text/tokenizer.h"
 #include "geometry/pose.h"
 
 namespace s2t::dlm::training {
@@ -44,6 +47,14 @@ struct TrainingExamples {
 /// Every text standardized, or with `standardize` false split into raw tokens (the ablation):
 /// each distinct text once (paraphrases repeat), on every core. Deterministic.
 std::vector<text::StandardizedCommand> standardizeAll(const std::vector<std::string>& texts, bool standardize = true);
+
+/// The rows' words as the network reads them, each (N, max_tokens): token ids (int64), the
+/// numeric channel (float) and the attention mask (int64).
+struct EncodedRows {
+  torch::Tensor ids, numeric, attention;
+};
+EncodedRows encodeRows(const std::vector<text::StandardizedCommand>& commands, const text::Tokenizer& tokenizer,
+                       std::int64_t max_tokens);
 
 /// Rows from `utterances` (standardized, all ok) of `dataset`, `trajectory_of[i]` the dataset
 /// trajectory of utterance i.
