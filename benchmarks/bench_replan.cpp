@@ -12,9 +12,14 @@
 // The prior is the DLM's own for "move forward five meters" from the
 // scenario's start (the model samples once; a re-plan never samples it).
 // Prints the median, p95 and the share of re-plans that needed Ipopt, per
-// kind, with the command line and the machine.
+// kind, then where the time went (OMPL, Ipopt, the FCL check: medians over the
+// re-plans that needed Ipopt), with the command line and the machine. The
+// projection is the robot's, a differential drive (dlm-scenario's default),
+// unless --kinematics holonomic; --projection dense solves the dense-pose problem
+// instead of the knots, to compare.
 //
 // Run: build/benchmarks/bench_replan [--model models/dlm.model] [--repeat 3]
+//        [--kinematics differential|holonomic] [--projection knots|dense]
 
 #include <ompl/util/Console.h>
 #include <sys/utsname.h>
@@ -39,7 +44,11 @@ using namespace s2t;
 
 struct Sample {
   double ms = 0;
+  double ompl_ms = 0, ipopt_ms = 0, verify_ms = 0;
+  int iterations = 0;
   bool projected = false;
+  bool seeded = false;
+  bool fell_back = false;  ///< the answer is OMPL's path: no projection passed the check
   bool ok = false;
 };
 
@@ -57,6 +66,18 @@ void report(const char* kind, const std::vector<Sample>& samples) {
               projected, ok);
 }
 
+// Medians of the stages over the re-plans that ran Ipopt.
+void reportStages(const char* kind, const std::vector<Sample>& samples) {
+  std::vector<double> ompl, ipopt, verify, iterations;
+  int seeded = 0, fell_back = 0;
+  for (const Sample& s : samples)
+    if (s.projected)
+      ompl.push_back(s.ompl_ms), ipopt.push_back(s.ipopt_ms), verify.push_back(s.verify_ms),
+          iterations.push_back(s.iterations), seeded += s.seeded, fell_back += s.fell_back;
+  std::printf("| %s | %zu | %d | %d | %.1f | %.1f | %.1f | %.0f |\n", kind, ompl.size(), seeded, fell_back,
+              quantile(ompl, 0.5), quantile(ipopt, 0.5), quantile(verify, 0.5), quantile(iterations, 0.5));
+}
+
 Sample replan(const planning::Planner& planner, const planning::PlanResult& plan, const geometry::Pose2& at,
               std::uint64_t seed) {
   planning::PlanQuery q;
@@ -69,7 +90,13 @@ Sample replan(const planning::Planner& planner, const planning::PlanResult& plan
   const planning::PlanResult r = planner.planWithPrior(q, planning::reanchorPrior(plan, at, progress));
   Sample s;
   s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  s.ompl_ms = r.timings.planning_ms;
+  s.ipopt_ms = r.timings.optimization_ms;
+  s.verify_ms = r.timings.verification_ms;
+  s.iterations = r.optimizer_iterations;
   s.projected = !r.prior_was_free;
+  s.seeded = r.seeded;
+  s.fell_back = r.ok() && !r.prior_was_free && !r.projected;
   s.ok = r.ok();
   return s;
 }
@@ -84,15 +111,25 @@ geometry::Pose2 along(const geometry::Path2& path, double fraction, double sidew
 int main(int argc, char** argv) {
   std::string model_path = dlm::model::kDefaultModelFile, command_line;
   int repeat = 3;
+  planning::PlannerOptions options;
+  options.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--model")
-      model_path = argv[i + 1];
-    else if (a == "--repeat")
-      repeat = std::max(1, std::atoi(argv[i + 1]));
+  for (int i = 1; i < argc; i += 2) {
+    const std::string a = argv[i], v = i + 1 < argc ? argv[i + 1] : "";
+    if (a == "--model" && !v.empty())
+      model_path = v;
+    else if (a == "--repeat" && !v.empty())
+      repeat = std::max(1, std::atoi(v.c_str()));
+    else if (a == "--kinematics" && (v == "differential" || v == "holonomic"))
+      options.projection.kinematics =
+          v == "holonomic" ? constraints::Kinematics::kHolonomic : constraints::Kinematics::kDifferentialDrive;
+    else if (a == "--projection" && (v == "knots" || v == "dense"))
+      options.projection.variables =
+          v == "dense" ? constraints::ProjectionVariables::kDensePoses : constraints::ProjectionVariables::kKnots;
     else {
-      std::fprintf(stderr, "usage: bench_replan [--model FILE] [--repeat N]\n");
+      std::fprintf(stderr,
+                   "usage: bench_replan [--model FILE] [--repeat N] [--kinematics differential|holonomic] "
+                   "[--projection knots|dense]\n");
       return 2;
     }
   }
@@ -109,7 +146,7 @@ int main(int argc, char** argv) {
   std::vector<Sample> strayed;
   {
     const maps::Scenario s = maps::loadScenario(dir + "single_target_one_obstacle.json");
-    const planning::Planner planner(planning::World::fromScenario(s), model);
+    const planning::Planner planner(planning::World::fromScenario(s), model, options);
     planning::PlanQuery q;
     q.command = "move forward five meters";
     q.start = s.start;
@@ -128,7 +165,7 @@ int main(int argc, char** argv) {
     const maps::Scenario s = maps::loadScenario(dir + "single_target_late_obstacle.json");
     const auto truth = planning::World::fromScenario(s);
     const std::shared_ptr<octomap::OcTree> map = maps::buildOcTree(s, maps::ObstacleSet::kKnownAtStart);
-    const planning::Planner blind(planning::World::fromOcTree(map, s.robot, s.area), model);
+    const planning::Planner blind(planning::World::fromOcTree(map, s.robot, s.area), model, options);
     planning::PlanQuery q;
     q.command = "move forward five meters";
     q.start = s.start;
@@ -142,7 +179,8 @@ int main(int argc, char** argv) {
         octomap::OcTree seen(*map);
         maps::integrateScan(seen, maps::scanOcTree(*truth->tree(), at, s.robot), 4.0, 0.3);
         const planning::Planner planner(
-            planning::World::fromOcTree(std::make_shared<const octomap::OcTree>(seen), s.robot, s.area), model);
+            planning::World::fromOcTree(std::make_shared<const octomap::OcTree>(seen), s.robot, s.area), model,
+            options);
         ahead.push_back(replan(planner, plan, at, r));
       }
   }
@@ -152,5 +190,12 @@ int main(int argc, char** argv) {
   std::vector<Sample> all = strayed;
   all.insert(all.end(), ahead.begin(), ahead.end());
   report("all", all);
+  std::printf(
+      "\n| re-plan | needed Ipopt | started from the path driven | OMPL's path kept | OMPL median ms | Ipopt median ms "
+      "| FCL check median ms | Ipopt iterations "
+      "median |\n|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  reportStages("strayed", strayed);
+  reportStages("obstacle ahead", ahead);
+  reportStages("all", all);
   return 0;
 }

@@ -3,7 +3,9 @@
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(s2t_constraints
   src/collision_checker.cpp
+  src/dense_projection_nlp.cpp
   src/footprint_clearance.cpp
+  src/knot_arc.cpp
   src/knot_path.cpp
   src/knot_projection_nlp.cpp
   src/trajectory_projection.cpp)

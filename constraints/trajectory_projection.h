@@ -15,16 +15,20 @@
 //
 // What Ipopt optimises (ProjectionOptions::variables):
 // - kKnots, the default: the (x, y, theta) of a pose every `knot_spacing` m of the prior's
-//   combined length (constraints/knot_path.h; ends fixed), the N output poses being a fixed,
-//   sparse, linear (convex) image of them. Clearance rows are taken at the dense poses near an
-//   obstacle only (the prior's or the start's clearance below margin + `constraint_band`), with
-//   exact first derivatives by the chain rule; after a solve any other dense pose below its margin
-//   joins them and the problem is solved again from the answer (at most `max_rounds` solves, all
-//   within max_iterations). A pose still below its margin after the last round is kFailed. The
-//   start is the prior where the prior keeps its margin and the guess where it crosses an obstacle
-//   (`seed_from_prior`). The solve stops as kAcceptable at a feasible iterate once the objective
-//   has stalled (`stall_tolerance`). Differential drive always uses the dense problem (its
-//   constraint is one per dense segment).
+//   combined length (`arc_knot_spacing` for differential drive; constraints/knot_path.h; ends
+//   fixed), the N output poses being a fixed, sparse, linear (convex) image of them (on arcs
+//   between them for differential drive, below). Clearance rows are taken at the dense poses
+//   near an obstacle only (the prior's or the start's clearance below margin +
+//   `constraint_band`), with exact first derivatives by the chain rule; after a solve any other
+//   dense pose below its margin joins them and the problem is solved again from the answer (at
+//   most `max_rounds` solves, all within max_iterations). A pose still below its margin after
+//   the last round is kFailed. The start is the prior where the prior keeps its margin and the
+//   guess where it crosses an obstacle (`seed_from_prior`). The solve stops as kAcceptable at a
+//   feasible iterate once the objective has stalled (`stall_tolerance`). For differential drive
+//   each knot span is driven as a circular arc (its chord along the mean of its end headings,
+//   one row per span; at least three spans, since one arc joins two poses only when they already
+//   lie on one), the dense poses lie on the arcs, and the clearance rows are taken there: the
+//   output has no sideways motion at any spacing, to Ipopt's tolerance (`max_lateral`).
 // - kDensePoses: the (x, y, theta) of every pose, clearance rows at every free pose (the
 //   original problem, kept to compare against).
 // Either way clearance holds at the N poses only, so the prior should be dense (see
@@ -107,6 +111,10 @@ struct ProjectionOptions {
   /// m of combined length (translation + body radius * rotation) between two knots
   /// (constraints/knot_path.h). Not positive or not finite: every pose a knot.
   double knot_spacing = 0.25;
+  /// m, the same for differential drive, whose spans are arcs: at 0.25 m the arcs bent too
+  /// coarsely for the tracker near obstacles (a guided session's box, driven round on 4 of 8
+  /// seeds against 8 of 8 at 0.1 m; tests/guidance/session_test.cpp).
+  double arc_knot_spacing = 0.1;
   /// m: a dense pose gets clearance rows when the prior's or the start's clearance there is
   /// below its margin plus this; infinite: every free pose.
   double constraint_band = 0.1;

@@ -99,6 +99,7 @@ int main(int argc, char** argv) {
   bool all = false, verbose = false, as_planned = false, no_replan = false, no_monitor = false;
   double stop_clearance = guidance::CollisionMonitorOptions{}.stop_clearance;
   std::string kinematics = "differential";
+  std::string projection = "knots";
   auto* scen = app.add_option("--scenario", scenario_files, "scenario JSON file (repeatable)");
   app.add_flag("--all", all, "every bundled scenario (*.json in --scenarios-dir)")->excludes(scen);
   app.add_option("--scenarios-dir", scenarios_dir, "where --all looks")->capture_default_str();
@@ -142,6 +143,11 @@ int main(int argc, char** argv) {
                  "what the plans assume the base can do: differential (no sideways motion, as the unicycle "
                  "drives) or holonomic (sideways too; the tracker then turns where a plan steps sideways)")
       ->check(CLI::IsMember({"holonomic", "differential"}))
+      ->capture_default_str();
+  app.add_option("--projection", projection,
+                 "what the Ipopt projection optimises: knots (a pose every 0.25 m, the default) or dense (every "
+                 "5 cm pose: the original, slower problem, to compare)")
+      ->check(CLI::IsMember({"knots", "dense"}))
       ->capture_default_str();
   app.add_flag("--no-replan", no_replan,
                "the robot follows each first plan to its end (or into an obstacle, without the monitor)");
@@ -202,6 +208,7 @@ int main(int argc, char** argv) {
   x.monitor.stop_clearance = stop_clearance;
   if (kinematics == "differential")
     options.session.plan.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
+  if (projection == "dense") options.session.plan.projection.variables = constraints::ProjectionVariables::kDensePoses;
 
   std::vector<guidance::TrialStats> trials;
   bool all_reached = true;

@@ -10,9 +10,10 @@
 //   1. if the prior is collision-free by the dense FCL check, keeps the safety
 //      margin (safety_margin.h: checkMargin) and ends at the goal, it is the
 //      answer as it is;
-//   2. else an inner RRTConnect, whose StateSampler draws around the prior
-//      (prior_sampler.h, the tube widened where the samples spread), finds a
-//      way to the goal;
+//   2. else the seed (setSeed), when one was given, ends at the goal and is free
+//      by the dense FCL check, is the way to the goal; otherwise an inner
+//      RRTConnect, whose StateSampler draws around the prior (prior_sampler.h,
+//      the tube widened where the samples spread), finds one;
 //   3. Ipopt projects the prior (start and goal fixed) onto the free space,
 //      keeping the safety margin (ramped near the ends) as a hard constraint,
 //      using that way as its initial guess; with no prior the OMPL path itself
@@ -57,6 +58,7 @@ namespace s2t::planning {
 struct DlmPlannerStats {
   bool prior_was_free = false;  ///< step 1 answered
   bool projected = false;       ///< step 3 produced the answer
+  bool seeded = false;          ///< step 2 took the seed (OMPL did not run)
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;
   int iterations = 0;       ///< Ipopt iterations, all tries
   double margin_level = 0;  ///< m, the margin the projected answer was solved for (0 unless projected)
@@ -65,7 +67,7 @@ struct DlmPlannerStats {
   /// TIMEOUT rather than the unprojected OMPL path.
   bool deadline_cut = false;
   double planning_ms = 0, optimization_ms = 0, verification_ms = 0;
-  geometry::Path2 ompl_path;  ///< step 2's path (headings continuous), empty if it did not run
+  geometry::Path2 ompl_path;  ///< step 2's path, the seed or OMPL's (headings continuous); empty if it did not run
 };
 
 class DlmPlanner : public ompl::base::Planner {
@@ -78,6 +80,10 @@ class DlmPlanner : public ompl::base::Planner {
   /// the samples' spread per consensus pose (m; empty: the tube's width
   /// everywhere); world frame, start first. An empty prior: plan and smooth only.
   void setPrior(geometry::Path2 prior, std::vector<geometry::Path2> samples = {}, std::vector<double> spread = {});
+  /// A way to the goal (world frame, start first) to start the projection from instead of
+  /// OMPL's, if it is free when solve() runs (step 2); empty: none. A re-plan passes the rest of
+  /// the path it drives, so Ipopt starts near its last answer.
+  void setSeed(geometry::Path2 seed) { seed_ = std::move(seed); }
   void setOptions(const PlannerOptions& options) { options_ = options; }
   const PlannerOptions& options() const { return options_; }
 
@@ -118,6 +124,7 @@ class DlmPlanner : public ompl::base::Planner {
   std::shared_ptr<const World> world_;
   PlannerOptions options_;
   geometry::Path2 prior_;
+  geometry::Path2 seed_;
   std::vector<geometry::Path2> samples_;
   std::vector<double> spread_;
   DlmPlannerStats stats_;

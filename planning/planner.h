@@ -90,6 +90,11 @@ struct RobotFramePrior {
   std::vector<std::string> ignored_words;  ///< words the model dropped, for the result
   std::vector<std::string> mapped_words;   ///< words the model read by meaning, for the result
   std::vector<PlanPart> parts;             ///< each part's text and end, robot frame; for the result
+  /// Optional, robot frame: a way from the start to the consensus's end that the projection may
+  /// start from where the consensus is blocked, in place of OMPL's (a re-plan's rest of the path
+  /// it is driving: reanchor.h). Used only when it ends at the plan's goal and is free on the
+  /// planner's map by the dense FCL check; otherwise OMPL finds a way as without it.
+  geometry::Path2 seed;
 };
 
 class Planner {

@@ -14,7 +14,10 @@
 // own. The answer is in the robot frame at `robot`, origin implicit, as the
 // DLM gives a prior; the consensus is empty when nothing is left but the
 // robot's own pose (the empty motion). Spread is left empty (the tube's
-// constant width). The texts and parts are copied from the plan.
+// constant width). The texts and parts are copied from the plan. The seed is
+// the rest of the plan's path (its answer), re-anchored the same way from its
+// pose nearest the robot (searched over the whole path): where the re-plan's
+// prior is blocked, Ipopt starts from the way it last found, not from OMPL's.
 //
 // Units and frames: world frame in, robot frame out; metres, radians. Pure;
 // thread-safe.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "constraints/src/knot_arc.h"
+
 namespace s2t::constraints::detail {
 
 KnotProjectionNlp::KnotProjectionNlp(const FootprintClearance& clearance, const KnotPath& knots,
@@ -54,15 +56,29 @@ KnotProjectionNlp::KnotProjectionNlp(const FootprintClearance& clearance, const 
   // Every dense pose lies in one knot span, so a second difference reaches at most 3 knots on.
   for (Index j = 0; j < k_; ++j)
     for (Index l = std::max<Index>(0, j - 3); l <= j; ++l)
-      for (Index c = 0; c < 3; ++c) {
-        hess_rows_.push_back(3 * j + c);
-        hess_cols_.push_back(3 * l + c);
-      }
+      for (Index c = 0; c < 3; ++c) addHessianEntry(3 * j + c, 3 * l + c);
+  objective_entries_ = static_cast<Index>(hess_rows_.size());
+  // An arc row couples each heading of its span with the span's positions and headings.
+  for (Index j = 0; j < arcRows(); ++j)
+    for (Index t : {3 * j + 2, 3 * j + 5})
+      for (Index v : {3 * j, 3 * j + 1, 3 * j + 2, 3 * j + 3, 3 * j + 4, 3 * j + 5})
+        addHessianEntry(std::max(t, v), std::min(t, v));
+}
+
+void KnotProjectionNlp::addHessianEntry(Index row, Index column) {
+  const long long key = (static_cast<long long>(row) << 32) | static_cast<unsigned>(column);
+  if (!hess_index_.emplace(key, static_cast<Index>(hess_rows_.size())).second) return;
+  hess_rows_.push_back(row);
+  hess_cols_.push_back(column);
+}
+
+KnotProjectionNlp::Index KnotProjectionNlp::hessianEntry(Index row, Index column) const {
+  return hess_index_.at((static_cast<long long>(row) << 32) | static_cast<unsigned>(column));
 }
 
 bool KnotProjectionNlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) {
   n = 3 * k_;
-  m = static_cast<Index>(constrained_.size()) * circles_;
+  m = clearanceRows() + arcRows();
   nnz_jac = 6 * m;
   nnz_h = static_cast<Index>(hess_rows_.size());
   style = C_STYLE;
@@ -87,10 +103,17 @@ bool KnotProjectionNlp::get_bounds_info(Index, Number* xl, Number* xu, Index m, 
       xl[3 * j + 1] = o_.bounds->min.y();
       xu[3 * j + 1] = o_.bounds->max.y();
     }
+    // Arcs: a quarter turn either way of the prior's heading keeps every span's half turn h far
+    // inside the arc's |h| < pi (knot_arc.h), whatever Ipopt tries.
+    if (!fixed && arcRows() > 0) {
+      xl[3 * j + 2] = p.theta - kHalfPi;
+      xu[3 * j + 2] = p.theta + kHalfPi;
+    }
   }
   for (Index r = 0; r < m; ++r) {
-    gl[r] = margins_[constrained_[r / circles_]];
-    gu[r] = inf;
+    const bool clearance_row = r < clearanceRows();
+    gl[r] = clearance_row ? margins_[constrained_[r / circles_]] : 0.0;
+    gu[r] = clearance_row ? inf : 0.0;
   }
   return true;
 }
@@ -128,11 +151,23 @@ bool KnotProjectionNlp::eval_grad_f(Index, const Number* x, bool, Number* g) {
   return true;
 }
 
-geometry::Pose2 KnotProjectionNlp::densePose(const Number* x, std::size_t i) const {
+geometry::Pose2 KnotProjectionNlp::densePose(const Number* x, std::size_t i, SpanJacobian* jacobian) const {
   const Index j = static_cast<Index>(knots_.segment(i));
   const double t = knots_.weight(i);
   const Number *a = x + 3 * j, *b = x + 3 * (j + 1);
+  if (arcRows() > 0) return arcPose({a[0], a[1], a[2]}, {b[0], b[1], b[2]}, t, jacobian);
+  if (jacobian) {
+    jacobian->setZero();
+    for (int k = 0; k < 3; ++k) {
+      (*jacobian)(k, k) = 1 - t;
+      (*jacobian)(k, 3 + k) = t;
+    }
+  }
   return {(1 - t) * a[0] + t * b[0], (1 - t) * a[1] + t * b[1], (1 - t) * a[2] + t * b[2]};
+}
+
+geometry::Pose2 KnotProjectionNlp::knot(const Number* x, Index j) {
+  return {x[3 * j], x[3 * j + 1], x[3 * j + 2]};
 }
 
 bool KnotProjectionNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
@@ -141,10 +176,12 @@ bool KnotProjectionNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
     clearance_.circleClearances(densePose(x, constrained_[r]), values);
     for (Index c = 0; c < circles_; ++c) g[r * circles_ + c] = values[c];
   }
+  for (Index j = 0; j < arcRows(); ++j) g[clearanceRows() + j] = chordLateral(knot(x, j), knot(x, j + 1));
   return true;
 }
 
-// d g / d knot_j = (1 - t) grad, d g / d knot_j+1 = t grad: the chain rule through the map.
+// d g / d (knot_j, knot_j+1) = grad^T d pose / d (knot_j, knot_j+1): the chain rule through the
+// map (two weights per coordinate) or the arc (knot_arc.h).
 bool KnotProjectionNlp::eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
                                    Number* values) {
   Index e = 0;
@@ -157,36 +194,56 @@ bool KnotProjectionNlp::eval_jac_g(Index, const Number* x, bool, Index, Index, I
           cols[e] = 3 * j + v;  // x_j, y_j, theta_j, x_j+1, y_j+1, theta_j+1
         }
     }
+    for (Index j = 0; j < arcRows(); ++j)
+      for (Index v = 0; v < 6; ++v, ++e) {
+        rows[e] = clearanceRows() + j;
+        cols[e] = 3 * j + v;
+      }
     return true;
   }
   std::vector<double> clear;
   std::vector<Eigen::Vector3d> grads;
+  SpanJacobian jacobian;
   for (std::size_t i : constrained_) {
-    const double t = knots_.weight(i);
-    clearance_.circleClearances(densePose(x, i), clear, &grads);
+    clearance_.circleClearances(densePose(x, i, &jacobian), clear, &grads);
     for (Index c = 0; c < circles_; ++c) {
-      for (int k = 0; k < 3; ++k) values[e++] = (1 - t) * grads[c][k];
-      for (int k = 0; k < 3; ++k) values[e++] = t * grads[c][k];
+      const Eigen::Matrix<double, 1, 6> row = grads[c].transpose() * jacobian;
+      for (int k = 0; k < 6; ++k) values[e++] = row[k];
     }
+  }
+  Eigen::Matrix<double, 6, 1> d;
+  for (Index j = 0; j < arcRows(); ++j) {
+    chordLateral(knot(x, j), knot(x, j + 1), &d);
+    for (int k = 0; k < 6; ++k) values[e++] = d[k];
   }
   return true;
 }
 
-// The objective's Hessian, exact and constant (2 w_c M per coordinate). The clearance rows'
-// curvature is left out, as in the dense problem: a Gauss-Newton-like model. Measured: adding
-// their exact heading curvature (the circles turning with the body), or the field's own by
-// central differences, made the Lagrangian's Hessian indefinite where the heading weight is small
-// and took Ipopt several times more iterations.
-bool KnotProjectionNlp::eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
-                               Index* rows, Index* cols, Number* values) {
+// The objective's Hessian, exact and constant (2 w_c M per coordinate), and the arc rows' exact
+// curvature. The clearance rows' curvature is left out, as in the dense problem: a
+// Gauss-Newton-like model. Measured: adding their exact heading curvature (the circles turning
+// with the body), or the field's own by central differences, made the Lagrangian's Hessian
+// indefinite where the heading weight is small and took Ipopt several times more iterations.
+bool KnotProjectionNlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+                               Index, Index* rows, Index* cols, Number* values) {
   if (!values) {
     std::copy(hess_rows_.begin(), hess_rows_.end(), rows);
     std::copy(hess_cols_.begin(), hess_cols_.end(), cols);
     return true;
   }
-  for (std::size_t e = 0; e < hess_rows_.size(); ++e) {
+  std::fill(values, values + hess_rows_.size(), 0.0);
+  for (Index e = 0; e < objective_entries_; ++e) {
     const Index c = hess_rows_[e] % 3;
     values[e] = obj_factor * 2 * coordinate_weight_[c] * m_(hess_rows_[e] / 3, hess_cols_[e] / 3);
+  }
+  if (!lambda) return true;
+  Eigen::Matrix<double, 6, 6> h;
+  for (Index j = 0; j < arcRows(); ++j) {
+    chordLateral(knot(x, j), knot(x, j + 1), nullptr, &h);
+    const double l = lambda[clearanceRows() + j];
+    for (Index p = 0; p < 6; ++p)
+      for (Index q = 0; q <= p; ++q)
+        if (h(p, q) != 0.0) values[hessianEntry(3 * j + p, 3 * j + q)] += l * h(p, q);
   }
   return true;
 }

@@ -13,16 +13,26 @@
 //   (the caller picks them: those near an obstacle), with exact first
 //   derivatives by the chain rule (the field's gradient times the map's two
 //   weights). Their curvature is left out, as in the dense problem.
+// - for differential drive (ProjectionOptions::kinematics), the dense poses of the rows are
+//   taken on the arc of their span (knot_arc.h) instead of its chord, and one more row per knot
+//   span holds its chord along its mean heading (chordLateral = 0, exact first and second
+//   derivatives), so that the arcs, and every dense pose on them, are drivable without sideways
+//   motion. The objective stays on the chords' linear image, so its Hessian stays constant; an
+//   arc leaves its chord by at most its sagitta, L tan(|dtheta| / 4) / 2 for a span of chord L
+//   turning by dtheta (about 0.6 cm for 0.1 m, arc_knot_spacing, turning half a radian). The free knots' headings
+//   are bounded to a quarter turn either way of the prior's.
 // Knots 0 and K-1 are fixed to the prior's ends by their bounds.
 
 #include <Eigen/Core>
 #include <chrono>
 #include <coin/IpTNLP.hpp>
 #include <limits>
+#include <unordered_map>
 #include <vector>
 
 #include "constraints/footprint_clearance.h"
 #include "constraints/knot_path.h"
+#include "constraints/src/knot_arc.h"
 #include "constraints/trajectory_projection.h"
 
 namespace s2t::constraints::detail {
@@ -67,7 +77,15 @@ class KnotProjectionNlp : public Ipopt::TNLP {
                          const Ipopt::IpoptData* ip_data, Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
-  geometry::Pose2 densePose(const Number* x, std::size_t i) const;
+  /// Dense pose i of the knots x: on its span's chord, or on its arc for differential drive.
+  geometry::Pose2 densePose(const Number* x, std::size_t i, SpanJacobian* jacobian = nullptr) const;
+  static geometry::Pose2 knot(const Number* x, Index j);
+  Index clearanceRows() const { return static_cast<Index>(constrained_.size()) * circles_; }
+  /// One per knot span for differential drive (after the clearance rows), none otherwise.
+  Index arcRows() const { return o_.kinematics == Kinematics::kDifferentialDrive ? k_ - 1 : 0; }
+  void addHessianEntry(Index row, Index column);
+  Index hessianEntry(Index row, Index column) const;
+  static constexpr double kHalfPi = 1.5707963267948966;
 
   const FootprintClearance& clearance_;
   const KnotPath& knots_;
@@ -79,12 +97,14 @@ class KnotProjectionNlp : public Ipopt::TNLP {
   const Index k_, circles_;
   const std::chrono::steady_clock::time_point started_;
   double last_objective_ = std::numeric_limits<double>::infinity();
-  int still_ = 0;                             ///< consecutive feasible iterations with a stalled objective
-  double coordinate_weight_[3];               ///< 1, 1, heading_weight: x, y, theta
-  Eigen::MatrixXd m_;                         ///< K x K: prior_weight A^T A + smoothness (D A)^T (D A)
-  Eigen::MatrixXd b_;                         ///< K x 3: prior_weight A^T p, one column per coordinate
-  double e_[3];                               ///< prior_weight |p|^2 per coordinate
-  std::vector<Index> hess_rows_, hess_cols_;  ///< lower triangle of M's band, per coordinate
+  int still_ = 0;                                    ///< consecutive feasible iterations with a stalled objective
+  double coordinate_weight_[3];                      ///< 1, 1, heading_weight: x, y, theta
+  Eigen::MatrixXd m_;                                ///< K x K: prior_weight A^T A + smoothness (D A)^T (D A)
+  Eigen::MatrixXd b_;                                ///< K x 3: prior_weight A^T p, one column per coordinate
+  double e_[3];                                      ///< prior_weight |p|^2 per coordinate
+  std::vector<Index> hess_rows_, hess_cols_;         ///< lower triangle: M's band per coordinate, then the arc rows'
+  std::unordered_map<long long, Index> hess_index_;  ///< (row, column) -> entry
+  Index objective_entries_ = 0;                      ///< the first entries, M's band
 };
 
 }  // namespace s2t::constraints::detail

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "constraints/knot_path.h"
+#include "constraints/src/dense_projection_nlp.h"
+#include "constraints/src/knot_arc.h"
 #include "constraints/src/knot_projection_nlp.h"
 
 namespace s2t::constraints {
@@ -22,6 +24,9 @@ namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
+
+// The fewest knot spans of a differential-drive path (projectKnots says why).
+constexpr double kLeastArcSpans = 3.0;
 
 // MUMPS keeps global state: one solve at a time in the whole process.
 std::mutex& solveMutex() {
@@ -62,258 +67,6 @@ class StringJournal : public Ipopt::Journal {
     text += buffer;
   }
   void FlushBufferImpl() override {}
-};
-
-// Variables: (x, y, theta) of each of the N poses; poses 0 and N-1 are fixed
-// by their bounds. Constraints: for each free pose, one per footprint circle
-// (clearance >= that pose's margin); then, for differential drive, one per segment
-// (lateral displacement in the mid-heading frame = 0).
-class ProjectionNlp : public Ipopt::TNLP {
- public:
-  ProjectionNlp(const FootprintClearance& clearance, const geometry::Path2& prior, const geometry::Path2& guess,
-                const ProjectionOptions& options)
-      : clearance_(clearance),
-        prior_(prior),
-        guess_(guess),
-        o_(options),
-        n_(static_cast<Index>(prior.size())),
-        circles_(static_cast<Index>(clearance.footprint().circles().size())),
-        started_(std::chrono::steady_clock::now()) {}
-
-  geometry::Path2 solution;
-  double objective = 0.0;
-  bool stopped_by_time = false, stopped_by_cancel = false;
-
-  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
-    n = 3 * n_;
-    m = clearanceRows() + lateralRows();
-    nnz_jac = 3 * clearanceRows() + 6 * lateralRows();
-    buildHessianStructure();
-    nnz_h = static_cast<Index>(hess_rows_.size());
-    style = C_STYLE;
-    return true;
-  }
-
-  bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
-    const double inf = 2e19;
-    for (Index i = 0; i < n / 3; ++i) {
-      const bool fixed = i == 0 || i == n_ - 1;
-      const geometry::Pose2& p = prior_[i];
-      const double v[3] = {p.x, p.y, p.theta};
-      for (int k = 0; k < 3; ++k) {
-        xl[3 * i + k] = fixed ? v[k] : -inf;
-        xu[3 * i + k] = fixed ? v[k] : inf;
-      }
-      if (!fixed && o_.bounds) {
-        xl[3 * i] = o_.bounds->min.x();
-        xu[3 * i] = o_.bounds->max.x();
-        xl[3 * i + 1] = o_.bounds->min.y();
-        xu[3 * i + 1] = o_.bounds->max.y();
-      }
-    }
-    for (Index r = 0; r < m; ++r) {
-      const bool clearance_row = r < clearanceRows();
-      const double margin = o_.margins.empty() || !clearance_row ? o_.margin : o_.margins[1 + r / circles_];
-      gl[r] = clearance_row ? margin : 0.0;
-      gu[r] = clearance_row ? inf : 0.0;
-    }
-    return true;
-  }
-
-  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
-    if (!init_x) return false;
-    for (Index i = 0; i < n / 3; ++i) {
-      // The fixed ends come from the prior whatever the guess says.
-      const geometry::Pose2& p = (i == 0 || i == n_ - 1) ? prior_[i] : guess_[i];
-      x[3 * i] = p.x;
-      x[3 * i + 1] = p.y;
-      x[3 * i + 2] = p.theta;
-    }
-    return true;
-  }
-
-  bool eval_f(Index n, const Number* x, bool, Number& f) override {
-    f = 0.0;
-    const double wh = o_.heading_weight;
-    for (Index i = 0; i < n / 3; ++i) {
-      const double dx = x[3 * i] - prior_[i].x, dy = x[3 * i + 1] - prior_[i].y, dt = x[3 * i + 2] - prior_[i].theta;
-      f += o_.prior_weight * (dx * dx + dy * dy + wh * dt * dt);
-    }
-    for (Index i = 1; i + 1 < n / 3; ++i)
-      for (int k = 0; k < 3; ++k) {
-        const double a = x[3 * (i + 1) + k] - 2 * x[3 * i + k] + x[3 * (i - 1) + k];
-        f += o_.smoothness_weight * (k == 2 ? wh : 1.0) * a * a;
-      }
-    return true;
-  }
-
-  bool eval_grad_f(Index n, const Number* x, bool, Number* g) override {
-    const double wh = o_.heading_weight;
-    for (Index i = 0; i < n / 3; ++i) {
-      g[3 * i] = 2 * o_.prior_weight * (x[3 * i] - prior_[i].x);
-      g[3 * i + 1] = 2 * o_.prior_weight * (x[3 * i + 1] - prior_[i].y);
-      g[3 * i + 2] = 2 * o_.prior_weight * wh * (x[3 * i + 2] - prior_[i].theta);
-    }
-    for (Index i = 1; i + 1 < n / 3; ++i)
-      for (int k = 0; k < 3; ++k) {
-        const double w = o_.smoothness_weight * (k == 2 ? wh : 1.0);
-        const double a = x[3 * (i + 1) + k] - 2 * x[3 * i + k] + x[3 * (i - 1) + k];
-        g[3 * (i + 1) + k] += 2 * w * a;
-        g[3 * i + k] -= 4 * w * a;
-        g[3 * (i - 1) + k] += 2 * w * a;
-      }
-    return true;
-  }
-
-  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
-    std::vector<double> values;
-    for (Index i = 1; i + 1 < n_; ++i) {
-      clearance_.circleClearances(poseAt(x, i), values);
-      for (Index c = 0; c < circles_; ++c) g[(i - 1) * circles_ + c] = values[c];
-    }
-    for (Index j = 0; j < lateralRows(); ++j) {
-      const double dx = x[3 * (j + 1)] - x[3 * j], dy = x[3 * (j + 1) + 1] - x[3 * j + 1];
-      const double mid = 0.5 * (x[3 * j + 2] + x[3 * (j + 1) + 2]);
-      g[clearanceRows() + j] = -dx * std::sin(mid) + dy * std::cos(mid);
-    }
-    return true;
-  }
-
-  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols, Number* values) override {
-    if (!values) {
-      Index e = 0;
-      for (Index r = 0; r < clearanceRows(); ++r) {
-        const Index pose = 1 + r / circles_;
-        for (int k = 0; k < 3; ++k, ++e) {
-          rows[e] = r;
-          cols[e] = 3 * pose + k;
-        }
-      }
-      for (Index j = 0; j < lateralRows(); ++j)
-        for (int k = 0; k < 6; ++k, ++e) {
-          rows[e] = clearanceRows() + j;
-          cols[e] = 3 * j + k;  // x_j, y_j, theta_j, x_j+1, y_j+1, theta_j+1
-        }
-      return true;
-    }
-    std::vector<double> clear;
-    std::vector<Eigen::Vector3d> grads;
-    Index e = 0;
-    for (Index i = 1; i + 1 < n_; ++i) {
-      clearance_.circleClearances(poseAt(x, i), clear, &grads);
-      for (Index c = 0; c < circles_; ++c)
-        for (int k = 0; k < 3; ++k) values[e++] = grads[c][k];
-    }
-    for (Index j = 0; j < lateralRows(); ++j) {
-      const double dx = x[3 * (j + 1)] - x[3 * j], dy = x[3 * (j + 1) + 1] - x[3 * j + 1];
-      const double mid = 0.5 * (x[3 * j + 2] + x[3 * (j + 1) + 2]);
-      const double s = std::sin(mid), c = std::cos(mid);
-      const double dmid = 0.5 * (-dx * c - dy * s);
-      const double d[6] = {s, -c, dmid, -s, c, dmid};
-      for (int k = 0; k < 6; ++k) values[e++] = d[k];
-    }
-    return true;
-  }
-
-  // The objective's Hessian is exact (it is quadratic) and so is the
-  // nonholonomic constraints'; the clearance constraints' curvature (second
-  // derivatives of the distance field) is left out, a Gauss-Newton-like
-  // approximation that converges far faster here than L-BFGS on the stiff
-  // smoothness term.
-  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index, Index* rows,
-              Index* cols, Number* values) override {
-    if (!values) {
-      std::copy(hess_rows_.begin(), hess_rows_.end(), rows);
-      std::copy(hess_cols_.begin(), hess_cols_.end(), cols);
-      return true;
-    }
-    std::fill(values, values + hess_rows_.size(), 0.0);
-    const double wh = o_.heading_weight;
-    for (Index i = 0; i < n_; ++i)
-      for (int k = 0; k < 3; ++k)
-        values[entry(3 * i + k, 3 * i + k)] += obj_factor * 2 * o_.prior_weight * (k == 2 ? wh : 1.0);
-    const double c[3] = {1.0, -2.0, 1.0};
-    for (Index j = 1; j + 1 < n_; ++j)
-      for (int k = 0; k < 3; ++k) {
-        const double w = obj_factor * 2 * o_.smoothness_weight * (k == 2 ? wh : 1.0);
-        for (int p = 0; p < 3; ++p)
-          for (int q = 0; q <= p; ++q) values[entry(3 * (j - 1 + p) + k, 3 * (j - 1 + q) + k)] += w * c[p] * c[q];
-      }
-    if (!lambda) return true;
-    for (Index j = 0; j < lateralRows(); ++j) {
-      const double l = lambda[clearanceRows() + j];
-      const double dx = x[3 * (j + 1)] - x[3 * j], dy = x[3 * (j + 1) + 1] - x[3 * j + 1];
-      const double mid = 0.5 * (x[3 * j + 2] + x[3 * (j + 1) + 2]);
-      const double s = std::sin(mid), co = std::cos(mid), h = -dx * s + dy * co;
-      const Index xj = 3 * j, yj = xj + 1, tj = xj + 2, xk = xj + 3, yk = xj + 4, tk = xj + 5;
-      for (Index t : {tj, tk}) {
-        values[entry(std::max(t, xj), std::min(t, xj))] += l * 0.5 * co;
-        values[entry(std::max(t, yj), std::min(t, yj))] += l * 0.5 * s;
-        values[entry(std::max(t, xk), std::min(t, xk))] -= l * 0.5 * co;
-        values[entry(std::max(t, yk), std::min(t, yk))] -= l * 0.5 * s;
-      }
-      values[entry(tj, tj)] -= l * 0.25 * h;
-      values[entry(tk, tk)] -= l * 0.25 * h;
-      values[entry(tk, tj)] -= l * 0.25 * h;
-    }
-    return true;
-  }
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number,
-                             Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    const auto now = std::chrono::steady_clock::now();
-    if ((o_.cancel && o_.cancel->load()) || (o_.should_stop && o_.should_stop())) return !(stopped_by_cancel = true);
-    if (std::chrono::duration<double>(now - started_).count() > o_.time_limit_s) return !(stopped_by_time = true);
-    if (o_.deadline && now > *o_.deadline) return !(stopped_by_time = true);
-    return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
-                         const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
-                         Ipopt::IpoptCalculatedQuantities*) override {
-    solution.resize(n / 3);
-    for (Index i = 0; i < n / 3; ++i) solution[i] = poseAt(x, i);
-    objective = obj;
-  }
-
- private:
-  Index clearanceRows() const { return (n_ - 2) * circles_; }
-  Index lateralRows() const { return o_.kinematics == Kinematics::kDifferentialDrive ? n_ - 1 : 0; }
-  static geometry::Pose2 poseAt(const Number* x, Index i) { return {x[3 * i], x[3 * i + 1], x[3 * i + 2]}; }
-
-  // Lower-triangle entries: the smoothness band (same coordinate, poses up to
-  // two apart) and, for differential drive, each heading with its segment's
-  // positions.
-  void buildHessianStructure() {
-    hess_rows_.clear();
-    hess_cols_.clear();
-    index_.clear();
-    auto add = [&](Index r, Index c) {
-      if (index_.emplace(key(r, c), static_cast<Index>(hess_rows_.size())).second) {
-        hess_rows_.push_back(r);
-        hess_cols_.push_back(c);
-      }
-    };
-    for (Index i = 0; i < n_; ++i)
-      for (int k = 0; k < 3; ++k)
-        for (Index d = 0; d <= 2 && d <= i; ++d) add(3 * i + k, 3 * (i - d) + k);
-    for (Index j = 0; j < lateralRows(); ++j)
-      for (Index t : {3 * j + 2, 3 * j + 5})
-        for (Index v : {3 * j, 3 * j + 1, 3 * j + 3, 3 * j + 4, 3 * j + 2, 3 * j + 5})
-          add(std::max(t, v), std::min(t, v));
-  }
-  static long long key(Index r, Index c) { return (static_cast<long long>(r) << 32) | static_cast<unsigned>(c); }
-  Index entry(Index r, Index c) const { return index_.at(key(r, c)); }
-
-  std::vector<Index> hess_rows_, hess_cols_;
-  std::unordered_map<long long, Index> index_;
-
-  const FootprintClearance& clearance_;
-  const geometry::Path2& prior_;
-  const geometry::Path2& guess_;
-  const ProjectionOptions& o_;
-  const Index n_, circles_;
-  const std::chrono::steady_clock::time_point started_;
 };
 
 bool allFinite(const geometry::Path2& path) {
@@ -416,10 +169,9 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
   // problem's clock measures from its construction, is the solve's own time and not the queue's
   // (a plan waiting on another thread's solve would otherwise be cut short, and differ).
   std::lock_guard<std::mutex> lock(solveMutex());
-  // The nonholonomic constraint is one per dense segment, not linear in the knots: differential
-  // drive keeps the dense problem.
-  if (options.variables == ProjectionVariables::kDensePoses || options.kinematics == Kinematics::kDifferentialDrive) {
-    Ipopt::SmartPtr<ProjectionNlp> nlp = new ProjectionNlp(*clearance_, prior, guess, options);
+  if (options.variables == ProjectionVariables::kDensePoses) {
+    Ipopt::SmartPtr<detail::DenseProjectionNlp> nlp =
+        new detail::DenseProjectionNlp(*clearance_, prior, guess, options);
     const IpoptRun run =
         runIpopt(Ipopt::GetRawPtr(nlp), options, options.max_iterations, options.derivative_test, false);
     if (!run.initialised) {
@@ -516,7 +268,15 @@ geometry::Path2 seedFrom(const geometry::Path2& prior, const geometry::Path2& gu
 bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geometry::Path2& guess,
                                         const ProjectionOptions& options, ProjectionResult& result) const {
   const std::size_t n = prior.size();
-  const KnotPath knots(prior, options.knot_spacing, clearance_->footprint().boundingRadius());
+  const double radius = clearance_->footprint().boundingRadius();
+  // Two poses are joined by one arc only when the chord between them follows their mean heading,
+  // so a differential-drive path needs free knots between its fixed ends: at least 3 spans (a
+  // biarc joins any two poses; one more span leaves room to bend round an obstacle).
+  const bool arcs = options.kinematics == Kinematics::kDifferentialDrive;
+  double knot_spacing = arcs ? options.arc_knot_spacing : options.knot_spacing;
+  if (arcs && knot_spacing > 0 && std::isfinite(knot_spacing))
+    knot_spacing = std::min(knot_spacing, combinedLength(prior, radius) / kLeastArcSpans);
+  const KnotPath knots(prior, knot_spacing, radius);
   const std::vector<double> margins =
       options.margins.empty() ? std::vector<double>(n, options.margin) : options.margins;
   // One clock over all rounds: the time limit becomes a deadline.
@@ -529,16 +289,19 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
     o.time_limit_s = std::numeric_limits<double>::infinity();
   }
   // Two knot spacings in dense poses (clamped: a spacing that is not finite makes every pose a knot).
-  const double poses_per_metre =
-      double(n - 1) / std::max(1e-9, combinedLength(prior, clearance_->footprint().boundingRadius()));
-  const double spacing = options.knot_spacing > 0 && std::isfinite(options.knot_spacing) ? options.knot_spacing : 0.0;
+  const double poses_per_metre = double(n - 1) / std::max(1e-9, combinedLength(prior, radius));
+  const double spacing = knot_spacing > 0 && std::isfinite(knot_spacing) ? knot_spacing : 0.0;
   const std::size_t blend =
       static_cast<std::size_t>(std::clamp(std::round(2 * spacing * poses_per_metre), 1.0, double(n)));
   geometry::Path2 start =
       knots.knotsOf(options.seed_from_prior ? seedFrom(prior, guess, margins, *clearance_, blend) : guess);
   start.front() = prior.front();
   start.back() = prior.back();
-  geometry::Path2 path = knots.expand(start);
+  // Differential drive drives each span's arc, holonomic bases its chord.
+  const auto expand = [&](const geometry::Path2& k) {
+    return options.kinematics == Kinematics::kDifferentialDrive ? detail::expandOnArcs(knots, k) : knots.expand(k);
+  };
+  geometry::Path2 path = expand(start);
   std::vector<char> rows(n, 0);
   for (std::size_t i = 1; i + 1 < n; ++i)
     rows[i] = std::min(clearance_->clearance(prior[i]), clearance_->clearance(path[i])) <
@@ -568,7 +331,7 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
       start = nlp->solution;
       result.objective = nlp->objective;
     }
-    path = knots.expand(start);
+    path = expand(start);
     if (!result.ok()) break;
     // Ipopt holds its rows to constr_viol_tol; a pose without rows must be as good.
     bool added = false;

@@ -225,8 +225,15 @@ ob::PlannerStatus DlmPlanner::solve(const ob::PlannerTerminationCondition& ptc) 
   }
   if (answer.empty()) {
     auto t0 = Clock::now();
-    stats_.ompl_path = runOmpl(start, goal, ptc);
-    stats_.planning_ms = msSince(t0);
+    if (seed_.size() >= 2 && sameGoal(seed_.front(), start) && sameGoal(seed_.back(), goal) &&
+        world_->pathFree(seed_, options_.verify_step)) {
+      stats_.seeded = true;
+      stats_.ompl_path = geometry::unwrapHeadings(seed_);
+      stats_.verification_ms += msSince(t0);
+    } else {
+      stats_.ompl_path = runOmpl(start, goal, ptc);
+      stats_.planning_ms = msSince(t0);
+    }
     if (stats_.ompl_path.empty()) return ptc ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::ABORT;
     geometry::Path2 reference = prior_;
     if (reference.empty()) {

@@ -203,6 +203,7 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
       spread.insert(spread.end(), prior.spread.begin(), prior.spread.end());
     }
     planner->setPrior(r.prior, r.samples, std::move(spread));
+    if (!prior.seed.empty()) planner->setSeed(toWorld(query.start, prior.seed));
     setup.setPlanner(planner);
     const ob::PlannerStatus status = setup.solve(stop.toOmpl());
     const DlmPlannerStats& stats = planner->stats();
@@ -210,6 +211,8 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
     r.timings.optimization_ms = stats.optimization_ms;
     r.timings.verification_ms = stats.verification_ms;
     r.prior_was_free = stats.prior_was_free;
+    r.seeded = stats.seeded;
+    r.projected = stats.projected;
     r.projection = stats.projection;
     r.optimizer_iterations = stats.iterations;
     deadline_cut = stats.deadline_cut;

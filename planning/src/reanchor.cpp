@@ -60,6 +60,7 @@ RobotFramePrior reanchorPrior(const PlanResult& plan, const geometry::Pose2& rob
   progress = nearestPose(plan.prior, robot, progress, o.body_radius);
   out.consensus = restFrom(plan.prior, progress, robot, o);
   if (out.consensus.empty()) return out;
+  if (plan.path.size() >= 2) out.seed = restFrom(plan.path, nearestPose(plan.path, robot, 0, o.body_radius), robot, o);
   for (const geometry::Path2& sample : plan.samples) {
     if (sample.empty()) continue;
     geometry::Path2 rest = restFrom(sample, nearestPose(sample, robot, 0, o.body_radius), robot, o);

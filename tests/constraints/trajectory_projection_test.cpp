@@ -52,6 +52,7 @@ TEST(TrajectoryProjection, JacobianPassesIpoptsDerivativeTest) {
     // Start off the prior and turned, so every term of the Jacobian is non-trivial.
     const geometry::Path2 prior = straightPrior(), guess = wavy(prior);
     ProjectionOptions o;
+    o.variables = ProjectionVariables::kDensePoses;
     o.kinematics = k;
     o.derivative_test = true;
     o.max_iterations = 1;
@@ -118,16 +119,26 @@ TEST(TrajectoryProjection, PerPoseMarginsHoldPoseByPose) {
   EXPECT_EQ(projection.project(prior, guess, wrong).status, ProjectionStatus::kBadInput);
 }
 
+// Both problems: the knots' arcs (the default) and one row per dense segment (kDensePoses).
 TEST(TrajectoryProjection, DifferentialDriveHasNoSidewaysMotion) {
   const TrajectoryProjection projection(boxWorld().clearance);
+  const CollisionChecker checker(boxWorld().tree, boxWorld().scenario.robot);
   const geometry::Path2 prior = straightPrior();
   const geometry::Path2 guess{{0.5, 2.0, 0.0}, {2.3, 2.0, 0.5}, {3.0, 2.8, 0.0}, {3.7, 2.0, -0.5}, {5.5, 2.0, 0.0}};
-  ProjectionOptions o;
-  o.kinematics = Kinematics::kDifferentialDrive;
-  const ProjectionResult r = projection.project(prior, guess, o);
-  ASSERT_TRUE(r.ok()) << r.message << " after " << r.iterations << " iterations, clearance " << r.min_clearance;
-  EXPECT_LT(r.max_lateral, 1e-4);
-  EXPECT_GE(r.min_clearance, o.margin - 1e-3);
+  for (ProjectionVariables v : {ProjectionVariables::kKnots, ProjectionVariables::kDensePoses}) {
+    ProjectionOptions o;
+    o.kinematics = Kinematics::kDifferentialDrive;
+    o.variables = v;
+    const ProjectionResult r = projection.project(prior, guess, o);
+    ASSERT_TRUE(r.ok()) << r.message << " after " << r.iterations << " iterations, clearance " << r.min_clearance;
+    EXPECT_LT(r.max_lateral, 1e-4) << int(v);
+    EXPECT_GE(r.min_clearance, o.margin - 1e-3) << int(v);
+    EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free) << int(v);
+    EXPECT_EQ(r.path.front(), prior.front());
+    EXPECT_EQ(r.path.back(), prior.back());
+    // A knot every 0.1 m of the 5 m (arc_knot_spacing): about half the dense problem's variables.
+    if (v == ProjectionVariables::kKnots) EXPECT_LE(r.variables, 3 * 51);
+  }
   // The holonomic answer to the same problem slides sideways.
   const ProjectionResult h = projection.project(prior, guess);
   EXPECT_GT(h.max_lateral, 1e-3);
@@ -226,15 +237,22 @@ TEST(TrajectoryProjection, KnotProjectionOfAPriorThroughABoxIsFreeWithFarFewerVa
 TEST(TrajectoryProjection, KnotProblemPassesIpoptsDerivativeTest) {
   const TrajectoryProjection projection(boxWorld().clearance);
   const geometry::Path2 prior = straightPrior(), guess = wavy(prior);
-  ProjectionOptions o;
-  o.derivative_test = true;
-  o.max_iterations = 1;
-  o.seed_from_prior = false;  // start at the wavy guess: every Jacobian entry non-trivial
-  o.constraint_band = std::numeric_limits<double>::infinity();  // every free pose has rows
-  const ProjectionResult r = projection.project(prior, guess, o);
-  EXPECT_TRUE(r.derivative_test_passed);
-  EXPECT_EQ(r.constrained_poses, static_cast<int>(prior.size()) - 2);
-  EXPECT_LT(r.variables, 3 * static_cast<int>(prior.size()) / 4);
+  for (Kinematics k : {Kinematics::kHolonomic, Kinematics::kDifferentialDrive}) {
+    ProjectionOptions o;
+    o.kinematics = k;
+    // The holonomic spacing for the arcs too: at 0.1 m the stiff smoothness term's forward
+    // differences (Ipopt's checker) are off by 2e-4 relative in the objective's gradient, which is
+    // exact (quadratic); KnotArc.DerivativesMatchCentralDifferences checks the arcs themselves.
+    o.arc_knot_spacing = o.knot_spacing;
+    o.derivative_test = true;
+    o.max_iterations = 1;
+    o.seed_from_prior = false;  // start at the wavy guess: every Jacobian entry non-trivial
+    o.constraint_band = std::numeric_limits<double>::infinity();  // every free pose has rows
+    const ProjectionResult r = projection.project(prior, guess, o);
+    EXPECT_TRUE(r.derivative_test_passed) << "kinematics " << int(k);
+    EXPECT_EQ(r.constrained_poses, static_cast<int>(prior.size()) - 2);
+    EXPECT_LT(r.variables, 3 * static_cast<int>(prior.size()) / 4);
+  }
 }
 
 // With a band of minus infinity no pose starts with rows: the first solve (no constraints at all)

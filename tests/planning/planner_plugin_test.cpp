@@ -135,6 +135,35 @@ TEST(PlannerPlugin, SampleCountsOutsideTheModelsLimitsAreBadRequests) {
   EXPECT_EQ(planner.plan(query).status, PlanStatus::kBadRequest);
 }
 
+// A re-plan hands the planner the rest of the path it drives (RobotFramePrior::seed): when that
+// way is free, Ipopt starts from it and OMPL does not run; a seed through the box is not used.
+TEST(PlannerPlugin, AFreeSeedReplacesOmplAndABlockedOneIsIgnored) {
+  const ScenarioWorld& w = oneObstacle();
+  const PlanQuery query = queryIn(w);
+  const PlanResult first = w.planner.planWithPrior(query, straightPrior(5.0));
+  ASSERT_EQ(first.status, PlanStatus::kOk) << first.error;
+  ASSERT_FALSE(first.seeded);
+  RobotFramePrior seeded = straightPrior(5.0);
+  for (std::size_t i = 1; i < first.path.size(); ++i)
+    seeded.seed.push_back(geometry::relative(query.start, first.path[i]));
+  const PlanResult again = w.planner.planWithPrior(query, seeded);
+  ASSERT_EQ(again.status, PlanStatus::kOk) << again.error;
+  EXPECT_TRUE(again.seeded);
+  EXPECT_TRUE(again.projected);
+  EXPECT_EQ(again.timings.planning_ms, 0.0);  // no OMPL
+  const constraints::CollisionChecker checker(maps::buildOcTree(w.scenario), w.scenario.robot);
+  EXPECT_TRUE(checker.checkPath(again.path, 0.01).collision_free);
+  EXPECT_LT(geometry::distance(again.path.back(), first.path.back()), 1e-6);
+  // Started at its own answer, Ipopt needs fewer iterations than from OMPL's way.
+  EXPECT_LT(again.optimizer_iterations, first.optimizer_iterations);
+  RobotFramePrior blocked = straightPrior(5.0);
+  blocked.seed = blocked.consensus;  // straight through the box
+  const PlanResult through = w.planner.planWithPrior(query, blocked);
+  ASSERT_EQ(through.status, PlanStatus::kOk) << through.error;
+  EXPECT_FALSE(through.seeded);
+  EXPECT_TRUE(checker.checkPath(through.path, 0.01).collision_free);
+}
+
 TEST(PlannerPlugin, ABoxInTheWayIsAvoidedAndThePathStaysOnThePriorAwayFromIt) {
   const ScenarioWorld& w = oneObstacle();
   const PlanResult r = w.planner.planWithPrior(queryIn(w), straightPrior(5.0));

@@ -47,6 +47,27 @@ TEST(Reanchor, TheRestStartsAtTheRobotAndEndsAtThePriorsEnd) {
   EXPECT_NEAR(geometry::compose(robot, rest.parts[0].goal).x, 5.0, 1e-9);
 }
 
+// The rest of the plan's answer (its path, here round a box 1 m to the side) comes along as the
+// re-plan's seed, from the robot to the path's end.
+TEST(Reanchor, TheRestOfThePathDrivenIsTheSeed) {
+  PlanResult plan = straightPlan();
+  for (int i = 0; i <= 50; ++i) plan.path.push_back({0.1 * i, std::sin(M_PI * i / 50.0), 0.0});
+  const Pose2 robot{2.5, 1.05, 0.0};
+  std::size_t progress = 0;
+  const RobotFramePrior rest = reanchorPrior(plan, robot, progress);
+  ASSERT_GE(rest.seed.size(), 2u);
+  EXPECT_LT(std::hypot(rest.seed.front().x, rest.seed.front().y), 0.15);  // begins at the robot
+  const Pose2 end = geometry::compose(robot, rest.seed.back());
+  EXPECT_NEAR(end.x, 5.0, 1e-9);
+  EXPECT_NEAR(end.y, 0.0, 1e-9);
+  // Its middle is the detour's, not the straight prior's.
+  const Pose2 mid = geometry::compose(robot, rest.seed[rest.seed.size() / 2]);
+  EXPECT_GT(mid.y, 0.3);
+  // A plan without a path (the prior alone) gives no seed.
+  plan.path.clear();
+  EXPECT_TRUE(reanchorPrior(plan, robot, progress = 0).seed.empty());
+}
+
 TEST(Reanchor, NeverGoesBackPastWhatWasDriven) {
   const PlanResult plan = straightPlan();
   std::size_t progress = 30;
