@@ -22,7 +22,7 @@ bool DenseProjectionNlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index&
   m = clearanceRows() + lateralRows();
   nnz_jac = 3 * clearanceRows() + 6 * lateralRows();
   buildHessianStructure();
-  nnz_h = static_cast<Index>(hess_rows_.size());
+  nnz_h = static_cast<Index>(hessian_.size());
   style = C_STYLE;
   return true;
 }
@@ -146,30 +146,27 @@ bool DenseProjectionNlp::eval_jac_g(Index, const Number* x, bool, Index, Index, 
 bool DenseProjectionNlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
                                 Index, Index* rows, Index* cols, Number* values) {
   if (!values) {
-    std::copy(hess_rows_.begin(), hess_rows_.end(), rows);
-    std::copy(hess_cols_.begin(), hess_cols_.end(), cols);
+    hessian_.copyTo(rows, cols);
     return true;
   }
-  std::fill(values, values + hess_rows_.size(), 0.0);
+  std::fill(values, values + hessian_.size(), 0.0);
   const double wh = o_.heading_weight;
   for (Index i = 0; i < n_; ++i)
     for (int k = 0; k < 3; ++k)
-      values[entry(3 * i + k, 3 * i + k)] += obj_factor * 2 * o_.prior_weight * (k == 2 ? wh : 1.0);
+      values[hessian_.entry(3 * i + k, 3 * i + k)] += obj_factor * 2 * o_.prior_weight * (k == 2 ? wh : 1.0);
   const double c[3] = {1.0, -2.0, 1.0};
   for (Index j = 1; j + 1 < n_; ++j)
     for (int k = 0; k < 3; ++k) {
       const double w = obj_factor * 2 * o_.smoothness_weight * (k == 2 ? wh : 1.0);
       for (int p = 0; p < 3; ++p)
-        for (int q = 0; q <= p; ++q) values[entry(3 * (j - 1 + p) + k, 3 * (j - 1 + q) + k)] += w * c[p] * c[q];
+        for (int q = 0; q <= p; ++q)
+          values[hessian_.entry(3 * (j - 1 + p) + k, 3 * (j - 1 + q) + k)] += w * c[p] * c[q];
     }
   if (!lambda) return true;
   Eigen::Matrix<double, 6, 6> h;
   for (Index j = 0; j < lateralRows(); ++j) {
     chordLateral(poseAt(x, j), poseAt(x, j + 1), nullptr, &h);
-    const double l = lambda[clearanceRows() + j];
-    for (Index p = 0; p < 6; ++p)
-      for (Index q = 0; q <= p; ++q)
-        if (h(p, q) != 0.0) values[entry(3 * j + p, 3 * j + q)] += l * h(p, q);
+    hessian_.addBlock(values, 3 * j, h, lambda[clearanceRows() + j]);
   }
   return true;
 }
@@ -195,22 +192,11 @@ void DenseProjectionNlp::finalize_solution(Ipopt::SolverReturn, Index n, const N
 // Lower-triangle entries: the smoothness band (same coordinate, poses up to two apart) and, for
 // differential drive, each heading with its segment's positions and headings.
 void DenseProjectionNlp::buildHessianStructure() {
-  hess_rows_.clear();
-  hess_cols_.clear();
-  index_.clear();
-  auto add = [&](Index r, Index c) {
-    if (index_.emplace(key(r, c), static_cast<Index>(hess_rows_.size())).second) {
-      hess_rows_.push_back(r);
-      hess_cols_.push_back(c);
-    }
-  };
+  hessian_ = HessianPattern();
   for (Index i = 0; i < n_; ++i)
     for (int k = 0; k < 3; ++k)
-      for (Index d = 0; d <= 2 && d <= i; ++d) add(3 * i + k, 3 * (i - d) + k);
-  for (Index j = 0; j < lateralRows(); ++j)
-    for (Index t : {3 * j + 2, 3 * j + 5})
-      for (Index v : {3 * j, 3 * j + 1, 3 * j + 3, 3 * j + 4, 3 * j + 2, 3 * j + 5})
-        add(std::max(t, v), std::min(t, v));
+      for (Index d = 0; d <= 2 && d <= i; ++d) hessian_.add(3 * i + k, 3 * (i - d) + k);
+  for (Index j = 0; j < lateralRows(); ++j) hessian_.addChordLateral(3 * j);
 }
 
 }  // namespace s2t::constraints::detail

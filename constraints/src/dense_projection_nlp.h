@@ -11,10 +11,10 @@
 
 #include <chrono>
 #include <coin/IpTNLP.hpp>
-#include <unordered_map>
 #include <vector>
 
 #include "constraints/footprint_clearance.h"
+#include "constraints/src/hessian_pattern.h"
 #include "constraints/trajectory_projection.h"
 
 namespace s2t::constraints::detail {
@@ -57,11 +57,8 @@ class DenseProjectionNlp : public Ipopt::TNLP {
   Index lateralRows() const { return o_.kinematics == Kinematics::kDifferentialDrive ? n_ - 1 : 0; }
   static geometry::Pose2 poseAt(const Number* x, Index i) { return {x[3 * i], x[3 * i + 1], x[3 * i + 2]}; }
   void buildHessianStructure();
-  static long long key(Index r, Index c) { return (static_cast<long long>(r) << 32) | static_cast<unsigned>(c); }
-  Index entry(Index r, Index c) const { return index_.at(key(r, c)); }
 
-  std::vector<Index> hess_rows_, hess_cols_;
-  std::unordered_map<long long, Index> index_;  ///< (row, column) of the lower triangle -> entry
+  HessianPattern hessian_;
 
   const FootprintClearance& clearance_;
   const geometry::Path2& prior_;

@@ -56,31 +56,16 @@ KnotProjectionNlp::KnotProjectionNlp(const FootprintClearance& clearance, const 
   // Every dense pose lies in one knot span, so a second difference reaches at most 3 knots on.
   for (Index j = 0; j < k_; ++j)
     for (Index l = std::max<Index>(0, j - 3); l <= j; ++l)
-      for (Index c = 0; c < 3; ++c) addHessianEntry(3 * j + c, 3 * l + c);
-  objective_entries_ = static_cast<Index>(hess_rows_.size());
-  // An arc row couples each heading of its span with the span's positions and headings.
-  for (Index j = 0; j < arcRows(); ++j)
-    for (Index t : {3 * j + 2, 3 * j + 5})
-      for (Index v : {3 * j, 3 * j + 1, 3 * j + 2, 3 * j + 3, 3 * j + 4, 3 * j + 5})
-        addHessianEntry(std::max(t, v), std::min(t, v));
-}
-
-void KnotProjectionNlp::addHessianEntry(Index row, Index column) {
-  const long long key = (static_cast<long long>(row) << 32) | static_cast<unsigned>(column);
-  if (!hess_index_.emplace(key, static_cast<Index>(hess_rows_.size())).second) return;
-  hess_rows_.push_back(row);
-  hess_cols_.push_back(column);
-}
-
-KnotProjectionNlp::Index KnotProjectionNlp::hessianEntry(Index row, Index column) const {
-  return hess_index_.at((static_cast<long long>(row) << 32) | static_cast<unsigned>(column));
+      for (Index c = 0; c < 3; ++c) hessian_.add(3 * j + c, 3 * l + c);
+  objective_entries_ = hessian_.size();
+  for (Index j = 0; j < arcRows(); ++j) hessian_.addChordLateral(3 * j);
 }
 
 bool KnotProjectionNlp::get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) {
   n = 3 * k_;
   m = clearanceRows() + arcRows();
   nnz_jac = 6 * m;
-  nnz_h = static_cast<Index>(hess_rows_.size());
+  nnz_h = static_cast<Index>(hessian_.size());
   style = C_STYLE;
   return true;
 }
@@ -227,23 +212,19 @@ bool KnotProjectionNlp::eval_jac_g(Index, const Number* x, bool, Index, Index, I
 bool KnotProjectionNlp::eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
                                Index, Index* rows, Index* cols, Number* values) {
   if (!values) {
-    std::copy(hess_rows_.begin(), hess_rows_.end(), rows);
-    std::copy(hess_cols_.begin(), hess_cols_.end(), cols);
+    hessian_.copyTo(rows, cols);
     return true;
   }
-  std::fill(values, values + hess_rows_.size(), 0.0);
-  for (Index e = 0; e < objective_entries_; ++e) {
-    const Index c = hess_rows_[e] % 3;
-    values[e] = obj_factor * 2 * coordinate_weight_[c] * m_(hess_rows_[e] / 3, hess_cols_[e] / 3);
+  std::fill(values, values + hessian_.size(), 0.0);
+  for (std::size_t e = 0; e < objective_entries_; ++e) {
+    const Index c = hessian_.row(e) % 3;
+    values[e] = obj_factor * 2 * coordinate_weight_[c] * m_(hessian_.row(e) / 3, hessian_.column(e) / 3);
   }
   if (!lambda) return true;
   Eigen::Matrix<double, 6, 6> h;
   for (Index j = 0; j < arcRows(); ++j) {
     chordLateral(knot(x, j), knot(x, j + 1), nullptr, &h);
-    const double l = lambda[clearanceRows() + j];
-    for (Index p = 0; p < 6; ++p)
-      for (Index q = 0; q <= p; ++q)
-        if (h(p, q) != 0.0) values[hessianEntry(3 * j + p, 3 * j + q)] += l * h(p, q);
+    hessian_.addBlock(values, 3 * j, h, lambda[clearanceRows() + j]);
   }
   return true;
 }

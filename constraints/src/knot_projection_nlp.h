@@ -27,11 +27,11 @@
 #include <chrono>
 #include <coin/IpTNLP.hpp>
 #include <limits>
-#include <unordered_map>
 #include <vector>
 
 #include "constraints/footprint_clearance.h"
 #include "constraints/knot_path.h"
+#include "constraints/src/hessian_pattern.h"
 #include "constraints/src/knot_arc.h"
 #include "constraints/trajectory_projection.h"
 
@@ -83,8 +83,6 @@ class KnotProjectionNlp : public Ipopt::TNLP {
   Index clearanceRows() const { return static_cast<Index>(constrained_.size()) * circles_; }
   /// One per knot span for differential drive (after the clearance rows), none otherwise.
   Index arcRows() const { return o_.kinematics == Kinematics::kDifferentialDrive ? k_ - 1 : 0; }
-  void addHessianEntry(Index row, Index column);
-  Index hessianEntry(Index row, Index column) const;
   static constexpr double kHalfPi = 1.5707963267948966;
 
   const FootprintClearance& clearance_;
@@ -97,14 +95,13 @@ class KnotProjectionNlp : public Ipopt::TNLP {
   const Index k_, circles_;
   const std::chrono::steady_clock::time_point started_;
   double last_objective_ = std::numeric_limits<double>::infinity();
-  int still_ = 0;                                    ///< consecutive feasible iterations with a stalled objective
-  double coordinate_weight_[3];                      ///< 1, 1, heading_weight: x, y, theta
-  Eigen::MatrixXd m_;                                ///< K x K: prior_weight A^T A + smoothness (D A)^T (D A)
-  Eigen::MatrixXd b_;                                ///< K x 3: prior_weight A^T p, one column per coordinate
-  double e_[3];                                      ///< prior_weight |p|^2 per coordinate
-  std::vector<Index> hess_rows_, hess_cols_;         ///< lower triangle: M's band per coordinate, then the arc rows'
-  std::unordered_map<long long, Index> hess_index_;  ///< (row, column) -> entry
-  Index objective_entries_ = 0;                      ///< the first entries, M's band
+  int still_ = 0;                      ///< consecutive feasible iterations with a stalled objective
+  double coordinate_weight_[3];        ///< 1, 1, heading_weight: x, y, theta
+  Eigen::MatrixXd m_;                  ///< K x K: prior_weight A^T A + smoothness (D A)^T (D A)
+  Eigen::MatrixXd b_;                  ///< K x 3: prior_weight A^T p, one column per coordinate
+  double e_[3];                        ///< prior_weight |p|^2 per coordinate
+  HessianPattern hessian_;             ///< M's band per coordinate first, then the arc rows' entries
+  std::size_t objective_entries_ = 0;  ///< how many of hessian_'s first entries are M's band
 };
 
 }  // namespace s2t::constraints::detail
