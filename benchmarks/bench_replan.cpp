@@ -28,6 +28,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -139,7 +141,14 @@ int main(int argc, char** argv) {
   uname(&u);
   std::printf("command: %s\nmachine: %s %s %s %s\n\n", command_line.c_str(), u.nodename, u.sysname, u.release,
               u.machine);
-  const auto model = dlm::model::DirectiveModel::load(model_path);
+  std::shared_ptr<const dlm::model::DirectiveModel> model;
+  try {
+    model = dlm::model::DirectiveModel::load(model_path);
+  } catch (const std::exception& e) {
+    // Run from the repository root, or name the model with --model.
+    std::fprintf(stderr, "bench_replan: %s\n", e.what());
+    return 1;
+  }
   const std::string dir = std::string(S2T_SOURCE_DIR) + "/scenarios/";
 
   // Strayed: the one-obstacle scenario, the whole map known.
