@@ -299,8 +299,15 @@ PlanResult Planner::plan(const PlanQuery& query) const {
   for (const dlm::model::MotionPart& p : m.parts) parts.push_back({p.standardized, p.final_pose});
   const std::vector<std::string> warnings = r.warnings;
   const std::string command = r.command;
-  r = planWithPrior(query, {m.samples, m.consensus, m.spread, m.standardized, m.ignored_words, m.mapped_words, parts},
-                    stopOf(query, started));
+  RobotFramePrior prior;
+  prior.samples = std::move(m.samples);
+  prior.consensus = std::move(m.consensus);
+  prior.spread = std::move(m.spread);
+  prior.standardized = m.standardized;
+  prior.ignored_words = m.ignored_words;
+  prior.mapped_words = m.mapped_words;
+  prior.parts = std::move(parts);
+  r = planWithPrior(query, prior, stopOf(query, started));
   r.command = command;
   r.warnings = warnings;
   if (query.heard) r.transcript = command, r.transcript_confidence = query.heard->confidence;
