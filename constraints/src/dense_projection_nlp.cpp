@@ -174,11 +174,7 @@ bool DenseProjectionNlp::eval_h(Index, const Number* x, bool, Number obj_factor,
 bool DenseProjectionNlp::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
                                                Number, Number, Number, Index, const Ipopt::IpoptData*,
                                                Ipopt::IpoptCalculatedQuantities*) {
-  const auto now = std::chrono::steady_clock::now();
-  if ((o_.cancel && o_.cancel->load()) || (o_.should_stop && o_.should_stop())) return !(stopped_by_cancel = true);
-  if (std::chrono::duration<double>(now - started_).count() > o_.time_limit_s) return !(stopped_by_time = true);
-  if (o_.deadline && now > *o_.deadline) return !(stopped_by_time = true);
-  return true;
+  return !stop.requested(o_, started_);
 }
 
 void DenseProjectionNlp::finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*,

@@ -15,6 +15,7 @@
 
 #include "constraints/footprint_clearance.h"
 #include "constraints/src/hessian_pattern.h"
+#include "constraints/src/solve_stop.h"
 #include "constraints/trajectory_projection.h"
 
 namespace s2t::constraints::detail {
@@ -31,7 +32,7 @@ class DenseProjectionNlp : public Ipopt::TNLP {
 
   geometry::Path2 solution;  ///< N poses of the last iterate Ipopt reported
   double objective = 0.0;
-  bool stopped_by_time = false, stopped_by_cancel = false;
+  SolveStop stop;  ///< why a caller's stop ended the solve, if it did
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override;
   bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override;

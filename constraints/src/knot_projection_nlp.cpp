@@ -242,11 +242,7 @@ bool KnotProjectionNlp::intermediate_callback(Ipopt::AlgorithmMode mode, Index, 
     last_objective_ = obj_value;
     if (still_ >= 3) return !(stalled = true);
   }
-  const auto now = std::chrono::steady_clock::now();
-  if ((o_.cancel && o_.cancel->load()) || (o_.should_stop && o_.should_stop())) return !(stopped_by_cancel = true);
-  if (std::chrono::duration<double>(now - started_).count() > o_.time_limit_s) return !(stopped_by_time = true);
-  if (o_.deadline && now > *o_.deadline) return !(stopped_by_time = true);
-  return true;
+  return !stop.requested(o_, started_);
 }
 
 void KnotProjectionNlp::finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*,

@@ -33,6 +33,7 @@
 #include "constraints/knot_path.h"
 #include "constraints/src/hessian_pattern.h"
 #include "constraints/src/knot_arc.h"
+#include "constraints/src/solve_stop.h"
 #include "constraints/trajectory_projection.h"
 
 namespace s2t::constraints::detail {
@@ -51,7 +52,7 @@ class KnotProjectionNlp : public Ipopt::TNLP {
 
   geometry::Path2 solution;  ///< K knots of the last iterate Ipopt reported
   double objective = 0.0;
-  bool stopped_by_time = false, stopped_by_cancel = false;
+  SolveStop stop;  ///< why a caller's stop ended the solve, if it did
   /// Stopped at a feasible iterate whose objective stalled (options.stall_tolerance).
   bool stalled = false;
   /// Ipopt's constr_viol_tol: a primal infeasibility at most this is feasible.

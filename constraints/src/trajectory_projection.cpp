@@ -178,7 +178,7 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
       result.message = "Ipopt failed to initialise";
       return result;
     }
-    result.status = statusOf(run.status, nlp->stopped_by_cancel);
+    result.status = statusOf(run.status, nlp->stop.by_cancel);
     result.iterations = run.iterations;
     result.derivative_test_passed = run.derivative_test_passed;
     result.variables = 3 * static_cast<int>(prior.size());
@@ -326,7 +326,7 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
     left -= run.iterations;
     result.status = nlp->stalled && run.status == Ipopt::User_Requested_Stop
                         ? ProjectionStatus::kAcceptable
-                        : statusOf(run.status, nlp->stopped_by_cancel);
+                        : statusOf(run.status, nlp->stop.by_cancel);
     if (!nlp->solution.empty()) {
       start = nlp->solution;
       result.objective = nlp->objective;
