@@ -145,8 +145,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"holonomic", "differential"}))
       ->capture_default_str();
   app.add_option("--projection", projection,
-                 "what the Ipopt projection optimises: knots (a pose every 0.25 m, the default) or dense (every "
-                 "5 cm pose: the original, slower problem, to compare)")
+                 "what the Ipopt projection optimises: knots (the default: a pose every 0.25 m, every 0.1 m with "
+                 "arcs between them for --kinematics differential) or dense (every 5 cm pose: the original, "
+                 "slower problem, to compare)")
       ->check(CLI::IsMember({"knots", "dense"}))
       ->capture_default_str();
   app.add_flag("--no-replan", no_replan,

@@ -80,7 +80,8 @@ struct PlanResult {
   bool prior_was_free = false;  ///< the consensus itself was the answer (no OMPL, no Ipopt)
   bool seeded = false;          ///< Ipopt started from the prior's seed (RobotFramePrior::seed); OMPL did not run
   /// The path is Ipopt's projection of the prior; false when it is the prior itself, or OMPL's
-  /// own path because no projection passed the dense check (a path the learnt motion did not shape).
+  /// path (or the seed) because no projection passed the dense check (a path the learnt motion
+  /// did not shape).
   bool projected = false;
   constraints::ProjectionStatus projection = constraints::ProjectionStatus::kSolved;  ///< when Ipopt ran
   int optimizer_iterations = 0;  ///< Ipopt iterations (0 when it did not run)
