@@ -154,9 +154,17 @@ struct ProjectionResult {
   double max_lateral = 0.0;    ///< largest |body-frame lateral step|, m (differential drive check)
   /// Only with derivative_test: true when Ipopt's checker reported no error.
   bool derivative_test_passed = false;
+  /// The path keeps every row to Ipopt's constr_viol_tol (each pose's margins, and for
+  /// differential drive no sideways motion): true for a converged result, and for a
+  /// kMaxIterations result whose last iterate was feasible though its objective was still falling.
+  bool feasible = false;
   std::string message;  ///< Ipopt's status in words
   /// True for kSolved and kAcceptable.
   bool ok() const { return status == ProjectionStatus::kSolved || status == ProjectionStatus::kAcceptable; }
+  /// ok(), or a feasible last iterate of a solve its iteration limit ended: a path that keeps the
+  /// margins, not the nearest to the prior that does. (A margin that Ipopt reaches but cannot
+  /// polish within the limit is kept, not given up for a smaller one.)
+  bool usable() const { return ok() || (status == ProjectionStatus::kMaxIterations && feasible); }
 };
 
 /// Projects priors onto the free space of one map. Immutable.

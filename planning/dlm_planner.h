@@ -42,6 +42,7 @@
 
 #include <ompl/base/Planner.h>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -118,6 +119,11 @@ class DlmPlanner : public ompl::base::Planner {
  private:
   geometry::Path2 runOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
                           const ompl::base::PlannerTerminationCondition& ptc);
+  /// One RRTConnect search from `start` to `goal` among the valid states that `keeps` (if set)
+  /// accepts too.
+  geometry::Path2 searchOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
+                             const ompl::base::PlannerTerminationCondition& ptc,
+                             const std::function<bool(const geometry::Pose2&)>& keeps);
   geometry::Path2 project(const geometry::Path2& reference, const geometry::Path2& guess,
                           const ompl::base::PlannerTerminationCondition& ptc);
 

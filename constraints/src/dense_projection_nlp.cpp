@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <coin/IpIpoptCalculatedQuantities.hpp>
 
 #include "constraints/src/knot_arc.h"
 
@@ -179,7 +180,8 @@ bool DenseProjectionNlp::intermediate_callback(Ipopt::AlgorithmMode, Index, Numb
 
 void DenseProjectionNlp::finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*,
                                            Index, const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
-                                           Ipopt::IpoptCalculatedQuantities*) {
+                                           Ipopt::IpoptCalculatedQuantities* ip_cq) {
+  if (ip_cq) violation = ip_cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX);
   solution.resize(n / 3);
   for (Index i = 0; i < n / 3; ++i) solution[i] = poseAt(x, i);
   objective = obj;

@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <coin/IpTNLP.hpp>
+#include <limits>
 #include <vector>
 
 #include "constraints/footprint_clearance.h"
@@ -32,6 +33,8 @@ class DenseProjectionNlp : public Ipopt::TNLP {
 
   geometry::Path2 solution;  ///< N poses of the last iterate Ipopt reported
   double objective = 0.0;
+  /// The last iterate's largest row or bound violation (Ipopt's unscaled max norm).
+  double violation = std::numeric_limits<double>::infinity();
   SolveStop stop;  ///< why a caller's stop ended the solve, if it did
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <coin/IpIpoptCalculatedQuantities.hpp>
 
 #include "constraints/src/knot_arc.h"
 
@@ -247,7 +248,8 @@ bool KnotProjectionNlp::intermediate_callback(Ipopt::AlgorithmMode mode, Index, 
 
 void KnotProjectionNlp::finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*,
                                           Index, const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
-                                          Ipopt::IpoptCalculatedQuantities*) {
+                                          Ipopt::IpoptCalculatedQuantities* ip_cq) {
+  if (ip_cq) violation = ip_cq->unscaled_curr_nlp_constraint_violation(Ipopt::NORM_MAX);
   solution.resize(k_);
   for (Index j = 0; j < k_; ++j) solution[j] = {x[3 * j], x[3 * j + 1], x[3 * j + 2]};
   objective = obj;

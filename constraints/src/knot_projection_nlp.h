@@ -52,6 +52,8 @@ class KnotProjectionNlp : public Ipopt::TNLP {
 
   geometry::Path2 solution;  ///< K knots of the last iterate Ipopt reported
   double objective = 0.0;
+  /// The last iterate's largest row or bound violation (Ipopt's unscaled max norm).
+  double violation = std::numeric_limits<double>::infinity();
   SolveStop stop;  ///< why a caller's stop ended the solve, if it did
   /// Stopped at a feasible iterate whose objective stalled (options.stall_tolerance).
   bool stalled = false;

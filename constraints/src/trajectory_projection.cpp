@@ -27,6 +27,10 @@ using Ipopt::Number;
 // The fewest knot spans of a differential-drive path (projectKnots says why).
 constexpr double kLeastArcSpans = 3.0;
 
+// Ipopt's constr_viol_tol, and so what "feasible" means for a last iterate (m: clearance rows
+// and sideways motion alike).
+constexpr double kViolationTolerance = detail::KnotProjectionNlp::kFeasible;
+
 // MUMPS keeps global state: one solve at a time in the whole process.
 std::mutex& solveMutex() {
   static std::mutex m;
@@ -111,7 +115,7 @@ IpoptRun runIpopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const ProjectionOptio
   app->Options()->SetIntegerValue("max_iter", max_iterations);
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("acceptable_tol", 1e-4);
-  app->Options()->SetNumericValue("constr_viol_tol", 1e-5);
+  app->Options()->SetNumericValue("constr_viol_tol", kViolationTolerance);
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   if (knot_problem) {
     // Measured on bench_planner's obstacle scenarios: MUMPS's per-call cost dominates these small
@@ -185,6 +189,7 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
     result.rounds = 1;
     result.path = nlp->solution.empty() ? guess : nlp->solution;
     result.objective = nlp->objective;
+    result.feasible = !nlp->solution.empty() && nlp->violation <= kViolationTolerance;
   } else if (!projectKnots(prior, guess, options, result)) {
     return result;
   }
@@ -307,6 +312,7 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
               margins[i] + options.constraint_band;
   result.variables = 3 * static_cast<int>(knots.knots());
   int left = std::max(0, options.max_iterations);
+  double violation = std::numeric_limits<double>::infinity();  // the last solve's last iterate's
   for (int round = 0; round < std::max(1, options.max_rounds); ++round) {
     std::vector<std::size_t> constrained;
     for (std::size_t i = 1; i + 1 < n; ++i)
@@ -329,6 +335,7 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
     if (!nlp->solution.empty()) {
       start = nlp->solution;
       result.objective = nlp->objective;
+      violation = nlp->violation;
     }
     path = expand(start);
     if (!result.ok()) break;
@@ -349,6 +356,10 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
     }
   }
   result.path = path;
+  // Feasible: the rows held, and so does every dense pose without rows.
+  result.feasible = violation <= kViolationTolerance;
+  for (std::size_t i = 1; result.feasible && i + 1 < n; ++i)
+    result.feasible = clearance_->clearance(path[i]) >= margins[i] - kViolationTolerance;
   return true;
 }
 

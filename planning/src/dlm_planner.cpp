@@ -36,7 +36,14 @@ geometry::Path2 withoutDuplicates(const geometry::Path2& path) {
 // m added to each level above the floor (not to its ramp near the ends): the dips between
 // optimised poses, so the dense path keeps the level itself.
 constexpr double kBetweenPoses = 0.008;
-constexpr int kUpperLevelIterations = 60;
+// Ipopt iterations for a level above the floor. Measured on the three-obstacle trials (seed 0,
+// 59 solves at the safety margin with 300 allowed): median 36, 90th percentile 127, 57 done
+// within 150. At 60, solves that would have kept the margin were cut off and the plan fell to a
+// smaller one (a box then passed at 6 cm, and hit under the estimate's error).
+constexpr int kUpperLevelIterations = 150;
+// RRTConnect iterations OMPL searches among the poses that keep the safety margin before it
+// searches among all free ones (runOmpl).
+constexpr int kMarginSearchIterations = 1000;
 
 bool sameGoal(const geometry::Pose2& a, const geometry::Pose2& b) {
   return geometry::distance(a, b) < 1e-6 && geometry::angularDistance(a, b) < 1e-6;
@@ -97,8 +104,36 @@ void DlmPlanner::clear() {
   stats_ = {};
 }
 
+// OMPL's path seeds the projection, and is the answer when no projection passes the dense
+// check: it is searched first among the poses that keep the safety margin (ramped from the
+// ends' own clearance, as the projection's margins are: safety_margin.h), for a bounded number
+// of iterations, so that a path squeezing past an obstacle is taken only where no wider one was
+// found. Measured on guided sessions: a bare collision-free fallback passed boxes at 0-3 cm,
+// closer than a robot's 2 cm estimate error allows.
 geometry::Path2 DlmPlanner::runOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
                                     const ob::PlannerTerminationCondition& ptc) {
+  const double margin = options_.safety_margin;
+  if (margin > marginFloor(options_, *world_)) {
+    const constraints::FootprintClearance& clearance = *world_->clearance();
+    const double radius = world_->robot().boundingRadius();
+    const double c_start = clearance.clearance(start), c_goal = clearance.clearance(goal);
+    const auto apart = [radius](const geometry::Pose2& a, const geometry::Pose2& b) {
+      return geometry::distance(a, b) + radius * std::abs(geometry::wrapAngle(a.theta - b.theta));
+    };
+    const auto keeps = [&](const geometry::Pose2& p) {
+      return clearance.clearance(p) >= std::min({margin, c_start + apart(start, p), c_goal + apart(p, goal)});
+    };
+    int iterations = 0;
+    const ob::PlannerTerminationCondition bounded([&] { return ptc() || ++iterations > kMarginSearchIterations; });
+    geometry::Path2 path = searchOmpl(start, goal, bounded, keeps);
+    if (!path.empty()) return path;
+  }
+  return searchOmpl(start, goal, ptc, nullptr);
+}
+
+geometry::Path2 DlmPlanner::searchOmpl(const geometry::Pose2& start, const geometry::Pose2& goal,
+                                       const ob::PlannerTerminationCondition& ptc,
+                                       const std::function<bool(const geometry::Pose2&)>& keeps) {
   // An inner space, so the prior sampler never leaks into the caller's problem.
   const ob::SpaceInformationPtr outer = si_;
   auto space = std::make_shared<ob::SE2StateSpace>();
@@ -110,7 +145,12 @@ geometry::Path2 DlmPlanner::runOmpl(const geometry::Pose2& start, const geometry
     space->setStateSamplerAllocator(priorSamplerAllocator(tube, options_.sampler, spread));
   }
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(outer->getStateValidityChecker());
+  if (keeps) {
+    const ob::StateValidityCheckerPtr valid = outer->getStateValidityChecker();
+    si->setStateValidityChecker([valid, &keeps](const ob::State* s) { return keeps(poseOf(s)) && valid->isValid(s); });
+  } else {
+    si->setStateValidityChecker(outer->getStateValidityChecker());
+  }
   si->setStateValidityCheckingResolution(outer->getStateValidityCheckingResolution());
   si->setup();
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -153,7 +193,9 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
     const double level = levels[k] > floor ? levels[k] + kBetweenPoses : levels[k];
     o.margins = requiredClearance(dense, radius, level, floor, c_start, c_goal);
     // A level above the floor that is out of reach would spend Ipopt's whole budget proving
-    // it: it gets a bounded number of iterations (a feasible one converges in a few dozen).
+    // it: it gets a bounded number of iterations (a feasible one converges in a few dozen). A
+    // solve they end at a feasible iterate has reached the level: that path is kept (usable()),
+    // not traded for a smaller margin.
     o.max_iterations = k + 1 < levels.size() ? std::min(kUpperLevelIterations, options_.projection.max_iterations)
                                              : options_.projection.max_iterations;
     auto t0 = Clock::now();
@@ -174,15 +216,15 @@ geometry::Path2 DlmPlanner::project(const geometry::Path2& reference, const geom
       return r.path;
     }
     t0 = Clock::now();
-    const bool free = r.ok() && world_->pathFree(r.path, options_.verify_step);
+    const bool free = r.usable() && world_->pathFree(r.path, options_.verify_step);
     stats_.verification_ms += msSince(t0);
     if (free) {
       stats_.margin_level = levels[k];
       return r.path;
     }
-    if (r.ok()) seed = r.path;
+    if (r.usable()) seed = r.path;
     // At the floor, a solve whose body still clips a corner between poses gets one wider try.
-    if (r.ok() && k + 1 == levels.size() && levels[k] == floor) levels.push_back(1.6 * floor);
+    if (r.usable() && k + 1 == levels.size() && levels[k] == floor) levels.push_back(1.6 * floor);
   }
   if (ptc) stats_.deadline_cut = true;  // levels were left untried
   return {};

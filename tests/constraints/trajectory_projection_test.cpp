@@ -119,6 +119,42 @@ TEST(TrajectoryProjection, PerPoseMarginsHoldPoseByPose) {
   EXPECT_EQ(projection.project(prior, guess, wrong).status, ProjectionStatus::kBadInput);
 }
 
+// A solve its iteration limit ends is usable when, and only when, its last iterate keeps every
+// margin (checked here pose by pose) and drives without sideways motion: the planner keeps such
+// a path rather than falling back to a smaller margin.
+TEST(TrajectoryProjection, AnIterationLimitedIterateIsUsableExactlyWhenItIsFeasible) {
+  const TrajectoryProjection projection(boxWorld().clearance);
+  const CollisionChecker checker(boxWorld().tree, boxWorld().scenario.robot);
+  const geometry::Path2 prior = straightPrior();
+  // Started above the box (feasible from the first iterate on, nearly) and through it (not).
+  const std::vector<geometry::Path2> guesses{
+      {{0.5, 2.0, 0.0}, {2.3, 2.0, 0.5}, {3.0, 2.8, 0.0}, {3.7, 2.0, -0.5}, {5.5, 2.0, 0.0}}, prior};
+  for (Kinematics k : {Kinematics::kHolonomic, Kinematics::kDifferentialDrive}) {
+    int feasible_cuts = 0, infeasible_cuts = 0;
+    for (int limit = 1; limit <= 30; ++limit)
+      for (const geometry::Path2& guess : guesses) {
+        ProjectionOptions o;
+        o.kinematics = k;
+        o.max_iterations = limit;
+        o.stall_tolerance = 0;  // only the limit ends these solves early
+        const ProjectionResult r = projection.project(prior, guess, o);
+        if (r.status != ProjectionStatus::kMaxIterations) continue;
+        bool keeps = true;
+        for (std::size_t i = 1; i + 1 < r.path.size(); ++i)
+          keeps = keeps && boxWorld().clearance->clearance(r.path[i]) >= o.margin - 1e-5;
+        if (!keeps) EXPECT_FALSE(r.feasible) << "limit " << limit;
+        EXPECT_EQ(r.usable(), r.feasible) << "limit " << limit;
+        if (r.feasible) {
+          EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free) << "limit " << limit;
+          if (k == Kinematics::kDifferentialDrive) EXPECT_LT(r.max_lateral, 1e-4) << "limit " << limit;
+        }
+        ++(r.feasible ? feasible_cuts : infeasible_cuts);
+      }
+    EXPECT_GT(feasible_cuts, 0) << "kinematics " << int(k);
+    EXPECT_GT(infeasible_cuts, 0) << "kinematics " << int(k);
+  }
+}
+
 // Both problems: the knots' arcs (the default) and one row per dense segment (kDensePoses).
 TEST(TrajectoryProjection, DifferentialDriveHasNoSidewaysMotion) {
   const TrajectoryProjection projection(boxWorld().clearance);

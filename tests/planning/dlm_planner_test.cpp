@@ -14,6 +14,7 @@
 
 #include "maps/scenario.h"
 #include "planning/prior_sampler.h"
+#include "planning/safety_margin.h"
 #include "planning/se2.h"
 
 namespace s2t::planning {
@@ -62,6 +63,33 @@ TEST(DlmPlanner, SolvesInSimpleSetupAroundTheBox) {
   EXPECT_EQ(path.front(), p.prior.front());
   // The problem's own state space still samples uniformly.
   EXPECT_EQ(std::dynamic_pointer_cast<PriorStateSampler>(ss.getStateSpace()->allocStateSampler()), nullptr);
+}
+
+// OMPL's path seeds Ipopt and is the fallback answer: where room allows it keeps the safety
+// margin (ramped from the ends' own clearance), not merely the body's own outline.
+TEST(DlmPlanner, OmplsPathKeepsTheSafetyMarginWhereThereIsRoom) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const Problem& p = problem();
+  const double radius = p.world->robot().boundingRadius();
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    og::SimpleSetup ss(makeSpaceInformation(p.world));
+    setStartGoal(ss, p.prior.front(), p.prior.back());
+    PlannerOptions o;
+    o.sampler.seed = seed;
+    auto planner = std::make_shared<DlmPlanner>(ss.getSpaceInformation(), p.world, o);
+    planner->setPrior(p.prior);  // straight through the box: the tube draws OMPL close to it
+    ss.setPlanner(planner);
+    ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION) << seed;
+    const geometry::Path2 dense = geometry::densify(planner->stats().ompl_path, 0.02, radius);
+    ASSERT_FALSE(dense.empty());
+    const std::vector<double> required = requiredClearance(dense, radius, o.safety_margin, marginFloor(o, *p.world),
+                                                           p.world->clearance()->clearance(dense.front()),
+                                                           p.world->clearance()->clearance(dense.back()));
+    for (std::size_t i = 0; i < dense.size(); ++i)
+      // OMPL checks its motions every verify_step (2 cm), so between two checks a pose may dip by
+      // what the body sweeps in 2 cm.
+      ASSERT_GE(p.world->clearance()->clearance(dense[i]), required[i] - 0.02) << "seed " << seed << ", pose " << i;
+  }
 }
 
 TEST(DlmPlanner, AFreePriorIsTheAnswerAsItIs) {
