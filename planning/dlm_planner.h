@@ -13,13 +13,17 @@
 //   2. else the seed (setSeed), when one was given, ends at the goal and is free
 //      by the dense FCL check, is the way to the goal; otherwise an inner
 //      RRTConnect, whose StateSampler draws around the prior (prior_sampler.h,
-//      the tube widened where the samples spread), finds one;
+//      the tube widened where the samples spread), finds one: first among the
+//      states that keep the safety margin (ramped from the ends' own
+//      clearance), for at most 1000 iterations, then among all free states;
 //   3. Ipopt projects the prior (start and goal fixed) onto the free space,
 //      keeping the safety margin (ramped near the ends) as a hard constraint,
 //      using that way as its initial guess; with no prior the OMPL path itself
 //      is smoothed the same way;
-//   4. the result is verified by the dense FCL check; where the margin cannot
-//      be met (infeasible, or the check fails) the projection is retried with
+//   4. the result is verified by the dense FCL check; a level's solve that its
+//      iteration budget ends is kept when its last iterate is feasible
+//      (ProjectionResult::usable()); where the margin cannot be met
+//      (infeasible, or the check fails) the projection is retried with
 //      the next of marginLevels() down to the floor (at most 3 solves, a 4th
 //      with a wider floor when the floor's clips a corner), then the verified
 //      OMPL path is returned rather than nothing.
