@@ -31,7 +31,12 @@ struct PlannerOptions {
   double verify_step = 0.02;         ///< m, the dense FCL check (and OMPL's motion checks)
   double goal_tolerance = 0.05;      ///< m, how near OMPL must reach the goal (Planner)
   double max_goal_adjustment = 1.5;  ///< m, farthest a goal inside an obstacle may move (Planner)
-  int ddim_steps = 10;               ///< DLM denoising iterations (Planner)
+  /// m: a free goal whose footprint clearance is under this is moved like one inside an obstacle
+  /// (to the nearest pose that keeps the safety margin, else this, within max_goal_adjustment;
+  /// kept where it is when none is near). 0: only goals inside an obstacle move. A robot whose
+  /// pose estimate is off by sigma sets a few sigma (guided sessions: 3 sigma).
+  double goal_clearance = 0.0;
+  int ddim_steps = 10;  ///< DLM denoising iterations (Planner)
   /// A heard command (PlanQuery::heard) less sure than this is answered kAskToRepeat, not with
   /// a motion. 0: every transcript is planned. The speech front end's own recommendation,
   /// tuned on its tuning voices, is speech::kRecommendedMinConfidence (speech/recognizer.h).

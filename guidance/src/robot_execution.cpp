@@ -14,6 +14,10 @@ namespace s2t::guidance {
 namespace {
 
 constexpr double kDenseStep = 0.05;  // m between the poses whose clearance is watched
+// A robot plans to stop no nearer an obstacle than this many sigma of its pose estimate's error
+// (PlannerOptions::goal_clearance): a goal 2 cm from a box, kept as asked, was touched on
+// arriving, or by the turn that followed.
+constexpr double kGoalSigmas = 3.0;
 
 constexpr std::uint64_t kSeedStream = 0x632BE59BD9B4E019ull;  // this file's draws (core::mixSeed)
 
@@ -48,6 +52,7 @@ Watched watch(const geometry::Path2& path, const planning::World& known) {
 // its iteration limit and the plan's generous timeout bound a solve instead.
 SessionOptions deterministic(SessionOptions o) {
   o.plan.projection.time_limit_s = std::max(o.plan.projection.time_limit_s, o.plan_timeout_s);
+  o.plan.goal_clearance = std::max(o.plan.goal_clearance, kGoalSigmas * o.execution.localization.position_m);
   return o;
 }
 

@@ -164,11 +164,15 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
                    "the robot's body at the start crosses the area's edge (the edge is a wall)");
 
   const double floor = marginFloor(options_, *world);
-  if (!world->isFree(r.goal)) {
-    // Where the body keeps the safety margin if such a pose is near enough, else the floor.
-    auto moved = nearestFreePose(*world, r.goal, query.start, std::max(options_.safety_margin, floor),
+  const bool goal_free = world->isFree(r.goal);
+  if (!goal_free || world->clearance()->clearance(r.goal) < options_.goal_clearance) {
+    // Where the body keeps the safety margin if such a pose is near enough, else the floor (a
+    // free goal: goal_clearance, else it stays).
+    const double least = std::max(floor, goal_free ? options_.goal_clearance : 0.0);
+    auto moved = nearestFreePose(*world, r.goal, query.start, std::max(options_.safety_margin, least),
                                  options_.max_goal_adjustment);
-    if (!moved) moved = nearestFreePose(*world, r.goal, query.start, floor, options_.max_goal_adjustment);
+    if (!moved) moved = nearestFreePose(*world, r.goal, query.start, least, options_.max_goal_adjustment);
+    if (!moved && goal_free) moved = r.goal;
     const std::string within = " and no free pose lies within " + metres(options_.max_goal_adjustment) + " m of it";
     if (!moved && !world->area().contains({r.goal.x, r.goal.y}))
       return failure(
@@ -177,8 +181,8 @@ PlanResult Planner::planWithPrior(const PlanQuery& query, const RobotFramePrior&
     if (!moved && !world->bodyInside(r.goal))
       return failure(r, PlanStatus::kNoPath, "the robot's body at the goal crosses the area's edge" + within);
     if (!moved) return failure(r, PlanStatus::kNoPath, "the goal is inside an obstacle" + within);
+    r.goal_adjusted = !(*moved == r.goal);
     r.goal = *moved;
-    r.goal_adjusted = true;
   }
   if (r.prior.size() > 1 && provablyUnreachable(*world, query.start, r.goal))
     return failure(r, PlanStatus::kNoPath,

@@ -90,6 +90,8 @@ const std::map<std::string, Setter>& setters() {
        [](Settings& s, py::handle v, const std::string& n) { s.options.goal_tolerance = positive(v, n); }},
       {"max_goal_adjustment",
        [](Settings& s, py::handle v, const std::string& n) { s.options.max_goal_adjustment = number(v, n, 0.0, 1e3); }},
+      {"goal_clearance",
+       [](Settings& s, py::handle v, const std::string& n) { s.options.goal_clearance = number(v, n, 0.0, 1e3); }},
       {"ddim_steps",
        [](Settings& s, py::handle v, const std::string& n) {
          s.options.ddim_steps = cast<int>(v, n);
@@ -212,6 +214,7 @@ py::dict optionsOf(const PlannerHandle& h) {
   d["verify_step"] = o.verify_step;
   d["goal_tolerance"] = o.goal_tolerance;
   d["max_goal_adjustment"] = o.max_goal_adjustment;
+  d["goal_clearance"] = o.goal_clearance;
   d["ddim_steps"] = o.ddim_steps;
   d["min_transcript_confidence"] = o.min_transcript_confidence;
   d["timeout_s"] = h.settings.timeout_s;
@@ -229,7 +232,8 @@ void bindPlanner(py::module_& m) {
       "Planner(world, model, **options): world an s2t.World (None: free space around each start), model an "
       "s2t.Model. Options (dlm-plan's defaults): safety_margin=0.15 m, kinematics='holonomic' or 'differential', "
       "use_prior_sampler=True, accept_free_prior=True, waypoint_step=0.05, verify_step=0.02, goal_tolerance=0.05, "
-      "max_goal_adjustment=1.5, ddim_steps=10, min_transcript_confidence=1e-5, timeout_s=2.0, samples=16, "
+      "max_goal_adjustment=1.5, goal_clearance=0 (m: a free goal nearer an obstacle moves off), ddim_steps=10, "
+      "min_transcript_confidence=1e-5, timeout_s=2.0, samples=16, "
       "language_model and dictionary (plan_audio's, relative to the working directory).")
       .def(py::init(&configure), py::arg("world"), py::arg("model"))
       .def("plan", &plan, py::arg("command"), py::arg("start") = py::none(), py::arg("seed") = 0,

@@ -304,6 +304,37 @@ TEST(PlannerPlugin, AGoalInsideABoxIsAdjustedAndSaysSo) {
   EXPECT_TRUE(checker.checkPath(r.path, 0.01).collision_free);
 }
 
+// A free goal 3 cm short of the box: kept as asked by default; with goal_clearance (a robot
+// that knows its estimate's error) moved off to keep the margin, unless no such pose is near.
+TEST(PlannerPlugin, AGoalNearerABoxThanTheGoalClearanceIsMovedOff) {
+  const ScenarioWorld& w = oneObstacle();
+  // The box's near face at x = 3.7 (the map's voxels reach 3.65), the body 0.35 m ahead of its centre.
+  const double d = 3.65 - 0.35 - 0.03 - 1.5;
+  const PlanResult asked = w.planner.planWithPrior(queryIn(w), straightPrior(d));
+  ASSERT_EQ(asked.status, PlanStatus::kOk) << asked.error;
+  const double near = w.world->clearance()->clearance(asked.goal);
+  ASSERT_LT(near, 0.05);
+  ASSERT_GT(near, 0.0);
+
+  PlannerOptions o;
+  o.goal_clearance = 0.06;
+  const PlanResult off = Planner(w.world, nullptr, o).planWithPrior(queryIn(w), straightPrior(d));
+  ASSERT_EQ(off.status, PlanStatus::kGoalAdjusted) << off.error;
+  EXPECT_TRUE(off.goal_adjusted);
+  EXPECT_GE(w.world->clearance()->clearance(off.goal), o.safety_margin - 1e-3);
+  EXPECT_LT(geometry::distance(off.goal, off.command_goal), 0.25);
+  EXPECT_LT(geometry::distance(off.path.back(), off.goal), 0.05);
+  const constraints::CollisionChecker checker(maps::buildOcTree(w.scenario), w.scenario.robot);
+  EXPECT_TRUE(checker.checkPath(off.path, 0.01).collision_free);
+
+  o.goal_clearance = 1.0;  // no pose near the box keeps 1 m, turned or not: the goal stays
+  o.max_goal_adjustment = 0.05;
+  const PlanResult stays = Planner(w.world, nullptr, o).planWithPrior(queryIn(w), straightPrior(d));
+  ASSERT_EQ(stays.status, PlanStatus::kOk) << stays.error;
+  EXPECT_FALSE(stays.goal_adjusted);
+  EXPECT_EQ(stays.goal, asked.goal);
+}
+
 TEST(PlannerPlugin, AStartInsideABoxIsAStatus) {
   const ScenarioWorld& w = oneObstacle();
   PlanQuery query = queryIn(w);
