@@ -69,6 +69,32 @@ TEST(RobotTrial, WithoutReplanningTheMonitorStopsTheRobotShortOfTheLateObstacle)
   EXPECT_EQ(t.mean_replans, 0.0);
 }
 
+// dlm-scenario's seed 0, whose session 10 touched a box when its plan fell from the 0.15 m
+// margin to 6 cm after the margin's solve ran out of iterations at a feasible iterate
+// (docs/RESULTS.md, issue 14): now every session passes the three boxes untouched.
+TEST(RobotTrial, TheThreeObstaclesOfSeedZeroAreDrivenPastUntouched) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  TrialOptions o;  // dlm-scenario's defaults
+  o.sessions = 11;
+  o.seed = 0;
+  o.leader.success_radius = 0.5;
+  o.leader.max_directives = 15;
+  o.session.speed = 0.8;
+  o.session.samples = 16;
+  o.session.plan.safety_margin = 0.15;
+  o.session.plan.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
+  ExecutionOptions& x = o.session.execution;
+  x.mode = Execution::kRobot;
+  x.actuation.actuation_m = 0.05;
+  x.actuation.heading_deg = 3.0;
+  x.localization.position_m = 0.02;
+  x.localization.heading_deg = 1.0;
+  const TrialStats t =
+      runTrial(maps::loadScenario(kSource + "/scenarios/single_target_three_obstacles.json"), shippedModel(), o);
+  for (const TrialSession& run : t.runs) EXPECT_FALSE(run.result.collision) << said(run.result);
+  EXPECT_GE(t.successes, 10);
+}
+
 TEST(RobotTrial, ANoisyRobotPassesTheObstacleWithoutTouchingIt) {
   const TrialStats t = drive("single_target_one_obstacle", 3, true);
   EXPECT_EQ(t.collisions, 0);
