@@ -105,8 +105,22 @@ bool findDiagonal(const Words& s, Window& w) {
   return false;
 }
 
+// "diagonally left" names no front or rear: COMMANDS.md's diagonals go forward unless told back.
+void frontOfBareDiagonal(Words& s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != "diagonally") continue;
+    std::size_t j = i + 1;
+    while (j < s.size() && isGlue(s[j]) && s[j] != "diagonally") ++j;
+    if (j < s.size() && isSide(s[j]) && (j + 1 >= s.size() || !isFront(s[j + 1]) && !isRear(s[j + 1]))) {
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(j), "forward");
+      return;
+    }
+  }
+}
+
 void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
   Window w;
+  if (!findDiagonal(s, w)) frontOfBareDiagonal(s);
   if (!findDiagonal(s, w)) return;
   std::size_t first = w.first;
   // "at 45 deg to the front left" restates the diagonal.

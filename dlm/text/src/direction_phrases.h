@@ -8,6 +8,8 @@
 //   - translations: forward|ahead|front or back|behind, then left|right, joined only by
 //     "and", "to", "the", "your", "diagonally" -> "diagonally forward|back left|right";
 //     "at <num> deg" of 45 degrees before it is that same diagonal and is dropped with its slot;
+//     "diagonally [to the] left|right" with neither front nor back is forward, as COMMANDS.md's
+//     diagonals are unless said back;
 //   - "over to the|your" -> "to the|your";
 //   - turns: "turn to the|your left" -> "turn left"; "turn left by <num> deg" -> "turn left
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left";

@@ -42,6 +42,39 @@ std::vector<Words> splitSegments(const Words& w) {
   return cleaned;
 }
 
+// "go to it", "come here", "go over there": a clause that only points back at a place the
+// command names elsewhere ("there's a chair 3 m behind you, go to it") asks for no motion of its
+// own. It has no direction, no number and no unit, a word that points (it, there, here, ...) and
+// no verb but a verb of going.
+bool pointsBack(const Words& segment) {
+  static const Words pointers = {"it", "there", "here", "that", "them", "me", "us"};
+  static const Words going = {"move", "come", "return"};
+  bool points = false;
+  for (const auto& w : segment) {
+    if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
+    if (isMotionVerb(w) && std::find(going.begin(), going.end(), w) == going.end()) return false;
+    points = points || std::find(pointers.begin(), pointers.end(), w) != pointers.end();
+  }
+  return points;
+}
+
+// Such a clause joins the part before it (the one after it, when it comes first: "follow me,
+// I'm 2 m to your left"), so that it is read with the place it points at.
+void joinPointers(std::vector<Words>& segments) {
+  if (segments.size() > 1 && pointsBack(segments[0])) {
+    segments[1].insert(segments[1].begin(), segments[0].begin(), segments[0].end());
+    segments.erase(segments.begin());
+  }
+  for (std::size_t i = 1; i < segments.size();) {
+    if (!pointsBack(segments[i])) {
+      ++i;
+      continue;
+    }
+    segments[i - 1].insert(segments[i - 1].end(), segments[i].begin(), segments[i].end());
+    segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+}
+
 // A part with no motion meaning beside parts that have one is left-over talk ("be so kind
 // and ..."): drop it with its slots. A lone part stays, so that the status can say what it is.
 void dropTalk(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
@@ -89,6 +122,7 @@ bool hasMotionMeaning(const Words& segment) {
 
 std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slots) {
   auto segments = splitSegments(words);
+  joinPointers(segments);
   dropTalk(segments, slots);
   canonicalizeSegments(segments, slots);
   return segments;

@@ -3,7 +3,9 @@
 //
 // Contract: toSegments() splits on sequence markers ("then", "and then", "after that",
 // "followed by", a sentence end...) and on "and" or "," before a motion verb; drops a leading
-// "first", stray "and"s and the commas; drops a part without motion meaning when another part
+// "first", stray "and"s and the commas; joins a part that only points at a place ("go to it",
+// "come here": no direction, number or unit, a pointing word, only verbs of going) to the part
+// before it (after it, when it comes first); drops a part without motion meaning when another part
 // has one ("be so kind and ..."), with its slots; rewrites each part's direction phrases to one
 // wording (direction_phrases.h). `slots` are the command's, one per kNumberToken, in order;
 // they are kept in step with the words. Pure, thread-safe.

@@ -1,5 +1,6 @@
 #include "dlm/text/src/word_mapper.h"
 
+#include <algorithm>
 #include <mutex>
 
 #include "dlm/text/spoken_numbers.h"
@@ -20,6 +21,12 @@ std::optional<Mapping> mapDirectionSuffix(const std::string& w, const Vocabulary
     if (isDirection(stem)) return vocabulary.knownWord(stem, WordChange::Method::kLemma, true);
   }
   return std::nullopt;
+}
+
+// Words after which the next one belongs to a noun phrase.
+bool isDeterminer(const std::string& w) {
+  static const Words d = {"the", "a", "an", "my", "your", "his", "her", "our", "their", "this", "that"};
+  return std::find(d.begin(), d.end(), w) != d.end();
 }
 
 // A 2,000-character "word" is reported by its start only.
@@ -84,6 +91,15 @@ Mapping WordMapper::map(const std::string& w) const {
   return cached(w, [&] { return computeMapping(w); });
 }
 
+Mapping WordMapper::mapInNounPhrase(const std::string& w) const {
+  const Mapping m = map(w);
+  using Method = WordChange::Method;
+  const bool by_sense = m.method == Method::kSynonym || m.method == Method::kHypernym || m.method == Method::kMeaning;
+  if (!by_sense || m.to.empty() || !isMotionVerb(m.to.front())) return m;
+  // " " cannot occur inside a word: the key never clashes with a word's own.
+  return cached(" noun " + w, [&] { return use_wordnet_ ? mapByNounClass(w).value_or(Mapping{}) : Mapping{}; });
+}
+
 Words WordMapper::mapWords(const Words& words, StandardizedCommand& out) const {
   Words mapped;
   mapped.reserve(words.size());
@@ -101,7 +117,7 @@ Words WordMapper::mapWords(const Words& words, StandardizedCommand& out) const {
       ++i;
       continue;
     }
-    const Mapping m = map(w);
+    const Mapping m = i > 0 && isDeterminer(words[i - 1]) ? mapInNounPhrase(w) : map(w);
     if (m.to.empty()) {
       out.unknown_words.push_back(reported(w));
       if (keep_unknown_words_) mapped.push_back(w);

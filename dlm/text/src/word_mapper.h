@@ -4,7 +4,10 @@
 // Contract: mapWords() maps each word, first match wins: a known word to its canonical form
 // ("go" -> "move"); a "-ward(s)" direction ("leftward" -> "left"); WordNet (lemmas, verb and
 // adverb synonyms/hypernyms, two-word verbs such as "stay put"); spelling correction; the
-// meaning reader (src/meaning_reader.h); WordNet noun classes. Digits, "," and kBoundary pass unchanged. A word with no
+// meaning reader (src/meaning_reader.h); WordNet noun classes. A word right after a determiner ("the exit", "my
+// charging station") heads or modifies a noun: a motion verb found through WordNet's senses (synonym, hypernym,
+// meaning) is not taken there, only the word's noun class.
+// Digits, "," and kBoundary pass unchanged. A word with no
 // mapping is listed in out.unknown_words and dropped (kept when options.keep_unknown_words); every mapping that changed
 // a word is listed in out.changes. Mappings are cached (bounded); the cache is guarded by a shared mutex, so mapWords()
 // may be called from many threads at once.
@@ -30,6 +33,8 @@ class WordMapper {
  private:
   Mapping map(const std::string& w) const;
   Mapping computeMapping(const std::string& w) const;
+  /// map(w), for a word in a noun phrase: no motion verb by a WordNet sense.
+  Mapping mapInNounPhrase(const std::string& w) const;
   std::optional<Mapping> mapPair(const std::string& a, const std::string& b) const;
   template <typename F>
   Mapping cached(const std::string& key, F&& compute) const;

@@ -35,6 +35,10 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
   EXPECT_EQ(thirty.slots.size(), 2u) << thirty.text;
   // "in front of you" is a place, not a diagonal; a sequence keeps its parts.
   EXPECT_EQ(standardizer().standardize("I'm 2 m in front of you").text, "i am <num> m in front of you");
+  // A diagonal with neither front nor back goes forward (COMMANDS.md's "forward-left").
+  EXPECT_EQ(standardizer().standardize("move diagonally left 2 m").text, "move diagonally forward left <num> m");
+  EXPECT_EQ(standardizer().standardize("go diagonally to the right").text, "move diagonally forward right");
+  EXPECT_EQ(standardizer().standardize("go diagonally back left").text, "move diagonally back left");
   EXPECT_EQ(standardizer().standardize("go back 1 m then left 2 m").text, "move back <num> m then left <num> m");
 }
 

@@ -468,6 +468,25 @@ TEST(Standardizer, SequencesAreSplitIntoSegments) {
   EXPECT_EQ(standardizer().standardize("go forward two and a half meters").segments.size(), 1u);
 }
 
+TEST(Standardizer, AClauseThatOnlyPointsAtAPlaceIsReadWithIt) {
+  EXPECT_EQ(standardizer().standardize("there's a chair 3 m behind you, go to it").segments,
+            (std::vector<std::string>{"there is a object <num> m behind you move to it"}));
+  EXPECT_EQ(standardizer().standardize("the dock is 2 meters ahead, then come here").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("come here. I'm 2 m to your left").segments.size(), 1u);
+  // A clause with a direction, a number or a turn is a part of its own.
+  EXPECT_EQ(standardizer().standardize("go to the door, then turn left").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("the dock is 2 m ahead, then go back there 1 m").segments.size(), 2u);
+}
+
+TEST(Standardizer, AWordAfterADeterminerIsNotReadAsAMotionVerb) {
+  // "exit" and "charging" have motion verbs among their WordNet senses; after "the" they are nouns.
+  for (const char* said : {"there is the exit 3 m to your left", "the charging station is 2 m ahead"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_EQ(r.text.find("move"), std::string::npos) << said << " -> " << r.text;
+  }
+  EXPECT_EQ(standardizer().standardize("take a step back").text.find("step"), 7u);  // a known word stays
+}
+
 TEST(Standardizer, TalkAroundTheMotionIsDropped) {
   // A part with no motion meaning beside one that has it goes, with its numbers.
   const auto r = standardizer().standardize("be so nice and go forward 2 meters, and wait 5");
