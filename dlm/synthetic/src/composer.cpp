@@ -192,10 +192,30 @@ std::optional<Part> translation(const Step& s, const LeaderStyle& st, Rng& r) {
   return axisMove(s.action, distancePhrase(s.distance, st, r), r);
 }
 
+// A diagonal at an angle said in degrees from straight ahead ("3 m at 30 degrees to your left").
+std::optional<Part> angledDiagonal(const Step& s, const LeaderStyle& st, Rng& r) {
+  const double deg = std::abs(s.angle) * 180.0 / kPi;
+  if (!near(deg, std::round(deg)) || deg >= 90.0 || !sayable(s.distance)) return std::nullopt;
+  const std::string n = sayNumber(std::round(deg), st, r);
+  const std::string a = n + r.pick(Words{" degrees", " degrees", " deg"});
+  const std::string side = sideOf(s.angle), v = r.pick(kMoveVerbs), d = distancePhrase(s.distance, st, r);
+  switch (r.below(4)) {
+    case 0:
+      return Part{v + " " + d + " at " + a + " " + sideWords(side, true, r), true};
+    case 1:
+      return Part{v + " at " + a + " " + sideWords(side, true, r) + " for " + d, true};
+    case 2:
+      return Part{v + " " + a + " " + side + " " + d, true};
+    default:
+      return Part{d + " at " + a + " to the " + side, false};
+  }
+}
+
 std::optional<Part> diagonal(const Step& s, const LeaderStyle& st, Rng& r) {
   const double a = std::abs(s.angle);
   const bool front = near(a, kPi / 4);
-  if (!(front || near(a, 3 * kPi / 4)) || !sayable(s.distance)) return std::nullopt;
+  if (!(front || near(a, 3 * kPi / 4))) return a < kPi / 2 ? angledDiagonal(s, st, r) : std::nullopt;
+  if (!sayable(s.distance)) return std::nullopt;
   const std::string side = sideOf(s.angle);
   const std::string dir = front ? r.pick(Words{"forward-" + side, "diagonally forward " + side,
                                                "diagonally forward to the " + side, "diagonally to the front " + side})
@@ -259,14 +279,28 @@ std::string place(double bearing, const std::string& d, Rng& r) {
   if (near(std::abs(bearing), kPi))
     return r.pick(Words{d + " behind you", "behind you, " + d, "behind you, " + d + " away", "behind you " + d});
   const std::string s = sideOf(bearing);
+  if (near(std::abs(bearing), kPi / 4))
+    return r.pick(Words{d + " ahead of you and to your " + s, d + " ahead and to the " + s,
+                        "in front of you to the " + s + ", " + d + " away", "ahead of you and to your " + s + ", " + d,
+                        d + " away, diagonally in front of you to the " + s});
   return r.pick(Words{d + " to your " + s, "on your " + s + ", " + d + " away", "on your " + s + ", " + d,
                       d + " on your " + s, "to your " + s + ", " + d + " away", d + " away on your " + s,
                       d + " away to your " + s});
 }
 
+// A place said as a statement, sometimes with a clause that only points at it ("I'm 3 m to your
+// left, come here", "the dock is 2 m ahead, go to it"), which asks for no motion of its own.
+Part pointedAt(const std::string& statement, bool speaker, Rng& r) {
+  if (!r.chance(0.3)) return Part{statement, false};
+  const std::string go = speaker ? r.pick(Words{"come here", "come to me", "come over here", "come over to me"})
+                                 : r.pick(Words{"go there", "go to it", "head there", "go over there", "drive to it"});
+  return Part{statement + r.pick(Words{", ", " ", " and ", ", then "}) + go, false};
+}
+
 std::optional<Part> goal(const Step& s, bool first, const LeaderStyle& st, Rng& r) {
   const double b = s.angle;
-  if (!(near(b, 0) || near(std::abs(b), kPi / 2) || near(std::abs(b), kPi)) || !sayable(s.distance))
+  if (!(near(b, 0) || near(std::abs(b), kPi / 4) || near(std::abs(b), kPi / 2) || near(std::abs(b), kPi)) ||
+      !sayable(s.distance))
     return std::nullopt;
   const std::string d = distancePhrase(s.distance, st, r);
   const std::string where = place(b, d, r);
@@ -279,16 +313,18 @@ std::optional<Part> goal(const Step& s, bool first, const LeaderStyle& st, Rng& 
       return Part{r.pick(kMoveVerbs) + " to the " + o + ", " + r.pick(Words{"it's ", "it is "}) + where, true};
     case 2: {
       const std::string there = near(b, 0)               ? r.pick(Words{"ahead", "in front of you", "straight ahead"})
-                                : near(std::abs(b), kPi) ? std::string("behind you")
-                                                         : r.pick(Words{"to your ", "on your "}) + sideOf(b);
+                                : near(std::abs(b), kPi)     ? std::string("behind you")
+                                : near(std::abs(b), kPi / 4) ? std::string("ahead and to your ") + sideOf(b)
+                                                             : r.pick(Words{"to your ", "on your "}) + sideOf(b);
       return Part{r.pick(kMoveVerbs) + " to the " + o + " " + d + " " + there, true};
     }
     case 3:
-      return Part{r.pick(Words{"I'm ", "I am ", "I'm standing ", "I am standing "}) + where, false};
+      return pointedAt(r.pick(Words{"I'm ", "I am ", "I'm standing ", "I am standing "}) + where, true, r);
     case 4:
-      return Part{r.pick(Words{"my friend is ", "my friend is standing "}) + where, false};
+      return pointedAt(r.pick(Words{"my friend is ", "my friend is standing "}) + where, false, r);
     default:
-      return Part{r.pick(Words{"the " + o + " is ", "there's a " + o + " ", "there is a " + o + " "}) + where, false};
+      return pointedAt(r.pick(Words{"the " + o + " is ", "there's a " + o + " ", "there is a " + o + " "}) + where,
+                       false, r);
   }
 }
 

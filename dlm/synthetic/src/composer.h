@@ -17,7 +17,8 @@
 // - Only training words: nothing held out (heldOutWords()) or blind (blindWords()), and none
 //   of the test or blind templates; the composer has its own word lists for that reason.
 // - Units in: metres, radians. Covers distances 0.1 to 12 m, turns up to 180 degrees,
-//   diagonals at +-45 / +-135 degrees and goals at bearings 0, +-90, 180 degrees; anything else
+//   diagonals at +-45 / +-135 degrees, front diagonals at any whole angle said in degrees ("2 m at
+//   30 degrees to the left"), and goals at bearings 0, +-45, +-90, 180 degrees; anything else
 //   (or a distance exact in no unit) gives std::nullopt and the caller uses its templates.
 // - Deterministic: the same (directive, style, seed) gives the same bytes (core::SplitMix64).
 //   Pure function, thread-safe.

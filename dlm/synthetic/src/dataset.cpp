@@ -17,6 +17,7 @@ using geometry::Pose2;
 constexpr double kOvershoot = 1.15;  // 3 sigma of the widest subjective spread (5 %)
 constexpr double kMargin = 0.3;      // m the nominal path keeps from the area's edge
 constexpr double kReach = 0.5;       // m: a hidden target counts as reached
+constexpr double kAngledShare = 0.15; // of the translations drawn: a diagonal at an angle said in degrees
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ b).next();
@@ -43,11 +44,22 @@ Step translationToward(double bearing, double dist, const SessionState& s, core:
     if (a < kPi / 8) return Step::goal(d, 0.0);
     if (a > 7 * kPi / 8) return Step::goal(d, kPi);
     if (std::abs(a - kPi / 2) < kPi / 8) return Step::goal(d, std::copysign(kPi / 2, bearing));
+    if (std::abs(a - kPi / 4) < kPi / 8 && r.chance(0.5)) return Step::goal(d, std::copysign(kPi / 4, bearing));
   }
   if (a < kPi / 8) return Step::forward(d);
   if (a > 7 * kPi / 8) return Step::backward(d);
   if (std::abs(a - kPi / 2) < kPi / 8) return bearing > 0 ? Step::left(d) : Step::right(d);
   return Step::diagonal(d, std::copysign(a < kPi / 2 ? kPi / 4 : 3 * kPi / 4, bearing));
+}
+
+// A diagonal at an angle said in degrees ("3 m at 30 degrees to your right": COMMANDS.md's "or the
+// angle said"): `bearing` (rad, + left, in the front half) rounded to 5 degrees and kept within
+// 10 to 80 degrees of straight ahead; 45 degrees is left to the named diagonals.
+Step angledDiagonal(double bearing, double dist, const SessionState& s, core::SplitMix64& r) {
+  constexpr double kStep = kPi / 36;
+  double steps = std::clamp(std::round(std::abs(bearing) / kStep), 2.0, 16.0);
+  if (steps == 9.0) steps += r.chance(0.5) ? 1.0 : -1.0;
+  return Step::diagonal(chooseDistance(dist, s.leader, r.next()), std::copysign(steps * kStep, bearing));
 }
 
 Step vagueStep(core::SplitMix64& r) {
@@ -74,6 +86,9 @@ Step randomStep(const SessionState& s, core::SplitMix64& r) {
   const DatasetConfig& c = s.cfg;
   const double u = r.uniform();
   if (u < 0.6) {
+    if (r.chance(kAngledShare))
+      return angledDiagonal(std::copysign(r.uniform(0.17, 1.4), r.uniform() - 0.5),
+                            roughDistance(r, c.min_distance, c.max_distance), s, r);
     static const double bearings[] = {0, 0, kPi, kPi / 2, -kPi / 2, kPi / 4, -kPi / 4, 3 * kPi / 4, -3 * kPi / 4};
     return translationToward(bearings[r.below(9)], roughDistance(r, c.min_distance, c.max_distance), s, r);
   }
@@ -94,6 +109,8 @@ Step seekingStep(const SessionState& s, core::SplitMix64& r) {
     return translationToward(bearing, std::max(dist, s.cfg.min_distance), s, r);
   if (std::abs(std::abs(a - kPi / 2) - kPi / 4) < kPi / 12 && r.chance(0.5))  // near a diagonal
     return translationToward(bearing, std::max(dist, s.cfg.min_distance), s, r);
+  if (a > kPi / 18 && a < 4 * kPi / 9 && r.chance(kAngledShare))  // straight for it, at the angle it lies
+    return angledDiagonal(bearing, std::max(dist, s.cfg.min_distance), s, r);
   if (a > 9 * kPi / 10)
     return r.chance(0.5) ? Step::turnAround() : Step::goal(chooseDistance(dist, s.leader, r.next()), kPi);
   return Step::turn(std::copysign(chooseAngle(a, s.leader, r.next()), bearing));

@@ -41,7 +41,7 @@ const Words kBlindFillers = {"erm", "ah", "listen", "hey there"};
 // {s} left/right, {clock} clockwise word, {o} object, {dir} a direction phrase.
 struct Templates {
   Words forward, backward, side, diag_front, diag_back, turn, turn_angle, around, slight, small_fwd, small_back,
-      small_side, vague, unstated, undirected, stop, goal_side, goal_ahead, goal_behind;
+      small_side, vague, unstated, undirected, stop, goal_side, goal_ahead, goal_behind, diag_angle, goal_diag;
 };
 
 const Templates kTrain = {
@@ -71,6 +71,9 @@ const Templates kTrain = {
     {"the {o} is {d} ahead", "there is a {o} {d} in front of you", "I'm {d} in front of you",
      "the {o} is {d} straight ahead"},
     {"I'm behind you {d}", "I am {d} behind you", "the {o} is {d} behind you", "come back to me, I'm {d} behind you"},
+    {"{v} {d} at {a} to the {s}", "{v} {d} at {a} to your {s}", "{v} at {a} to the {s} for {d}", "{v} {d} {a} {s}"},
+    {"I'm {d} ahead of you and to your {s}", "the {o} is {d} away, ahead and to your {s}",
+     "the {o} is in front of you to the {s}, {d} away"},
 };
 
 const Templates kHeld = {
@@ -93,6 +96,8 @@ const Templates kHeld = {
     {"you'll find me {d} off to your {s}", "my position is {d} to your {s}", "the {o} sits {d} to your {s}"},
     {"the {o} sits {d} ahead", "my position is {d} in front of you"},
     {"you'll find me {d} at your back", "the {o} sits {d} behind you"},
+    {"{v} {d} at an angle of {a} to the {s}", "{v} {d} bearing {a} {s}"},
+    {"my position is {d} off to the front {s}", "the {o} sits {d} ahead of you, {s}ward"},
 };
 
 // The blind set's: written once, before any model or standardizer rule saw them, and never
@@ -117,6 +122,8 @@ const Templates kBlind = {
     {"the {o} is placed {d} to your {s}", "I'm over on your {s}, {d} out", "I stand {d} to your {s}"},
     {"the {o} is located {d} ahead", "I'm waiting {d} ahead of you"},
     {"the {o} is located {d} behind you", "I'm {d} to your rear"},
+    {"{v} {d} angled {a} {s}ward", "{v} {d} on a course {a} to the {s}"},
+    {"the {o} is placed {d} toward the front {s} corner", "I'm waiting {d} ahead and over to your {s}"},
 };
 
 const Words& blindList() {
@@ -124,7 +131,8 @@ const Words& blindList() {
                           "bin",      "pallet", "bucket",   "listen",   "dead",    "line",     "side",
                           "sidestep", "corner", "round",    "opposite", "hair",    "fraction", "inch",
                           "ease",     "still",  "anywhere", "cover",    "located", "placed",   "rear",
-                          "waiting",  "out",    "through",  "keep",     "going",   "favour"};
+                          "waiting",  "out",    "through",  "keep",     "going",   "favour",
+                          "angled",   "course"};
   return w;
 }
 
@@ -133,7 +141,8 @@ const Words& heldOutList() {
                           "cone",    "crate",    "ladder",  "hmm",      "er",         "alrighty", "yo",
                           "onward",  "rearward", "retreat", "leftward", "rightward",  "hang",     "spin",
                           "flip",    "veer",     "touch",   "nudge",    "marginally", "tad",      "smidge",
-                          "freeze",  "halt",     "put",     "kindly",   "find",       "sits",     "kind"};
+                          "freeze",  "halt",     "put",     "kindly",   "find",       "sits",     "kind",
+                          "angle",   "bearing"};
   return w;
 }
 
@@ -281,12 +290,15 @@ std::string stepPhrase(const Step& s, const Ctx& c) {
       return fill(r.pick(T.turn_angle), c, s, side);
     }
     case Action::Diagonal: {
-      const bool front = std::abs(s.angle) < kPi / 2;
+      const double a = std::abs(s.angle);
+      if (!near(a, kPi / 4) && !near(a, 3 * kPi / 4)) return fill(r.pick(T.diag_angle), c, s, sideOf(s.angle));
+      const bool front = a < kPi / 2;
       return fill(r.pick(front ? T.diag_front : T.diag_back), c, s, sideOf(s.angle));
     }
     case Action::Goal: {
       if (std::abs(s.angle) < 1e-6) return fill(r.pick(T.goal_ahead), c, s, "");
       if (std::abs(std::abs(s.angle) - kPi) < 1e-6) return fill(r.pick(T.goal_behind), c, s, "");
+      if (std::abs(std::abs(s.angle) - kPi / 4) < 1e-6) return fill(r.pick(T.goal_diag), c, s, sideOf(s.angle));
       return fill(r.pick(T.goal_side), c, s, sideOf(s.angle));
     }
     default:

@@ -62,6 +62,7 @@ Step randomStep(s2t::core::SplitMix64& r, const LeaderStyle& st) {
     case 3:
       return Step::vague(axes[r.below(4)], vague[r.below(4)]);
     case 4:
+      if (r.chance(0.3)) return Step::diagonal(d, sign * double(2 + r.below(15)) * kPi / 36);  // 10-80 deg, said
       return Step::diagonal(d, sign * (r.chance(0.5) ? kPi / 4 : 3 * kPi / 4));
     case 5:
     case 6:
@@ -72,7 +73,7 @@ Step randomStep(s2t::core::SplitMix64& r, const LeaderStyle& st) {
       return r.chance(0.5) ? Step::turnAround() : Step::stop();
     case 9:
     case 10:
-      return Step::goal(d, std::vector<double>{0, kPi / 2, -kPi / 2, kPi}[r.below(4)]);
+      return Step::goal(d, std::vector<double>{0, kPi / 4, -kPi / 4, kPi / 2, -kPi / 2, kPi}[r.below(6)]);
     default:
       return Step::undirected(d);
   }
@@ -209,7 +210,13 @@ TEST(Composer, CoversTheFormsItWasBuiltFor) {
                         " point ",
                         " clockwise",
                         "u-turn",
-                        "forward-"})
+                        "forward-",
+                        " degrees to the ",
+                        " ahead and to the ",
+                        " ahead of you and to your ",
+                        "come here",
+                        "go to it",
+                        "go there"})
     EXPECT_NE(all.find(w), std::string::npos) << "never said: '" << w << "'";
 }
 

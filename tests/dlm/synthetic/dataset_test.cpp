@@ -133,3 +133,25 @@ TEST(Dataset, RefusesWrongMagicVersionTruncationAndCorruption) {
   EXPECT_EQ(readDataset(path).utterances.size(), 6u * 10u * 6u);
   std::remove(path.c_str());
 }
+
+// COMMANDS.md's diagonal is "D along +-45 deg (or the angle said)": the leaders also say the
+// angle, and the demonstration ends along it.
+TEST(Dataset, DiagonalsAtASaidAngleAreAskedAndDriven) {
+  DatasetConfig c = small(5);
+  c.sessions = 60;
+  c.paraphrases = 0;
+  const Dataset ds = generate(c);
+  int angled = 0;
+  for (const auto& u : ds.utterances) {
+    const Trajectory& t = ds.trajectories[u.trajectory];
+    if (t.directive.steps.size() != 1 || t.directive.steps[0].action != Action::Diagonal) continue;
+    const double deg = std::abs(t.directive.steps[0].angle) * 180 / M_PI;
+    if (std::abs(deg - 45) < 1e-6 || std::abs(deg - 135) < 1e-6) continue;
+    ++angled;
+    EXPECT_NE(u.text.find("deg"), std::string::npos) << u.text;  // "degrees" or "deg"
+    const auto end = t.poses.back();
+    const double bearing = std::atan2(end.y, end.x) * 180 / M_PI;
+    EXPECT_NEAR(std::abs(bearing), deg, 12.0) << u.text;  // the drivers' few per cent of spread
+  }
+  EXPECT_GE(angled, 10);
+}
