@@ -12,7 +12,10 @@
 //   `floor` and the part's first spoken distance (metres). A part's final position is then near
 //   unit length whatever its size (a 12 m walk has the shape of a 3 m one), so accuracy in metres
 //   does not depend on a fixed scale that long commands overflow. Turns, stops and vague amounts
-//   ("a few meters": no number) get `floor`. The same rule serves training and sampling.
+//   ("a few meters": no number) get `floor`. With `bare_metres`, a part with no distance but a
+//   number said without a unit, and no word of turning, takes that number as metres
+//   (COMMANDS.md: "a distance with no unit is metres"; "forward 7" is 7 m, not a count).
+//   The same rule serves training and sampling (ModelConfig::bare_metres).
 // Pure functions of their arguments; thread-safe.
 
 #include <vector>
@@ -24,7 +27,8 @@ namespace s2t::dlm::model {
 /// The parts of a standardized command (see the contract). Empty for a command with no segment.
 std::vector<text::StandardizedCommand> splitParts(const text::StandardizedCommand& command);
 
-/// Metres per position unit for one part: max(floor, first distance slot in metres).
-double partScale(const text::StandardizedCommand& part, double floor);
+/// Metres per position unit for one part: max(floor, first distance slot in metres), or, with
+/// `bare_metres`, of its first unitless number where it has no distance and does not turn.
+double partScale(const text::StandardizedCommand& part, double floor, bool bare_metres = false);
 
 }  // namespace s2t::dlm::model

@@ -64,6 +64,9 @@ struct ModelConfig {
   /// by partScale(part, magnitude_floor).
   bool part_by_part = false;
   double magnitude_floor = 2.0;  ///< m, the smallest part scale (part_by_part only)
+  /// A part's unitless number is its scale in metres where it names no distance and no turn
+  /// (partScale()); false, every model file before it: such a part gets magnitude_floor.
+  bool bare_metres = false;
 };
 
 /// Which code evaluates the noise predictor at every DDIM step. Both give the same samples

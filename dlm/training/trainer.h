@@ -47,6 +47,7 @@ struct TrainingConfig {
   /// Written to the config JSON only when used, like the rest below.
   bool part_by_part = false;
   double magnitude_floor = 2.0;  ///< m
+  bool bare_metres = false;      ///< model::ModelConfig::bare_metres (part_by_part only)
   /// Robustness to what the standardizer could not read: per word token, the probability it
   /// becomes [UNK]; per command, the probability an [UNK] is inserted at a random place.
   double unknown_replace = 0.0;

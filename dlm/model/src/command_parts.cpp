@@ -1,6 +1,11 @@
 #include "dlm/model/command_parts.h"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "core/limits.h"
 
 namespace s2t::dlm::model {
 
@@ -18,9 +23,26 @@ std::vector<text::StandardizedCommand> splitParts(const text::StandardizedComman
   return parts;
 }
 
-double partScale(const text::StandardizedCommand& part, double floor) {
+namespace {
+
+bool turns(const std::string& canonical) {
+  static const char* const words[] = {"turn", "face", "clockwise", "counterclockwise", "around", "deg"};
+  std::istringstream in(canonical);
+  for (std::string w; in >> w;)
+    for (const char* t : words)
+      if (w == t) return true;
+  return false;
+}
+
+}  // namespace
+
+double partScale(const text::StandardizedCommand& part, double floor, bool bare_metres) {
   for (const text::NumericSlot& slot : part.slots)
     if (slot.kind == text::QuantityKind::kDistance) return std::max(floor, slot.value);
+  if (bare_metres && !turns(part.text))
+    for (const text::NumericSlot& slot : part.slots)
+      if (slot.kind == text::QuantityKind::kCount && std::isfinite(slot.value))
+        return std::clamp(slot.value, floor, core::limits::kMaxDistance);
   return floor;
 }
 

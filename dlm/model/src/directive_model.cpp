@@ -130,7 +130,7 @@ PreparedCommand DirectiveModel::prepare(std::string_view command) const {
     out.parts.push_back({s.text, tokenizer_.encode(s), config_.position_scale});
   } else {
     for (const text::StandardizedCommand& part : splitParts(s))
-      out.parts.push_back({part.text, tokenizer_.encode(part), partScale(part, config_.magnitude_floor)});
+      out.parts.push_back({part.text, tokenizer_.encode(part), partScale(part, config_.magnitude_floor, config_.bare_metres)});
     if (out.parts.empty()) out.parts.push_back({s.text, tokenizer_.encode(s), config_.magnitude_floor});
   }
   for (std::size_t i = 0; i < out.parts.size(); ++i)

@@ -111,6 +111,7 @@ void DirectiveModel::save(const std::string& path) const {
   if (config_.part_by_part) {
     header["part_by_part"] = true;
     header["magnitude_floor"] = config_.magnitude_floor;
+    if (config_.bare_metres) header["bare_metres"] = true;
   }
   Bytes b;
   b.data.append(kMagic, sizeof(kMagic));
@@ -180,6 +181,7 @@ std::shared_ptr<DirectiveModel> DirectiveModel::fromBytes(const std::string& dat
     config.provenance = header.at("provenance");
     config.part_by_part = header.value("part_by_part", false);
     config.magnitude_floor = header.value("magnitude_floor", 0.0);
+    config.bare_metres = header.value("bare_metres", false);
     if (config.part_by_part && !(config.magnitude_floor > 0 && config.magnitude_floor < 1000))
       throw ModelError(path, "magnitude_floor must be a positive number of metres");
     validateShape(config.shape, path);

@@ -73,6 +73,7 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
     c.mlm_mask_fraction = take(j, "mlm_mask_fraction", c.mlm_mask_fraction, seen);
     c.part_by_part = take(j, "part_by_part", c.part_by_part, seen);
     c.magnitude_floor = take(j, "magnitude_floor", c.magnitude_floor, seen);
+    c.bare_metres = take(j, "bare_metres", c.bare_metres, seen);
     c.unknown_replace = take(j, "unknown_replace", c.unknown_replace, seen);
     c.unknown_insert = take(j, "unknown_insert", c.unknown_insert, seen);
     c.word_dropout = take(j, "word_dropout", c.word_dropout, seen);
@@ -138,6 +139,7 @@ std::string TrainingConfig::toJson() const {
   if (part_by_part) {
     j["part_by_part"] = true;
     j["magnitude_floor"] = magnitude_floor;
+    if (bare_metres) j["bare_metres"] = true;
   }
   if (unknown_replace > 0 || unknown_insert > 0) {
     j["unknown_replace"] = unknown_replace;
@@ -471,7 +473,7 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
   if (kept.empty()) throw std::invalid_argument("trainer: no utterance with a motion meaning");
 
   const TrainingExamples rows = buildExamples(
-      train, kept, kept_trajectory, {m.config.part_by_part, m.config.magnitude_floor, m.config.position_scale});
+      train, kept, kept_trajectory, {m.config.part_by_part, m.config.magnitude_floor, m.config.position_scale, m.config.bare_metres});
   if (m.config.part_by_part)
     say(std::to_string(rows.commands.size()) + " rows, " + std::to_string(rows.sequences_split) +
         " sequences learnt part by part, " + std::to_string(rows.sequences_skipped) +
@@ -490,6 +492,7 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
   model_config.standardize = m.config.standardize;
   model_config.part_by_part = m.config.part_by_part;
   model_config.magnitude_floor = m.config.magnitude_floor;
+  model_config.bare_metres = m.config.bare_metres;
   model_config.provenance = "trained by dlm-train on synthetic::DatasetConfig::training(" +
                             std::to_string(m.config.dataset_seed) + "); config " +
                             json::parse(m.config.toJson()).dump();

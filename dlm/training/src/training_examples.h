@@ -33,6 +33,7 @@ struct ExampleSettings {
   bool part_by_part = false;
   double magnitude_floor = 2.0;  ///< m
   double position_scale = 6.0;   ///< m, whole commands
+  bool bare_metres = false;      ///< model::partScale()'s unitless-number rule
 };
 
 struct TrainingExamples {

@@ -45,6 +45,20 @@ TEST(CommandParts, ScaleIsTheSpokenDistanceAboveTheFloor) {
   EXPECT_DOUBLE_EQ(scaleOf("move a few meters to the left"), 2.0);
 }
 
+TEST(CommandParts, ABareNumberIsMetresWhereThePartDoesNotTurn) {
+  auto scaleOf = [](const char* words, bool bare) {
+    return partScale(splitParts(standardizer().standardize(words))[0], 2.0, bare);
+  };
+  EXPECT_DOUBLE_EQ(scaleOf("forward 7", true), 7.0);
+  EXPECT_DOUBLE_EQ(scaleOf("I'm 9 behind you", true), 9.0);
+  EXPECT_DOUBLE_EQ(scaleOf("forward 7", false), 2.0);  // every model file before the rule
+  EXPECT_DOUBLE_EQ(scaleOf("turn right 60", true), 2.0);
+  EXPECT_DOUBLE_EQ(scaleOf("rotate clockwise 90", true), 2.0);
+  EXPECT_DOUBLE_EQ(scaleOf("go forward 1", true), 2.0);   // the floor still holds
+  EXPECT_DOUBLE_EQ(scaleOf("go forward 40", true), 12.0);  // and the largest distance a command may ask
+  EXPECT_DOUBLE_EQ(scaleOf("go forward 3 m", true), 3.0);
+}
+
 // An untrained part-by-part model: the chaining is structure, not learning.
 std::shared_ptr<DirectiveModel> partModel() {
   static const auto model = [] {

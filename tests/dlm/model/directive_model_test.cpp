@@ -156,8 +156,10 @@ TEST(DirectiveModel, MeanConsensusAveragesPositionsAndHeadingsOnTheCircle) {
   EXPECT_NEAR(geometry::wrapAngle(c[0].theta - 3.127), 0.0, 0.01);
 }
 
+// On the shipped model: an untrained network's noise predictions are arbitrary, so how far its
+// samples spread says nothing about the temperature (it flipped when the test data changed).
 TEST(DirectiveModel, ColderSamplesSpreadLess) {
-  const auto model = untrainedModel();
+  const auto model = DirectiveModel::load(std::string(S2T_SOURCE_DIR) + "/" + kDefaultModelFile);
   SampleOptions warm;
   warm.atld = false;
   SampleOptions cold = warm;
