@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 namespace s2t::dlm::text::detail {
 namespace {
@@ -118,10 +119,44 @@ void frontOfBareDiagonal(Words& s) {
   }
 }
 
+// "at a 60 deg angle", "at an angle of 60 deg": the angle said in one wording, "at <num> deg".
+void canonicalizeAngleWording(Words& s) {
+  for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+    if (s[i] != "at") continue;
+    const bool article = s[i + 1] == "a" || s[i + 1] == "an";
+    if (article && i + 4 < s.size() && isNumber(s[i + 2]) && s[i + 3] == "deg" && s[i + 4] == "angle") {
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 4));
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 1));
+    } else if (article && i + 5 < s.size() && s[i + 2] == "angle" && s[i + 3] == "of" && isNumber(s[i + 4]) &&
+               s[i + 5] == "deg") {
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.begin() + static_cast<std::ptrdiff_t>(i + 4));
+    }
+  }
+}
+
+/// The angle (rad) of the first "at <num> deg" of the segment, if any.
+std::optional<double> saidAngle(const Words& s, const std::vector<NumericSlot>& slots) {
+  for (std::size_t i = 0; i + 2 < s.size(); ++i)
+    if (s[i] == "at" && isNumber(s[i + 1]) && s[i + 2] == "deg") {
+      const NumericSlot& slot = slots[slotIndex(s, i + 1)];
+      if (slot.kind == QuantityKind::kAngle) return slot.value;
+    }
+  return std::nullopt;
+}
+
 void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
+  canonicalizeAngleWording(s);
   Window w;
   if (!findDiagonal(s, w)) frontOfBareDiagonal(s);
   if (!findDiagonal(s, w)) return;
+  // "forward and to the right at 40 deg": the angle said is the motion's; the window only says
+  // the side, as "at 40 deg to the right" does.
+  const std::optional<double> angle = saidAngle(s, slots);
+  if (angle && w.along == "forward" && std::abs(*angle - kDiagonal) > 1e-6) {
+    eraseRange(s, slots, w.first, w.last);
+    s.insert(s.begin() + static_cast<std::ptrdiff_t>(w.first), {"to", "the", w.side});
+    return;
+  }
   std::size_t first = w.first;
   // "at 45 deg to the front left" restates the diagonal.
   if (first >= 3 && s[first - 3] == "at" && isNumber(s[first - 2]) && s[first - 1] == "deg") {

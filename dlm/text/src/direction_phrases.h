@@ -9,7 +9,9 @@
 //     "and", "to", "the", "your", "diagonally" -> "diagonally forward|back left|right";
 //     "at <num> deg" of 45 degrees before it is that same diagonal and is dropped with its slot;
 //     "diagonally [to the] left|right" with neither front nor back is forward, as COMMANDS.md's
-//     diagonals are unless said back;
+//     diagonals are unless said back; a forward diagonal with "at <num> deg" of another angle
+//     is that angle to the side: "to the left|right";
+//   - "at a <num> deg angle", "at an angle of <num> deg" -> "at <num> deg";
 //   - "over to the|your" -> "to the|your";
 //   - turns: "turn to the|your left" -> "turn left"; "turn left by <num> deg" -> "turn left
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left";

@@ -11,7 +11,19 @@
 namespace s2t::dlm::text::detail {
 namespace {
 
-// Splits on sequence markers, and on "and" / "," before a motion verb.
+// "forward 1, left 1": after a comma, a direction with its own number in a segment that already
+// has a direction and a number starts the next motion.
+bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) {
+  auto has = [&](auto pred) { return std::any_of(segment.begin(), segment.end(), pred); };
+  const auto number = [](const std::string& x) { return x == Standardizer::kNumberToken; };
+  if (next >= w.size() || !isDirection(w[next]) || !has(number) || !has(isDirection)) return false;
+  for (std::size_t j = next + 1; j < w.size() && j < next + 4 && w[j] != ","; ++j)
+    if (number(w[j])) return true;
+  return false;
+}
+
+// Splits on sequence markers, on "and" / "," before a motion verb, and on "," before a new
+// direction with its own number.
 std::vector<Words> splitSegments(const Words& w) {
   std::vector<Words> segments(1);
   for (std::size_t i = 0; i < w.size();) {
@@ -24,6 +36,7 @@ std::vector<Words> splitSegments(const Words& w) {
     }
     const bool before_verb = i + 1 < w.size() && isMotionVerb(w[i + 1]);
     if (skip == 0 && (w[i] == "and" || w[i] == ",") && before_verb) skip = 1;
+    if (skip == 0 && w[i] == "," && startsNewDirection(segments.back(), w, i + 1)) skip = 1;
     if (skip > 0) {
       if (!segments.back().empty()) segments.emplace_back();
       i += skip;

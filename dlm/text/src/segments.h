@@ -2,7 +2,8 @@
 // Private to dlm/text: a command's words split into the parts of a sequence.
 //
 // Contract: toSegments() splits on sequence markers ("then", "and then", "after that",
-// "followed by", a sentence end...) and on "and" or "," before a motion verb; drops a leading
+// "followed by", a sentence end...), on "and" or "," before a motion verb, and on "," before a
+// direction with its own number when the part already has both ("forward 1, left 1"); drops a leading
 // "first", stray "and"s and the commas; joins a part that only points at a place ("go to it",
 // "come here": no direction, number or unit, a pointing word, only verbs of going) to the part
 // before it (after it, when it comes first); drops a part without motion meaning when another part

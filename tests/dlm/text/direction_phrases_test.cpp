@@ -39,6 +39,13 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
   EXPECT_EQ(standardizer().standardize("move diagonally left 2 m").text, "move diagonally forward left <num> m");
   EXPECT_EQ(standardizer().standardize("go diagonally to the right").text, "move diagonally forward right");
   EXPECT_EQ(standardizer().standardize("go diagonally back left").text, "move diagonally back left");
+  // An angle said is the motion's: the forward diagonal only names the side.
+  EXPECT_EQ(standardizer().standardize("head forward and to the right at forty degrees for 9 metres").text,
+            "move to the right at <num> deg for <num> m");
+  EXPECT_EQ(standardizer().standardize("go 2 meters at a 60 degree angle to your right").text,
+            "move <num> m at <num> deg to your right");
+  EXPECT_EQ(standardizer().standardize("go 2 m at an angle of 30 degrees to the left").text,
+            "move <num> m at <num> deg to the left");
   EXPECT_EQ(standardizer().standardize("go back 1 m then left 2 m").text, "move back <num> m then left <num> m");
 }
 

@@ -463,6 +463,11 @@ TEST(Standardizer, SequencesAreSplitIntoSegments) {
 
   const auto three = standardizer().standardize("go forward 2 m, then turn left after that stop");
   EXPECT_EQ(three.segments, (std::vector<std::string>{"move forward <num> m", "turn left", "stop"}));
+  // A comma before a direction with its own number starts the next part, once the part has both.
+  EXPECT_EQ(standardizer().standardize("forward 1, left 1, forward 1").segments,
+            (std::vector<std::string>{"forward <num>", "left <num>", "forward <num>"}));
+  EXPECT_EQ(standardizer().standardize("I'm on your left, 3 meters away").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("go forward 2 m, forward").segments.size(), 1u);
   // "and" inside a number or between two directions does not split.
   EXPECT_EQ(standardizer().standardize("go a hundred and twenty centimeters").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("go forward two and a half meters").segments.size(), 1u);
