@@ -58,17 +58,18 @@ std::vector<Words> splitSegments(const Words& w) {
 // "go to it", "come here", "go over there": a clause that only points back at a place the
 // command names elsewhere ("there's a chair 3 m behind you, go to it") asks for no motion of its
 // own. It has no direction, no number and no unit, a word that points (it, there, here, ...) and
-// no verb but a verb of going.
+// a verb of going, and no other verb.
 bool pointsBack(const Words& segment) {
   static const Words pointers = {"it", "there", "here", "that", "them", "me", "us"};
   static const Words going = {"move", "come", "return"};
-  bool points = false;
+  bool points = false, goes = false;
   for (const auto& w : segment) {
     if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
     if (isMotionVerb(w) && std::find(going.begin(), going.end(), w) == going.end()) return false;
     points = points || std::find(pointers.begin(), pointers.end(), w) != pointers.end();
+    goes = goes || isMotionVerb(w);
   }
-  return points;
+  return points && goes;  // "hey there" is talk, not a clause of going
 }
 
 // Such a clause joins the part before it (the one after it, when it comes first: "follow me,

@@ -478,6 +478,8 @@ TEST(Standardizer, AClauseThatOnlyPointsAtAPlaceIsReadWithIt) {
             (std::vector<std::string>{"there is a object <num> m behind you move to it"}));
   EXPECT_EQ(standardizer().standardize("the dock is 2 meters ahead, then come here").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("come here. I'm 2 m to your left").segments.size(), 1u);
+  // A pointing word with no verb of going is talk, dropped as before.
+  EXPECT_EQ(standardizer().standardize("over there, turn left").text, "turn left");
   // A clause with a direction, a number or a turn is a part of its own.
   EXPECT_EQ(standardizer().standardize("go to the door, then turn left").segments.size(), 2u);
   EXPECT_EQ(standardizer().standardize("the dock is 2 m ahead, then go back there 1 m").segments.size(), 2u);
