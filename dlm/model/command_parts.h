@@ -13,7 +13,8 @@
 //   unit length whatever its size (a 12 m walk has the shape of a 3 m one), so accuracy in metres
 //   does not depend on a fixed scale that long commands overflow. Turns, stops and vague amounts
 //   ("a few meters": no number) get `floor`. With `bare_metres`, a part with no distance but a
-//   number said without a unit, and no word of turning, takes that number as metres
+//   number said without a unit (at most the largest distance a command may ask), and no word of
+//   turning, takes that number as metres
 //   (COMMANDS.md: "a distance with no unit is metres"; "forward 7" is 7 m, not a count).
 //   The same rule serves training and sampling (ModelConfig::bare_metres).
 // Pure functions of their arguments; thread-safe.

@@ -41,8 +41,9 @@ double partScale(const text::StandardizedCommand& part, double floor, bool bare_
     if (slot.kind == text::QuantityKind::kDistance) return std::max(floor, slot.value);
   if (bare_metres && !turns(part.text))
     for (const text::NumericSlot& slot : part.slots)
-      if (slot.kind == text::QuantityKind::kCount && std::isfinite(slot.value))
-        return std::clamp(slot.value, floor, core::limits::kMaxDistance);
+      if (slot.kind == text::QuantityKind::kCount && std::isfinite(slot.value) &&
+          slot.value <= core::limits::kMaxDistance)  // past it, a bare number is no distance (degrees, a count)
+        return std::max(floor, slot.value);
   return floor;
 }
 

@@ -17,7 +17,8 @@ using geometry::Pose2;
 constexpr double kOvershoot = 1.15;  // 3 sigma of the widest subjective spread (5 %)
 constexpr double kMargin = 0.3;      // m the nominal path keeps from the area's edge
 constexpr double kReach = 0.5;       // m: a hidden target counts as reached
-constexpr double kAngledShare = 0.15; // of the translations drawn: a diagonal at an angle said in degrees
+constexpr double kAngledShare = 0.1;     // of the translations drawn: a diagonal at an angle said in degrees
+constexpr double kAngledShortest = 0.5;  // m: nobody gives an angle for a shorter move
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   return core::SplitMix64(a * 0x9E3779B97F4A7C15ull ^ b).next();
@@ -88,7 +89,7 @@ Step randomStep(const SessionState& s, core::SplitMix64& r) {
   if (u < 0.6) {
     if (r.chance(kAngledShare))
       return angledDiagonal(std::copysign(r.uniform(0.17, 1.4), r.uniform() - 0.5),
-                            roughDistance(r, c.min_distance, c.max_distance), s, r);
+                            roughDistance(r, std::max(c.min_distance, kAngledShortest), c.max_distance), s, r);
     static const double bearings[] = {0, 0, kPi, kPi / 2, -kPi / 2, kPi / 4, -kPi / 4, 3 * kPi / 4, -3 * kPi / 4};
     return translationToward(bearings[r.below(9)], roughDistance(r, c.min_distance, c.max_distance), s, r);
   }
@@ -109,8 +110,8 @@ Step seekingStep(const SessionState& s, core::SplitMix64& r) {
     return translationToward(bearing, std::max(dist, s.cfg.min_distance), s, r);
   if (std::abs(std::abs(a - kPi / 2) - kPi / 4) < kPi / 12 && r.chance(0.5))  // near a diagonal
     return translationToward(bearing, std::max(dist, s.cfg.min_distance), s, r);
-  if (a > kPi / 18 && a < 4 * kPi / 9 && r.chance(kAngledShare))  // straight for it, at the angle it lies
-    return angledDiagonal(bearing, std::max(dist, s.cfg.min_distance), s, r);
+  if (a > kPi / 18 && a < 4 * kPi / 9 && dist >= kAngledShortest && r.chance(kAngledShare))  // straight for it
+    return angledDiagonal(bearing, dist, s, r);
   if (a > 9 * kPi / 10)
     return r.chance(0.5) ? Step::turnAround() : Step::goal(chooseDistance(dist, s.leader, r.next()), kPi);
   return Step::turn(std::copysign(chooseAngle(a, s.leader, r.next()), bearing));

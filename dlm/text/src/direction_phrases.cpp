@@ -175,9 +175,21 @@ void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
 
 }  // namespace
 
+// "move left 75 deg" (a verb of turning the mapper read as going, or none: "left 30 deg"): a
+// motion whose only magnitude is an angle turns in place; with a distance it would go.
+void turnOfAnAngleAlone(Words& s, const std::vector<NumericSlot>& slots) {
+  const auto angle = [](const NumericSlot& n) { return n.kind == QuantityKind::kAngle; };
+  if (slots.empty() || !std::all_of(slots.begin(), slots.end(), angle)) return;
+  if (s[0] == "move")
+    s[0] = "turn";
+  else if (isSide(s[0]) || s[0] == "clockwise" || s[0] == "counterclockwise" || isNumber(s[0]))
+    s.insert(s.begin(), "turn");
+}
+
 void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   if (s.empty()) return;
   dropOverBeforeTo(s);
+  turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
   if (s[0] == "turn") {
     canonicalizeTurn(s);

@@ -12,6 +12,8 @@
 //     diagonals are unless said back; a forward diagonal with "at <num> deg" of another angle
 //     is that angle to the side: "to the left|right";
 //   - "at a <num> deg angle", "at an angle of <num> deg" -> "at <num> deg";
+//   - a motion whose only numbers are angles turns: "move left <num> deg" -> "turn left <num> deg"
+//     (a verb of turning read as going), "left <num> deg" -> "turn left <num> deg";
 //   - "over to the|your" -> "to the|your";
 //   - turns: "turn to the|your left" -> "turn left"; "turn left by <num> deg" -> "turn left
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left";

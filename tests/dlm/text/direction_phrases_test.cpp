@@ -39,6 +39,10 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
   EXPECT_EQ(standardizer().standardize("move diagonally left 2 m").text, "move diagonally forward left <num> m");
   EXPECT_EQ(standardizer().standardize("go diagonally to the right").text, "move diagonally forward right");
   EXPECT_EQ(standardizer().standardize("go diagonally back left").text, "move diagonally back left");
+  // A motion whose only number is an angle turns in place.
+  EXPECT_EQ(standardizer().standardize("move left 75 degrees").text, "turn left <num> deg");
+  EXPECT_EQ(standardizer().standardize("left 30 degrees").text, "turn left <num> deg");
+  EXPECT_EQ(standardizer().standardize("move 2 m at 30 degrees to the left").text, "move <num> m at <num> deg to the left");
   // An angle said is the motion's: the forward diagonal only names the side.
   EXPECT_EQ(standardizer().standardize("head forward and to the right at forty degrees for 9 metres").text,
             "move to the right at <num> deg for <num> m");
