@@ -57,6 +57,19 @@ void dropOverBeforeTo(Words& s) {
   }
 }
 
+// "turn right 60", "rotate clockwise 90": a turn's number without a unit is degrees.
+void degreesOfABareTurn(Words& s, std::vector<NumericSlot>& slots) {
+  for (std::size_t i = s.size(); i-- > 0;) {
+    if (!isNumber(s[i]) || (i + 1 < s.size() && s[i + 1] == "deg")) continue;
+    NumericSlot& slot = slots[slotIndex(s, i)];
+    if (slot.kind != QuantityKind::kCount || !(slot.value > 0 && slot.value <= 360)) continue;
+    slot.kind = QuantityKind::kAngle;
+    slot.spoken_unit = "deg";
+    slot.value = slot.spoken * kDiagonal / 45.0;
+    s.insert(s.begin() + static_cast<std::ptrdiff_t>(i + 1), "deg");
+  }
+}
+
 // A turn segment: "to the left" is the side, "by" only introduces the angle.
 void canonicalizeTurn(Words& s) {
   for (std::size_t i = 1; i + 2 < s.size(); ++i) {
@@ -192,6 +205,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
   if (s[0] == "turn") {
+    degreesOfABareTurn(s, slots);
     canonicalizeTurn(s);
     return;
   }

@@ -15,10 +15,12 @@
 //   - a motion whose only numbers are angles turns: "move left <num> deg" -> "turn left <num> deg"
 //     (a verb of turning read as going), "left <num> deg" -> "turn left <num> deg";
 //   - "over to the|your" -> "to the|your";
-//   - turns: "turn to the|your left" -> "turn left"; "turn left by <num> deg" -> "turn left
+//   - turns: a number without a unit is degrees ("turn right <num>" -> "turn right <num> deg");
+//     "turn to the|your left" -> "turn left"; "turn left by <num> deg" -> "turn left
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left";
 //   - holds: "stop right (there|now)" -> "stop" ("right" is the intensifier there).
-// It never changes a direction's sense or a number's value; a slot is removed only where the
+// It never changes a direction's sense or a number's value (a turn's bare number gets the unit
+// COMMANDS.md gives it, degrees); a slot is removed only where the
 // number restates the diagonal.
 
 #include <string>

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <string>
 
 #include "dlm/text/standardizer.h"
@@ -39,6 +41,13 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
   EXPECT_EQ(standardizer().standardize("move diagonally left 2 m").text, "move diagonally forward left <num> m");
   EXPECT_EQ(standardizer().standardize("go diagonally to the right").text, "move diagonally forward right");
   EXPECT_EQ(standardizer().standardize("go diagonally back left").text, "move diagonally back left");
+  // A turn's number without a unit is degrees.
+  const auto bare = standardizer().standardize("rotate clockwise 90");
+  EXPECT_EQ(bare.text, "turn clockwise <num> deg");
+  ASSERT_EQ(bare.slots.size(), 1u);
+  EXPECT_EQ(bare.slots[0].kind, QuantityKind::kAngle);
+  EXPECT_NEAR(bare.slots[0].value, std::acos(0.0), 1e-12);
+  EXPECT_EQ(standardizer().standardize("turn right 60 and go forward 5").text, "turn right <num> deg then move forward <num>");
   // A motion whose only number is an angle turns in place.
   EXPECT_EQ(standardizer().standardize("move left 75 degrees").text, "turn left <num> deg");
   EXPECT_EQ(standardizer().standardize("left 30 degrees").text, "turn left <num> deg");
