@@ -67,6 +67,11 @@ struct ModelConfig {
   /// A part's unitless number is its scale in metres where it names no distance and no turn
   /// (partScale()); false, every model file before it: such a part gets magnitude_floor.
   bool bare_metres = false;
+  /// What the noise predictor's output is. false, every model file before it: the noise eps.
+  /// true: v = sqrt(ab) eps - sqrt(1 - ab) x0 (Salimans & Ho 2022), whose x0 estimate stays
+  /// well-conditioned at the noisiest steps, where eps's divides by sqrt(ab); sampling turns
+  /// it into the noise, eps = sqrt(1 - ab) x_t + sqrt(ab) v, exactly.
+  bool v_prediction = false;
 };
 
 /// Which code evaluates the noise predictor at every DDIM step. Both give the same samples

@@ -48,6 +48,7 @@ struct TrainingConfig {
   bool part_by_part = false;
   double magnitude_floor = 2.0;  ///< m
   bool bare_metres = false;      ///< model::ModelConfig::bare_metres (part_by_part only)
+  bool v_prediction = false;     ///< model::ModelConfig::v_prediction: the network learns v, not the noise
   /// Robustness to what the standardizer could not read: per word token, the probability it
   /// becomes [UNK]; per command, the probability an [UNK] is inserted at a random place.
   double unknown_replace = 0.0;

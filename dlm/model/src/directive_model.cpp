@@ -221,12 +221,23 @@ void ddimUpdateInPlace(torch::Tensor& x, const torch::Tensor& eps, double alpha_
   if (noise.defined()) x.add_(noise, noise_scale);
 }
 
+/// The network's output as the noise it predicts: itself, or, from v (ModelConfig::v_prediction),
+/// eps = sqrt(1 - ab) x + sqrt(ab) v, written into `buffer` (x's shape).
+const torch::Tensor& asNoise(const torch::Tensor& out, const torch::Tensor& x, double alpha_bar, bool v,
+                             torch::Tensor& buffer) {
+  if (!v) return out;
+  at::mul_out(buffer, x, std::sqrt(1 - alpha_bar));
+  buffer.add_(out, std::sqrt(alpha_bar));
+  return buffer;
+}
+
 /// What the DDIM loop of one part needs besides the network: its steps, the options, the random
 /// stream, and where its stages' times go.
 struct DdimLoop {
   const DiffusionSchedule& schedule;
   const std::vector<int>& steps;
   const SampleOptions& options;
+  bool v_prediction;  ///< the network predicts v, not the noise
   at::Generator& generator;
   SampleTimings& time;
   Clock::time_point& clock;
@@ -256,12 +267,13 @@ void denoiseSamples(DlmNetworkImpl& network, const torch::Tensor& memory, const 
   const std::int64_t count = x.size(0);
   Denoiser denoiser(network, memory, mask, loop.steps, count);
   time.setup_ms += lap(clock);
-  torch::Tensor x0 = torch::empty_like(x);
+  torch::Tensor x0 = torch::empty_like(x), noise_of_v = torch::empty_like(x);
   for (std::size_t i = 0; i < loop.steps.size(); ++i) {
-    const torch::Tensor& eps = denoiser.predictNoise(x, i);
+    const double ab = loop.schedule.alphaBar(loop.steps[i]);
+    const torch::Tensor& eps = asNoise(denoiser.predictNoise(x, i), x, ab, loop.v_prediction, noise_of_v);
     time.step_ms[i] += lap(clock);
     const torch::Tensor step_noise = noise[i].defined() ? noise[i].narrow(0, first, count) : torch::Tensor();
-    ddimUpdateInPlace(x, eps, loop.schedule.alphaBar(loop.steps[i]), loop.update(i), step_noise,
+    ddimUpdateInPlace(x, eps, ab, loop.update(i), step_noise,
                       loop.noiseScale(i).value_or(0.0), x0);
     time.update_ms += lap(clock);
   }
@@ -323,9 +335,10 @@ void referenceLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const t
   const torch::Tensor masks = mask.expand({K, mask.size(1)});
   for (std::size_t i = 0; i < loop.steps.size(); ++i) {
     const int t = loop.steps[i];
-    const torch::Tensor eps = network.predictNoise(x, torch::full({K}, t, torch::kLong), memories, masks);
-    loop.time.step_ms[i] += lap(loop.clock);
+    const torch::Tensor out = network.predictNoise(x, torch::full({K}, t, torch::kLong), memories, masks);
     const double ab = loop.schedule.alphaBar(t);
+    const torch::Tensor eps = loop.v_prediction ? std::sqrt(1 - ab) * x + std::sqrt(ab) * out : out;
+    loop.time.step_ms[i] += lap(loop.clock);
     const DiffusionSchedule::Update u = loop.update(i);
     // Clipping x0 keeps early, noisy predictions inside the data's range.
     const torch::Tensor x0_hat = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
@@ -350,7 +363,7 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
   const auto [memory, mask] = encodePart(network, part.encoding);
   time.encode_ms += lap(clock);
   auto generator = at::detail::createCPUGenerator(seed);
-  const DdimLoop loop{schedule, steps, o, generator, time, clock};
+  const DdimLoop loop{schedule, steps, o, config_.v_prediction, generator, time, clock};
   torch::Tensor x = o.temperature * torch::randn({o.samples, config_.shape.horizon, kPoseFeatures}, generator);
   if (o.path == InferencePath::kFast)
     fastLoop(network, memory, mask, loop, x);

@@ -113,6 +113,7 @@ void DirectiveModel::save(const std::string& path) const {
     header["magnitude_floor"] = config_.magnitude_floor;
     if (config_.bare_metres) header["bare_metres"] = true;
   }
+  if (config_.v_prediction) header["prediction"] = "v";
   Bytes b;
   b.data.append(kMagic, sizeof(kMagic));
   b.put<std::uint32_t>(kVersion);
@@ -182,6 +183,10 @@ std::shared_ptr<DirectiveModel> DirectiveModel::fromBytes(const std::string& dat
     config.part_by_part = header.value("part_by_part", false);
     config.magnitude_floor = header.value("magnitude_floor", 0.0);
     config.bare_metres = header.value("bare_metres", false);
+    const std::string prediction = header.value("prediction", std::string("epsilon"));
+    if (prediction != "epsilon" && prediction != "v")
+      throw ModelError(path, "prediction must be \"epsilon\" or \"v\", not \"" + prediction + "\"");
+    config.v_prediction = prediction == "v";
     if (config.part_by_part && !(config.magnitude_floor > 0 && config.magnitude_floor < 1000))
       throw ModelError(path, "magnitude_floor must be a positive number of metres");
     validateShape(config.shape, path);

@@ -74,6 +74,7 @@ TrainingConfig TrainingConfig::fromJson(const std::string& text, const std::stri
     c.part_by_part = take(j, "part_by_part", c.part_by_part, seen);
     c.magnitude_floor = take(j, "magnitude_floor", c.magnitude_floor, seen);
     c.bare_metres = take(j, "bare_metres", c.bare_metres, seen);
+    c.v_prediction = take(j, "v_prediction", c.v_prediction, seen);
     c.unknown_replace = take(j, "unknown_replace", c.unknown_replace, seen);
     c.unknown_insert = take(j, "unknown_insert", c.unknown_insert, seen);
     c.word_dropout = take(j, "word_dropout", c.word_dropout, seen);
@@ -141,6 +142,7 @@ std::string TrainingConfig::toJson() const {
     j["magnitude_floor"] = magnitude_floor;
     if (bare_metres) j["bare_metres"] = true;
   }
+  if (v_prediction) j["v_prediction"] = true;
   if (unknown_replace > 0 || unknown_insert > 0) {
     j["unknown_replace"] = unknown_replace;
     j["unknown_insert"] = unknown_insert;
@@ -270,6 +272,8 @@ struct Trainer::Impl {
     const torch::Tensor eps = torch::randn(x0.sizes(), generator);
     const torch::Tensor ab = alpha_bar.index_select(0, t).view({B, 1, 1});
     const torch::Tensor noisy = ab.sqrt() * x0 + (1 - ab).sqrt() * eps;
+    // The network's target: the noise, or v = sqrt(ab) eps - sqrt(1 - ab) x0 (ModelConfig::v_prediction).
+    const torch::Tensor target = config.v_prediction ? ab.sqrt() * eps - (1 - ab).sqrt() * x0 : eps;
 
     model::DlmNetwork net = model->network();
     TextBatch text = textOf(index, config.unknown_insert > 0 ? 1 : 0);
@@ -277,7 +281,7 @@ struct Trainer::Impl {
     float loss_value = 0;
     if (replicas.empty()) {
       auto [memory, mask] = net->encode(text.ids, text.numeric, text.attention);
-      const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), eps);
+      const torch::Tensor loss = torch::mse_loss(net->predictNoise(noisy, t, memory, mask), target);
       for (auto& group : optimizer->param_groups())
         static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
       optimizer->zero_grad();
@@ -286,7 +290,7 @@ struct Trainer::Impl {
     } else {
       for (auto& group : optimizer->param_groups())
         static_cast<torch::optim::AdamWOptions&>(group.options()).lr(learningRate());
-      loss_value = shardedBackward(noisy, t, eps, text);
+      loss_value = shardedBackward(noisy, t, target, text);
     }
     torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
     optimizer->step();
@@ -300,7 +304,7 @@ struct Trainer::Impl {
   /// of the batch mean) back-propagated through its own copy of the network at once; the
   /// copies' gradients are then added to the network's in shard order, so the sum, and the
   /// weights, are the same on every run with the same number of threads.
-  float shardedBackward(const torch::Tensor& noisy, const torch::Tensor& t, const torch::Tensor& eps,
+  float shardedBackward(const torch::Tensor& noisy, const torch::Tensor& t, const torch::Tensor& target,
                         const TextBatch& text) {
     const std::int64_t B = noisy.size(0), S = std::int64_t(replicas.size()) + 1;
     std::vector<float> losses(static_cast<std::size_t>(S), 0.0f);
@@ -313,7 +317,8 @@ struct Trainer::Impl {
         for (auto& p : net->parameters()) p.mutable_grad() = torch::Tensor();
         auto [memory, mask] = net->encode(shard(text.ids), shard(text.numeric), shard(text.attention));
         const torch::Tensor loss =
-            torch::mse_loss(net->predictNoise(shard(noisy), shard(t), memory, mask), shard(eps)) * (double(rows) / B);
+            torch::mse_loss(net->predictNoise(shard(noisy), shard(t), memory, mask), shard(target)) *
+            (double(rows) / B);
         loss.backward();
         losses[std::size_t(s)] = loss.item<float>();
       } catch (...) {
@@ -493,6 +498,7 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
   model_config.part_by_part = m.config.part_by_part;
   model_config.magnitude_floor = m.config.magnitude_floor;
   model_config.bare_metres = m.config.bare_metres;
+  model_config.v_prediction = m.config.v_prediction;
   model_config.provenance = "trained by dlm-train on synthetic::DatasetConfig::training(" +
                             std::to_string(m.config.dataset_seed) + "); config " +
                             json::parse(m.config.toJson()).dump();

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "dlm/model/diffusion_schedule.h"
 #include "dlm/model/directive_model.h"
@@ -154,6 +155,30 @@ TEST(Denoiser, AnotherShapeMatchesToo) {
   EXPECT_LE(largestPoseDifference(otherShapeModel()->sample("turn left", fast),
                                   otherShapeModel()->sample("turn left", reference)),
             kUntrainedTolerance);
+}
+
+// A v-predicting model (ModelConfig::v_prediction): both paths turn v into the same noise, and
+// the flag is the model file's.
+TEST(Denoiser, AVPredictingModelMatchesTooAndKeepsItsFlag) {
+  ModelConfig config = otherShapeModel()->config();
+  config.v_prediction = true;
+  const DirectiveModel v(config, otherShapeModel()->tokenizer(), 3);
+  SampleOptions fast;
+  fast.samples = 3;
+  fast.atld = false;
+  SampleOptions reference = fast;
+  reference.path = InferencePath::kReference;
+  EXPECT_LE(largestPoseDifference(v.sample("move forward five meters", fast),
+                                  v.sample("move forward five meters", reference)),
+            1e-3);
+  // The same weights read as predicting the noise give other samples: the flag is used.
+  EXPECT_GT(largestPoseDifference(v.sample("move forward five meters", fast),
+                                  otherShapeModel()->sample("move forward five meters", fast)),
+            1e-2);
+  const std::string file = ::testing::TempDir() + "v_prediction.model";
+  v.save(file);
+  EXPECT_TRUE(DirectiveModel::load(file)->config().v_prediction);
+  std::remove(file.c_str());
 }
 
 TEST(Denoiser, TimesEveryStage) {
