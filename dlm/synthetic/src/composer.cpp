@@ -240,15 +240,17 @@ std::optional<Part> turn(const Step& s, const LeaderStyle& st, Rng& r) {
   }
   if (s.magnitude == Magnitude::Slight) {
     const std::string dir = r.pick(Words{side, "to the " + side, "to your " + side});
+    // COMMANDS.md: a small amount to the side is a slight turn "whatever the verb".
+    const std::string v = r.chance(0.4) ? r.pick(kMoveVerbs) : tv;
     switch (r.below(4)) {
       case 0:
-        return Part{tv + " slightly " + dir, true};
+        return Part{v + " slightly " + dir, true};
       case 1:
-        return Part{tv + " " + dir + " slightly", true};
+        return Part{v + " " + dir + " slightly", true};
       case 2:
-        return Part{tv + " " + r.pick(Words{"a little", "a bit", "a little bit"}) + " " + dir, true};
+        return Part{v + " " + r.pick(Words{"a little", "a bit", "a little bit"}) + " " + dir, true};
       default:
-        return Part{tv + " " + dir + " " + r.pick(Words{"a little", "a bit", "just a bit"}), true};
+        return Part{v + " " + dir + " " + r.pick(Words{"a little", "a bit", "just a bit"}), true};
     }
   }
   const double deg = std::abs(s.angle) * 180.0 / kPi;

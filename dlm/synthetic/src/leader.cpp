@@ -285,7 +285,8 @@ std::string stepPhrase(const Step& s, const Ctx& c) {
       return fill(r.pick(T.around), c, s, "");
     case Action::Turn: {
       const std::string side = sideOf(s.angle);
-      if (s.magnitude == Magnitude::Slight) return fill(r.pick(T.slight), c, s, side);
+      // COMMANDS.md: a small amount to the side is a slight turn "whatever the verb".
+      if (s.magnitude == Magnitude::Slight) return fill(r.pick(r.chance(0.3) ? T.small_side : T.slight), c, s, side);
       if (s.magnitude == Magnitude::Unstated) return fill(r.pick(T.turn), c, s, side);
       return fill(r.pick(T.turn_angle), c, s, side);
     }
