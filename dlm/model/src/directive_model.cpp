@@ -130,7 +130,8 @@ PreparedCommand DirectiveModel::prepare(std::string_view command) const {
     out.parts.push_back({s.text, tokenizer_.encode(s), config_.position_scale});
   } else {
     for (const text::StandardizedCommand& part : splitParts(s))
-      out.parts.push_back({part.text, tokenizer_.encode(part), partScale(part, config_.magnitude_floor, config_.bare_metres)});
+      out.parts.push_back(
+          {part.text, tokenizer_.encode(part), partScale(part, config_.magnitude_floor, config_.bare_metres)});
     if (out.parts.empty()) out.parts.push_back({s.text, tokenizer_.encode(s), config_.magnitude_floor});
   }
   for (std::size_t i = 0; i < out.parts.size(); ++i)
@@ -273,8 +274,7 @@ void denoiseSamples(DlmNetworkImpl& network, const torch::Tensor& memory, const 
     const torch::Tensor& eps = asNoise(denoiser.predictNoise(x, i), x, ab, loop.v_prediction, noise_of_v);
     time.step_ms[i] += lap(clock);
     const torch::Tensor step_noise = noise[i].defined() ? noise[i].narrow(0, first, count) : torch::Tensor();
-    ddimUpdateInPlace(x, eps, ab, loop.update(i), step_noise,
-                      loop.noiseScale(i).value_or(0.0), x0);
+    ddimUpdateInPlace(x, eps, ab, loop.update(i), step_noise, loop.noiseScale(i).value_or(0.0), x0);
     time.update_ms += lap(clock);
   }
 }

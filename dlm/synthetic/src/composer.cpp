@@ -315,7 +315,7 @@ std::optional<Part> goal(const Step& s, bool first, const LeaderStyle& st, Rng& 
       return Part{r.pick(kMoveVerbs) + " to the " + o + ", " + r.pick(Words{"it's ", "it is "}) + where, true};
     case 2: {
       const std::string there = near(b, 0)               ? r.pick(Words{"ahead", "in front of you", "straight ahead"})
-                                : near(std::abs(b), kPi)     ? std::string("behind you")
+                                : near(std::abs(b), kPi) ? std::string("behind you")
                                 : near(std::abs(b), kPi / 4) ? std::string("ahead and to your ") + sideOf(b)
                                                              : r.pick(Words{"to your ", "on your "}) + sideOf(b);
       return Part{r.pick(kMoveVerbs) + " to the " + o + " " + d + " " + there, true};

@@ -14,9 +14,9 @@ namespace {
 
 using geometry::kPi;
 using geometry::Pose2;
-constexpr double kOvershoot = 1.15;  // 3 sigma of the widest subjective spread (5 %)
-constexpr double kMargin = 0.3;      // m the nominal path keeps from the area's edge
-constexpr double kReach = 0.5;       // m: a hidden target counts as reached
+constexpr double kOvershoot = 1.15;      // 3 sigma of the widest subjective spread (5 %)
+constexpr double kMargin = 0.3;          // m the nominal path keeps from the area's edge
+constexpr double kReach = 0.5;           // m: a hidden target counts as reached
 constexpr double kAngledShare = 0.1;     // of the translations drawn: a diagonal at an angle said in degrees
 constexpr double kAngledShortest = 0.5;  // m: nobody gives an angle for a shorter move
 

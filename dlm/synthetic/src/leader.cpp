@@ -127,22 +127,20 @@ const Templates kBlind = {
 };
 
 const Words& blindList() {
-  static const Words w = {"shift",    "glide",  "cruise",   "trundle",  "twist",   "swing",    "wheel",
-                          "bin",      "pallet", "bucket",   "listen",   "dead",    "line",     "side",
-                          "sidestep", "corner", "round",    "opposite", "hair",    "fraction", "inch",
-                          "ease",     "still",  "anywhere", "cover",    "located", "placed",   "rear",
-                          "waiting",  "out",    "through",  "keep",     "going",   "favour",
-                          "angled",   "course"};
+  static const Words w = {"shift",  "glide",    "cruise", "trundle",  "twist",   "swing", "wheel",    "bin",
+                          "pallet", "bucket",   "listen", "dead",     "line",    "side",  "sidestep", "corner",
+                          "round",  "opposite", "hair",   "fraction", "inch",    "ease",  "still",    "anywhere",
+                          "cover",  "located",  "placed", "rear",     "waiting", "out",   "through",  "keep",
+                          "going",  "favour",   "angled", "course"};
   return w;
 }
 
 const Words& heldOutList() {
-  static const Words w = {"proceed", "travel",   "advance", "scoot",    "roll",       "pivot",    "swivel",
-                          "cone",    "crate",    "ladder",  "hmm",      "er",         "alrighty", "yo",
-                          "onward",  "rearward", "retreat", "leftward", "rightward",  "hang",     "spin",
-                          "flip",    "veer",     "touch",   "nudge",    "marginally", "tad",      "smidge",
-                          "freeze",  "halt",     "put",     "kindly",   "find",       "sits",     "kind",
-                          "angle",   "bearing"};
+  static const Words w = {"proceed", "travel",     "advance",   "scoot",  "roll",     "pivot", "swivel", "cone",
+                          "crate",   "ladder",     "hmm",       "er",     "alrighty", "yo",    "onward", "rearward",
+                          "retreat", "leftward",   "rightward", "hang",   "spin",     "flip",  "veer",   "touch",
+                          "nudge",   "marginally", "tad",       "smidge", "freeze",   "halt",  "put",    "kindly",
+                          "find",    "sits",       "kind",      "angle",  "bearing"};
   return w;
 }
 
@@ -285,8 +283,10 @@ std::string stepPhrase(const Step& s, const Ctx& c) {
       return fill(r.pick(T.around), c, s, "");
     case Action::Turn: {
       const std::string side = sideOf(s.angle);
-      // COMMANDS.md: a small amount to the side is a slight turn "whatever the verb".
-      if (s.magnitude == Magnitude::Slight) return fill(r.pick(r.chance(0.3) ? T.small_side : T.slight), c, s, side);
+      // COMMANDS.md: a small amount to the side is a slight turn "whatever the verb". Training
+      // leaders only: the test and blind leaders' words stay frozen (leader_frozen_test.cpp).
+      if (s.magnitude == Magnitude::Slight)
+        return fill(r.pick(!c.st.held_out && r.chance(0.3) ? T.small_side : T.slight), c, s, side);
       if (s.magnitude == Magnitude::Unstated) return fill(r.pick(T.turn), c, s, side);
       return fill(r.pick(T.turn_angle), c, s, side);
     }

@@ -25,10 +25,10 @@ const Words& otherKnownWords() {
     Words v = {
         // implicit goals and function words
         "i", "am", "me", "my", "you", "your", "we", "us", "is", "are", "be", "the", "a", "an", "to", "of", "on", "in",
-        "at", "from", "over", "here", "there", "it", "them", "this", "that", "standing", "stand", "sit", "sitting", "waiting",
-        "object", "dock", "door", "wall", "position", "place", "spot", "side", "way", "where", "near", "next", "beside",
-        "by", "with", "for", "location", "target", "goal", "charger", "station", "person", "me", "up", "down", "all",
-        "again", "once", "twice", "times", "full", "circle", "angle", "what", "where", "and", "or",
+        "at", "from", "over", "here", "there", "it", "them", "this", "that", "standing", "stand", "sit", "sitting",
+        "waiting", "object", "dock", "door", "wall", "position", "place", "spot", "side", "way", "where", "near",
+        "next", "beside", "by", "with", "for", "location", "target", "goal", "charger", "station", "person", "me", "up",
+        "down", "all", "again", "once", "twice", "times", "full", "circle", "angle", "what", "where", "and", "or",
         // vague quantities
         "little", "bit", "slightly", "couple", "few", "several", "tad", "tiny", "small", "some", "more", "further",
         "much", "lot", "quite", "very", "less", "same", "half", "quarter", "about", "around", "approximately",

@@ -477,8 +477,9 @@ Trainer::Trainer(TrainingConfig config, const synthetic::Dataset& train,
   say("kept " + std::to_string(kept.size()) + " with a motion meaning");
   if (kept.empty()) throw std::invalid_argument("trainer: no utterance with a motion meaning");
 
-  const TrainingExamples rows = buildExamples(
-      train, kept, kept_trajectory, {m.config.part_by_part, m.config.magnitude_floor, m.config.position_scale, m.config.bare_metres});
+  const TrainingExamples rows =
+      buildExamples(train, kept, kept_trajectory,
+                    {m.config.part_by_part, m.config.magnitude_floor, m.config.position_scale, m.config.bare_metres});
   if (m.config.part_by_part)
     say(std::to_string(rows.commands.size()) + " rows, " + std::to_string(rows.sequences_split) +
         " sequences learnt part by part, " + std::to_string(rows.sequences_skipped) +

@@ -43,10 +43,12 @@ class Builder {
       out_.sequences_skipped += 1;
       return;
     }
-    if (parts.size() == 1) return row(parts[0], trajectory, model::partScale(parts[0], settings_.magnitude_floor, settings_.bare_metres));
+    if (parts.size() == 1)
+      return row(parts[0], trajectory, model::partScale(parts[0], settings_.magnitude_floor, settings_.bare_metres));
     out_.sequences_split += 1;
     for (std::size_t p = 0; p < parts.size(); ++p)
-      row(parts[p], partDemo(std::size_t(trajectory), p), model::partScale(parts[p], settings_.magnitude_floor, settings_.bare_metres));
+      row(parts[p], partDemo(std::size_t(trajectory), p),
+          model::partScale(parts[p], settings_.magnitude_floor, settings_.bare_metres));
   }
 
   TrainingExamples take() { return std::move(out_); }

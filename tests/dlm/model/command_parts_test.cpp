@@ -54,7 +54,7 @@ TEST(CommandParts, ABareNumberIsMetresWhereThePartDoesNotTurn) {
   EXPECT_DOUBLE_EQ(scaleOf("forward 7", false), 2.0);  // every model file before the rule
   EXPECT_DOUBLE_EQ(scaleOf("turn right 60", true), 2.0);
   EXPECT_DOUBLE_EQ(scaleOf("rotate clockwise 90", true), 2.0);
-  EXPECT_DOUBLE_EQ(scaleOf("go forward 1", true), 2.0);   // the floor still holds
+  EXPECT_DOUBLE_EQ(scaleOf("go forward 1", true), 2.0);  // the floor still holds
   EXPECT_DOUBLE_EQ(scaleOf("go forward 12", true), 12.0);
   EXPECT_DOUBLE_EQ(scaleOf("move 90 toward the left", true), 2.0);  // past 12, a bare number is no distance
   EXPECT_DOUBLE_EQ(scaleOf("go forward 3 m", true), 3.0);

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <string>
 
 #include "dlm/text/standardizer.h"
@@ -47,11 +46,13 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
   ASSERT_EQ(bare.slots.size(), 1u);
   EXPECT_EQ(bare.slots[0].kind, QuantityKind::kAngle);
   EXPECT_NEAR(bare.slots[0].value, std::acos(0.0), 1e-12);
-  EXPECT_EQ(standardizer().standardize("turn right 60 and go forward 5").text, "turn right <num> deg then move forward <num>");
+  EXPECT_EQ(standardizer().standardize("turn right 60 and go forward 5").text,
+            "turn right <num> deg then move forward <num>");
   // A motion whose only number is an angle turns in place.
   EXPECT_EQ(standardizer().standardize("move left 75 degrees").text, "turn left <num> deg");
   EXPECT_EQ(standardizer().standardize("left 30 degrees").text, "turn left <num> deg");
-  EXPECT_EQ(standardizer().standardize("move 2 m at 30 degrees to the left").text, "move <num> m at <num> deg to the left");
+  EXPECT_EQ(standardizer().standardize("move 2 m at 30 degrees to the left").text,
+            "move <num> m at <num> deg to the left");
   // An angle said is the motion's: the forward diagonal only names the side.
   EXPECT_EQ(standardizer().standardize("head forward and to the right at forty degrees for 9 metres").text,
             "move to the right at <num> deg for <num> m");

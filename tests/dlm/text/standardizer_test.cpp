@@ -74,7 +74,7 @@ const std::vector<Phrasing>& phrasings() {
       {"move forward a little", "move forward a little", {}},
       {"move forward five", "move forward <num>", {{5, ""}}},
       {"rigth", "right", {}},
-      {"rotate clockwise 90", "turn clockwise <num>", {{90, ""}}},
+      {"rotate clockwise 90", "turn clockwise <num> deg", {{90, "deg"}}},
       {"stay", "stay", {}},
       {"stop", "stop", {}},
       {"the dock is 2 m ahead", "the dock is <num> m ahead", {{2, "m"}}},

@@ -32,7 +32,7 @@ TEST(Standardizer, HeldOutSynonymsAreMappedThroughWordNet) {
       {"pivot", "pivot left", "turn left"},
       {"swivel", "swivel left", "turn left"},
       {"veer", "veer left", "turn left"},
-      {"rotate", "rotate clockwise 90", "turn clockwise <num>"},
+      {"rotate", "rotate clockwise 90", "turn clockwise <num> deg"},
       {"halt", "halt", "stop"},
       {"freeze", "freeze", "stop"},  // via WordNet's "stop dead", not its "change state, turn"
       {"travel", "travel forward", "move forward"},
