@@ -16,12 +16,11 @@
 //   part's few tokens (padding keys are dropped: their softmax weight is exactly 0);
 // - the first layer's self-attention projection folded with the 4-feature input projection, the
 //   positions and the step token (a 4-wide matrix product instead of a 64-wide one).
-// And per step, the self-attention of every sample and head takes two batched products of K items
-// instead of K * heads (see selfAttention(): LibTorch's bmm pays one BLAS call per item).
-// Each step writes into buffers allocated here, through out= and in-place kernels; the only tensor
-// data allocated per step is LayerNorm's output (LibTorch 1.13 has no out= kernel for it: its out
-// variant allocates and copies).
-//
+// And a step is not LibTorch calls but the kernels of dlm/model/src/row_kernels.h on buffers made
+// here: one OpenBLAS product per projection, the self-attention per sample and head on the
+// head's own 16 columns, LayerNorm fused with its residual add, Eigen's vectorized exp and erf.
+// At these sizes (352 rows of 64) LibTorch's per-call cost was most of a step; nothing is
+// allocated per step.
 // Units: poses as the network's features (x/S, y/S, cos theta, sin theta); steps are the
 // diffusion schedule's integers in [0, T).
 // Thread safety: one object per thread (it owns its buffers); the network is only read, so several
@@ -45,42 +44,46 @@ class Denoiser {
   Denoiser(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& memory_mask,
            const std::vector<int>& steps, std::int64_t samples);
 
+  /// A predictor for `samples` samples of the same part and steps as `prepared`, sharing its
+  /// weights (read-only, so the two may run on two threads) with buffers of its own.
+  Denoiser(const Denoiser& prepared, std::int64_t samples);
+
   /// The predicted noise (K, H, 4) for `noisy` (K, H, 4), contiguous, at steps[index]: a buffer of
   /// this object, overwritten by the next call.
   const torch::Tensor& predictNoise(const torch::Tensor& noisy, std::size_t index);
 
  private:
-  /// One decoder layer's weights in the forms the loop uses; *_t are transposed for addmm.
+  /// One decoder layer's weights in the forms the loop uses, contiguous; a weight is (out, in) as
+  /// a Linear layer stores it. Per-step tensors have the steps first.
   struct Layer {
-    torch::Tensor qkv_weight_t, qkv_bias;  // the query's third scaled by 1/sqrt(head_dim)
-    torch::Tensor self_out_weight_t, self_out_bias;
-    torch::Tensor score_weight_t, score_bias_column;  // per step: (S, heads * n, d), (S, heads * n, 1)
-    torch::Tensor value_out, cross_out_bias;          // per step: (S, heads * n, d); (d)
-    torch::Tensor ff1_weight_t, ff1_bias, ff2_weight_t, ff2_bias;
+    torch::Tensor qkv_weight, qkv_bias;  // (3d, d), (3d); the query's third scaled by 1/sqrt(head_dim)
+    torch::Tensor self_out_weight, self_out_bias;
+    torch::Tensor score_weight, score_bias;   // (S, heads * n, d), (S, heads * n)
+    torch::Tensor value_out, cross_out_bias;  // (S, heads * n, d), (d)
+    torch::Tensor ff1_weight, ff1_bias, ff2_weight, ff2_bias;
     torch::Tensor norm_weight[3], norm_bias[3];
     double norm_eps[3] = {1e-5, 1e-5, 1e-5};
   };
 
+  void allocateBuffers();
   void prepareInput(DlmNetworkImpl& network, const torch::Tensor& step_embeddings);
   void prepareCrossAttention(const torch::nn::MultiheadAttentionImpl& attention, const torch::Tensor& memory,
                              const torch::Tensor& step_embeddings, Layer& layer) const;
-  torch::Tensor selfAttention(const Layer& layer, const torch::Tensor& tokens);
-  torch::Tensor crossAttention(const Layer& layer, const torch::Tensor& tokens, std::size_t index);
-  torch::Tensor feedForward(const Layer& layer, const torch::Tensor& tokens);
-  torch::Tensor addAndNorm(const Layer& layer, int which, const torch::Tensor& residual);
+  void projectQkv(const Layer& layer, std::size_t l, const float* x, std::int64_t s);
+  void selfAttention(const Layer& layer);
+  void crossAttention(const Layer& layer, std::int64_t s);
+  void feedForward(const Layer& layer);
 
   std::int64_t samples_, horizon_, width_, heads_, keys_;  // keys_: n = 1 + the memory's real tokens
   std::vector<Layer> layers_;
-  // The first layer's input, folded: tokens = x W_in^T + input_bias[s], qkv = x first_qkv_weight_t + first_qkv_bias[s].
-  torch::Tensor input_weight_t_, input_bias_, first_qkv_weight_t_, first_qkv_bias_;
-  torch::Tensor out_norm_weight_, out_norm_bias_, pose_out_weight_t_, pose_out_bias_;
+  // The first layer's input, folded: tokens = x W_in^T + input_bias[s], qkv = x first_qkv_weight^T + first_qkv_bias[s].
+  torch::Tensor input_weight_, input_bias_, first_qkv_weight_,
+      first_qkv_bias_;  // (d, 4), (S, H, d), (3d, 4), (S, H, 3d)
+  torch::Tensor out_norm_weight_, out_norm_bias_, pose_out_weight_, pose_out_bias_;
   double out_norm_eps_ = 1e-5;
-  torch::Tensor query_mask_, value_mask_;  // 1 in each head's own columns, 0 elsewhere
-  // Buffers, and views of them that the out= kernels write through.
-  torch::Tensor tokens_, qkv_, masked_queries_, masked_values_, scores_, probs_, merged_, y_, cross_scores_,
-      cross_probs_, hidden_, noise_;
-  torch::Tensor masked_queries_flat_, masked_values_flat_, probs_flat_, merged_by_sample_, cross_scores_by_head_,
-      cross_probs_by_head_, noise_rows_;
+  // Buffers, rows = K * H: tokens (rows, d), qkv (rows, 3d), scores (K * heads * H, H), merged and y
+  // (rows, d), cross (rows, heads * n), hidden (rows, feedforward), noise (K, H, 4).
+  torch::Tensor tokens_, qkv_, scores_, merged_, y_, cross_, hidden_, noise_;
 };
 
 }  // namespace s2t::dlm::model

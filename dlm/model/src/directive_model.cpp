@@ -210,16 +210,23 @@ std::pair<torch::Tensor, torch::Tensor> encodePart(DlmNetworkImpl& network, cons
   return network.encode(ids, numeric, attention);
 }
 
-/// One DDIM update of `x` in place: the reference loop's arithmetic (referenceLoop()) in fewer
-/// kernel calls (two of its products fused into adds with a scale), so the same up to float
-/// rounding; `x0` is a buffer of x's shape, `noise` (when defined) the step's fresh noise.
+/// One DDIM update of `x` in place: the reference loop's arithmetic (referenceLoop()) in one pass
+/// over the floats, so the same up to float rounding; `noise` (when defined) the step's fresh
+/// noise. All three contiguous, of one shape.
 void ddimUpdateInPlace(torch::Tensor& x, const torch::Tensor& eps, double alpha_bar, const DiffusionSchedule::Update& u,
-                       const torch::Tensor& noise, double noise_scale, torch::Tensor& x0) {
-  at::sub_out(x0, x, eps, std::sqrt(1 - alpha_bar));
-  x0.div_(std::sqrt(alpha_bar)).clamp_(-3.0, 3.0);
-  at::mul_out(x, eps, u.direction);
-  x.add_(x0, u.signal);
-  if (noise.defined()) x.add_(noise, noise_scale);
+                       const torch::Tensor& noise, double noise_scale) {
+  float* xs = x.data_ptr<float>();
+  const float* es = eps.data_ptr<float>();
+  const float* ns = noise.defined() ? noise.data_ptr<float>() : nullptr;
+  const auto from_eps = static_cast<float>(std::sqrt(1 - alpha_bar)),
+             to_x0 = static_cast<float>(1 / std::sqrt(alpha_bar));
+  const auto signal = static_cast<float>(u.signal), direction = static_cast<float>(u.direction),
+             scale = static_cast<float>(noise_scale);
+  for (std::int64_t i = 0, n = x.numel(); i < n; ++i) {
+    // Clipping x0 keeps early, noisy predictions inside the data's range.
+    const float x0 = std::clamp((xs[i] - from_eps * es[i]) * to_x0, -3.0f, 3.0f);
+    xs[i] = direction * es[i] + signal * x0 + (ns ? scale * ns[i] : 0.0f);
+  }
 }
 
 /// The network's output as the noise it predicts: itself, or, from v (ModelConfig::v_prediction),
@@ -262,19 +269,16 @@ std::vector<torch::Tensor> drawNoise(const DdimLoop& loop, torch::IntArrayRef si
 }
 
 /// The fast loop on samples [first, first + K') of the part, `x` (K', H, 4) a view of them.
-void denoiseSamples(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask,
-                    const DdimLoop& loop, const std::vector<torch::Tensor>& noise, torch::Tensor x, std::int64_t first,
-                    SampleTimings& time, Clock::time_point& clock) {
+void denoiseSamples(Denoiser& denoiser, const DdimLoop& loop, const std::vector<torch::Tensor>& noise, torch::Tensor x,
+                    std::int64_t first, SampleTimings& time, Clock::time_point& clock) {
   const std::int64_t count = x.size(0);
-  Denoiser denoiser(network, memory, mask, loop.steps, count);
-  time.setup_ms += lap(clock);
-  torch::Tensor x0 = torch::empty_like(x), noise_of_v = torch::empty_like(x);
+  torch::Tensor noise_of_v = torch::empty_like(x);
   for (std::size_t i = 0; i < loop.steps.size(); ++i) {
     const double ab = loop.schedule.alphaBar(loop.steps[i]);
     const torch::Tensor& eps = asNoise(denoiser.predictNoise(x, i), x, ab, loop.v_prediction, noise_of_v);
     time.step_ms[i] += lap(clock);
     const torch::Tensor step_noise = noise[i].defined() ? noise[i].narrow(0, first, count) : torch::Tensor();
-    ddimUpdateInPlace(x, eps, ab, loop.update(i), step_noise, loop.noiseScale(i).value_or(0.0), x0);
+    ddimUpdateInPlace(x, eps, ab, loop.update(i), step_noise, loop.noiseScale(i).value_or(0.0));
     time.update_ms += lap(clock);
   }
 }
@@ -290,13 +294,18 @@ struct Workers {
 
 /// The loop on the fast path: the noise predictor of dlm/model/denoiser.h, updates in place, the
 /// K samples split over SampleOptions::threads threads (they are independent given the noise,
-/// which is drawn here first). The calling thread takes the first share and times its stages.
+/// which is drawn here first, and share the predictor's weights, prepared once). The calling
+/// thread takes the first share and times its stages.
 void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask, const DdimLoop& loop,
               torch::Tensor& x) {
   const std::vector<torch::Tensor> noise = drawNoise(loop, x.sizes());
   loop.time.update_ms += lap(loop.clock);
   const auto count = std::clamp<std::int64_t>(loop.options.threads, 1, x.size(0));
   const std::vector<torch::Tensor> shares = x.chunk(count, 0);  // views: the updates land in x
+  Denoiser first_share(network, memory, mask, loop.steps, shares.front().size(0));
+  std::vector<Denoiser> others;
+  for (std::size_t w = 1; w < shares.size(); ++w) others.emplace_back(first_share, shares[w].size(0));
+  loop.time.setup_ms += lap(loop.clock);
   std::vector<std::exception_ptr> errors(shares.size());
   {
     Workers workers;
@@ -308,7 +317,7 @@ void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch:
           SampleTimings untimed;
           untimed.step_ms.resize(loop.steps.size());
           Clock::time_point clock = Clock::now();
-          denoiseSamples(network, memory, mask, loop, noise, shares[w], first, untimed, clock);
+          denoiseSamples(others[w - 1], loop, noise, shares[w], first, untimed, clock);
         } catch (...) {
           errors[w] = std::current_exception();
         }
@@ -316,7 +325,7 @@ void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch:
       first += shares[w].size(0);
     }
     try {
-      denoiseSamples(network, memory, mask, loop, noise, shares.front(), 0, loop.time, loop.clock);
+      denoiseSamples(first_share, loop, noise, shares.front(), 0, loop.time, loop.clock);
     } catch (...) {
       errors.front() = std::current_exception();
     }

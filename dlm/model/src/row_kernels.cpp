@@ -1,0 +1,160 @@
+#include "dlm/model/src/row_kernels.h"
+
+#include <cblas.h>
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstring>
+
+namespace s2t::dlm::model::kernels {
+
+namespace {
+
+int asInt(std::int64_t v) {
+  return static_cast<int>(v);
+}
+
+// Sums in eight lanes, so that the compiler may vectorize them (it keeps a single float sum in order).
+float sum(const float* p, std::int64_t n) {
+  float lanes[8] = {};
+  std::int64_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int j = 0; j < 8; ++j) lanes[j] += p[i + j];
+  float total = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+  for (; i < n; ++i) total += p[i];
+  return total;
+}
+
+float sumOfSquares(const float* p, std::int64_t n) {
+  float lanes[8] = {};
+  std::int64_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int j = 0; j < 8; ++j) lanes[j] += p[i + j] * p[i + j];
+  float total = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+  for (; i < n; ++i) total += p[i] * p[i];
+  return total;
+}
+
+// exp and erf from glibc's vector math library (libmvec, GLIBC 2.22 / 2.35), 8 lanes where the CPU
+// has AVX2 and FMA, 4 (SSE2) elsewhere: what -ffast-math loops would call, without -ffast-math.
+// The tails go to the scalar functions.
+extern "C" {
+__m128 _ZGVbN4v_expf(__m128);
+__m128 _ZGVbN4v_erff(__m128);
+__attribute__((target("avx2,fma"))) __m256 _ZGVdN8v_expf(__m256);
+__attribute__((target("avx2,fma"))) __m256 _ZGVdN8v_erff(__m256);
+}
+
+const bool kHasAvx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+
+__attribute__((target("avx2,fma"))) void expAvx2(float* v, std::int64_t n) {
+  std::int64_t i = 0;
+  for (; i + 8 <= n; i += 8) _mm256_storeu_ps(v + i, _ZGVdN8v_expf(_mm256_loadu_ps(v + i)));
+  for (; i < n; ++i) v[i] = std::exp(v[i]);
+}
+
+void expSse(float* v, std::int64_t n) {
+  std::int64_t i = 0;
+  for (; i + 4 <= n; i += 4) _mm_storeu_ps(v + i, _ZGVbN4v_expf(_mm_loadu_ps(v + i)));
+  for (; i < n; ++i) v[i] = std::exp(v[i]);
+}
+
+void vectorExp(float* v, std::int64_t n) {
+  kHasAvx2 ? expAvx2(v, n) : expSse(v, n);
+}
+
+float geluOf(float x) {
+  return 0.5f * x * (1.0f + std::erf(x * static_cast<float>(M_SQRT1_2)));
+}
+
+__attribute__((target("avx2,fma"))) void geluAvx2(float* v, std::int64_t n) {
+  const __m256 half = _mm256_set1_ps(0.5f), root = _mm256_set1_ps(static_cast<float>(M_SQRT1_2));
+  std::int64_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256 x = _mm256_loadu_ps(v + i), hx = _mm256_mul_ps(half, x);
+    _mm256_storeu_ps(v + i, _mm256_fmadd_ps(hx, _ZGVdN8v_erff(_mm256_mul_ps(x, root)), hx));
+  }
+  for (; i < n; ++i) v[i] = geluOf(v[i]);
+}
+
+void geluSse(float* v, std::int64_t n) {
+  const __m128 half = _mm_set1_ps(0.5f), root = _mm_set1_ps(static_cast<float>(M_SQRT1_2));
+  std::int64_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const __m128 x = _mm_loadu_ps(v + i), hx = _mm_mul_ps(half, x);
+    _mm_storeu_ps(v + i, _mm_add_ps(_mm_mul_ps(hx, _ZGVbN4v_erff(_mm_mul_ps(x, root))), hx));
+  }
+  for (; i < n; ++i) v[i] = geluOf(v[i]);
+}
+
+void vectorGelu(float* v, std::int64_t n) {
+  kHasAvx2 ? geluAvx2(v, n) : geluSse(v, n);
+}
+
+/// o = LayerNorm(in) of one row of n (biased variance, as LibTorch); o may be in.
+void normalizeRow(const float* in, float* o, std::int64_t n, const float* weight, const float* bias, double eps) {
+  const float inverse_n = 1.0f / static_cast<float>(n);
+  const float mean = sum(in, n) * inverse_n;
+  for (std::int64_t i = 0; i < n; ++i) o[i] = in[i] - mean;
+  const float scale = 1.0f / std::sqrt(sumOfSquares(o, n) * inverse_n + static_cast<float>(eps));
+  for (std::int64_t i = 0; i < n; ++i) o[i] = o[i] * scale * weight[i] + bias[i];
+}
+
+}  // namespace
+
+void multiplyTransposed(ConstRowMatrix a, ConstRowMatrix b, RowMatrix c, float alpha, float beta) {
+  assert(a.rows == c.rows && b.rows == c.cols && a.cols == b.cols);
+  cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasTrans, asInt(c.rows), asInt(c.cols), asInt(a.cols), alpha, a.data,
+              asInt(a.stride), b.data, asInt(b.stride), beta, c.data, asInt(c.stride));
+}
+
+void multiply(ConstRowMatrix a, ConstRowMatrix b, RowMatrix c, float alpha, float beta) {
+  assert(a.rows == c.rows && b.cols == c.cols && a.cols == b.rows);
+  cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasNoTrans, asInt(c.rows), asInt(c.cols), asInt(a.cols), alpha, a.data,
+              asInt(a.stride), b.data, asInt(b.stride), beta, c.data, asInt(c.stride));
+}
+
+void fillRows(RowMatrix m, const float* row) {
+  for (std::int64_t r = 0; r < m.rows; ++r) std::memcpy(m.data + r * m.stride, row, sizeof(float) * m.cols);
+}
+
+void softmaxGroups(RowMatrix m, std::int64_t group) {
+  assert(group > 0 && m.cols % group == 0);
+  for (std::int64_t r = 0; r < m.rows; ++r) {
+    float* row = m.data + r * m.stride;
+    for (std::int64_t g = 0; g < m.cols; g += group) {
+      float* p = row + g;
+      const float top = *std::max_element(p, p + group);
+      for (std::int64_t i = 0; i < group; ++i) p[i] -= top;
+    }
+    vectorExp(row, m.cols);
+    for (std::int64_t g = 0; g < m.cols; g += group) {
+      float* p = row + g;
+      const float inverse = 1.0f / sum(p, group);
+      for (std::int64_t i = 0; i < group; ++i) p[i] *= inverse;
+    }
+  }
+}
+
+void gelu(float* values, std::int64_t n) {
+  vectorGelu(values, n);
+}
+
+void addLayerNorm(ConstRowMatrix y, ConstRowMatrix residual, const float* weight, const float* bias, double eps,
+                  RowMatrix out) {
+  for (std::int64_t r = 0; r < y.rows; ++r) {
+    const float *a = y.data + r * y.stride, *b = residual.data + r * residual.stride;
+    float* o = out.data + r * out.stride;
+    for (std::int64_t i = 0; i < y.cols; ++i) o[i] = a[i] + b[i];
+    normalizeRow(o, o, y.cols, weight, bias, eps);
+  }
+}
+
+void layerNorm(ConstRowMatrix x, const float* weight, const float* bias, double eps, RowMatrix out) {
+  for (std::int64_t r = 0; r < x.rows; ++r)
+    normalizeRow(x.data + r * x.stride, out.data + r * out.stride, x.cols, weight, bias, eps);
+}
+
+}  // namespace s2t::dlm::model::kernels
