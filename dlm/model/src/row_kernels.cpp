@@ -47,8 +47,6 @@ __attribute__((target("avx2,fma"))) __m256 _ZGVdN8v_expf(__m256);
 __attribute__((target("avx2,fma"))) __m256 _ZGVdN8v_erff(__m256);
 }
 
-const bool kHasAvx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-
 __attribute__((target("avx2,fma"))) void expAvx2(float* v, std::int64_t n) {
   std::int64_t i = 0;
   for (; i + 8 <= n; i += 8) _mm256_storeu_ps(v + i, _ZGVdN8v_expf(_mm256_loadu_ps(v + i)));
@@ -61,8 +59,8 @@ void expSse(float* v, std::int64_t n) {
   for (; i < n; ++i) v[i] = std::exp(v[i]);
 }
 
-void vectorExp(float* v, std::int64_t n) {
-  kHasAvx2 ? expAvx2(v, n) : expSse(v, n);
+void vectorExp(float* v, std::int64_t n, VectorIsa isa) {
+  isa == VectorIsa::kAvx2 ? expAvx2(v, n) : expSse(v, n);
 }
 
 float geluOf(float x) {
@@ -89,8 +87,8 @@ void geluSse(float* v, std::int64_t n) {
   for (; i < n; ++i) v[i] = geluOf(v[i]);
 }
 
-void vectorGelu(float* v, std::int64_t n) {
-  kHasAvx2 ? geluAvx2(v, n) : geluSse(v, n);
+void vectorGelu(float* v, std::int64_t n, VectorIsa isa) {
+  isa == VectorIsa::kAvx2 ? geluAvx2(v, n) : geluSse(v, n);
 }
 
 /// o = LayerNorm(in) of one row of n (biased variance, as LibTorch); o may be in.
@@ -103,6 +101,11 @@ void normalizeRow(const float* in, float* o, std::int64_t n, const float* weight
 }
 
 }  // namespace
+
+VectorIsa bestVectorIsa() {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return avx2 ? VectorIsa::kAvx2 : VectorIsa::kSse2;
+}
 
 void multiplyTransposed(ConstRowMatrix a, ConstRowMatrix b, RowMatrix c, float alpha, float beta) {
   assert(a.rows == c.rows && b.rows == c.cols && a.cols == b.cols);
@@ -120,7 +123,7 @@ void fillRows(RowMatrix m, const float* row) {
   for (std::int64_t r = 0; r < m.rows; ++r) std::memcpy(m.data + r * m.stride, row, sizeof(float) * m.cols);
 }
 
-void softmaxGroups(RowMatrix m, std::int64_t group) {
+void softmaxGroups(RowMatrix m, std::int64_t group, VectorIsa isa) {
   assert(group > 0 && m.cols % group == 0);
   for (std::int64_t r = 0; r < m.rows; ++r) {
     float* row = m.data + r * m.stride;
@@ -129,7 +132,7 @@ void softmaxGroups(RowMatrix m, std::int64_t group) {
       const float top = *std::max_element(p, p + group);
       for (std::int64_t i = 0; i < group; ++i) p[i] -= top;
     }
-    vectorExp(row, m.cols);
+    vectorExp(row, m.cols, isa);
     for (std::int64_t g = 0; g < m.cols; g += group) {
       float* p = row + g;
       const float inverse = 1.0f / sum(p, group);
@@ -138,8 +141,8 @@ void softmaxGroups(RowMatrix m, std::int64_t group) {
   }
 }
 
-void gelu(float* values, std::int64_t n) {
-  vectorGelu(values, n);
+void gelu(float* values, std::int64_t n, VectorIsa isa) {
+  vectorGelu(values, n, isa);
 }
 
 void addLayerNorm(ConstRowMatrix y, ConstRowMatrix residual, const float* weight, const float* bias, double eps,

@@ -31,6 +31,11 @@ struct ConstRowMatrix {
   ConstRowMatrix(const RowMatrix& m) : data(m.data), rows(m.rows), cols(m.cols), stride(m.stride) {}  // NOLINT
 };
 
+/// Which of libmvec's vector functions exp and erf go to: 8 lanes (AVX2 + FMA) or 4 (SSE2, every
+/// x86-64). The default is the best the CPU has; tests ask for both.
+enum class VectorIsa { kSse2, kAvx2 };
+VectorIsa bestVectorIsa();
+
 /// c = alpha * a * b^T + beta * c, where b is given as stored (c.cols x a.cols), as a Linear
 /// layer's weight (out, in) is. Shapes are the caller's promise (checked in debug builds).
 void multiplyTransposed(ConstRowMatrix a, ConstRowMatrix b, RowMatrix c, float alpha = 1.0f, float beta = 0.0f);
@@ -42,10 +47,10 @@ void multiply(ConstRowMatrix a, ConstRowMatrix b, RowMatrix c, float alpha = 1.0
 void fillRows(RowMatrix m, const float* row);
 
 /// Each run of `group` consecutive values of every row replaced by its softmax.
-void softmaxGroups(RowMatrix m, std::int64_t group);
+void softmaxGroups(RowMatrix m, std::int64_t group, VectorIsa isa = bestVectorIsa());
 
 /// GELU, exact (erf) form, in place over n values.
-void gelu(float* values, std::int64_t n);
+void gelu(float* values, std::int64_t n, VectorIsa isa = bestVectorIsa());
 
 /// out = LayerNorm(y + residual) over each row (biased variance, as LibTorch), weight and bias of
 /// y.cols values; `out` may be `residual` itself.
