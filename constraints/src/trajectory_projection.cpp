@@ -124,6 +124,10 @@ IpoptRun runIpopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const ProjectionOptio
     app->Options()->SetStringValue("mu_strategy", "monotone");
     app->Options()->SetIntegerValue("min_refinement_steps", 0);
     app->Options()->SetIntegerValue("max_soc", 0);
+    // MUMPS's ordering: approximate minimum degree instead of its automatic choice (METIS or
+    // SCOTCH here). The same iterates; on the three-obstacle scenario's sequence (46
+    // iterations, a 753-row KKT system) 15-20 % less Ipopt time, measured alternating.
+    app->Options()->SetIntegerValue("mumps_pivot_order", 0);
   }
   Ipopt::SmartPtr<StringJournal> journal;
   if (derivative_test) {
