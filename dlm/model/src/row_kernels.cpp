@@ -16,8 +16,9 @@ int asInt(std::int64_t v) {
   return static_cast<int>(v);
 }
 
-// Sums in eight lanes, so that the compiler may vectorize them (it keeps a single float sum in order).
-float sum(const float* p, std::int64_t n) {
+// Reductions in eight lanes, so that the compiler may vectorize them (it keeps a single float sum
+// in order). Inline: in the cloned functions below they are compiled for each target.
+inline float sum(const float* p, std::int64_t n) {
   float lanes[8] = {};
   std::int64_t i = 0;
   for (; i + 8 <= n; i += 8)
@@ -27,7 +28,7 @@ float sum(const float* p, std::int64_t n) {
   return total;
 }
 
-float sumOfSquares(const float* p, std::int64_t n) {
+inline float sumOfSquares(const float* p, std::int64_t n) {
   float lanes[8] = {};
   std::int64_t i = 0;
   for (; i + 8 <= n; i += 8)
@@ -35,6 +36,59 @@ float sumOfSquares(const float* p, std::int64_t n) {
   float total = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
   for (; i < n; ++i) total += p[i] * p[i];
   return total;
+}
+
+inline float maximum(const float* p, std::int64_t n) {
+  float lanes[8];
+  std::fill(lanes, lanes + 8, p[0]);
+  std::int64_t i = 0;
+  for (; i + 8 <= n; i += 8)
+    for (int j = 0; j < 8; ++j) lanes[j] = lanes[j] < p[i + j] ? p[i + j] : lanes[j];
+  float top = *std::max_element(lanes, lanes + 8);
+  for (; i < n; ++i) top = std::max(top, p[i]);
+  return top;
+}
+
+// The row loops, compiled twice, for AVX2 and for the x86-64 baseline; the loader picks one
+// (GCC's and clang's function multiversioning, an ifunc).
+#define S2T_ROW_LOOP_CLONES __attribute__((target_clones("avx2", "default")))
+
+/// Each run of `group` of the n values less its maximum.
+S2T_ROW_LOOP_CLONES void subtractGroupMaxima(float* v, std::int64_t n, std::int64_t group) {
+  for (std::int64_t g = 0; g < n; g += group) {
+    float* p = v + g;
+    const float top = maximum(p, group);
+    for (std::int64_t i = 0; i < group; ++i) p[i] -= top;
+  }
+}
+
+/// Each run of `group` of the n values over its sum.
+S2T_ROW_LOOP_CLONES void divideByGroupSums(float* v, std::int64_t n, std::int64_t group) {
+  for (std::int64_t g = 0; g < n; g += group) {
+    float* p = v + g;
+    const float inverse = 1.0f / sum(p, group);
+    for (std::int64_t i = 0; i < group; ++i) p[i] *= inverse;
+  }
+}
+
+/// out = LayerNorm(x (+ residual, when given)) row by row (biased variance, as LibTorch); out may be x.
+S2T_ROW_LOOP_CLONES void normalizeRows(ConstRowMatrix x, const ConstRowMatrix* residual, const float* weight,
+                                       const float* bias, double eps, RowMatrix out) {
+  const std::int64_t n = x.cols;
+  const float inverse_n = 1.0f / static_cast<float>(n);
+  for (std::int64_t r = 0; r < x.rows; ++r) {
+    const float* in = x.data + r * x.stride;
+    float* o = out.data + r * out.stride;
+    if (residual) {
+      const float* add = residual->data + r * residual->stride;
+      for (std::int64_t i = 0; i < n; ++i) o[i] = in[i] + add[i];
+      in = o;
+    }
+    const float mean = sum(in, n) * inverse_n;
+    for (std::int64_t i = 0; i < n; ++i) o[i] = in[i] - mean;
+    const float scale = 1.0f / std::sqrt(sumOfSquares(o, n) * inverse_n + static_cast<float>(eps));
+    for (std::int64_t i = 0; i < n; ++i) o[i] = o[i] * scale * weight[i] + bias[i];
+  }
 }
 
 // exp and erf from glibc's vector math library (libmvec, GLIBC 2.22 / 2.35), 8 lanes where the CPU
@@ -91,15 +145,6 @@ void vectorGelu(float* v, std::int64_t n, VectorIsa isa) {
   isa == VectorIsa::kAvx2 ? geluAvx2(v, n) : geluSse(v, n);
 }
 
-/// o = LayerNorm(in) of one row of n (biased variance, as LibTorch); o may be in.
-void normalizeRow(const float* in, float* o, std::int64_t n, const float* weight, const float* bias, double eps) {
-  const float inverse_n = 1.0f / static_cast<float>(n);
-  const float mean = sum(in, n) * inverse_n;
-  for (std::int64_t i = 0; i < n; ++i) o[i] = in[i] - mean;
-  const float scale = 1.0f / std::sqrt(sumOfSquares(o, n) * inverse_n + static_cast<float>(eps));
-  for (std::int64_t i = 0; i < n; ++i) o[i] = o[i] * scale * weight[i] + bias[i];
-}
-
 }  // namespace
 
 VectorIsa bestVectorIsa() {
@@ -125,19 +170,13 @@ void fillRows(RowMatrix m, const float* row) {
 
 void softmaxGroups(RowMatrix m, std::int64_t group, VectorIsa isa) {
   assert(group > 0 && m.cols % group == 0);
-  for (std::int64_t r = 0; r < m.rows; ++r) {
-    float* row = m.data + r * m.stride;
-    for (std::int64_t g = 0; g < m.cols; g += group) {
-      float* p = row + g;
-      const float top = *std::max_element(p, p + group);
-      for (std::int64_t i = 0; i < group; ++i) p[i] -= top;
-    }
-    vectorExp(row, m.cols, isa);
-    for (std::int64_t g = 0; g < m.cols; g += group) {
-      float* p = row + g;
-      const float inverse = 1.0f / sum(p, group);
-      for (std::int64_t i = 0; i < group; ++i) p[i] *= inverse;
-    }
+  // A contiguous matrix in one pass each: libmvec's lanes then leave no tail inside it.
+  const std::int64_t runs = m.stride == m.cols ? 1 : m.rows, length = m.stride == m.cols ? m.rows * m.cols : m.cols;
+  for (std::int64_t r = 0; r < runs; ++r) {
+    float* v = m.data + r * m.stride;
+    subtractGroupMaxima(v, length, group);
+    vectorExp(v, length, isa);
+    divideByGroupSums(v, length, group);
   }
 }
 
@@ -147,17 +186,11 @@ void gelu(float* values, std::int64_t n, VectorIsa isa) {
 
 void addLayerNorm(ConstRowMatrix y, ConstRowMatrix residual, const float* weight, const float* bias, double eps,
                   RowMatrix out) {
-  for (std::int64_t r = 0; r < y.rows; ++r) {
-    const float *a = y.data + r * y.stride, *b = residual.data + r * residual.stride;
-    float* o = out.data + r * out.stride;
-    for (std::int64_t i = 0; i < y.cols; ++i) o[i] = a[i] + b[i];
-    normalizeRow(o, o, y.cols, weight, bias, eps);
-  }
+  normalizeRows(y, &residual, weight, bias, eps, out);
 }
 
 void layerNorm(ConstRowMatrix x, const float* weight, const float* bias, double eps, RowMatrix out) {
-  for (std::int64_t r = 0; r < x.rows; ++r)
-    normalizeRow(x.data + r * x.stride, out.data + r * out.stride, x.cols, weight, bias, eps);
+  normalizeRows(x, nullptr, weight, bias, eps, out);
 }
 
 }  // namespace s2t::dlm::model::kernels
