@@ -9,6 +9,7 @@ add_library(s2t_dlm_model
   src/threads.cpp
   src/network.cpp
   src/row_kernels.cpp
+  src/helper_threads.cpp
   src/denoiser.cpp
   src/diffusion_schedule.cpp
   src/atld.cpp

@@ -2,8 +2,9 @@
 // The noise predictor of the DDIM loop, for the K samples of one command part, at inference.
 //
 // What it computes: DlmNetworkImpl::predictNoise(noisy, steps, memory, mask) with the memory
-// repeated for the K samples, from the network's own weights and with LibTorch's own kernels; the
-// same numbers up to float rounding (tests/dlm/model/denoiser_test.cpp holds it, step by step and
+// repeated for the K samples, from the network's own weights (LibTorch prepares them once per
+// part; the loop's steps run on OpenBLAS and glibc's libmvec, below); the same numbers up to float
+// rounding (tests/dlm/model/denoiser_test.cpp holds it, step by step and
 // over whole samples of the shipped model, to 1e-4). The model file and the training forward are
 // untouched: this is a second way of evaluating the same network.
 //
@@ -18,14 +19,14 @@
 //   positions and the step token (a 4-wide matrix product instead of a 64-wide one).
 // And a step is not LibTorch calls but the kernels of dlm/model/src/row_kernels.h on buffers made
 // here: one OpenBLAS product per projection, the self-attention per sample and head on the
-// head's own 16 columns, LayerNorm fused with its residual add, Eigen's vectorized exp and erf.
-// At these sizes (352 rows of 64) LibTorch's per-call cost was most of a step; nothing is
-// allocated per step.
+// head's own columns, LayerNorm fused with its residual add, libmvec's vector exp and erf. At
+// these sizes (352 rows of 64) LibTorch's per-call cost was most of a step (docs/BENCHMARKS.md);
+// nothing is allocated per step.
 // Units: poses as the network's features (x/S, y/S, cos theta, sin theta); steps are the
 // diffusion schedule's integers in [0, T).
-// Thread safety: one object per thread (it owns its buffers); the network is only read, so several
-// objects on one network may run at once. Build and call it under c10::InferenceMode.
-// Determinism: no randomness; the same inputs give the same output.
+// Thread safety: one object per thread (it owns its buffers); the network and the prepared weights
+// are only read, so several objects on one network, or sharing one part's weights, may run at once. Build and call it
+// under c10::InferenceMode. Determinism: no randomness; the same inputs give the same output.
 
 #include <torch/torch.h>
 

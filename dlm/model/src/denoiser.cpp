@@ -122,13 +122,16 @@ void Denoiser::allocateBuffers() {
 void Denoiser::prepareInput(DlmNetworkImpl& network, const torch::Tensor& step_embeddings) {
   // tokens = pose_in(x) + positions + step = x W_in^T + (b_in + positions + step), per step (S, H, d).
   input_weight_ = weight(network.pose_in_->weight);
-  input_bias_ =
-      weight((network.pose_in_->bias + network.pose_positions_[0]).unsqueeze(0) + step_embeddings.unsqueeze(1));
+  const torch::Tensor positions = network.pose_in_->bias + network.pose_positions_[0];  // (H, d)
+  input_bias_ = weight(positions.unsqueeze(0) + step_embeddings.unsqueeze(1));
   if (layers_.empty()) return;
-  // The first layer's qkv = tokens W^T + b = x (W W_in)^T + (input_bias W^T + b).
+  // The first layer's qkv = tokens W^T + b = x (W W_in)^T + (input_bias W^T + b), and input_bias
+  // W^T is the positions' part (H, 3d) plus each step's (S, 3d): two small products, not S * H rows.
   const Layer& first = layers_.front();
   first_qkv_weight_ = weight(first.qkv_weight.mm(input_weight_));
-  first_qkv_bias_ = weight(at::matmul(input_bias_, first.qkv_weight.t()) + first.qkv_bias);
+  const torch::Tensor by_position = at::addmm(first.qkv_bias, positions, first.qkv_weight.t());
+  const torch::Tensor by_step = step_embeddings.mm(first.qkv_weight.t());
+  first_qkv_bias_ = weight(by_position.unsqueeze(0) + by_step.unsqueeze(1));
 }
 
 void Denoiser::prepareCrossAttention(const nn::MultiheadAttentionImpl& attention, const torch::Tensor& memory,

@@ -9,15 +9,16 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "dlm/model/command_limits.h"
 #include "dlm/model/command_parts.h"
 #include "dlm/model/denoiser.h"
 #include "dlm/model/diffusion_schedule.h"
+#include "dlm/model/src/helper_threads.h"
 #include "dlm/model/src/model_file.h"
 
 namespace s2t::dlm::model {
@@ -283,56 +284,37 @@ void denoiseSamples(Denoiser& denoiser, const DdimLoop& loop, const std::vector<
   }
 }
 
-/// Threads joined when it goes, however its scope is left.
-struct Workers {
-  std::vector<std::thread> threads;
-  ~Workers() {
-    for (std::thread& t : threads)
-      if (t.joinable()) t.join();
-  }
-};
-
 /// The loop on the fast path: the noise predictor of dlm/model/denoiser.h, updates in place, the
 /// K samples split over SampleOptions::threads threads (they are independent given the noise,
-/// which is drawn here first, and share the predictor's weights, prepared once). The calling
-/// thread takes the first share and times its stages.
+/// which is drawn here first, and share the predictor's weights, prepared once): the calling one
+/// and helpers that stay (src/helper_threads.h). The calling thread takes the first share and
+/// times its stages.
 void fastLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const torch::Tensor& mask, const DdimLoop& loop,
               torch::Tensor& x) {
   const std::vector<torch::Tensor> noise = drawNoise(loop, x.sizes());
   loop.time.update_ms += lap(loop.clock);
   const auto count = std::clamp<std::int64_t>(loop.options.threads, 1, x.size(0));
   const std::vector<torch::Tensor> shares = x.chunk(count, 0);  // views: the updates land in x
-  Denoiser first_share(network, memory, mask, loop.steps, shares.front().size(0));
-  std::vector<Denoiser> others;
-  for (std::size_t w = 1; w < shares.size(); ++w) others.emplace_back(first_share, shares[w].size(0));
+  std::vector<Denoiser> denoisers;
+  denoisers.reserve(shares.size());  // the others refer to the first while they are made
+  denoisers.emplace_back(network, memory, mask, loop.steps, shares.front().size(0));
+  for (std::size_t w = 1; w < shares.size(); ++w) denoisers.emplace_back(denoisers.front(), shares[w].size(0));
   loop.time.setup_ms += lap(loop.clock);
-  std::vector<std::exception_ptr> errors(shares.size());
-  {
-    Workers workers;
-    std::int64_t first = shares.front().size(0);
-    for (std::size_t w = 1; w < shares.size(); ++w) {
-      workers.threads.emplace_back([&, w, first] {
-        try {
-          c10::InferenceMode guard;  // thread-local, like samplePart()'s
-          SampleTimings untimed;
-          untimed.step_ms.resize(loop.steps.size());
-          Clock::time_point clock = Clock::now();
-          denoiseSamples(others[w - 1], loop, noise, shares[w], first, untimed, clock);
-        } catch (...) {
-          errors[w] = std::current_exception();
-        }
-      });
-      first += shares[w].size(0);
-    }
-    try {
-      denoiseSamples(first_share, loop, noise, shares.front(), 0, loop.time, loop.clock);
-    } catch (...) {
-      errors.front() = std::current_exception();
-    }
+  std::vector<std::function<void()>> jobs;
+  jobs.emplace_back([&] { denoiseSamples(denoisers.front(), loop, noise, shares.front(), 0, loop.time, loop.clock); });
+  std::int64_t first = shares.front().size(0);
+  for (std::size_t w = 1; w < shares.size(); ++w) {
+    jobs.emplace_back([&, w, first] {
+      c10::InferenceMode guard;  // thread-local, like samplePart()'s
+      SampleTimings untimed;
+      untimed.step_ms.resize(loop.steps.size());
+      Clock::time_point clock = Clock::now();
+      denoiseSamples(denoisers[w], loop, noise, shares[w], first, untimed, clock);
+    });
+    first += shares[w].size(0);
   }
+  HelperThreads::forThisThread().run(jobs);
   loop.time.wait_ms += lap(loop.clock);
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
 }
 
 /// The loop as training's forward computes it: the network's predictNoise() on K copies of the
