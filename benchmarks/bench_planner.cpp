@@ -235,10 +235,13 @@ void writePng(const maps::Scenario& s, const planning::PlanResult& r,
 }
 
 const char* const kUsage =
-    "usage: bench_planner [--model FILE] [--runs N] [--scenarios DIR] [--scenario NAME] [--timeout S]\n"
+    "usage: bench_planner [--model FILE] [--runs N] [--sample-threads N] [--scenarios DIR] [--scenario NAME] "
+    "[--timeout S]\n"
     "                     [--png-dir DIR] [--ompl-log DIR] [--compare-projection]\n"
     "  --model FILE     the DLM model (default: models/dlm.model)\n"
     "  --runs N         seeds per command (default: 10)\n"
+    "  --sample-threads N  the DLM's K samples split over N threads (PlannerOptions::sample_threads;\n"
+    "                   default 1)\n"
     "  --scenarios DIR  the folder of scenario files (default: the bundled scenarios/)\n"
     "  --scenario NAME  only the scenario of that name, e.g. single_target_one_obstacle\n"
     "  --timeout S      each plan's time limit, seconds (default: 2)\n"
@@ -258,9 +261,10 @@ const char* const kUsage =
 // poses composed onto it, headings continuous; the spread gets a 0 for the
 // start, where the samples do not spread.
 bench::DlmPrior worldPrior(const dlm::model::DirectiveModel& model, const std::string& command,
-                           const geometry::Pose2& start, int samples, int ddim_steps) {
+                           const geometry::Pose2& start, int samples, int ddim_steps, int threads) {
   dlm::model::SampleOptions so;
   so.samples = samples;
+  so.threads = threads;
   so.seed = 0;
   so.ddim_steps = ddim_steps;
   const dlm::model::MotionSamples m = model.sample(command, so);
@@ -292,7 +296,9 @@ bench::OmplLogProblem omplLogProblem(const std::string& name, const std::shared_
   p.dlm_samples = query.samples;
   p.ddim_steps = planner.options().ddim_steps;
   p.sample_prior = [model = planner.model(), command = query.command, start = query.start, k = query.samples,
-                    steps = p.ddim_steps] { return worldPrior(*model, command, start, k, steps); };
+                    steps = p.ddim_steps, threads = p.options.sample_threads] {
+    return worldPrior(*model, command, start, k, steps, threads);
+  };
   if (p.sample_prior().consensus != first.prior)
     std::cerr << "bench_planner: " << name
               << ": the OMPL log's prior is not the plan's (has Planner's frame changed?)\n";
@@ -339,7 +345,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   std::string model_path = dlm::model::kDefaultModelFile, scenario_dir = std::string(S2T_SOURCE_DIR) + "/scenarios",
               png_dir, only_scenario, ompl_log_dir;
-  int runs = 10;
+  int runs = 10, sample_threads = 1;
   double timeout = 2.0;
   bool compare_projection = false;
   std::vector<std::string> prior_baseline_files;
@@ -363,6 +369,8 @@ int main(int argc, char** argv) {
       model_path = value;
     else if (flag == "--runs")
       runs = std::max(1, std::atoi(value.c_str()));
+    else if (flag == "--sample-threads")
+      sample_threads = std::max(1, std::atoi(value.c_str()));
     else if (flag == "--scenarios")
       scenario_dir = value;
     else if (flag == "--timeout")
@@ -391,7 +399,8 @@ int main(int argc, char** argv) {
   utsname u{};
   uname(&u);
   std::cout << "command: " << command_line << "\nmachine: " << u.nodename << " " << u.sysname << " " << u.release << " "
-            << u.machine << "\nmodel: " << model_path << ", runs per command: " << runs << "\n\n";
+            << u.machine << "\nmodel: " << model_path << ", runs per command: " << runs
+            << ", DLM sample threads: " << sample_threads << "\n\n";
 
   std::shared_ptr<const dlm::model::DirectiveModel> model;
   try {
@@ -430,7 +439,9 @@ int main(int argc, char** argv) {
     if (!only_scenario.empty() && scenario.name != only_scenario) continue;
     scenario_found = true;
     const auto world = planning::World::fromScenario(scenario);
-    const planning::Planner planner(world, model);
+    planning::PlannerOptions options;
+    options.sample_threads = sample_threads;
+    const planning::Planner planner(world, model, options);
     planning::PlannerOptions dense_options = planner.options();
     dense_options.projection.variables = constraints::ProjectionVariables::kDensePoses;
     const planning::Planner dense_planner(world, model, dense_options);

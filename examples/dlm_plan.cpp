@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
   speech::RecognizerConfig recognizer_config;
   double min_confidence = speech::kRecommendedMinConfidence;
   int samples = 16;
+  int sample_threads = 1;
   std::uint64_t seed = 0;
   double timeout = 2.0, margin = planning::PlannerOptions{}.safety_margin;
   auto* command_opt = app.add_option("--command", command, "the command, e.g. \"move forward two meters\"");
@@ -174,6 +175,10 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenario_path, "scenario JSON file (its map and start)")->excludes(map_opt);
   app.add_option("--start", start_text, "start pose x,y,theta (m, rad; default the scenario's start or 0,0,0)");
   app.add_option("--samples", samples, "DLM samples K")->check(CLI::Range(1, 256));
+  app.add_option("--sample-threads", sample_threads,
+                 "threads the K samples are split over (the same samples; 2 pays only where a core is free)")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
   app.add_option("--seed", seed, "random seed: the same seed gives the same path");
   app.add_option("--png", png_path, "write a picture: samples faint, prior, path bold, goal, start");
   app.add_option("--json", json_out, "write the JSON answer to FILE, or - for standard output");
@@ -224,6 +229,7 @@ int main(int argc, char** argv) {
   planning::PlannerOptions options;
   options.min_transcript_confidence = min_confidence;
   options.safety_margin = margin;
+  options.sample_threads = sample_threads;
   if (kinematics == "differential") options.projection.kinematics = constraints::Kinematics::kDifferentialDrive;
   planning::PlanQuery query;
   query.samples = samples;

@@ -37,6 +37,10 @@ struct PlannerOptions {
   /// pose estimate is off by sigma sets a few sigma (guided sessions: 3 sigma).
   double goal_clearance = 0.0;
   int ddim_steps = 10;  ///< DLM denoising iterations (Planner)
+  /// Threads the DLM's K samples are split over: the planning thread and sample_threads - 1
+  /// helpers (dlm::model::SampleOptions::threads; the same samples). 2 pays where a second core
+  /// is free, costs where it is not (docs/BENCHMARKS.md). Below 1 counts as 1.
+  int sample_threads = 1;
   /// A heard command (PlanQuery::heard) less sure than this is answered kAskToRepeat, not with
   /// a motion. 0: every transcript is planned. The speech front end's own recommendation,
   /// tuned on its tuning voices, is speech::kRecommendedMinConfidence (speech/recognizer.h).

@@ -277,6 +277,7 @@ PlanResult Planner::plan(const PlanQuery& query) const {
   so.samples = query.samples;
   so.seed = query.seed;
   so.ddim_steps = options_.ddim_steps;
+  so.threads = options_.sample_threads;
   const auto t0 = Clock::now();
   dlm::model::MotionSamples m;
   try {

@@ -117,6 +117,22 @@ TEST(PlannerPlugin, TheShippedModelPlansTextEndToEnd) {
   EXPECT_EQ(planner.plan(query).status, PlanStatus::kNotAMotion);
 }
 
+// Sampling split over two threads (PlannerOptions::sample_threads) plans the same path as one
+// thread: the samples are the same, only who computes them differs.
+TEST(PlannerPlugin, SamplingOnTwoThreadsPlansTheSamePath) {
+  PlannerOptions two;
+  two.sample_threads = 2;
+  const Planner one_thread(nullptr, shippedModel()), two_threads(nullptr, shippedModel(), two);
+  PlanQuery query;
+  query.command = "turn left then move forward 2 meters";
+  query.seed = 4;
+  const PlanResult a = one_thread.plan(query), b = two_threads.plan(query);
+  ASSERT_EQ(a.status, PlanStatus::kOk) << a.error;
+  ASSERT_EQ(b.status, PlanStatus::kOk) << b.error;
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_LT(geometry::distance(a.path[i], b.path[i]), 1e-4) << i;
+}
+
 // The model's limits are the query's: out of range is a bad request, not a bad model.
 TEST(PlannerPlugin, SampleCountsOutsideTheModelsLimitsAreBadRequests) {
   const Planner planner(nullptr, shippedModel());
