@@ -241,7 +241,7 @@ const char* const kUsage =
     "  --model FILE     the DLM model (default: models/dlm.model)\n"
     "  --runs N         seeds per command (default: 10)\n"
     "  --sample-threads N  the DLM's K samples split over N threads (PlannerOptions::sample_threads;\n"
-    "                   default 1)\n"
+    "                   default 2 on a machine of two cores or more)\n"
     "  --scenarios DIR  the folder of scenario files (default: the bundled scenarios/)\n"
     "  --scenario NAME  only the scenario of that name, e.g. single_target_one_obstacle\n"
     "  --timeout S      each plan's time limit, seconds (default: 2)\n"
@@ -345,7 +345,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
   std::string model_path = dlm::model::kDefaultModelFile, scenario_dir = std::string(S2T_SOURCE_DIR) + "/scenarios",
               png_dir, only_scenario, ompl_log_dir;
-  int runs = 10, sample_threads = 1;
+  int runs = 10, sample_threads = planning::defaultSampleThreads();
   double timeout = 2.0;
   bool compare_projection = false;
   std::vector<std::string> prior_baseline_files;

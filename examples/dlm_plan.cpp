@@ -167,7 +167,7 @@ int main(int argc, char** argv) {
   speech::RecognizerConfig recognizer_config;
   double min_confidence = speech::kRecommendedMinConfidence;
   int samples = 16;
-  int sample_threads = 1;
+  int sample_threads = planning::defaultSampleThreads();
   std::uint64_t seed = 0;
   double timeout = 2.0, margin = planning::PlannerOptions{}.safety_margin;
   auto* command_opt = app.add_option("--command", command, "the command, e.g. \"move forward two meters\"");
@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
   app.add_option("--start", start_text, "start pose x,y,theta (m, rad; default the scenario's start or 0,0,0)");
   app.add_option("--samples", samples, "DLM samples K")->check(CLI::Range(1, 256));
   app.add_option("--sample-threads", sample_threads,
-                 "threads the K samples are split over (the same samples; 2 pays only where a core is free)")
+                 "threads the K samples are split over (the same samples either way; default 2 on two cores or more)")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
   app.add_option("--seed", seed, "random seed: the same seed gives the same path");

@@ -4,10 +4,18 @@
 // DlmPlanner (dlm_planner.h), which reads the stage fields it needs.
 // Units: metres, radians.
 
+#include <algorithm>
+#include <thread>
+
 #include "constraints/trajectory_projection.h"
 #include "planning/prior_sampler.h"
 
 namespace s2t::planning {
+
+/// 2, or 1 on a machine with one core (or one that does not say).
+inline int defaultSampleThreads() {
+  return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 2);
+}
 
 struct PlannerOptions {
   /// The tube OMPL draws from. Its seed: the DlmPlanner uses it as given; the
@@ -38,9 +46,10 @@ struct PlannerOptions {
   double goal_clearance = 0.0;
   int ddim_steps = 10;  ///< DLM denoising iterations (Planner)
   /// Threads the DLM's K samples are split over: the planning thread and sample_threads - 1
-  /// helpers (dlm::model::SampleOptions::threads; the same samples). 2 pays where a second core
-  /// is free, costs where it is not (docs/BENCHMARKS.md). Below 1 counts as 1.
-  int sample_threads = 1;
+  /// helpers (dlm::model::SampleOptions::threads; the same samples). Default 2 where the machine
+  /// has two cores or more: on the 2-core CPU sampling took 35 % less time with the second core
+  /// free and 4 % more with it busy (docs/BENCHMARKS.md). Below 1 counts as 1.
+  int sample_threads = defaultSampleThreads();
   /// A heard command (PlanQuery::heard) less sure than this is answered kAskToRepeat, not with
   /// a motion. 0: every transcript is planned. The speech front end's own recommendation,
   /// tuned on its tuning voices, is speech::kRecommendedMinConfidence (speech/recognizer.h).

@@ -97,6 +97,11 @@ const std::map<std::string, Setter>& setters() {
          s.options.ddim_steps = cast<int>(v, n);
          number(v, n, 1, 1000);
        }},
+      {"sample_threads",
+       [](Settings& s, py::handle v, const std::string& n) {
+         s.options.sample_threads = cast<int>(v, n);
+         number(v, n, 1, 16);
+       }},
       {"min_transcript_confidence",
        [](Settings& s, py::handle v, const std::string& n) {
          s.options.min_transcript_confidence = number(v, n, 0.0, 1.0);
@@ -216,6 +221,7 @@ py::dict optionsOf(const PlannerHandle& h) {
   d["max_goal_adjustment"] = o.max_goal_adjustment;
   d["goal_clearance"] = o.goal_clearance;
   d["ddim_steps"] = o.ddim_steps;
+  d["sample_threads"] = o.sample_threads;
   d["min_transcript_confidence"] = o.min_transcript_confidence;
   d["timeout_s"] = h.settings.timeout_s;
   d["samples"] = h.settings.samples;

@@ -120,9 +120,10 @@ TEST(PlannerPlugin, TheShippedModelPlansTextEndToEnd) {
 // Sampling split over two threads (PlannerOptions::sample_threads) plans the same path as one
 // thread: the samples are the same, only who computes them differs.
 TEST(PlannerPlugin, SamplingOnTwoThreadsPlansTheSamePath) {
-  PlannerOptions two;
+  PlannerOptions one, two;
+  one.sample_threads = 1;
   two.sample_threads = 2;
-  const Planner one_thread(nullptr, shippedModel()), two_threads(nullptr, shippedModel(), two);
+  const Planner one_thread(nullptr, shippedModel(), one), two_threads(nullptr, shippedModel(), two);
   PlanQuery query;
   query.command = "turn left then move forward 2 meters";
   query.seed = 4;

@@ -96,6 +96,7 @@ def test_bad_plan_arguments_raise(planner):
     ({"kinematics": "tank"}, ValueError, "kinematics"),
     ({"samples": 2.5}, TypeError, "samples"),
     ({"accept_free_prior": 1}, TypeError, "accept_free_prior"),
+    ({"sample_threads": 0}, ValueError, "sample_threads"),
 ])
 def test_bad_options_raise_naming_them(one_obstacle, model, options, error, words):
     with pytest.raises(error, match=words):
@@ -103,8 +104,9 @@ def test_bad_options_raise_naming_them(one_obstacle, model, options, error, word
 
 
 def test_options_are_kept_and_reported(one_obstacle, model):
-    p = s2t.Planner(one_obstacle, model, safety_margin=0.2, kinematics="differential", samples=8)
+    p = s2t.Planner(one_obstacle, model, safety_margin=0.2, kinematics="differential", samples=8, sample_threads=1)
     assert p.options["safety_margin"] == 0.2
+    assert p.options["sample_threads"] == 1
     assert p.options["kinematics"] == "differential"
     assert p.options["timeout_s"] == 2.0
     assert p.world is one_obstacle and p.model is model
