@@ -136,7 +136,9 @@ IpoptRun runIpopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const ProjectionOptio
     journal = new StringJournal();
     app->Jnlst()->AddJournal(Ipopt::GetRawPtr(journal));
   }
-  if (app->Initialize() != Ipopt::Solve_Succeeded) return run;
+  // "": no options file. Ipopt's default reads ./ipopt.opt, so a stray file in the folder a
+  // process started in would change every plan it makes.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) return run;
   run.initialised = true;
   run.status = app->OptimizeTNLP(nlp);
   if (Ipopt::IsValid(app->Statistics())) run.iterations = app->Statistics()->IterationCount();

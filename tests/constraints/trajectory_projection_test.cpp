@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <thread>
 
@@ -76,6 +78,21 @@ TEST(TrajectoryProjection, APriorThroughABoxIsPushedOutAndStaysNearTheRestOfTheP
   EXPECT_EQ(r.path.back(), prior.back());
   for (std::size_t i = 0; i < prior.size(); ++i)
     if (std::abs(prior[i].x - 3.0) > 1.5) EXPECT_LT(geometry::distance(r.path[i], prior[i]), 0.10) << i;
+  EXPECT_GT(r.iterations, 0);
+}
+
+// Ipopt reads ./ipopt.opt unless told not to: a file there must not change the projection.
+TEST(TrajectoryProjection, AnIpoptOptionsFileInTheWorkingFolderIsNotRead) {
+  const std::filesystem::path folder = std::filesystem::path(::testing::TempDir()) / "ipopt_opt_test";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "ipopt.opt") << "max_iter 0\n";  // read, it would stop every solve at once
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(folder);
+  const TrajectoryProjection projection(boxWorld().clearance);
+  const ProjectionResult r = projection.project(straightPrior(), straightPrior());
+  std::filesystem::current_path(before);
+  std::filesystem::remove_all(folder);
+  EXPECT_TRUE(r.ok()) << r.message;
   EXPECT_GT(r.iterations, 0);
 }
 
