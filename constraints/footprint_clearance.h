@@ -28,6 +28,9 @@ class FootprintClearance {
   /// The smallest circle clearance and its gradient d/d(x, y, theta) (the
   /// gradient of the active circle; the minimum is only piecewise smooth).
   double clearance(const geometry::Pose2& pose, Eigen::Vector3d& gradient) const;
+  /// Circle `circle`'s clearance (0-based, footprint().circles()' order; an index out of range
+  /// is the caller's bug), and when `gradient` is given its gradient d/d(x, y, theta).
+  double circleClearance(const geometry::Pose2& pose, std::size_t circle, Eigen::Vector3d* gradient = nullptr) const;
   /// Every circle's clearance, and when `gradients` is given each one's
   /// gradient d/d(x, y, theta): one smooth constraint per circle for Ipopt.
   void circleClearances(const geometry::Pose2& pose, std::vector<double>& values,

@@ -17,18 +17,18 @@
 // - kKnots, the default: the (x, y, theta) of a pose every `knot_spacing` m of the prior's
 //   combined length (`arc_knot_spacing` for differential drive; constraints/knot_path.h; ends
 //   fixed), the N output poses being a fixed, sparse, linear (convex) image of them (on arcs
-//   between them for differential drive, below). Clearance rows are taken at the dense poses
-//   near an obstacle only (the prior's or the start's clearance below margin +
-//   `constraint_band`), with exact first derivatives by the chain rule; after a solve any other
-//   dense pose below its margin joins them and the problem is solved again from the answer (at
-//   most `max_rounds` solves, all within max_iterations). A pose still below its margin after
-//   the last round is kFailed. The start is the prior where the prior keeps its margin and the
+//   between them for differential drive, below). Clearance rows are taken for the footprint circles
+//   of the dense poses that are near an obstacle only (that circle's clearance at the prior or the
+//   start below margin + `constraint_band`), with exact first derivatives by the chain rule; after a
+//   solve any other circle below its margin joins them and the problem is solved again from the
+//   answer (at most `max_rounds` solves, all within max_iterations). A pose still below its margin
+//   after the last round is kFailed. The start is the prior where the prior keeps its margin and the
 //   guess where it crosses an obstacle (`seed_from_prior`). The solve stops as kAcceptable at a
-//   feasible iterate once the objective has stalled (`stall_tolerance`). For differential drive
-//   each knot span is driven as a circular arc (its chord along the mean of its end headings,
-//   one row per span; at least three spans, since one arc joins two poses only when they already
-//   lie on one), the dense poses lie on the arcs, and the clearance rows are taken there: the
-//   output has no sideways motion at any spacing, to Ipopt's tolerance (`max_lateral`).
+//   feasible iterate once the objective has stalled (`stall_tolerance`). For differential drive each
+//   knot span is driven as a circular arc (its chord along the mean of its end headings, one row per
+//   span; at least three spans, since one arc joins two poses only when they already lie on one),
+//   the dense poses lie on the arcs, and the clearance rows are taken there: the output has no
+//   sideways motion at any spacing, to Ipopt's tolerance (`max_lateral`).
 // - kDensePoses: the (x, y, theta) of every pose, clearance rows at every free pose (the
 //   original problem, kept to compare against).
 // Either way clearance holds at the N poses only, so the prior should be dense (see
@@ -115,8 +115,9 @@ struct ProjectionOptions {
   /// coarsely for the tracker near obstacles (a guided session's box, driven round on 4 of 8
   /// seeds against 8 of 8 at 0.1 m; tests/guidance/session_test.cpp).
   double arc_knot_spacing = 0.1;
-  /// m: a dense pose gets clearance rows when the prior's or the start's clearance there is
-  /// below its margin plus this; infinite: every free pose.
+  /// m: a footprint circle of a dense pose gets a clearance row when its clearance at the prior
+  /// or at the start is below the pose's margin plus this (knot problem; the dense-pose problem
+  /// constrains every circle of every free pose); infinite: every circle of every free pose.
   double constraint_band = 0.1;
   /// Knot problem: start from the prior where it keeps its margin and from the guess only where
   /// the prior crosses an obstacle (blended over two knot spacings each side); false: the guess.
@@ -148,6 +149,7 @@ struct ProjectionResult {
   int iterations = 0;          ///< Ipopt iterations taken (all rounds together)
   int variables = 0;           ///< Ipopt's variables (3 per knot or per dense pose)
   int constrained_poses = 0;   ///< dense poses with clearance rows, in the last round
+  int clearance_rows = 0;      ///< Ipopt's clearance rows (one per constrained circle), in the last round
   int rounds = 0;              ///< Ipopt solves (the knot problem's rounds; 1 for dense poses)
   double objective = 0.0;      ///< final objective value
   double min_clearance = 0.0;  ///< least circle clearance over the free poses, m

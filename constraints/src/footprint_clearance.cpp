@@ -11,22 +11,28 @@ FootprintClearance::FootprintClearance(std::shared_ptr<const maps::DistanceField
   if (!field_) throw std::invalid_argument("footprint clearance: no distance field");
 }
 
+double FootprintClearance::circleClearance(const geometry::Pose2& pose, std::size_t circle,
+                                           Eigen::Vector3d* gradient) const {
+  const maps::FootprintCircle& f = footprint_.circles()[circle];
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const Eigen::Vector2d& l = f.center;
+  const Eigen::Vector2d centre(pose.x + c * l.x() - s * l.y(), pose.y + s * l.x() + c * l.y());
+  Eigen::Vector2d g;
+  const double value = field_->distance(centre, g) - f.radius;
+  if (gradient) {
+    const Eigen::Vector2d dcentre_dtheta(-s * l.x() - c * l.y(), c * l.x() - s * l.y());
+    *gradient = Eigen::Vector3d(g.x(), g.y(), g.dot(dcentre_dtheta));
+  }
+  return value;
+}
+
 void FootprintClearance::circleClearances(const geometry::Pose2& pose, std::vector<double>& values,
                                           std::vector<Eigen::Vector3d>* gradients) const {
-  const auto& circles = footprint_.circles();
-  values.resize(circles.size());
-  if (gradients) gradients->resize(circles.size());
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  for (std::size_t i = 0; i < circles.size(); ++i) {
-    const Eigen::Vector2d& l = circles[i].center;
-    const Eigen::Vector2d centre(pose.x + c * l.x() - s * l.y(), pose.y + s * l.x() + c * l.y());
-    Eigen::Vector2d g;
-    values[i] = field_->distance(centre, g) - circles[i].radius;
-    if (gradients) {
-      const Eigen::Vector2d dcentre_dtheta(-s * l.x() - c * l.y(), c * l.x() - s * l.y());
-      (*gradients)[i] = Eigen::Vector3d(g.x(), g.y(), g.dot(dcentre_dtheta));
-    }
-  }
+  const std::size_t circles = footprint_.circles().size();
+  values.resize(circles);
+  if (gradients) gradients->resize(circles);
+  for (std::size_t i = 0; i < circles; ++i)
+    values[i] = circleClearance(pose, i, gradients ? &(*gradients)[i] : nullptr);
 }
 
 double FootprintClearance::clearance(const geometry::Pose2& pose) const {

@@ -10,17 +10,16 @@ namespace s2t::constraints::detail {
 
 KnotProjectionNlp::KnotProjectionNlp(const FootprintClearance& clearance, const KnotPath& knots,
                                      const geometry::Path2& prior, const geometry::Path2& start,
-                                     const std::vector<double>& margins, const std::vector<std::size_t>& constrained,
+                                     const std::vector<double>& margins, const std::vector<ClearanceRow>& rows,
                                      const ProjectionOptions& options)
     : clearance_(clearance),
       knots_(knots),
       prior_(prior),
       start_(start),
       margins_(margins),
-      constrained_(constrained),
+      rows_(rows),
       o_(options),
       k_(static_cast<Index>(knots.knots())),
-      circles_(static_cast<Index>(clearance.footprint().circles().size())),
       started_(std::chrono::steady_clock::now()),
       coordinate_weight_{1.0, 1.0, options.heading_weight} {
   const std::size_t n = knots.poses();
@@ -98,7 +97,7 @@ bool KnotProjectionNlp::get_bounds_info(Index, Number* xl, Number* xu, Index m, 
   }
   for (Index r = 0; r < m; ++r) {
     const bool clearance_row = r < clearanceRows();
-    gl[r] = clearance_row ? margins_[constrained_[r / circles_]] : 0.0;
+    gl[r] = clearance_row ? margins_[rows_[r].pose] : 0.0;
     gu[r] = clearance_row ? inf : 0.0;
   }
   return true;
@@ -157,10 +156,10 @@ geometry::Pose2 KnotProjectionNlp::knot(const Number* x, Index j) {
 }
 
 bool KnotProjectionNlp::eval_g(Index, const Number* x, bool, Index, Number* g) {
-  std::vector<double> values;
-  for (std::size_t r = 0; r < constrained_.size(); ++r) {
-    clearance_.circleClearances(densePose(x, constrained_[r]), values);
-    for (Index c = 0; c < circles_; ++c) g[r * circles_ + c] = values[c];
+  geometry::Pose2 pose;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    if (r == 0 || rows_[r].pose != rows_[r - 1].pose) pose = densePose(x, rows_[r].pose);  // rows come by pose
+    g[r] = clearance_.circleClearance(pose, rows_[r].circle);
   }
   for (Index j = 0; j < arcRows(); ++j) g[clearanceRows() + j] = chordLateral(knot(x, j), knot(x, j + 1));
   return true;
@@ -172,13 +171,12 @@ bool KnotProjectionNlp::eval_jac_g(Index, const Number* x, bool, Index, Index, I
                                    Number* values) {
   Index e = 0;
   if (!values) {
-    for (std::size_t r = 0; r < constrained_.size(); ++r) {
-      const Index j = static_cast<Index>(knots_.segment(constrained_[r]));
-      for (Index c = 0; c < circles_; ++c)
-        for (Index v = 0; v < 6; ++v, ++e) {
-          rows[e] = static_cast<Index>(r) * circles_ + c;
-          cols[e] = 3 * j + v;  // x_j, y_j, theta_j, x_j+1, y_j+1, theta_j+1
-        }
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+      const Index j = static_cast<Index>(knots_.segment(rows_[r].pose));
+      for (Index v = 0; v < 6; ++v, ++e) {
+        rows[e] = static_cast<Index>(r);
+        cols[e] = 3 * j + v;  // x_j, y_j, theta_j, x_j+1, y_j+1, theta_j+1
+      }
     }
     for (Index j = 0; j < arcRows(); ++j)
       for (Index v = 0; v < 6; ++v, ++e) {
@@ -187,15 +185,14 @@ bool KnotProjectionNlp::eval_jac_g(Index, const Number* x, bool, Index, Index, I
       }
     return true;
   }
-  std::vector<double> clear;
-  std::vector<Eigen::Vector3d> grads;
   SpanJacobian jacobian;
-  for (std::size_t i : constrained_) {
-    clearance_.circleClearances(densePose(x, i, &jacobian), clear, &grads);
-    for (Index c = 0; c < circles_; ++c) {
-      const Eigen::Matrix<double, 1, 6> row = grads[c].transpose() * jacobian;
-      for (int k = 0; k < 6; ++k) values[e++] = row[k];
-    }
+  Eigen::Vector3d gradient;
+  geometry::Pose2 pose;
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    if (r == 0 || rows_[r].pose != rows_[r - 1].pose) pose = densePose(x, rows_[r].pose, &jacobian);
+    clearance_.circleClearance(pose, rows_[r].circle, &gradient);
+    const Eigen::Matrix<double, 1, 6> row = gradient.transpose() * jacobian;
+    for (int k = 0; k < 6; ++k) values[e++] = row[k];
   }
   Eigen::Matrix<double, 6, 1> d;
   for (Index j = 0; j < arcRows(); ++j) {

@@ -9,8 +9,8 @@
 //   poses of a knot span cost the dense problem, so the two trade smoothness
 //   against the prior alike. It is quadratic in the knots, A^T Q A, so its
 //   Hessian is exact and constant;
-// - one clearance row per footprint circle of each dense pose in `constrained`
-//   (the caller picks them: those near an obstacle), with exact first
+// - one clearance row per (dense pose, footprint circle) in `rows` (the caller picks them: the
+//   circles near an obstacle, not every circle of a pose near one), with exact first
 //   derivatives by the chain rule (the field's gradient times the map's two
 //   weights). Their curvature is left out, as in the dense problem.
 // - for differential drive (ProjectionOptions::kinematics), the dense poses of the rows are
@@ -38,17 +38,23 @@
 
 namespace s2t::constraints::detail {
 
+/// One clearance row of the knot problem: circle `circle` of dense pose `pose` keeps its margin.
+struct ClearanceRow {
+  std::size_t pose;    ///< dense index, in 1..N-2
+  std::size_t circle;  ///< index into the footprint's circles
+};
+
 class KnotProjectionNlp : public Ipopt::TNLP {
  public:
   using Index = Ipopt::Index;
   using Number = Ipopt::Number;
 
   /// `prior`: N dense poses (headings continuous); `start`: K knots; `margins`: N values (the
-  /// per-pose least clearance); `constrained`: increasing dense indices in 1..N-2. All are
+  /// per-pose least clearance); `rows`: the clearance rows, by increasing pose. All are
   /// referenced, not copied: they outlive the solve.
   KnotProjectionNlp(const FootprintClearance& clearance, const KnotPath& knots, const geometry::Path2& prior,
                     const geometry::Path2& start, const std::vector<double>& margins,
-                    const std::vector<std::size_t>& constrained, const ProjectionOptions& options);
+                    const std::vector<ClearanceRow>& rows, const ProjectionOptions& options);
 
   geometry::Path2 solution;  ///< K knots of the last iterate Ipopt reported
   double objective = 0.0;
@@ -83,7 +89,7 @@ class KnotProjectionNlp : public Ipopt::TNLP {
   /// Dense pose i of the knots x: on its span's chord, or on its arc for differential drive.
   geometry::Pose2 densePose(const Number* x, std::size_t i, SpanJacobian* jacobian = nullptr) const;
   static geometry::Pose2 knot(const Number* x, Index j);
-  Index clearanceRows() const { return static_cast<Index>(constrained_.size()) * circles_; }
+  Index clearanceRows() const { return static_cast<Index>(rows_.size()); }
   /// One per knot span for differential drive (after the clearance rows), none otherwise.
   Index arcRows() const { return o_.kinematics == Kinematics::kDifferentialDrive ? k_ - 1 : 0; }
   static constexpr double kHalfPi = 1.5707963267948966;
@@ -93,9 +99,9 @@ class KnotProjectionNlp : public Ipopt::TNLP {
   const geometry::Path2& prior_;
   const geometry::Path2& start_;
   const std::vector<double>& margins_;
-  const std::vector<std::size_t>& constrained_;
+  const std::vector<ClearanceRow>& rows_;
   const ProjectionOptions& o_;
-  const Index k_, circles_;
+  const Index k_;
   const std::chrono::steady_clock::time_point started_;
   double last_objective_ = std::numeric_limits<double>::infinity();
   int still_ = 0;                      ///< consecutive feasible iterations with a stalled objective

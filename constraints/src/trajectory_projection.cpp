@@ -128,6 +128,12 @@ IpoptRun runIpopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const ProjectionOptio
     // SCOTCH here). The same iterates; on the three-obstacle scenario's sequence (46
     // iterations, a 753-row KKT system) 15-20 % less Ipopt time, measured alternating.
     app->Options()->SetIntegerValue("mumps_pivot_order", 0);
+    // MUMPS's workspace: 5 % over its estimate instead of Ipopt's 1000 %. The 11x buffer was
+    // allocated (mmap) and released at every factorization, and its page faults were a third
+    // of the solve's wall time (sys time in print_timing_statistics); 25-34 % less Ipopt time on
+    // the obstacle scenarios, the same iterates, measured alternating. Should the estimate be
+    // short, Ipopt raises the percentage and factorizes again (MUMPS's error -9).
+    app->Options()->SetIntegerValue("mumps_mem_percent", 5);
   }
   Ipopt::SmartPtr<StringJournal> journal;
   if (derivative_test) {
@@ -192,6 +198,7 @@ ProjectionResult TrajectoryProjection::project(const geometry::Path2& wrapped_pr
     result.derivative_test_passed = run.derivative_test_passed;
     result.variables = 3 * static_cast<int>(prior.size());
     result.constrained_poses = static_cast<int>(prior.size()) - 2;
+    result.clearance_rows = result.constrained_poses * static_cast<int>(clearance_->footprint().circles().size());
     result.rounds = 1;
     result.path = nlp->solution.empty() ? guess : nlp->solution;
     result.objective = nlp->objective;
@@ -312,17 +319,22 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
     return options.kinematics == Kinematics::kDifferentialDrive ? detail::expandOnArcs(knots, k) : knots.expand(k);
   };
   geometry::Path2 path = expand(start);
-  std::vector<char> rows(n, 0);
+  // rows[i * C + c]: circle c of dense pose i has a row. Only the circles near an obstacle: the
+  // far end of a body beside a wall adds nothing but rows to factorize.
+  const std::size_t circles = clearance_->footprint().circles().size();
+  std::vector<char> rows(n * circles, 0);
   for (std::size_t i = 1; i + 1 < n; ++i)
-    rows[i] = std::min(clearance_->clearance(prior[i]), clearance_->clearance(path[i])) <
-              margins[i] + options.constraint_band;
+    for (std::size_t c = 0; c < circles; ++c)
+      rows[i * circles + c] = std::min(clearance_->circleClearance(prior[i], c),
+                                       clearance_->circleClearance(path[i], c)) < margins[i] + options.constraint_band;
   result.variables = 3 * static_cast<int>(knots.knots());
   int left = std::max(0, options.max_iterations);
   double violation = std::numeric_limits<double>::infinity();  // the last solve's last iterate's
   for (int round = 0; round < std::max(1, options.max_rounds); ++round) {
-    std::vector<std::size_t> constrained;
+    std::vector<detail::ClearanceRow> constrained;
     for (std::size_t i = 1; i + 1 < n; ++i)
-      if (rows[i]) constrained.push_back(i);
+      for (std::size_t c = 0; c < circles; ++c)
+        if (rows[i * circles + c]) constrained.push_back({i, c});
     Ipopt::SmartPtr<detail::KnotProjectionNlp> nlp =
         new detail::KnotProjectionNlp(*clearance_, knots, prior, start, margins, constrained, o);
     const IpoptRun run = runIpopt(Ipopt::GetRawPtr(nlp), o, left, options.derivative_test && round == 0, true);
@@ -332,7 +344,10 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
     }
     ++result.rounds;
     result.iterations += run.iterations;
-    result.constrained_poses = static_cast<int>(constrained.size());
+    result.clearance_rows = static_cast<int>(constrained.size());
+    result.constrained_poses = 0;
+    for (std::size_t r = 0; r < constrained.size(); ++r)
+      result.constrained_poses += r == 0 || constrained[r].pose != constrained[r - 1].pose;
     if (round == 0) result.derivative_test_passed = run.derivative_test_passed;
     left -= run.iterations;
     result.status = nlp->stalled && run.status == Ipopt::User_Requested_Stop
@@ -345,13 +360,16 @@ bool TrajectoryProjection::projectKnots(const geometry::Path2& prior, const geom
     }
     path = expand(start);
     if (!result.ok()) break;
-    // Ipopt holds its rows to constr_viol_tol; a pose without rows must be as good.
+    // Ipopt holds its rows to constr_viol_tol; a circle without a row must be as good. It joins,
+    // with the same circle of the poses either side.
     bool added = false;
     for (std::size_t i = 1; i + 1 < n; ++i)
-      if (!rows[i] && clearance_->clearance(path[i]) < margins[i] - 1e-5) {
-        for (std::size_t k = std::max<std::size_t>(1, i - 1); k <= std::min(n - 2, i + 1); ++k) rows[k] = 1;
-        added = true;
-      }
+      for (std::size_t c = 0; c < circles; ++c)
+        if (!rows[i * circles + c] && clearance_->circleClearance(path[i], c) < margins[i] - 1e-5) {
+          for (std::size_t k = std::max<std::size_t>(1, i - 1); k <= std::min(n - 2, i + 1); ++k)
+            rows[k * circles + c] = 1;
+          added = true;
+        }
     if (!added) break;
     if (round + 1 == std::max(1, options.max_rounds)) {
       result.status = ProjectionStatus::kFailed;

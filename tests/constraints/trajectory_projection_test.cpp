@@ -262,6 +262,9 @@ TEST(TrajectoryProjection, KnotProjectionOfAPriorThroughABoxIsFreeWithFarFewerVa
     EXPECT_LE(r.variables, 3 * 22);
     EXPECT_LT(r.variables * 4, 3 * static_cast<int>(prior.size()));
     EXPECT_LT(r.constrained_poses, static_cast<int>(prior.size()) - 2);  // rows only near the box
+    // ... and only for the circles near it: the back circle of a body whose front reaches the
+    // box is about half a metre behind it.
+    EXPECT_LT(r.clearance_rows, 3 * r.constrained_poses);
     const ProjectionResult again = projection.project(prior, guess, o);
     EXPECT_EQ(again.path, r.path);
     EXPECT_EQ(again.iterations, r.iterations);
@@ -304,6 +307,7 @@ TEST(TrajectoryProjection, KnotProblemPassesIpoptsDerivativeTest) {
     const ProjectionResult r = projection.project(prior, guess, o);
     EXPECT_TRUE(r.derivative_test_passed) << "kinematics " << int(k);
     EXPECT_EQ(r.constrained_poses, static_cast<int>(prior.size()) - 2);
+    EXPECT_EQ(r.clearance_rows, 3 * r.constrained_poses);  // every circle of every free pose
     EXPECT_LT(r.variables, 3 * static_cast<int>(prior.size()) / 4);
   }
 }
