@@ -94,22 +94,24 @@ struct SampleOptions {
   bool atld = true;                 ///< cut each sample where it has converged
   AtldOptions atld_options;
   InferencePath path = InferencePath::kFast;
-  /// Fast path: the K samples split over this many threads (the calling one and threads - 1 more,
-  /// started per part and joined before it returns); the same samples for any count. 1: all on
-  /// the calling thread. More threads than free cores cost more than they give (docs/BENCHMARKS.md).
+  /// Fast path: this many threads (the calling one and threads - 1 helpers that stay): a
+  /// sequence's parts run that many at a time, one a thread, and a part left over splits its K
+  /// samples over them; the same samples for any count (to float rounding). 1: all on the
+  /// calling thread. More threads than free cores cost more than they give (docs/BENCHMARKS.md).
   int threads = 1;
 };
 
 /// Where one sample() call spent its time, stage by stage (steady clock, ms). A sequence's parts
 /// add up; step_ms[i] is the network's call at the i-th DDIM step, summed over the parts. With
-/// SampleOptions::threads > 1 the loop's stages are the calling thread's share.
+/// SampleOptions::threads > 1 the loop's stages are the calling thread's share (its samples of
+/// a part, or its own parts of a sequence).
 struct SampleTimings {
   double prepare_ms = 0;        ///< standardize, cut into parts, tokenize
   double encode_ms = 0;         ///< the text encoder, once per part
   double setup_ms = 0;          ///< the fast path's once-per-part set-up (dlm/model/denoiser.h)
   std::vector<double> step_ms;  ///< the network's call at each DDIM step
   double update_ms = 0;         ///< the DDIM updates with their fresh noise, all steps
-  double wait_ms = 0;           ///< threads > 1: the calling thread waiting for the other shares
+  double wait_ms = 0;           ///< threads > 1: the calling thread waiting for the other shares or parts
   double decode_ms = 0;         ///< network features back to poses
   double consensus_ms = 0;      ///< consensus and spread of the K samples
   double atld_ms = 0;           ///< ATLD cuts of the consensus and of every sample
@@ -204,6 +206,12 @@ class DirectiveModel {
   std::int64_t parameterCount() const;
 
  private:
+  /// Every part's K full-horizon trajectories (not cut), in the part's own frame: with
+  /// options.threads = T > 1, T parts at a time, one a thread (the calling thread's timed into
+  /// `timings`), and the parts left over with their samples split over the T threads.
+  std::vector<std::vector<geometry::Path2>> sampleParts(const PreparedCommand& command, const SampleOptions& options,
+                                                        SampleTimings& timings) const;
+
   ModelConfig config_;
   text::Tokenizer tokenizer_;
   text::Standardizer standardizer_;

@@ -374,6 +374,40 @@ void appendFrom(const geometry::Pose2& from, const geometry::Path2& tail, geomet
 
 }  // namespace
 
+std::vector<std::vector<geometry::Path2>> DirectiveModel::sampleParts(const PreparedCommand& command,
+                                                                      const SampleOptions& o,
+                                                                      SampleTimings& timings) const {
+  const std::size_t parts = command.parts.size();
+  // Part 0 keeps the seed, so a one-part command samples as it always did.
+  const auto seedOf = [&](std::size_t p) { return o.seed + p * 0x9E3779B97F4A7C15ull; };
+  std::vector<std::vector<geometry::Path2>> out(parts);
+  // A part is conditioned on its own words only (the chaining comes after), so with T threads
+  // T parts at a time run whole, one a thread: each then pays its fixed cost (encoding, set-up)
+  // on its own thread, where splitting each part's K samples pays it on the critical path and
+  // waits for the slower share. The parts left over split their samples as before.
+  const auto threads = static_cast<std::size_t>(std::max(1, o.threads));
+  std::size_t p = 0;
+  if (o.path == InferencePath::kFast && threads > 1) {
+    SampleOptions one = o;
+    one.threads = 1;
+    for (; p + threads <= parts; p += threads) {
+      // The calling thread's part is timed by stage, and its wait for the others as wait_ms.
+      Clock::time_point own_done;
+      std::vector<std::function<void()>> jobs;
+      jobs.emplace_back([&, p] {
+        out[p] = samplePart(command.parts[p], one, seedOf(p), &timings);
+        own_done = Clock::now();
+      });
+      for (std::size_t q = p + 1; q < p + threads; ++q)
+        jobs.emplace_back([&, q] { out[q] = samplePart(command.parts[q], one, seedOf(q)); });
+      HelperThreads::forThisThread().run(jobs);
+      timings.wait_ms += msSince(own_done);
+    }
+  }
+  for (; p < parts; ++p) out[p] = samplePart(command.parts[p], o, seedOf(p), &timings);
+  return out;
+}
+
 MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, const SampleOptions& o) const {
   if (command.status != MotionSamples::Status::kOk || command.parts.empty())
     throw std::invalid_argument("samplePrepared: not a motion");
@@ -385,10 +419,9 @@ MotionSamples DirectiveModel::samplePrepared(const PreparedCommand& command, con
   out.mapped_words = command.mapped_words;
   out.samples.assign(static_cast<std::size_t>(o.samples), {});
   const Clock::time_point start = Clock::now();
+  const std::vector<std::vector<geometry::Path2>> sampled = sampleParts(command, o, out.timings);
   for (std::size_t p = 0; p < command.parts.size(); ++p) {
-    // Part 0 keeps the seed, so a one-part command samples as it always did.
-    const std::vector<geometry::Path2> full =
-        samplePart(command.parts[p], o, o.seed + p * 0x9E3779B97F4A7C15ull, &out.timings);
+    const std::vector<geometry::Path2>& full = sampled[p];
     Clock::time_point clock = Clock::now();
     std::vector<double> spread;
     geometry::Path2 consensus = consensusOf(full, &spread, o.centre);

@@ -128,13 +128,16 @@ TEST(Denoiser, WholeSamplesMatchTheReferencePath) {
   }
 }
 
+// Threads split a part's samples (16 as 8 + 8, and as 6 + 6 + 4), or take a sequence's parts one
+// a thread (two parts on two threads; three on three; three on two: two whole, the third split).
 TEST(Denoiser, SamplesSplitOverThreadsAreTheSame) {
   SampleOptions one;
   one.seed = 9;
   for (int threads : {2, 3}) {
     SampleOptions split = one;
-    split.threads = threads;  // 16 samples as 8 + 8, and as 6 + 6 + 4
-    for (const char* command : {"go 4 meters to the left", "turn left then move forward 2 meters"})
+    split.threads = threads;
+    for (const char* command : {"go 4 meters to the left", "turn left then move forward 2 meters",
+                                "move forward 1 meter then turn right then go back 2 meters"})
       EXPECT_LE(largestPoseDifference(shippedModel()->sample(command, one), shippedModel()->sample(command, split)),
                 kTolerance)
           << command << ", " << threads << " threads";
