@@ -13,7 +13,9 @@
 // Reported per scenario and planner: success, time to a valid path (median,
 // p95; the DLM's includes sampling the model), stray of the final path from
 // the DLM prior and from the human demonstration (RMSE of positions at equal
-// arc-length fractions, m), and the latency breakdown (medians).
+// arc-length fractions, m), and the latency breakdown (medians); after the table, the DLM
+// planner's end-to-end and projection times over all its plans (median, p95) and its time over
+// RRTConnect's per scenario.
 // With --compare-projection, each DLM plan is also planned with the original
 // dense-pose Ipopt problem (ProjectionVariables::kDensePoses) in the same run,
 // as the planner row "DLM planner (dense NLP)", and a table compares the two
@@ -539,8 +541,34 @@ int main(int argc, char** argv) {
                "human demonstration (m):\n";
   for (const std::string& name : rows)
     std::printf("  %-12s %.3f / %.3f\n", name.c_str(), mean(all_prior[name]), mean(all_demo[name]));
-  std::printf("DLM planner end to end over %zu plans: median %.1f ms, p95 %.1f ms (targets 150 / 300 ms)\n",
+  std::printf("DLM planner end to end over %zu plans: median %.1f ms, p95 %.1f ms (issue 15's targets 40 / 80 ms)\n",
               dlm_totals.size(), median(dlm_totals), percentile(dlm_totals, 0.95));
+  // Item 2's figure: the projection's time over every DLM plan that ran it (all margin levels).
+  std::vector<double> projections;
+  for (const auto& [scenario, by_planner] : results)
+    if (const auto it = by_planner.find("DLM planner"); it != by_planner.end())
+      for (const Run& r : it->second)
+        if (r.projected) projections.push_back(r.ipopt_ms);
+  if (!projections.empty())
+    std::printf(
+        "DLM planner's projection (Ipopt) over the %zu plans that ran it: median %.1f ms, p95 %.1f ms "
+        "(issue 15's targets 25 / 60 ms)\n",
+        projections.size(), median(projections), percentile(projections, 0.95));
+  // Item 3's ratio, per scenario, from the same runs as the table.
+  std::cout << "DLM planner / RRTConnect with its smoothing, medians of the time to a valid path (issue 15's "
+               "target <= 1.5):";
+  for (const auto& [scenario, by_planner] : results) {
+    const auto dlm = by_planner.find("DLM planner"), rrt = by_planner.find("RRTConnect");
+    if (dlm == by_planner.end() || rrt == by_planner.end()) continue;
+    const auto times = [](const std::vector<Run>& rs) {
+      std::vector<double> t;
+      for (const Run& r : rs)
+        if (r.success) t.push_back(r.time_ms);
+      return t;
+    };
+    std::printf(" %s %.1f;", scenario.c_str(), median(times(dlm->second)) / median(times(rrt->second)));
+  }
+  std::cout << "\n";
   if (compare_projection) {
     std::cout << "\nthe projection, knots (the default) against dense poses, plans that ran Ipopt only:\n"
                  "| scenario | projection | success | Ipopt median / p95 (ms) | Ipopt iterations median | stray from "
