@@ -21,10 +21,17 @@ namespace {
 
 using dlm::model::MotionSamples;
 
+// As s2t.Planner's sample_threads option: more threads than cores only cost.
+constexpr int kMaxThreads = 16;
+
 // The model refuses options outside its limits with std::invalid_argument; said as the
 // argument's fault, in Python's terms.
-MotionSamples sampleOf(const ModelHandle& h, const std::string& command, int k, std::uint64_t seed, int ddim_steps) {
+MotionSamples sampleOf(const ModelHandle& h, const std::string& command, int k, std::uint64_t seed, int ddim_steps,
+                       int threads) {
   if (k < 1 || k > 4096) throw py::value_error("k: the sample count must lie in [1, 4096], got " + std::to_string(k));
+  if (threads < 1 || threads > kMaxThreads)
+    throw py::value_error("threads: must lie in [1, " + std::to_string(kMaxThreads) + "], got " +
+                          std::to_string(threads));
   // The model would clamp the step count silently; a script asking for 0 or 500 steps has a bug.
   const int T = h.model->config().diffusion_steps;
   if (ddim_steps < 1 || ddim_steps > T)
@@ -33,6 +40,7 @@ MotionSamples sampleOf(const ModelHandle& h, const std::string& command, int k, 
   options.samples = k;
   options.seed = seed;
   options.ddim_steps = ddim_steps;
+  options.threads = threads;
   try {
     py::gil_scoped_release unlocked;
     return h.model->sample(command, options);
@@ -83,15 +91,19 @@ void bindModel(py::module_& m) {
   py::class_<ModelHandle, std::shared_ptr<ModelHandle>>(m, "Model", "A loaded Directive Language Model (immutable).")
       .def(
           "sample",
-          [](const ModelHandle& h, const std::string& command, int k, std::uint64_t seed, int ddim_steps) {
-            const MotionSamples s = sampleOf(h, command, k, seed, ddim_steps);
+          [](const ModelHandle& h, const std::string& command, int k, std::uint64_t seed, int ddim_steps, int threads) {
+            const MotionSamples s = sampleOf(h, command, k, seed, ddim_steps, threads);
             return samplesArray(s.samples, {});
           },
           py::arg("command"), py::arg("k") = 16, py::arg("seed") = 0, py::arg("ddim_steps") = 10,
+          py::arg("threads") = 1,
           "K x H x 3 float64 samples of the command, robot frame (cut by ATLD; a shorter sample holds its "
-          "last pose). A command with no motion meaning gives shape (0, 0, 3): sample_motion() says why.")
+          "last pose). A command with no motion meaning gives shape (0, 0, 3): sample_motion() says why. "
+          "threads: the samples (or a sequence's parts) split over that many threads; the same samples to "
+          "float rounding.")
       .def("sample_motion", &sampleOf, py::arg("command"), py::arg("k") = 16, py::arg("seed") = 0,
-           py::arg("ddim_steps") = 10, "Everything the DLM answers for the command, as an s2t.Motion.")
+           py::arg("ddim_steps") = 10, py::arg("threads") = 1,
+           "Everything the DLM answers for the command, as an s2t.Motion.")
       .def(
           "standardize",
           [](const ModelHandle& h, const std::string& command) { return h.model->prepare(command).canonical; },

@@ -59,3 +59,18 @@ def test_out_of_range_options_are_value_errors(model, kwargs, words):
 def test_a_model_knows_its_file(model):
     assert model.path.endswith("dlm.model")
     assert model.parameter_count > 0
+
+
+def test_threads_give_the_same_samples(model):
+    # A part's samples split over two threads, and a sequence's parts one a thread.
+    for command in ("move forward two meters", "turn left then move forward 2 meters"):
+        one = model.sample(command, k=8, seed=5)
+        two = model.sample(command, k=8, seed=5, threads=2)
+        assert one.shape == two.shape
+        np.testing.assert_allclose(one, two, atol=1e-4)
+
+
+def test_a_thread_count_out_of_range_is_a_value_error(model):
+    for bad in (0, -1, 17):
+        with pytest.raises(ValueError, match="threads"):
+            model.sample("move forward", threads=bad)
