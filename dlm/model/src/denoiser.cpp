@@ -162,8 +162,7 @@ void Denoiser::projectQkv(const Layer& layer, std::size_t l, const float* x, std
     kernels::multiplyTransposed({x, rows, kPoseFeatures, kPoseFeatures}, operand(first_qkv_weight_, kPoseFeatures), qkv,
                                 1.0f, 1.0f);
   } else {
-    kernels::fillRows(qkv, layer.qkv_bias.data_ptr<float>());
-    kernels::multiplyTransposed(operand(tokens_, width_), operand(layer.qkv_weight, width_), qkv, 1.0f, 1.0f);
+    kernels::linear(operand(tokens_, width_), operand(layer.qkv_weight, width_), layer.qkv_bias.data_ptr<float>(), qkv);
   }
 }
 
@@ -184,8 +183,7 @@ void Denoiser::selfAttention(const Layer& layer) {
       kernels::multiply({scores + (k * heads_ + h) * H * H, H, H, H}, {qkv + k * H * d3 + 2 * d + h * hd, H, hd, d3},
                         {merged + k * H * d + h * hd, H, hd, d});
   const RowMatrix y = operand(y_, d), tokens = operand(tokens_, d);
-  kernels::fillRows(y, layer.self_out_bias.data_ptr<float>());
-  kernels::multiplyTransposed(operand(merged_, d), operand(layer.self_out_weight, d), y, 1.0f, 1.0f);
+  kernels::linear(operand(merged_, d), operand(layer.self_out_weight, d), layer.self_out_bias.data_ptr<float>(), y);
   kernels::addLayerNorm(y, tokens, layer.norm_weight[0].data_ptr<float>(), layer.norm_bias[0].data_ptr<float>(),
                         layer.norm_eps[0], tokens);
 }
@@ -193,8 +191,8 @@ void Denoiser::selfAttention(const Layer& layer) {
 void Denoiser::crossAttention(const Layer& layer, std::int64_t s) {
   const std::int64_t d = width_, scored = heads_ * keys_;
   const RowMatrix cross = operand(cross_, scored), y = operand(y_, d), tokens = operand(tokens_, d);
-  kernels::fillRows(cross, layer.score_bias.data_ptr<float>() + s * scored);
-  kernels::multiplyTransposed(tokens, operand(layer.score_weight, d, s * scored * d), cross, 1.0f, 1.0f);
+  kernels::linear(tokens, operand(layer.score_weight, d, s * scored * d),
+                  layer.score_bias.data_ptr<float>() + s * scored, cross);
   kernels::softmaxGroups(cross, keys_);  // each head's n keys
   kernels::fillRows(y, layer.cross_out_bias.data_ptr<float>());
   kernels::multiply(cross, {layer.value_out.data_ptr<float>() + s * scored * d, scored, d, d}, y, 1.0f, 1.0f);
@@ -205,11 +203,9 @@ void Denoiser::crossAttention(const Layer& layer, std::int64_t s) {
 void Denoiser::feedForward(const Layer& layer) {
   const std::int64_t d = width_, f = layer.ff1_bias.size(0);
   const RowMatrix hidden = operand(hidden_, f), y = operand(y_, d), tokens = operand(tokens_, d);
-  kernels::fillRows(hidden, layer.ff1_bias.data_ptr<float>());
-  kernels::multiplyTransposed(tokens, operand(layer.ff1_weight, d), hidden, 1.0f, 1.0f);
+  kernels::linear(tokens, operand(layer.ff1_weight, d), layer.ff1_bias.data_ptr<float>(), hidden);
   kernels::gelu(hidden.data, hidden_.numel());
-  kernels::fillRows(y, layer.ff2_bias.data_ptr<float>());
-  kernels::multiplyTransposed(hidden, operand(layer.ff2_weight, f), y, 1.0f, 1.0f);
+  kernels::linear(hidden, operand(layer.ff2_weight, f), layer.ff2_bias.data_ptr<float>(), y);
   kernels::addLayerNorm(y, tokens, layer.norm_weight[2].data_ptr<float>(), layer.norm_bias[2].data_ptr<float>(),
                         layer.norm_eps[2], tokens);
 }
@@ -233,8 +229,7 @@ const torch::Tensor& Denoiser::predictNoise(const torch::Tensor& noisy, std::siz
   }
   const RowMatrix z = operand(y_, d), noise = operand(noise_, kPoseFeatures);
   kernels::layerNorm(tokens, out_norm_weight_.data_ptr<float>(), out_norm_bias_.data_ptr<float>(), out_norm_eps_, z);
-  kernels::fillRows(noise, pose_out_bias_.data_ptr<float>());
-  kernels::multiplyTransposed(z, operand(pose_out_weight_, d), noise, 1.0f, 1.0f);
+  kernels::linear(z, operand(pose_out_weight_, d), pose_out_bias_.data_ptr<float>(), noise);
   return noise_;
 }
 

@@ -168,6 +168,11 @@ void fillRows(RowMatrix m, const float* row) {
   for (std::int64_t r = 0; r < m.rows; ++r) std::memcpy(m.data + r * m.stride, row, sizeof(float) * m.cols);
 }
 
+void linear(ConstRowMatrix a, ConstRowMatrix w, const float* bias, RowMatrix c) {
+  fillRows(c, bias);
+  multiplyTransposed(a, w, c, 1.0f, 1.0f);
+}
+
 void softmaxGroups(RowMatrix m, std::int64_t group, VectorIsa isa) {
   assert(group > 0 && m.cols % group == 0);
   // A contiguous matrix in one pass each: libmvec's lanes then leave no tail inside it.

@@ -46,6 +46,10 @@ void multiply(ConstRowMatrix a, ConstRowMatrix b, RowMatrix c, float alpha = 1.0
 /// Every row of m set to `row` (m.cols values): a bias before a product with beta = 1.
 void fillRows(RowMatrix m, const float* row);
 
+/// c = a * w^T + bias on every row: a linear layer, w (c.cols x a.cols) as LibTorch keeps its
+/// weight, bias c.cols values.
+void linear(ConstRowMatrix a, ConstRowMatrix w, const float* bias, RowMatrix c);
+
 /// Each run of `group` consecutive values of every row replaced by its softmax.
 void softmaxGroups(RowMatrix m, std::int64_t group, VectorIsa isa = bestVectorIsa());
 

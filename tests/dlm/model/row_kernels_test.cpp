@@ -83,5 +83,15 @@ TEST(RowKernels, ProductsOnStridedBlocksMatchEigen) {
   EXPECT_LT((d - a.middleCols(3, 6) * bt).cwiseAbs().maxCoeff(), 1e-5);
 }
 
+TEST(RowKernels, LinearIsTheProductWithTheTransposedWeightPlusTheBias) {
+  using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Rows a = Rows::Random(5, 6), w = Rows::Random(4, 6);
+  const Eigen::RowVectorXf bias = Eigen::RowVectorXf::Random(4);
+  Rows c = Rows::Constant(5, 4, 7.0f);  // overwritten, not added to
+  linear({a.data(), 5, 6, 6}, {w.data(), 4, 6, 6}, bias.data(), {c.data(), 5, 4, 4});
+  const Rows expected = (a * w.transpose()).rowwise() + bias;
+  EXPECT_LT((c - expected).cwiseAbs().maxCoeff(), 1e-5);
+}
+
 }  // namespace
 }  // namespace s2t::dlm::model::kernels
