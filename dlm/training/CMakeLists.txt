@@ -2,6 +2,7 @@
 # only the training, evaluation and dataset programs (and tests) link it.
 add_library(s2t_dlm_training
   src/trainer.cpp
+  src/training_config.cpp
   src/training_examples.cpp
   src/word_corruption.cpp
   src/evaluation.cpp
