@@ -555,17 +555,17 @@ int main(int argc, char** argv) {
         "(issue 15's targets 25 / 60 ms)\n",
         projections.size(), median(projections), percentile(projections, 0.95));
   // Item 3's ratio, per scenario, from the same runs as the table.
+  const auto times = [](const std::vector<Run>& rs) {
+    std::vector<double> t;
+    for (const Run& r : rs)
+      if (r.success) t.push_back(r.time_ms);
+    return t;
+  };
   std::cout << "DLM planner / RRTConnect with its smoothing, medians of the time to a valid path (issue 15's "
                "target <= 1.5):";
   for (const auto& [scenario, by_planner] : results) {
     const auto dlm = by_planner.find("DLM planner"), rrt = by_planner.find("RRTConnect");
     if (dlm == by_planner.end() || rrt == by_planner.end()) continue;
-    const auto times = [](const std::vector<Run>& rs) {
-      std::vector<double> t;
-      for (const Run& r : rs)
-        if (r.success) t.push_back(r.time_ms);
-      return t;
-    };
     std::printf(" %s %.1f;", scenario.c_str(), median(times(dlm->second)) / median(times(rrt->second)));
   }
   std::cout << "\n";

@@ -1,6 +1,7 @@
 #pragma once
-// Helper threads that stay (private to dlm/model): the fast DDIM loop splits its K samples over
-// the calling thread and SampleOptions::threads - 1 helpers. A thread made for each part cost
+// Helper threads that stay (private to dlm/model): with SampleOptions::threads = T, the fast DDIM
+// loop splits a part's K samples, or sampleParts() a sequence's parts, over the calling thread and
+// T - 1 helpers. A thread made for each part cost
 // about a millisecond of waiting per sample() call (its start, and OpenBLAS's per-thread buffer
 // touched for the first time); these are made once per calling thread and kept until it ends.
 //
