@@ -137,6 +137,15 @@ const std::vector<Rewrite>& phraseRewrites() {
       {{"counter", "clockwise"}, {"counterclockwise"}},
       {{"anti", "clockwise"}, {"counterclockwise"}},
       {{"back", "up"}, {"move", "back"}},
+      {{"back", "it", "up"}, {"move", "back"}},
+      // Facing the way one came is a half turn, said as the state it ends in: "face around"
+      // until the parts are known (segments.cpp), since after "turn around" it says the same
+      // half turn again.
+      {{"face", "the", "other", "way"}, {"face", "around"}},
+      {{"face", "the", "opposite", "way"}, {"face", "around"}},
+      {{"face", "the", "other", "direction"}, {"face", "around"}},
+      {{"face", "the", "opposite", "direction"}, {"face", "around"}},
+      {{"turn", "to", "face", "around"}, {"face", "around"}},  // read by the pass after mapping
       {{"a", "tad"}, {"a", "bit"}},
       {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
       {{"straight", "on"}, {"forward"}},

@@ -1,5 +1,7 @@
 #include "dlm/text/src/rewrites.h"
 
+#include <initializer_list>
+
 #include "dlm/text/spoken_numbers.h"
 
 namespace s2t::dlm::text::detail {
@@ -22,8 +24,59 @@ Words applyRewrites(const Words& words, const std::vector<Rewrite>& rewrites) {
   return out;
 }
 
+namespace {
+
+bool isOneOf(const std::string& w, std::initializer_list<const char*> words) {
+  for (const char* x : words)
+    if (w == x) return true;
+  return false;
+}
+
+// The number 180 at `i`, said as "180", "one eighty" or "one hundred eighty": how many words.
+std::size_t halfTurnNumberAt(const Words& w, std::size_t i) {
+  if (matchesAt(w, i, {"180"})) return 1;
+  if (matchesAt(w, i, {"one", "eighty"})) return 2;
+  if (matchesAt(w, i, {"one", "hundred", "eighty"})) return 3;
+  if (matchesAt(w, i, {"one", "hundred", "and", "eighty"})) return 4;
+  return 0;
+}
+
+}  // namespace
+
+Words readHalfTurns(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size();) {
+    const bool idiom =
+        isOneOf(w[i], {"do", "make", "pull", "hang", "perform", "execute"}) && i + 1 < w.size() && w[i + 1] == "a";
+    const std::size_t n = idiom ? halfTurnNumberAt(w, i + 2) : 0;
+    const std::size_t after = i + 2 + n;
+    const bool unit_after = after < w.size() && isOneOf(w[after], {"degree", "degrees", "deg", "turn"});
+    if (n == 0 || unit_after) {
+      out.push_back(w[i++]);
+      continue;
+    }
+    out.insert(out.end(), {"turn", "around"});
+    i = after;
+  }
+  return out;
+}
+
+Words dropIntensifyingRight(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (w[i] == "right" && i + 1 < w.size()) {
+      const bool before_place = w[i + 1] == "behind" || matchesAt(w, i + 1, {"in", "front"});
+      const bool after_be = i > 0 && isOneOf(w[i - 1], {"am", "is", "are"}) &&
+                            isOneOf(w[i + 1], {"here", "there", "over", "next", "beside", "by", "near", "ahead"});
+      if (before_place || after_be) continue;
+    }
+    out.push_back(w[i]);
+  }
+  return out;
+}
+
 Words cleanUp(const Words& words) {
-  return applyRewrites(applyRewrites(words, fillerRewrites()), phraseRewrites());
+  return dropIntensifyingRight(readHalfTurns(applyRewrites(applyRewrites(words, fillerRewrites()), phraseRewrites())));
 }
 
 Words collapseRepeats(const Words& w) {

@@ -15,7 +15,17 @@ namespace s2t::dlm::text::detail {
 
 Words applyRewrites(const Words& words, const std::vector<Rewrite>& rewrites);
 
-/// applyRewrites() with the filler table, then with the phrase table.
+/// "do a 180", "pull a one eighty" (a verb, "a", the number 180 with no unit after it): the
+/// idiom of a half turn, rewritten "turn around". "make a 180 degree turn" is left as it is.
+Words readHalfTurns(const Words& words);
+
+/// "right" that means "directly", not the side: before "behind" or "in front", and between a
+/// form of "be" and a word of place ("I'm right behind you", "the door is right there"). The
+/// word is dropped; "turn right here" keeps it.
+Words dropIntensifyingRight(const Words& words);
+
+/// applyRewrites() with the filler table, then with the phrase table, then the two readings
+/// above.
 Words cleanUp(const Words& words);
 
 /// "go go forward", "proceed onward" (-> "move forward forward"): one of each repeat. Digits

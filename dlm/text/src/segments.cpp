@@ -89,6 +89,26 @@ void joinPointers(std::vector<Words>& segments) {
   }
 }
 
+// "face around" (lexicon.cpp: "face the other way") is the state a half turn ends in. Right after
+// a part that turns around ("spin around and face the other way") it says that half turn again
+// and is dropped; anywhere else it is the half turn, "turn around". Two half turns said as
+// actions ("u-turn, then make a u-turn") stay two.
+void readFacingAround(std::vector<Words>& segments) {
+  const Words face_around = {"face", "around"}, half_turn = {"turn", "around"};
+  for (std::size_t i = 0; i < segments.size();) {
+    if (segments[i] != face_around) {
+      ++i;
+      continue;
+    }
+    const bool restated = i > 0 && segments[i - 1].size() >= 2 && segments[i - 1].back() == "around";
+    if (restated) {
+      segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(i));
+      continue;
+    }
+    segments[i++] = half_turn;
+  }
+}
+
 // A part with no motion meaning beside parts that have one is left-over talk ("be so kind
 // and ..."): drop it with its slots. A lone part stays, so that the status can say what it is.
 void dropTalk(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
@@ -137,6 +157,7 @@ bool hasMotionMeaning(const Words& segment) {
 std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slots) {
   auto segments = splitSegments(words);
   joinPointers(segments);
+  readFacingAround(segments);
   dropTalk(segments, slots);
   canonicalizeSegments(segments, slots);
   return segments;

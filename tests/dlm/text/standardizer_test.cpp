@@ -494,6 +494,37 @@ TEST(Standardizer, AWordAfterADeterminerIsNotReadAsAMotionVerb) {
   EXPECT_EQ(standardizer().standardize("take a step back").text.find("step"), 7u);  // a known word stays
 }
 
+TEST(Standardizer, HalfTurnIdiomsAreTurnsAround) {
+  for (const char* said : {"do a 180", "pull a one eighty", "make a one hundred and eighty", "face the other way",
+                           "turn to face the opposite direction", "back it up"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_EQ(r.segments.size(), 1u) << said << " -> " << r.text;
+    EXPECT_EQ(r.slots.size(), 0u) << said << " -> " << r.text;
+  }
+  EXPECT_EQ(standardizer().standardize("do a 180").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("back it up 2 m").text, "move back <num> m");
+  // With a unit after it, 180 is the turn's angle, read as any other.
+  EXPECT_EQ(standardizer().standardize("make a 180 degree turn").slots.size(), 1u);
+  // Facing the other way right after a half turn says that half turn again; said as two
+  // actions, two half turns stay two.
+  EXPECT_EQ(standardizer().standardize("spin around and face the other way").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("go forward 2 m and face the other way").text,
+            "move forward <num> m then turn around");
+  EXPECT_EQ(standardizer().standardize("u-turn then make a u-turn").segments.size(), 2u);
+}
+
+TEST(Standardizer, RightThatMeansDirectlyIsNoSide) {
+  EXPECT_EQ(standardizer().standardize("I'm right behind you, 3 meters").text, "i am behind you <num> m");
+  EXPECT_EQ(standardizer().standardize("the door is right in front of you, 2 m").text,
+            "the door is in front of you <num> m");
+  EXPECT_EQ(standardizer().standardize("the door is right there, 2 meters to your left").text,
+            "the door is there <num> m to your left");
+  // The side itself stays: after a verb, or before a word that is no place.
+  EXPECT_EQ(standardizer().standardize("turn right here").text, "turn right here");
+  EXPECT_EQ(standardizer().standardize("go right 2 meters").text, "move right <num> m");
+  EXPECT_NE(standardizer().standardize("the door is right, 2 m away").text.find("right"), std::string::npos);
+}
+
 TEST(Standardizer, TalkAroundTheMotionIsDropped) {
   // A part with no motion meaning beside one that has it goes, with its numbers.
   const auto r = standardizer().standardize("be so nice and go forward 2 meters, and wait 5");
