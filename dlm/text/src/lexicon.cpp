@@ -61,10 +61,12 @@ const Words& otherKnownWords() {
 
 const std::vector<std::pair<std::string, std::string>>& canonicalTable() {
   static const std::vector<std::pair<std::string, std::string>> table = {
-      {"go", "move"},         {"drive", "move"},     {"head", "move"},         {"walk", "move"},
-      {"roll", "move"},       {"ride", "move"},      {"navigate", "move"},     {"forwards", "forward"},
-      {"backward", "back"},   {"backwards", "back"}, {"reverse", "move back"}, {"anticlockwise", "counterclockwise"},
-      {"farther", "further"}, {"towards", "toward"}, {"uturn", "turn around"}, {"degree", "degrees"},
+      {"go", "move"},         {"drive", "move"},        {"head", "move"},
+      {"walk", "move"},       {"roll", "move"},         {"ride", "move"},
+      {"navigate", "move"},   {"forwards", "forward"},  {"backward", "back"},
+      {"backwards", "back"},  {"reverse", "move back"}, {"anticlockwise", "counterclockwise"},
+      {"farther", "further"}, {"towards", "toward"},    {"uturn", "turn around"},
+      {"degree", "degrees"},  {"cw", "clockwise"},      {"ccw", "counterclockwise"},
   };
   return table;
 }

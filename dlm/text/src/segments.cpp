@@ -72,15 +72,28 @@ bool pointsBack(const Words& segment) {
   return points && goes;  // "hey there" is talk, not a clause of going
 }
 
+// "the door is 2 m ahead", "I'm on your left": a part that says where something is (a form of
+// "be"), not what to do.
+bool statesPlace(const Words& segment) {
+  return std::any_of(segment.begin(), segment.end(),
+                     [](const std::string& w) { return w == "is" || w == "am" || w == "are"; });
+}
+
+// "go", "come", "move" and nothing else: beside a part that states a place, the going there.
+bool goesThere(const Words& segment, const Words& beside) {
+  static const Words going = {"move", "come"};
+  return segment.size() == 1 && std::find(going.begin(), going.end(), segment[0]) != going.end() && statesPlace(beside);
+}
+
 // Such a clause joins the part before it (the one after it, when it comes first: "follow me,
 // I'm 2 m to your left"), so that it is read with the place it points at.
 void joinPointers(std::vector<Words>& segments) {
-  if (segments.size() > 1 && pointsBack(segments[0])) {
+  if (segments.size() > 1 && (pointsBack(segments[0]) || goesThere(segments[0], segments[1]))) {
     segments[1].insert(segments[1].begin(), segments[0].begin(), segments[0].end());
     segments.erase(segments.begin());
   }
   for (std::size_t i = 1; i < segments.size();) {
-    if (!pointsBack(segments[i])) {
+    if (!pointsBack(segments[i]) && !goesThere(segments[i], segments[i - 1])) {
       ++i;
       continue;
     }

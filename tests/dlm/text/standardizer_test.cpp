@@ -478,6 +478,10 @@ TEST(Standardizer, AClauseThatOnlyPointsAtAPlaceIsReadWithIt) {
             (std::vector<std::string>{"there is a object <num> m behind you move to it"}));
   EXPECT_EQ(standardizer().standardize("the dock is 2 meters ahead, then come here").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("come here. I'm 2 m to your left").segments.size(), 1u);
+  // A bare verb of going beside a part that says where the place is goes there.
+  EXPECT_EQ(standardizer().standardize("I'm 3 meters to your left. Come.").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("the elevator is 12 meters ahead, go").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("turn left and go").segments.size(), 2u);  // no place said
   // A pointing word with no verb of going is talk, dropped as before.
   EXPECT_EQ(standardizer().standardize("over there, turn left").text, "turn left");
   // A clause with a direction, a number or a turn is a part of its own.
@@ -541,6 +545,11 @@ TEST(Standardizer, TalkAroundTheMotionIsDropped) {
   EXPECT_EQ(standardizer().standardize("go go forward").text, "move forward");
   EXPECT_EQ(standardizer().standardize("kindly proceed onward 2m leftward").text, "move forward <num> m left");
   EXPECT_EQ(standardizer().standardize("turn 1 1").slots.size(), 2u);
+}
+
+TEST(Standardizer, ClockwiseAbbreviationsAreTheirWords) {
+  EXPECT_EQ(standardizer().standardize("rotate cw 10 deg").text, "turn clockwise <num> deg");
+  EXPECT_EQ(standardizer().standardize("turn ccw 45 degrees").text, "turn counterclockwise <num> deg");
 }
 
 TEST(Standardizer, LemmasAndMisspellings) {
