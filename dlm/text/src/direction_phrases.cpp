@@ -80,6 +80,13 @@ void canonicalizeTurn(Words& s) {
   for (std::size_t i = 1; i + 1 < s.size(); ++i) {
     if (s[i] == "by" && isNumber(s[i + 1])) s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
   }
+  // With no angle said, a turn is a quarter turn to its side (COMMANDS.md), and clockwise is
+  // the right: "turn clockwise" is "turn right". With an angle the spin words stay as trained.
+  if (hasNumber(s)) return;
+  for (auto& w : s) {
+    if (w == "clockwise") w = "right";
+    if (w == "counterclockwise") w = "left";
+  }
 }
 
 // "take a left", "make a right turn", "hang a left" (mapped to "move a left"): a turn, when

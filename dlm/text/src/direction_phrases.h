@@ -17,7 +17,8 @@
 //   - "over to the|your" -> "to the|your";
 //   - turns: a number without a unit is degrees ("turn right <num>" -> "turn right <num> deg");
 //     "turn to the|your left" -> "turn left"; "turn left by <num> deg" -> "turn left
-//     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left";
+//     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left"; with no number,
+//     "turn clockwise|counterclockwise" -> "turn right|left" (a quarter turn, COMMANDS.md);
 //   - holds: "stop right (there|now)" -> "stop" ("right" is the intensifier there).
 // It never changes a direction's sense or a number's value (a turn's bare number gets the unit
 // COMMANDS.md gives it, degrees); a slot is removed only where the

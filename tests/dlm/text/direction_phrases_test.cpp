@@ -40,6 +40,9 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
   EXPECT_EQ(standardizer().standardize("move diagonally left 2 m").text, "move diagonally forward left <num> m");
   EXPECT_EQ(standardizer().standardize("go diagonally to the right").text, "move diagonally forward right");
   EXPECT_EQ(standardizer().standardize("go diagonally back left").text, "move diagonally back left");
+  // A spin with no angle is a quarter turn to its side; clockwise is the right.
+  EXPECT_EQ(standardizer().standardize("turn counter clockwise").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("rotate clockwise").text, "turn right");
   // A turn's number without a unit is degrees.
   const auto bare = standardizer().standardize("rotate clockwise 90");
   EXPECT_EQ(bare.text, "turn clockwise <num> deg");
