@@ -61,22 +61,26 @@ Words readHalfTurns(const Words& w) {
   return out;
 }
 
-Words dropIntensifyingRight(const Words& w) {
+Words dropIntensifiers(const Words& w) {
   Words out;
   for (std::size_t i = 0; i < w.size(); ++i) {
-    if (w[i] == "right" && i + 1 < w.size()) {
+    const bool last = i + 1 == w.size();
+    if (!last && w[i] == "right") {
       const bool before_place = w[i + 1] == "behind" || matchesAt(w, i + 1, {"in", "front"});
       const bool after_be = i > 0 && isOneOf(w[i - 1], {"am", "is", "are"}) &&
                             isOneOf(w[i + 1], {"here", "there", "over", "next", "beside", "by", "near", "ahead"});
       if (before_place || after_be) continue;
     }
+    if (!last && w[i] == "straight" &&
+        isOneOf(w[i + 1], {"back", "backward", "backwards", "behind", "left", "right", "to"}))
+      continue;
     out.push_back(w[i]);
   }
   return out;
 }
 
 Words cleanUp(const Words& words) {
-  return dropIntensifyingRight(readHalfTurns(applyRewrites(applyRewrites(words, fillerRewrites()), phraseRewrites())));
+  return dropIntensifiers(readHalfTurns(applyRewrites(applyRewrites(words, fillerRewrites()), phraseRewrites())));
 }
 
 Words collapseRepeats(const Words& w) {

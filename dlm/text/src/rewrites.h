@@ -19,10 +19,11 @@ Words applyRewrites(const Words& words, const std::vector<Rewrite>& rewrites);
 /// idiom of a half turn, rewritten "turn around". "make a 180 degree turn" is left as it is.
 Words readHalfTurns(const Words& words);
 
-/// "right" that means "directly", not the side: before "behind" or "in front", and between a
-/// form of "be" and a word of place ("I'm right behind you", "the door is right there"). The
-/// word is dropped; "turn right here" keeps it.
-Words dropIntensifyingRight(const Words& words);
+/// Words that mean "directly", dropped: "right" before "behind" or "in front", and between a
+/// form of "be" and a word of place ("I'm right behind you", "the door is right there"; "turn
+/// right here" keeps it); "straight" before any direction but forward ("straight back",
+/// "straight to the left"; the training texts say "straight" of forward only, and keep it).
+Words dropIntensifiers(const Words& words);
 
 /// applyRewrites() with the filler table, then with the phrase table, then the two readings
 /// above.

@@ -517,12 +517,15 @@ TEST(Standardizer, HalfTurnIdiomsAreTurnsAround) {
   EXPECT_EQ(standardizer().standardize("u-turn then make a u-turn").segments.size(), 2u);
 }
 
-TEST(Standardizer, RightThatMeansDirectlyIsNoSide) {
+TEST(Standardizer, WordsThatMeanDirectlyAreNoDirection) {
   EXPECT_EQ(standardizer().standardize("I'm right behind you, 3 meters").text, "i am behind you <num> m");
   EXPECT_EQ(standardizer().standardize("the door is right in front of you, 2 m").text,
             "the door is in front of you <num> m");
   EXPECT_EQ(standardizer().standardize("the door is right there, 2 meters to your left").text,
             "the door is there <num> m to your left");
+  // "straight" of any direction but forward means directly; of forward it stays, as trained.
+  EXPECT_EQ(standardizer().standardize("move straight back 4 meters").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("go straight ahead 3 m").text, "move straight ahead <num> m");
   // The side itself stays: after a verb, or before a word that is no place.
   EXPECT_EQ(standardizer().standardize("turn right here").text, "turn right here");
   EXPECT_EQ(standardizer().standardize("go right 2 meters").text, "move right <num> m");
