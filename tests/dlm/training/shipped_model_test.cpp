@@ -15,10 +15,10 @@ using namespace s2t::dlm::synthetic;
 using model::DirectiveModel;
 namespace {
 
-// The shipped model (md5 af5f69b5...) measures 92.0 %, 73.8 % and 85.0 % on these slices.
-constexpr double kTestFloor = 0.85;        // pose SR on the test slice (87.7 % since its diagonals may say an angle)
-constexpr double kFreshBlindFloor = 0.70;  // pose SR on the fresh blind slice
-constexpr double kOldBlindFloor = 0.80;    // pose SR on the old blind slice
+// The shipped model (md5 ddd60994...) measures 91.0 %, 83.1 % and 87.5 % on these slices.
+constexpr double kTestFloor = 0.88;        // pose SR on the test slice
+constexpr double kFreshBlindFloor = 0.80;  // pose SR on the fresh blind slice
+constexpr double kOldBlindFloor = 0.84;    // pose SR on the old blind slice
 const std::string kModel = std::string(S2T_SOURCE_DIR) + "/" + model::kDefaultModelFile;
 const std::string kBlind = std::string(S2T_SOURCE_DIR) + "/tests/dlm/blind/";
 
