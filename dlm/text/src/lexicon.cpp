@@ -148,6 +148,26 @@ const std::vector<Rewrite>& phraseRewrites() {
       {{"face", "the", "other", "direction"}, {"face", "around"}},
       {{"face", "the", "opposite", "direction"}, {"face", "around"}},
       {{"turn", "to", "face", "around"}, {"face", "around"}},  // read by the pass after mapping
+      {{"face", "behind", "you"}, {"face", "around"}},
+      {{"face", "backward"}, {"face", "around"}},
+      {{"face", "backwards"}, {"face", "around"}},
+      // Driving backwards said as a gear; "go in reverse" would read "go in move back".
+      {{"in", "reverse"}, {"back"}},
+      // How far, said as a noun phrase: the number alone says it.
+      {{"at", "a", "distance", "of"}, {}},
+      {{"a", "distance", "of"}, {}},
+      // "slightly" is said of turns in the training texts; of a drive forward or back it is the
+      // small move those texts say "a little" ("move back slightly" turned 10 deg).
+      {{"forward", "slightly"}, {"forward", "a", "little"}},
+      {{"ahead", "slightly"}, {"ahead", "a", "little"}},
+      {{"back", "slightly"}, {"back", "a", "little"}},
+      {{"backward", "slightly"}, {"backward", "a", "little"}},
+      {{"backwards", "slightly"}, {"backwards", "a", "little"}},
+      {{"slightly", "forward"}, {"a", "little", "forward"}},
+      {{"slightly", "ahead"}, {"a", "little", "ahead"}},
+      {{"slightly", "back"}, {"a", "little", "back"}},
+      {{"slightly", "backward"}, {"a", "little", "backward"}},
+      {{"slightly", "backwards"}, {"a", "little", "backwards"}},
       {{"a", "tad"}, {"a", "bit"}},
       {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
       {{"straight", "on"}, {"forward"}},

@@ -79,8 +79,26 @@ Words dropIntensifiers(const Words& w) {
   return out;
 }
 
+Words readInchAsVerb(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const bool verb = isOneOf(w[i], {"inch", "inches"}) && i + 1 < w.size() &&
+                      isOneOf(w[i + 1], {"forward", "forwards", "ahead", "back", "backward", "backwards", "left",
+                                         "right", "closer", "over"});
+    const bool counted =
+        i > 0 && (isOneOf(w[i - 1], {"a", "an"}) || readDigits(w[i - 1]) || numberWord(w[i - 1]) != nullptr);
+    if (!verb || counted) {
+      out.push_back(w[i]);
+      continue;
+    }
+    out.insert(out.end(), {"move", "a", "little"});
+  }
+  return out;
+}
+
 Words cleanUp(const Words& words) {
-  return dropIntensifiers(readHalfTurns(applyRewrites(applyRewrites(words, fillerRewrites()), phraseRewrites())));
+  const Words rewritten = applyRewrites(applyRewrites(words, fillerRewrites()), phraseRewrites());
+  return readInchAsVerb(dropIntensifiers(readHalfTurns(rewritten)));
 }
 
 Words collapseRepeats(const Words& w) {

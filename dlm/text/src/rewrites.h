@@ -25,7 +25,12 @@ Words readHalfTurns(const Words& words);
 /// "straight to the left"; the training texts say "straight" of forward only, and keep it).
 Words dropIntensifiers(const Words& words);
 
-/// applyRewrites() with the filler table, then with the phrase table, then the two readings
+/// "inch" as a verb ("inch forward", "inch back please"): a direction right after it and no
+/// number or article before it (so "one inch forward", "an inch back" stay lengths); read
+/// "move a little", the small move it means.
+Words readInchAsVerb(const Words& words);
+
+/// applyRewrites() with the filler table, then with the phrase table, then the three readings
 /// above.
 Words cleanUp(const Words& words);
 

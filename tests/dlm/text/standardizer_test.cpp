@@ -532,6 +532,25 @@ TEST(Standardizer, WordsThatMeanDirectlyAreNoDirection) {
   EXPECT_NE(standardizer().standardize("the door is right, 2 m away").text.find("right"), std::string::npos);
 }
 
+TEST(Standardizer, SmallMovesForwardAndBackAreSaidAsTrainingSaysThem) {
+  EXPECT_EQ(standardizer().standardize("move back slightly").text, "move back a little");
+  EXPECT_EQ(standardizer().standardize("slightly forward please").text, "a little forward");
+  EXPECT_EQ(standardizer().standardize("inch forward").text, "move a little forward");
+  // A slight turn keeps "slightly"; an inch counted is a length.
+  EXPECT_EQ(standardizer().standardize("turn slightly left").text, "turn slightly left");
+  EXPECT_EQ(standardizer().standardize("move 1 inch forward").text, "move <num> m forward");
+  EXPECT_EQ(standardizer().standardize("drive an inch back").slots.size(), 1u);
+}
+
+TEST(Standardizer, GearsFacingsAndDistanceNounsReadAsTheMotion) {
+  EXPECT_EQ(standardizer().standardize("go in reverse for 9 feet").text, "move back for <num> m");
+  EXPECT_EQ(standardizer().standardize("turn to face behind you").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("face backwards").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("I am behind you at a distance of seven meters").text,
+            "i am behind you <num> m");
+  EXPECT_EQ(standardizer().standardize("move a distance of 3 m").text, "move <num> m");
+}
+
 TEST(Standardizer, TalkAroundTheMotionIsDropped) {
   // A part with no motion meaning beside one that has it goes, with its numbers.
   const auto r = standardizer().standardize("be so nice and go forward 2 meters, and wait 5");
