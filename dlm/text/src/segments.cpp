@@ -22,8 +22,16 @@ bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) 
   return false;
 }
 
-// Splits on sequence markers, on "and" / "," before a motion verb, and on "," before a new
-// direction with its own number.
+// "take a left", "make a right turn": a turn said as a noun, which starts a motion as a verb
+// does ("turn around and take a left" is two parts).
+bool startsTurnNoun(const Words& w, std::size_t next) {
+  static const Words verbs = {"take", "make", "do"};
+  return next + 2 < w.size() && std::find(verbs.begin(), verbs.end(), w[next]) != verbs.end() && w[next + 1] == "a" &&
+         (w[next + 2] == "left" || w[next + 2] == "right");
+}
+
+// Splits on sequence markers, on "and" / "," before a motion verb or a turn said as a noun, and
+// on "," before a new direction with its own number.
 std::vector<Words> splitSegments(const Words& w) {
   std::vector<Words> segments(1);
   for (std::size_t i = 0; i < w.size();) {
@@ -34,7 +42,7 @@ std::vector<Words> splitSegments(const Words& w) {
         break;
       }
     }
-    const bool before_verb = i + 1 < w.size() && isMotionVerb(w[i + 1]);
+    const bool before_verb = i + 1 < w.size() && (isMotionVerb(w[i + 1]) || startsTurnNoun(w, i + 1));
     if (skip == 0 && (w[i] == "and" || w[i] == ",") && before_verb) skip = 1;
     if (skip == 0 && w[i] == "," && startsNewDirection(segments.back(), w, i + 1)) skip = 1;
     if (skip > 0) {

@@ -29,6 +29,13 @@ bool isDeterminer(const std::string& w) {
   return std::find(d.begin(), d.end(), w) != d.end();
 }
 
+// The word at `i` opens a noun phrase: it follows a determiner, and not the "that" of the
+// sequence marker "after that" ("after that swivel right" was read "then object right").
+bool inNounPhrase(const Words& words, std::size_t i) {
+  if (i == 0 || !isDeterminer(words[i - 1])) return false;
+  return !(words[i - 1] == "that" && i >= 2 && words[i - 2] == "after");
+}
+
 // A 2,000-character "word" is reported by its start only.
 std::string reported(const std::string& w) {
   return w.size() > WordNet::kMaxWordLength ? w.substr(0, WordNet::kMaxWordLength) + "..." : w;
@@ -117,7 +124,7 @@ Words WordMapper::mapWords(const Words& words, StandardizedCommand& out) const {
       ++i;
       continue;
     }
-    const Mapping m = i > 0 && isDeterminer(words[i - 1]) ? mapInNounPhrase(w) : map(w);
+    const Mapping m = inNounPhrase(words, i) ? mapInNounPhrase(w) : map(w);
     if (m.to.empty()) {
       out.unknown_words.push_back(reported(w));
       if (keep_unknown_words_) mapped.push_back(w);

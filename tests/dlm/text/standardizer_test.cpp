@@ -551,6 +551,24 @@ TEST(Standardizer, GearsFacingsAndDistanceNounsReadAsTheMotion) {
   EXPECT_EQ(standardizer().standardize("move a distance of 3 m").text, "move <num> m");
 }
 
+TEST(Standardizer, AVerbAfterTheMarkerAfterThatIsAVerb) {
+  // "that" of "after that" is no determiner: the verb after it keeps its motion sense.
+  EXPECT_EQ(standardizer().standardize("swivel right by 150 deg after that swivel to your left").text,
+            "turn right <num> deg then turn left");
+  EXPECT_EQ(standardizer().standardize("move forward-left thirty ft after that pivot left").text,
+            "move diagonally forward left <num> m then turn left");
+  EXPECT_EQ(standardizer().standardize("walk to that door").text, "move to that door");
+}
+
+TEST(Standardizer, ATurnSaidAsANounAfterAndIsItsOwnPart) {
+  const auto r = standardizer().standardize("turn back around and take a left after that proceed onward three metres");
+  EXPECT_EQ(r.text, "turn back around then turn left then move forward <num> m");
+  EXPECT_EQ(r.segments.size(), 3u);
+  EXPECT_EQ(standardizer().standardize("go right 3 m and make a right turn").segments.size(), 2u);
+  // "and" before anything else stays inside the part.
+  EXPECT_EQ(standardizer().standardize("go back and to the left 2 m").segments.size(), 1u);
+}
+
 TEST(Standardizer, TalkAroundTheMotionIsDropped) {
   // A part with no motion meaning beside one that has it goes, with its numbers.
   const auto r = standardizer().standardize("be so nice and go forward 2 meters, and wait 5");
