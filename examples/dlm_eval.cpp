@@ -111,9 +111,16 @@ int main(int argc, char** argv) {
                  "scale of the sampling noise (1: the learnt distribution; below 1: nearer its centre)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 2.0));
+  app.add_option_function<std::string>(
+         "--consensus",
+         [&](const std::string& c) {
+           o.sampling.centre = c == "median" ? s2t::dlm::model::Centre::kMedian : s2t::dlm::model::Centre::kMean;
+         },
+         "how each part's consensus is taken from the K samples: mean (the default) or median")
+      ->check(CLI::IsMember({"mean", "median"}));
   app.add_flag_function(
       "--mean-consensus", [&](std::int64_t) { o.sampling.centre = s2t::dlm::model::Centre::kMean; },
-      "take each part's consensus as the samples' mean (default: their median)");
+      "the same as --consensus mean");
   app.add_flag("!--no-atld", o.sampling.atld, "do not cut the samples with ATLD (ablation)");
   std::vector<std::string> corruption_choices;
   for (const auto& [name, kind] : corruptionNames()) corruption_choices.push_back(name);
