@@ -11,11 +11,13 @@
 namespace s2t::dlm::text::detail {
 namespace {
 
-// "forward 1, left 1": after a comma, a direction with its own number in a segment that already
-// has a direction and a number starts the next motion.
+// "forward 1, left 1", "forward 3 m and left 2 m": after a comma or "and", a direction with its
+// own number in a segment that already has a direction and a number starts the next motion.
 bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) {
   auto has = [&](auto pred) { return std::any_of(segment.begin(), segment.end(), pred); };
-  const auto number = [](const std::string& x) { return x == Standardizer::kNumberToken; };
+  const auto number = [](const std::string& x) {  // a vague count says a distance as a number does
+    return x == Standardizer::kNumberToken || x == "few" || x == "couple" || x == "several";
+  };
   if (next >= w.size() || !isDirection(w[next]) || !has(number) || !has(isDirection)) return false;
   for (std::size_t j = next + 1; j < w.size() && j < next + 4 && w[j] != ","; ++j)
     if (number(w[j])) return true;
@@ -31,7 +33,7 @@ bool startsTurnNoun(const Words& w, std::size_t next) {
 }
 
 // Splits on sequence markers, on "and" / "," before a motion verb or a turn said as a noun, and
-// on "," before a new direction with its own number.
+// on "and" / "," before a new direction with its own number.
 std::vector<Words> splitSegments(const Words& w) {
   std::vector<Words> segments(1);
   for (std::size_t i = 0; i < w.size();) {
@@ -44,7 +46,7 @@ std::vector<Words> splitSegments(const Words& w) {
     }
     const bool before_verb = i + 1 < w.size() && (isMotionVerb(w[i + 1]) || startsTurnNoun(w, i + 1));
     if (skip == 0 && (w[i] == "and" || w[i] == ",") && before_verb) skip = 1;
-    if (skip == 0 && w[i] == "," && startsNewDirection(segments.back(), w, i + 1)) skip = 1;
+    if (skip == 0 && (w[i] == "," || w[i] == "and") && startsNewDirection(segments.back(), w, i + 1)) skip = 1;
     if (skip > 0) {
       if (!segments.back().empty()) segments.emplace_back();
       i += skip;

@@ -569,6 +569,16 @@ TEST(Standardizer, ATurnSaidAsANounAfterAndIsItsOwnPart) {
   EXPECT_EQ(standardizer().standardize("go back and to the left 2 m").segments.size(), 1u);
 }
 
+TEST(Standardizer, AndBeforeADirectionWithItsOwnDistanceStartsTheNextPart) {
+  EXPECT_EQ(standardizer().standardize("head four and a half metres straight on and left 6.5 metres").text,
+            "move <num> m forward then left <num> m");
+  EXPECT_EQ(standardizer().standardize("go right a few meters and forward 3.5 meters").segments.size(), 2u);
+  // A diagonal said with "and" has one distance, and stays one part.
+  EXPECT_EQ(standardizer().standardize("move diagonally back and to the left 3 m").text,
+            "move diagonally back left <num> m");
+  EXPECT_EQ(standardizer().standardize("go back 3 m and to the left").segments.size(), 1u);
+}
+
 TEST(Standardizer, TalkAroundTheMotionIsDropped) {
   // A part with no motion meaning beside one that has it goes, with its numbers.
   const auto r = standardizer().standardize("be so nice and go forward 2 meters, and wait 5");
