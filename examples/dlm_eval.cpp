@@ -118,9 +118,6 @@ int main(int argc, char** argv) {
          },
          "how each part's consensus is taken from the K samples: mean (the default) or median")
       ->check(CLI::IsMember({"mean", "median"}));
-  app.add_flag_function(
-      "--mean-consensus", [&](std::int64_t) { o.sampling.centre = s2t::dlm::model::Centre::kMean; },
-      "the same as --consensus mean");
   app.add_flag("!--no-atld", o.sampling.atld, "do not cut the samples with ATLD (ablation)");
   std::vector<std::string> corruption_choices;
   for (const auto& [name, kind] : corruptionNames()) corruption_choices.push_back(name);

@@ -91,8 +91,8 @@ struct SampleOptions {
   /// distribution, below 1 draws nearer its centre (samples and their spread shrink).
   double temperature = 1.0;
   /// How each part's consensus is taken from the K samples. The mean: a part's samples are one
-  /// driver-like spread about one end, and the median of 16 keeps more of that spread (pose SR
-  /// on the held-out test, every 7th: 94.4 % against 93.9 %; 9-12 m: 65.8 % against 60.5 %).
+  /// driver-like spread about one end, and the median of 16 keeps more of that spread (measured
+  /// side by side in docs/RESULTS.md, 2026-12-22).
   Centre centre = Centre::kMean;
   bool atld = true;  ///< cut each sample where it has converged
   AtldOptions atld_options;
