@@ -87,5 +87,23 @@ TEST(Standardizer, WordNetClassesAndIdioms) {
 
 // One wording per direction: the network sees each meaning in one form.
 
+TEST(Standardizer, AWordAfterADeterminerIsNotReadAsAMotionVerb) {
+  // "exit" and "charging" have motion verbs among their WordNet senses; after "the" they are nouns.
+  for (const char* said : {"there is the exit 3 m to your left", "the charging station is 2 m ahead"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_EQ(r.text.find("move"), std::string::npos) << said << " -> " << r.text;
+  }
+  EXPECT_EQ(standardizer().standardize("take a step back").text.find("step"), 7u);  // a known word stays
+}
+
+TEST(Standardizer, AVerbAfterTheMarkerAfterThatIsAVerb) {
+  // "that" of "after that" is no determiner: the verb after it keeps its motion sense.
+  EXPECT_EQ(standardizer().standardize("swivel right by 150 deg after that swivel to your left").text,
+            "turn right <num> deg then turn left");
+  EXPECT_EQ(standardizer().standardize("move forward-left thirty ft after that pivot left").text,
+            "move diagonally forward left <num> m then turn left");
+  EXPECT_EQ(standardizer().standardize("walk to that door").text, "move to that door");
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text

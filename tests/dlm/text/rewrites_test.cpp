@@ -1,0 +1,77 @@
+// Idioms and phrasings rewritten to the words training says (src/rewrites.h, the lexicon's
+// phrase tables): half turns, words that mean "directly", small moves, gears and facings.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text {
+namespace {
+
+const Standardizer& standardizer() {
+  static const Standardizer s;
+  return s;
+}
+
+TEST(Standardizer, HalfTurnIdiomsAreTurnsAround) {
+  for (const char* said : {"do a 180", "pull a one eighty", "make a one hundred and eighty", "face the other way",
+                           "turn to face the opposite direction", "back it up"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_EQ(r.segments.size(), 1u) << said << " -> " << r.text;
+    EXPECT_EQ(r.slots.size(), 0u) << said << " -> " << r.text;
+  }
+  EXPECT_EQ(standardizer().standardize("do a 180").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("back it up 2 m").text, "move back <num> m");
+  // With a unit after it, 180 is the turn's angle, read as any other.
+  EXPECT_EQ(standardizer().standardize("make a 180 degree turn").slots.size(), 1u);
+  // Facing the other way right after a half turn says that half turn again; said as two
+  // actions, two half turns stay two.
+  EXPECT_EQ(standardizer().standardize("spin around and face the other way").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("go forward 2 m and face the other way").text,
+            "move forward <num> m then turn around");
+  EXPECT_EQ(standardizer().standardize("u-turn then make a u-turn").segments.size(), 2u);
+}
+
+TEST(Standardizer, WordsThatMeanDirectlyAreNoDirection) {
+  EXPECT_EQ(standardizer().standardize("I'm right behind you, 3 meters").text, "i am behind you <num> m");
+  EXPECT_EQ(standardizer().standardize("the door is right in front of you, 2 m").text,
+            "the door is in front of you <num> m");
+  EXPECT_EQ(standardizer().standardize("the door is right there, 2 meters to your left").text,
+            "the door is there <num> m to your left");
+  // "straight" of any direction but forward means directly; of forward it stays, as trained.
+  EXPECT_EQ(standardizer().standardize("move straight back 4 meters").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("go straight ahead 3 m").text, "move straight ahead <num> m");
+  // The side itself stays: after a verb, or before a word that is no place.
+  EXPECT_EQ(standardizer().standardize("turn right here").text, "turn right here");
+  EXPECT_EQ(standardizer().standardize("go right 2 meters").text, "move right <num> m");
+  EXPECT_NE(standardizer().standardize("the door is right, 2 m away").text.find("right"), std::string::npos);
+}
+
+TEST(Standardizer, SmallMovesForwardAndBackAreSaidAsTrainingSaysThem) {
+  EXPECT_EQ(standardizer().standardize("move back slightly").text, "move back a little");
+  EXPECT_EQ(standardizer().standardize("slightly forward please").text, "a little forward");
+  EXPECT_EQ(standardizer().standardize("inch forward").text, "move a little forward");
+  // A slight turn keeps "slightly"; an inch counted is a length.
+  EXPECT_EQ(standardizer().standardize("turn slightly left").text, "turn slightly left");
+  EXPECT_EQ(standardizer().standardize("move 1 inch forward").text, "move <num> m forward");
+  EXPECT_EQ(standardizer().standardize("drive an inch back").slots.size(), 1u);
+}
+
+TEST(Standardizer, GearsFacingsAndDistanceNounsReadAsTheMotion) {
+  EXPECT_EQ(standardizer().standardize("go in reverse for 9 feet").text, "move back for <num> m");
+  EXPECT_EQ(standardizer().standardize("turn to face behind you").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("face backwards").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("I am behind you at a distance of seven meters").text,
+            "i am behind you <num> m");
+  EXPECT_EQ(standardizer().standardize("move a distance of 3 m").text, "move <num> m");
+}
+
+TEST(Standardizer, ClockwiseAbbreviationsAreTheirWords) {
+  EXPECT_EQ(standardizer().standardize("rotate cw 10 deg").text, "turn clockwise <num> deg");
+  EXPECT_EQ(standardizer().standardize("turn ccw 45 degrees").text, "turn counterclockwise <num> deg");
+}
+
+}  // namespace
+}  // namespace s2t::dlm::text

@@ -1,0 +1,92 @@
+// A command cut into the parts of a sequence (src/segments.h): markers, "and" and commas that
+// start a part, clauses that only point at a place, talk around the motion.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text {
+namespace {
+
+const Standardizer& standardizer() {
+  static const Standardizer s;
+  return s;
+}
+
+TEST(Standardizer, SequencesAreSplitIntoSegments) {
+  const auto r = standardizer().standardize("turn left and go forward two meters");
+  ASSERT_EQ(r.segments.size(), 2u);
+  EXPECT_EQ(r.segments[0], "turn left");
+  EXPECT_EQ(r.segments[1], "move forward <num> m");
+  ASSERT_EQ(r.slots.size(), 1u);
+  EXPECT_EQ(r.slots[0].segment, 1u);
+
+  const auto three = standardizer().standardize("go forward 2 m, then turn left after that stop");
+  EXPECT_EQ(three.segments, (std::vector<std::string>{"move forward <num> m", "turn left", "stop"}));
+  // A comma before a direction with its own number starts the next part, once the part has both.
+  EXPECT_EQ(standardizer().standardize("forward 1, left 1, forward 1").segments,
+            (std::vector<std::string>{"forward <num>", "left <num>", "forward <num>"}));
+  EXPECT_EQ(standardizer().standardize("I'm on your left, 3 meters away").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("go forward 2 m, forward").segments.size(), 1u);
+  // "and" inside a number or between two directions does not split.
+  EXPECT_EQ(standardizer().standardize("go a hundred and twenty centimeters").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("go forward two and a half meters").segments.size(), 1u);
+}
+
+TEST(Standardizer, AClauseThatOnlyPointsAtAPlaceIsReadWithIt) {
+  EXPECT_EQ(standardizer().standardize("there's a chair 3 m behind you, go to it").segments,
+            (std::vector<std::string>{"there is a object <num> m behind you move to it"}));
+  EXPECT_EQ(standardizer().standardize("the dock is 2 meters ahead, then come here").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("come here. I'm 2 m to your left").segments.size(), 1u);
+  // A bare verb of going beside a part that says where the place is goes there.
+  EXPECT_EQ(standardizer().standardize("I'm 3 meters to your left. Come.").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("the elevator is 12 meters ahead, go").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("turn left and go").segments.size(), 2u);  // no place said
+  // A pointing word with no verb of going is talk, dropped as before.
+  EXPECT_EQ(standardizer().standardize("over there, turn left").text, "turn left");
+  // A clause with a direction, a number or a turn is a part of its own.
+  EXPECT_EQ(standardizer().standardize("go to the door, then turn left").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("the dock is 2 m ahead, then go back there 1 m").segments.size(), 2u);
+}
+
+TEST(Standardizer, ATurnSaidAsANounAfterAndIsItsOwnPart) {
+  const auto r = standardizer().standardize("turn back around and take a left after that proceed onward three metres");
+  EXPECT_EQ(r.text, "turn back around then turn left then move forward <num> m");
+  EXPECT_EQ(r.segments.size(), 3u);
+  EXPECT_EQ(standardizer().standardize("go right 3 m and make a right turn").segments.size(), 2u);
+  // "and" before anything else stays inside the part.
+  EXPECT_EQ(standardizer().standardize("go back and to the left 2 m").segments.size(), 1u);
+}
+
+TEST(Standardizer, AndBeforeADirectionWithItsOwnDistanceStartsTheNextPart) {
+  EXPECT_EQ(standardizer().standardize("head four and a half metres straight on and left 6.5 metres").text,
+            "move <num> m forward then left <num> m");
+  EXPECT_EQ(standardizer().standardize("go right a few meters and forward 3.5 meters").segments.size(), 2u);
+  // A diagonal said with "and" has one distance, and stays one part.
+  EXPECT_EQ(standardizer().standardize("move diagonally back and to the left 3 m").text,
+            "move diagonally back left <num> m");
+  EXPECT_EQ(standardizer().standardize("go back 3 m and to the left").segments.size(), 1u);
+}
+
+TEST(Standardizer, TalkAroundTheMotionIsDropped) {
+  // A part with no motion meaning beside one that has it goes, with its numbers.
+  const auto r = standardizer().standardize("be so nice and go forward 2 meters, and wait 5");
+  EXPECT_EQ(r.text, "move forward <num> m then wait <num>");
+  ASSERT_EQ(r.slots.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.slots[0].value, 2.0);
+  EXPECT_EQ(r.slots[1].segment, 1u);
+  const auto talk = standardizer().standardize("what a day. turn left 3 degrees. I like 7 cats");
+  EXPECT_EQ(talk.text, "turn left <num> deg");
+  ASSERT_EQ(talk.slots.size(), 1u);
+  EXPECT_EQ(talk.slots[0].segment, 0u);
+  EXPECT_DOUBLE_EQ(talk.slots[0].spoken, 3.0);
+  // A word said twice in a row is said once; numbers are never merged.
+  EXPECT_EQ(standardizer().standardize("go go forward").text, "move forward");
+  EXPECT_EQ(standardizer().standardize("kindly proceed onward 2m leftward").text, "move forward <num> m left");
+  EXPECT_EQ(standardizer().standardize("turn 1 1").slots.size(), 2u);
+}
+
+}  // namespace
+}  // namespace s2t::dlm::text
