@@ -5,10 +5,10 @@
 #include <cstddef>
 #include <optional>
 
+#include "dlm/text/src/words.h"
+
 namespace s2t::dlm::text::detail {
 namespace {
-
-using Words = std::vector<std::string>;
 
 constexpr double kDiagonal = 0.78539816339744831;  // 45 degrees, rad
 
@@ -93,8 +93,7 @@ void canonicalizeTurn(Words& s) {
 // the segment has no number (with one, "move a left 2 m" is something else).
 bool canonicalizeTurnNoun(Words& s) {
   if (hasNumber(s) || s.size() < 3) return false;
-  static const Words verbs = {"move", "take", "make", "do", "turn"};
-  if (std::find(verbs.begin(), verbs.end(), s[0]) == verbs.end() || s[1] != "a" || !isSide(s[2])) return false;
+  if (!isOneOf(s[0], {"move", "take", "make", "do", "turn"}) || s[1] != "a" || !isSide(s[2])) return false;
   const std::string side = s[2];
   const bool trailing_turn = s.size() > 3 && s[3] == "turn";
   s.erase(s.begin(), s.begin() + (trailing_turn ? 4 : 3));

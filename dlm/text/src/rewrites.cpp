@@ -26,12 +26,6 @@ Words applyRewrites(const Words& words, const std::vector<Rewrite>& rewrites) {
 
 namespace {
 
-bool isOneOf(const std::string& w, std::initializer_list<const char*> words) {
-  for (const char* x : words)
-    if (w == x) return true;
-  return false;
-}
-
 // The number 180 at `i`, said as "180", "one eighty" or "one hundred eighty": how many words.
 std::size_t halfTurnNumberAt(const Words& w, std::size_t i) {
   if (matchesAt(w, i, {"180"})) return 1;

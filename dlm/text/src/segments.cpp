@@ -27,8 +27,7 @@ bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) 
 // "take a left", "make a right turn": a turn said as a noun, which starts a motion as a verb
 // does ("turn around and take a left" is two parts).
 bool startsTurnNoun(const Words& w, std::size_t next) {
-  static const Words verbs = {"take", "make", "do"};
-  return next + 2 < w.size() && std::find(verbs.begin(), verbs.end(), w[next]) != verbs.end() && w[next + 1] == "a" &&
+  return next + 2 < w.size() && isOneOf(w[next], {"take", "make", "do"}) && w[next + 1] == "a" &&
          (w[next + 2] == "left" || w[next + 2] == "right");
 }
 
@@ -70,13 +69,11 @@ std::vector<Words> splitSegments(const Words& w) {
 // own. It has no direction, no number and no unit, a word that points (it, there, here, ...) and
 // a verb of going, and no other verb.
 bool pointsBack(const Words& segment) {
-  static const Words pointers = {"it", "there", "here", "that", "them", "me", "us"};
-  static const Words going = {"move", "come", "return"};
   bool points = false, goes = false;
   for (const auto& w : segment) {
     if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
-    if (isMotionVerb(w) && std::find(going.begin(), going.end(), w) == going.end()) return false;
-    points = points || std::find(pointers.begin(), pointers.end(), w) != pointers.end();
+    if (isMotionVerb(w) && !isOneOf(w, {"move", "come", "return"})) return false;
+    points = points || isOneOf(w, {"it", "there", "here", "that", "them", "me", "us"});
     goes = goes || isMotionVerb(w);
   }
   return points && goes;  // "hey there" is talk, not a clause of going
@@ -85,14 +82,14 @@ bool pointsBack(const Words& segment) {
 // "the door is 2 m ahead", "I'm on your left": a part that says where something is (a form of
 // "be"), not what to do.
 bool statesPlace(const Words& segment) {
-  return std::any_of(segment.begin(), segment.end(),
-                     [](const std::string& w) { return w == "is" || w == "am" || w == "are"; });
+  return std::any_of(segment.begin(), segment.end(), [](const std::string& w) {
+    return isOneOf(w, {"is", "am", "are"});
+  });
 }
 
 // "go", "come", "move" and nothing else: beside a part that states a place, the going there.
 bool goesThere(const Words& segment, const Words& beside) {
-  static const Words going = {"move", "come"};
-  return segment.size() == 1 && std::find(going.begin(), going.end(), segment[0]) != going.end() && statesPlace(beside);
+  return segment.size() == 1 && isOneOf(segment[0], {"move", "come"}) && statesPlace(beside);
 }
 
 // Such a clause joins the part before it (the one after it, when it comes first: "follow me,

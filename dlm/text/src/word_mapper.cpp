@@ -25,8 +25,7 @@ std::optional<Mapping> mapDirectionSuffix(const std::string& w, const Vocabulary
 
 // Words after which the next one belongs to a noun phrase.
 bool isDeterminer(const std::string& w) {
-  static const Words d = {"the", "a", "an", "my", "your", "his", "her", "our", "their", "this", "that"};
-  return std::find(d.begin(), d.end(), w) != d.end();
+  return isOneOf(w, {"the", "a", "an", "my", "your", "his", "her", "our", "their", "this", "that"});
 }
 
 // The word at `i` opens a noun phrase: it follows a determiner, and not the "that" of the

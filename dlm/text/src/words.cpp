@@ -10,6 +10,12 @@ bool matchesAt(const Words& words, std::size_t i, const Words& pattern) {
   return true;
 }
 
+bool isOneOf(const std::string& word, std::initializer_list<const char*> words) {
+  for (const char* w : words)
+    if (word == w) return true;
+  return false;
+}
+
 std::string join(const Words& words) {
   std::string s;
   for (const auto& x : words) s += (s.empty() ? "" : " ") + x;

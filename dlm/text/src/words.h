@@ -6,6 +6,7 @@
 // position, join() / splitWords() convert to and from single-space text. Pure, thread-safe.
 
 #include <cstddef>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ constexpr const char* kBoundary = "<b>";
 
 /// True when `pattern` occurs in `words` starting at `i` (an empty pattern always does).
 bool matchesAt(const Words& words, std::size_t i, const Words& pattern);
+
+/// True when `word` is one of `words`: the small closed lists the reading rules test against.
+bool isOneOf(const std::string& word, std::initializer_list<const char*> words);
 
 /// The words joined by single spaces.
 std::string join(const Words& words);
