@@ -61,7 +61,8 @@ struct RecognizerConfig {
   /// Amplitude (sample units) of the faint deterministic noise added to every utterance and
   /// its padding: digital silence between synthetic words has no spectrum for the front end.
   double noise_floor = 64.0;
-  /// Further PocketSphinx options as flag and value ("-lw", "8"), applied last. PocketSphinx's
+  /// Further PocketSphinx options as flag and value ("-lw", "8"), applied last (so they override
+  /// the search beams the recognizer widens from PocketSphinx's defaults, see recognizer.cpp). PocketSphinx's
   /// own spectral noise subtraction and silence removal are off (-remove_noise no,
   /// -remove_silence no): speexdsp and the cutter do both before it, and PocketSphinx's
   /// estimates start from nothing in every utterance (measured: docs/RESULTS.md, speech).

@@ -19,6 +19,25 @@ constexpr double kPadSeconds = 0.25;
 // The padding is faint noise rather than digital zeros, whose log energy the front end cannot take.
 constexpr double kPadAmplitude = 4.0;
 
+// Search beams wider than PocketSphinx's own (-beam 1e-48, -wbeam 7e-29, -pbeam 1e-48, -lpbeam
+// 1e-40, -lponlybeam 7e-29): with those, pruning lost the right words of a third to a half of the tuning
+// voices' errors (flite clean WER 5.9 -> 3.7 %, espeak-ng 20 dB 12.0 -> 6.3 % on training
+// commands), at 1.5-2x the decoding time, still a real-time factor near 0.1 (docs/RESULTS.md).
+// Wider still (1e-80 and beyond) gained nothing more.
+const std::vector<std::pair<std::string, std::string>> kSearchBeams = {
+    {"-beam", "1e-70"}, {"-wbeam", "1e-50"}, {"-pbeam", "1e-70"}, {"-lpbeam", "1e-60"}, {"-lponlybeam", "1e-50"}};
+
+// Sets a flag's value in a PocketSphinx argument list, replacing an earlier value: the parser
+// refuses a flag given twice.
+void setOption(std::vector<std::string>& argv, const std::string& flag, const std::string& value) {
+  for (std::size_t i = 0; i + 1 < argv.size(); i += 2)
+    if (argv[i] == flag) {
+      argv[i + 1] = value;
+      return;
+    }
+  argv.insert(argv.end(), {flag, value});
+}
+
 void requireFile(const std::string& path, const char* what) {
   std::error_code ec;
   if (path.empty() || !std::filesystem::exists(path, ec))
@@ -70,8 +89,9 @@ Recognizer::Recognizer(RecognizerConfig config) : config_(std::move(config)) {
   std::vector<std::string> argv = {
       "-hmm",      config_.acoustic_model, "-lm", config_.language_model, "-dict", config_.dictionary, "-logfn",
       "/dev/null", "-remove_noise",        "no",  "-remove_silence",      "no"};
-  if (config_.language_weight > 0) argv.insert(argv.end(), {"-lw", std::to_string(config_.language_weight)});
-  for (const auto& [flag, value] : config_.decoder_options) argv.insert(argv.end(), {flag, value});
+  for (const auto& [flag, value] : kSearchBeams) setOption(argv, flag, value);
+  if (config_.language_weight > 0) setOption(argv, "-lw", std::to_string(config_.language_weight));
+  for (const auto& [flag, value] : config_.decoder_options) setOption(argv, flag, value);
   std::vector<char*> c_argv;
   for (std::string& a : argv) c_argv.push_back(a.data());
   cmd_ln_t* args = cmd_ln_parse_r(nullptr, ps_args(), static_cast<int>(c_argv.size()), c_argv.data(), TRUE);

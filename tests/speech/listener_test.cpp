@@ -68,6 +68,20 @@ TEST(Listener, TheSameAudioGivesTheSameTranscript) {
   EXPECT_DOUBLE_EQ(first->transcript.confidence, second->transcript.confidence);
 }
 
+TEST(Recognizer, ACallersDecoderOptionReplacesTheRecognizersOwn) {
+  // The recognizer sets its own search beams; PocketSphinx refuses a flag given twice, so a
+  // caller's "-beam" must replace the recognizer's, not follow it.
+  RecognizerConfig c;
+  c.language_model = std::string(S2T_SOURCE_DIR) + "/" + kDefaultLanguageModel;
+  c.dictionary = std::string(S2T_SOURCE_DIR) + "/" + kDefaultDictionary;
+  c.decoder_options = {{"-beam", "1e-48"}, {"-wbeam", "7e-29"}, {"-lw", "6.5"}};
+  c.language_weight = 7.0;
+  const auto recognizer = std::make_shared<const Recognizer>(c);
+  const auto heard = Listener(recognizer).hearCommand(testing::say("turn left"));
+  ASSERT_TRUE(heard.has_value());
+  EXPECT_EQ(heard->transcript.text, "turn left");
+}
+
 TEST(Recognizer, AMissingModelFileIsAnErrorNamingIt) {
   RecognizerConfig c;
   c.language_model = "/nonexistent/commands.lm";
