@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -55,9 +56,20 @@ std::string tlmPath() {
   throw std::runtime_error("IRSTLM's tlm is not installed (bash scripts/setup.sh installs the irstlm package)");
 }
 
-// Canonical word -> the dictionary's words the standardizer reads as it (plain words of 3 to
-// 14 letters; the rest are names, abbreviations and compounds nobody says to a robot).
-std::map<std::string, std::vector<std::string>> synonymsOf(const speech::PronunciationDictionary& dictionary) {
+// The words a corpus word may be said as, and how likely each is.
+struct SaidAs {
+  std::vector<std::string> words;
+  std::vector<double> weights;  ///< relative, one per word; empty: uniform
+};
+
+// Corpus word -> the dictionary's words the standardizer reads as the same word (plain words of
+// 3 to 14 letters; the rest are names, abbreviations and compounds nobody says to a robot).
+// Uniform weights draw among hundreds of WordNet's rare verbs ("move" has over 300, so "walk" was
+// said about once in the corpus); "semcor" weights draw by how common a word is and leaves out
+// the words SemCor never saw, and it varies every word the standardizer reads as a key ("go" as
+// well as "move", since "go" is read as "move").
+std::map<std::string, SaidAs> saidAsOf(const speech::PronunciationDictionary& dictionary, bool semcor,
+                                       const std::set<std::string>& corpus_words) {
   std::vector<std::string> candidates;
   for (const std::string& w : dictionary.words())
     if (w.size() >= 3 && w.size() <= 14 && std::all_of(w.begin(), w.end(), [](char c) { return c >= 'a' && c <= 'z'; }))
@@ -65,17 +77,45 @@ std::map<std::string, std::vector<std::string>> synonymsOf(const speech::Pronunc
   std::cerr << "dlm-speech-lm: reading " << candidates.size() << " dictionary words with the standardizer\n";
   dlm::text::StandardizerOptions options;
   options.spelling_correction = false;
-  return dlm::text::wordsReadAs(dlm::text::Standardizer(options), candidates);
+  const dlm::text::Standardizer standardizer(options);
+  const auto readAs = dlm::text::wordsReadAs(standardizer, candidates);
+  std::map<std::string, SaidAs> out;
+  for (const auto& [key, words] : readAs) {
+    SaidAs& s = out[key];
+    for (const std::string& w : words) {
+      if (!semcor) {
+        s.words.push_back(w);
+      } else if (const int n = dlm::text::timesSaid(w); n > 0) {
+        s.words.push_back(w), s.weights.push_back(n);
+      }
+    }
+    if (semcor && !s.words.empty()) s.words.push_back(key), s.weights.push_back(std::max(1, dlm::text::timesSaid(key)));
+  }
+  if (semcor)  // the corpus's own synonyms of a key share its variants
+    for (const auto& [key, s] : std::map<std::string, SaidAs>(out))
+      for (const std::string& w : s.words)
+        if (corpus_words.count(w) && !out.count(w)) out[w] = s;
+  for (auto it = out.begin(); it != out.end();) it = it->second.words.empty() ? out.erase(it) : std::next(it);
+  return out;
+}
+
+// One of the words, by weight (uniformly when there are no weights).
+const std::string& draw(const SaidAs& s, core::SplitMix64& rng) {
+  if (s.weights.empty()) return s.words[rng.next() % s.words.size()];
+  double pick = rng.uniform(0.0, std::accumulate(s.weights.begin(), s.weights.end(), 0.0));
+  std::size_t i = 0;
+  while (i + 1 < s.words.size() && (pick -= s.weights[i]) >= 0) ++i;
+  return s.words[i];
 }
 
 // `said` with each word that has variants replaced, half the time, by one of them.
-std::string withOtherWords(const std::string& said, const std::map<std::string, std::vector<std::string>>& readAs,
+std::string withOtherWords(const std::string& said, const std::map<std::string, SaidAs>& saidAs,
                            core::SplitMix64& rng) {
   std::istringstream in(said);
   std::string out;
   for (std::string w; in >> w;) {
-    const auto it = readAs.find(w);
-    if (it != readAs.end() && rng.chance(0.5)) w = it->second[rng.next() % it->second.size()];
+    const auto it = saidAs.find(w);
+    if (it != saidAs.end() && rng.chance(0.5)) w = draw(it->second, rng);
     out += (out.empty() ? "" : " ") + w;
   }
   return out;
@@ -93,6 +133,7 @@ int main(int argc, char** argv) {
   std::string commands_path, out_dir = "models/speech", cmudict = speech::genericDictionary(), smoothing = "wb",
                              corpus_path = "build/speech_corpus.txt";
   int order = 3, variants = 2, word_variants = 1;
+  std::string variant_weights = "semcor";
   app.add_option("--commands", commands_path, "command file (TSV, the command in the first column)")->required();
   app.add_option("--out", out_dir, "output folder")->capture_default_str();
   app.add_option("--cmudict", cmudict, "the general pronunciation dictionary")->capture_default_str();
@@ -105,6 +146,11 @@ int main(int argc, char** argv) {
                  "sentences added per command with words replaced by others the standardizer reads\n"
                  "the same way (dlm/text/word_variants.h; candidates: the CMU dictionary's words)")
       ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  app.add_option("--variant-weights", variant_weights,
+                 "how word variants are drawn: semcor (by WordNet's sense-tagged counts, words it\n"
+                 "never saw left out) or uniform")
+      ->check(CLI::IsMember({"semcor", "uniform"}))
       ->capture_default_str();
   app.add_option("--corpus", corpus_path, "where the sentences as said are written")->capture_default_str();
   app.add_option("--smoothing", smoothing,
@@ -129,10 +175,16 @@ int main(int argc, char** argv) {
         corpus << " </s>\n";
       };
       core::SplitMix64 rng(1);
-      const auto readAs =
-          word_variants > 0 ? synonymsOf(dictionary) : std::map<std::string, std::vector<std::string>>{};
+      std::vector<std::string> said_commands;
+      std::set<std::string> corpus_words;
       for (std::size_t i = 0; i < commands.size(); ++i) {
-        const std::string said = dlm::text::spokenForm(commands[i], wordingFor(i));
+        said_commands.push_back(dlm::text::spokenForm(commands[i], wordingFor(i)));
+        std::istringstream in(said_commands.back());
+        for (std::string w; in >> w;) corpus_words.insert(w);
+      }
+      const auto saidAs = word_variants > 0 ? saidAsOf(dictionary, variant_weights == "semcor", corpus_words)
+                                            : std::map<std::string, SaidAs>{};
+      for (const std::string& said : said_commands) {
         if (said.empty()) continue;
         write(said);
         for (int v = 0; v < variants; ++v) {
@@ -140,7 +192,7 @@ int main(int argc, char** argv) {
           if (other != said) write(other);
         }
         for (int v = 0; v < word_variants; ++v) {
-          const std::string other = withOtherWords(said, readAs, rng);
+          const std::string other = withOtherWords(said, saidAs, rng);
           if (other != said) write(other);
         }
       }

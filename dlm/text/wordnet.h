@@ -52,6 +52,8 @@ struct WordSense {
   /// Times this sense of the word was seen in WordNet's tagged corpus (Semcor): how common
   /// the sense is, compared with the word's other senses; 0 for untagged senses.
   int tagged = 0;
+  /// WordNet's lexicographer file of the sense (lexnames: 38 is verb.motion, 2 adj.all, ...).
+  int lexicographer_file = -1;
 };
 
 /// How an unknown word was found related to a known one (see WordNet::relate()).

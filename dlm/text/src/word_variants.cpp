@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "dlm/text/wordnet.h"
+
 namespace s2t::dlm::text {
 
 std::map<std::string, std::vector<std::string>> wordsReadAs(const Standardizer& standardizer,
@@ -29,6 +31,18 @@ std::map<std::string, std::vector<std::string>> wordsReadAs(const Standardizer& 
     ++it;
   }
   return out;
+}
+
+int timesSaid(const std::string& word) {
+  constexpr int kVerbOfMotion = 38;  // WordNet's lexnames: verb.motion
+  const WordNet& wordnet = WordNet::instance();
+  int n = 0;
+  for (PartOfSpeech pos : {PartOfSpeech::kVerb, PartOfSpeech::kAdjective, PartOfSpeech::kAdverb}) {
+    if (!wordnet.contains(word, pos)) continue;  // an inflected form: the corpus says the base form
+    for (const WordSense& sense : wordnet.senses(word, pos))
+      if (pos != PartOfSpeech::kVerb || sense.lexicographer_file == kVerbOfMotion) n += sense.tagged;
+  }
+  return n;
 }
 
 }  // namespace s2t::dlm::text

@@ -161,6 +161,7 @@ struct WordNet::Impl {
         if (index != nullptr && number <= index->off_cnt) sense.tagged = GetTagcnt(index, number);
         sense.synonyms = synsetWords(s);
         sense.id = {static_cast<int>(pos), s->hereiam};
+        sense.lexicographer_file = s->fnum;
         sense.gloss = definitionOf(s->defn);
         sense.related = relatedSynsets(s);
         hypernymLevels(s->ptrlist, static_cast<int>(pos), sense);

@@ -28,5 +28,16 @@ TEST(WordVariants, KeepsWordsReadAsAMotionWordAndDropsTheRest) {
   }
 }
 
+TEST(WordVariants, TimesSaidCountsCommonMotionSensesOfTheWordAsWritten) {
+  // "walk" is common as a verb of motion, "perambulate" rare; "walks" is only an inflected form
+  // (the corpus says base forms), "grow" common only in senses of change.
+  EXPECT_GT(timesSaid("walk"), 100);
+  EXPECT_GT(timesSaid("walk"), 10 * std::max(1, timesSaid("perambulate")));
+  EXPECT_EQ(timesSaid("walks"), 0);
+  EXPECT_EQ(timesSaid("grow"), 0);
+  EXPECT_GT(timesSaid("ahead"), 0);  // adverbs count
+  EXPECT_EQ(timesSaid("xqzv"), 0);
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text

@@ -75,6 +75,16 @@ TEST(WordNet, FrequencyProxy) {
   EXPECT_EQ(wn().taggedCount("tern", PartOfSpeech::kNoun), 0);
 }
 
+TEST(WordNet, SensesNameTheirLexicographerFile) {
+  // lexnames: 38 verb.motion, 30 verb.change; walk's first verb sense is a motion, grow's a change.
+  const auto walk = wn().senses("walk", PartOfSpeech::kVerb, 1);
+  ASSERT_EQ(walk.size(), 1u);
+  EXPECT_EQ(walk[0].lexicographer_file, 38);
+  const auto grow = wn().senses("grow", PartOfSpeech::kVerb, 1);
+  ASSERT_EQ(grow.size(), 1u);
+  EXPECT_EQ(grow[0].lexicographer_file, 30);
+}
+
 TEST(WordNet, BadInputIsUnknownNotACrash) {
   const std::string long_word(10000, 'a');
   EXPECT_TRUE(wn().baseForms(long_word, PartOfSpeech::kNoun).empty());
