@@ -131,7 +131,7 @@ void frontOfBareDiagonal(Words& s) {
     if (s[i] != "diagonally") continue;
     std::size_t j = i + 1;
     while (j < s.size() && isGlue(s[j]) && s[j] != "diagonally") ++j;
-    if (j < s.size() && isSide(s[j]) && (j + 1 >= s.size() || !isFront(s[j + 1]) && !isRear(s[j + 1]))) {
+    if (j < s.size() && isSide(s[j]) && (j + 1 >= s.size() || (!isFront(s[j + 1]) && !isRear(s[j + 1])))) {
       s.insert(s.begin() + static_cast<std::ptrdiff_t>(j), "forward");
       return;
     }

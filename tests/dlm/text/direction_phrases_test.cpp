@@ -6,15 +6,13 @@
 #include <cmath>
 #include <string>
 
+#include "dlm/text/shared_standardizer.h"
 #include "dlm/text/standardizer.h"
 
 namespace s2t::dlm::text {
 namespace {
 
-const Standardizer& standardizer() {
-  static const Standardizer s;
-  return s;
-}
+using test_support::standardizer;
 
 TEST(Standardizer, DiagonalsHaveOneWording) {
   for (const char* said : {"go 2 m back and to the left diagonally", "go 2 m diagonally back to the left",

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "dlm/text/shared_standardizer.h"
 #include "dlm/text/src/vocabulary.h"
 #include "dlm/text/standardizer.h"
 #include "dlm/text/wordnet.h"
@@ -25,10 +26,7 @@
 namespace s2t::dlm::text {
 namespace {
 
-const Standardizer& standardizer() {
-  static const Standardizer s;
-  return s;
-}
+using test_support::standardizer;
 
 bool hasChangeTo(const StandardizedCommand& r, const std::string& to) {
   for (const auto& c : r.changes) {

@@ -5,15 +5,13 @@
 #include <string>
 #include <vector>
 
+#include "dlm/text/shared_standardizer.h"
 #include "dlm/text/standardizer.h"
 
 namespace s2t::dlm::text {
 namespace {
 
-const Standardizer& standardizer() {
-  static const Standardizer s;
-  return s;
-}
+using test_support::standardizer;
 
 TEST(Standardizer, HalfTurnIdiomsAreTurnsAround) {
   for (const char* said : {"do a 180", "pull a one eighty", "make a one hundred and eighty", "face the other way",

@@ -10,15 +10,13 @@
 #include <vector>
 
 #include "core/random.h"
+#include "dlm/text/shared_standardizer.h"
 #include "dlm/text/standardizer.h"
 
 namespace s2t::dlm::text {
 namespace {
 
-const Standardizer& standardizer() {
-  static const Standardizer s;
-  return s;
-}
+using test_support::standardizer;
 
 TEST(Standardizer, FillerAloneIsEmpty) {
   for (const char* text : {"um", "please", "hey robot", "okay", "um, please... okay", "thank you"}) {

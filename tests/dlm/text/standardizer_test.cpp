@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "dlm/text/shared_standardizer.h"
 #include "geometry/pose.h"
 
 namespace s2t::dlm::text {
@@ -332,10 +333,7 @@ const std::vector<Phrasing>& phrasings() {
   return p;
 }
 
-const Standardizer& standardizer() {
-  static const Standardizer s;
-  return s;
-}
+using test_support::standardizer;
 
 TEST(Standardizer, TableHasAtLeast150Phrasings) {
   EXPECT_GE(phrasings().size(), 150u);

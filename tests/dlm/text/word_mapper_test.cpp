@@ -7,15 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "dlm/text/shared_standardizer.h"
 #include "dlm/text/standardizer.h"
 
 namespace s2t::dlm::text {
 namespace {
 
-const Standardizer& standardizer() {
-  static const Standardizer s;
-  return s;
-}
+using test_support::standardizer;
 
 TEST(Standardizer, HeldOutSynonymsAreMappedThroughWordNet) {
   struct Case {
