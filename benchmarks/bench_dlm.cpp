@@ -1,7 +1,8 @@
 // Inference latency of the shipped DLM: one sample() call (standardize, tokenize, encode, K DDIM
 // samples, ATLD, consensus) for K = 1, 16, 64 and DDIM steps 5, 10, 20 (Google Benchmark), and
-// with --compare, the fast inference path against the straightforward one (SampleOptions::path),
-// timed alternately in one run, with each path's time by stage (SampleTimings).
+// with --compare, the fast inference path against the straightforward one (SampleOptions::path)
+// and against itself with independent noise (SampleOptions::antithetic false), timed alternately
+// in one run, with each path's time by stage (SampleTimings).
 // Run: build/benchmarks/bench_dlm [--model models/dlm.model] [--threads N] [--benchmark_repetitions=5]
 //      build/benchmarks/bench_dlm --compare [--rounds 50] [--samples 16] [--ddim 10] [--threads N]
 //          [--sample-threads N]: also the fast path with SampleOptions::threads = N
@@ -101,11 +102,13 @@ struct PathTimes {
   }
 };
 
-/// One way of sampling that --compare times: the inference path and the fast path's threads.
+/// One way of sampling that --compare times: the inference path, the fast path's threads and
+/// whether the noise comes in antithetic pairs (SampleOptions::antithetic).
 struct Way {
   std::string name;
   model::InferencePath path;
   int threads;
+  bool antithetic = true;
 };
 
 /// The ways one after the other on each command (the order rotating every round, so none always
@@ -113,7 +116,8 @@ struct Way {
 /// each way's ratio to the reference.
 int compare(int rounds, int samples, int ddim, int sample_threads) {
   std::vector<Way> ways = {{"reference", model::InferencePath::kReference, 1},
-                           {"fast", model::InferencePath::kFast, 1}};
+                           {"fast", model::InferencePath::kFast, 1},
+                           {"fast, independent noise", model::InferencePath::kFast, 1, false}};
   if (sample_threads > 1)
     ways.push_back(
         {"fast, " + std::to_string(sample_threads) + " threads", model::InferencePath::kFast, sample_threads});
@@ -126,6 +130,7 @@ int compare(int rounds, int samples, int ddim, int sample_threads) {
     for (const Way& w : ways) {
       o.path = w.path;
       o.threads = w.threads;
+      o.antithetic = w.antithetic;
       g_model->sample(kCommands[warm % 4], o);
     }
   for (int r = 0; r < rounds; ++r) {
@@ -135,6 +140,7 @@ int compare(int rounds, int samples, int ddim, int sample_threads) {
         const std::size_t which = (r + j) % n;
         o.path = ways[which].path;
         o.threads = ways[which].threads;
+        o.antithetic = ways[which].antithetic;
         const double cpu_start = threadCpuMs();
         const auto start = std::chrono::steady_clock::now();
         const model::MotionSamples m = g_model->sample(kCommands[c], o);

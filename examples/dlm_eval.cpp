@@ -107,6 +107,11 @@ int main(int argc, char** argv) {
   app.add_option("--samples", o.sampling.samples, "K samples per command")->capture_default_str();
   app.add_option("--ddim-steps", o.sampling.ddim_steps, "denoising iterations")->capture_default_str();
   app.add_option("--eta", o.sampling.eta, "DDIM stochasticity")->capture_default_str();
+  app.add_option_function<std::string>(
+         "--noise", [&](const std::string& n) { o.sampling.antithetic = n == "antithetic"; },
+         "how the K samples' noise is drawn: antithetic (the default: in pairs, each sample's noise and its "
+         "negation) or independent (every sample its own, the sampler before 2026-12-22)")
+      ->check(CLI::IsMember({"antithetic", "independent"}));
   app.add_option("--temperature", o.sampling.temperature,
                  "scale of the sampling noise (1: the learnt distribution; below 1: nearer its centre)")
       ->capture_default_str()

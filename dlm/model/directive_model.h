@@ -94,6 +94,13 @@ struct SampleOptions {
   /// driver-like spread about one end, and the median of 16 keeps more of that spread (measured
   /// side by side in docs/RESULTS.md, 2026-12-22).
   Centre centre = Centre::kMean;
+  /// Draw the noise in antithetic pairs: sample K - K/2 + k starts and steps with the negated
+  /// noise of sample k (an odd K's middle sample has no partner). Each sample is still a draw
+  /// of the learnt distribution; the pairs' errors about its centre cancel to first order, so
+  /// the mean of K samples lies nearer the centre than that of K independent ones (the drivers'
+  /// spread grows with the distance: measured in docs/RESULTS.md, 2026-12-22 (antithetic)).
+  /// false: every sample its own noise, the sampler before.
+  bool antithetic = true;
   bool atld = true;  ///< cut each sample where it has converged
   AtldOptions atld_options;
   InferencePath path = InferencePath::kFast;

@@ -260,12 +260,23 @@ struct DdimLoop {
   }
 };
 
+/// Standard normal noise of `sizes` (K first), in antithetic pairs when asked
+/// (SampleOptions::antithetic): the first K - K/2 rows drawn, the last K/2 the negated first.
+torch::Tensor gaussian(torch::IntArrayRef sizes, at::Generator& generator, bool antithetic) {
+  if (!antithetic || sizes[0] < 2) return torch::randn(sizes, generator);
+  std::vector<std::int64_t> drawn(sizes.begin(), sizes.end());
+  const std::int64_t pairs = sizes[0] / 2;
+  drawn[0] = sizes[0] - pairs;
+  const torch::Tensor first = torch::randn(drawn, generator);
+  return torch::cat({first, -first.narrow(0, 0, pairs)}, 0).contiguous();
+}
+
 /// The loop's fresh noise drawn up front, in the order the reference loop draws it (so the same
 /// numbers): per step (K, H, 4), undefined where the step adds none.
 std::vector<torch::Tensor> drawNoise(const DdimLoop& loop, torch::IntArrayRef sizes) {
   std::vector<torch::Tensor> noise(loop.steps.size());
   for (std::size_t i = 0; i < loop.steps.size(); ++i)
-    if (loop.noiseScale(i)) noise[i] = torch::randn(sizes, loop.generator);
+    if (loop.noiseScale(i)) noise[i] = gaussian(sizes, loop.generator, loop.options.antithetic);
   return noise;
 }
 
@@ -334,7 +345,8 @@ void referenceLoop(DlmNetworkImpl& network, const torch::Tensor& memory, const t
     // Clipping x0 keeps early, noisy predictions inside the data's range.
     const torch::Tensor x0_hat = ((x - std::sqrt(1 - ab) * eps) / std::sqrt(ab)).clamp(-3.0, 3.0);
     x = u.signal * x0_hat + u.direction * eps;
-    if (const auto scale = loop.noiseScale(i)) x = x + *scale * torch::randn(x.sizes(), loop.generator);
+    if (const auto scale = loop.noiseScale(i))
+      x = x + *scale * gaussian(x.sizes(), loop.generator, loop.options.antithetic);
     loop.time.update_ms += lap(loop.clock);
   }
 }
@@ -355,7 +367,8 @@ std::vector<geometry::Path2> DirectiveModel::samplePart(const PreparedPart& part
   time.encode_ms += lap(clock);
   auto generator = at::detail::createCPUGenerator(seed);
   const DdimLoop loop{schedule, steps, o, config_.v_prediction, generator, time, clock};
-  torch::Tensor x = o.temperature * torch::randn({o.samples, config_.shape.horizon, kPoseFeatures}, generator);
+  torch::Tensor x =
+      o.temperature * gaussian({o.samples, config_.shape.horizon, kPoseFeatures}, generator, o.antithetic);
   if (o.path == InferencePath::kFast)
     fastLoop(network, memory, mask, loop, x);
   else

@@ -169,6 +169,29 @@ TEST(DirectiveModel, ColderSamplesSpreadLess) {
   EXPECT_LT(b.spread.back(), a.spread.back());
 }
 
+// Over seeds, the consensus of a long move scatters about its end: the drivers' spread (a few per
+// cent of 10 m) divided by K. Antithetic pairs cancel most of it; independent noise does not.
+TEST(DirectiveModel, AntitheticPairsScatterTheConsensusLessThanIndependentNoise) {
+  const auto model = DirectiveModel::load(std::string(S2T_SOURCE_DIR) + "/" + kDefaultModelFile);
+  const auto scatter = [&](bool antithetic) {
+    double sum = 0, squares = 0;
+    const int seeds = 24;
+    for (int seed = 0; seed < seeds; ++seed) {
+      SampleOptions o;
+      o.seed = static_cast<std::uint64_t>(seed);
+      o.antithetic = antithetic;
+      const MotionSamples m = model->sample("move forward ten meters", o);
+      EXPECT_TRUE(m.ok()) << m.message;
+      if (!m.ok()) return 0.0;
+      sum += m.consensus.back().x;
+      squares += m.consensus.back().x * m.consensus.back().x;
+    }
+    return std::sqrt(squares / seeds - (sum / seeds) * (sum / seeds));
+  };
+  const double paired = scatter(true), independent = scatter(false);
+  EXPECT_LT(paired, 0.6 * independent) << "paired " << paired << " m, independent " << independent << " m";
+}
+
 TEST(DirectiveModel, PaddingTokensDoNotChangeTheMemoryOfRealOnes) {
   const auto model = untrainedModel();
   const Encoding e = model->tokenizer().encode(Standardizer().standardize("move forward 2 m"));

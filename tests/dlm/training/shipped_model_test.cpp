@@ -15,10 +15,11 @@ using namespace s2t::dlm::synthetic;
 using model::DirectiveModel;
 namespace {
 
-// The shipped model (md5 4a999ea4...) measures 93.7 %, 86.3 % and 89.4 % on these slices.
-constexpr double kTestFloor = 0.90;        // pose SR on the test slice
-constexpr double kFreshBlindFloor = 0.83;  // pose SR on the fresh blind slice
-constexpr double kOldBlindFloor = 0.86;    // pose SR on the old blind slice
+// The shipped model (md5 4a999ea4...) measures 96.3 %, 91.3 % and 90.0 % on these slices with
+// the default sampler (antithetic noise; 93.7, 86.3 and 89.4 % with independent noise).
+constexpr double kTestFloor = 0.93;        // pose SR on the test slice
+constexpr double kFreshBlindFloor = 0.88;  // pose SR on the fresh blind slice
+constexpr double kOldBlindFloor = 0.87;    // pose SR on the old blind slice
 const std::string kModel = std::string(S2T_SOURCE_DIR) + "/" + model::kDefaultModelFile;
 const std::string kBlind = std::string(S2T_SOURCE_DIR) + "/tests/dlm/blind/";
 
