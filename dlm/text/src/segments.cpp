@@ -64,16 +64,16 @@ std::vector<Words> splitSegments(const Words& w) {
   return cleaned;
 }
 
-// "go to it", "come here", "go over there": a clause that only points back at a place the
-// command names elsewhere ("there's a chair 3 m behind you, go to it") asks for no motion of its
-// own. It has no direction, no number and no unit, a word that points (it, there, here, ...) and
-// a verb of going, and no other verb.
+// "go to it", "come here", "go over there", "come to where I am": a clause that only points back
+// at a place the command names elsewhere ("there's a chair 3 m behind you, go to it") asks for no
+// motion of its own. It has no direction, no number and no unit, a word that points (it, there,
+// here, where, ...) and a verb of going, and no other verb.
 bool pointsBack(const Words& segment) {
   bool points = false, goes = false;
   for (const auto& w : segment) {
     if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
     if (isMotionVerb(w) && !isOneOf(w, {"move", "come", "return"})) return false;
-    points = points || isOneOf(w, {"it", "there", "here", "that", "them", "me", "us"});
+    points = points || isOneOf(w, {"it", "there", "here", "where", "that", "them", "me", "us"});
     goes = goes || isMotionVerb(w);
   }
   return points && goes;  // "hey there" is talk, not a clause of going

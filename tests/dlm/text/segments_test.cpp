@@ -38,6 +38,10 @@ TEST(Standardizer, AClauseThatOnlyPointsAtAPlaceIsReadWithIt) {
             (std::vector<std::string>{"there is a object <num> m behind you move to it"}));
   EXPECT_EQ(standardizer().standardize("the dock is 2 meters ahead, then come here").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("come here. I'm 2 m to your left").segments.size(), 1u);
+  // "where" points at the place a relative clause names, as "here" does.
+  EXPECT_EQ(standardizer().standardize("could you come to where I am? I'm 3 feet on your right").segments,
+            (std::vector<std::string>{"come to where i am i am <num> m on your right"}));
+  EXPECT_EQ(standardizer().standardize("stay where you are, then turn left").segments.size(), 2u);  // no going
   // A bare verb of going beside a part that says where the place is goes there.
   EXPECT_EQ(standardizer().standardize("I'm 3 meters to your left. Come.").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("the elevator is 12 meters ahead, go").segments.size(), 1u);
