@@ -17,6 +17,8 @@
 #include "dlm/text/spoken_form.h"
 #include "dlm/training/command_set.h"
 #include "speech/audio.h"
+#include "speech/pronunciation_dictionary.h"
+#include "speech/recognizer.h"
 
 namespace {
 
@@ -70,7 +72,8 @@ speech::Audio mixed(const speech::Audio& speech, const speech::Audio& noise, std
 int main(int argc, char** argv) {
   CLI::App app{
       "Make a spoken test set: each chosen command of the command files is said by a flite voice and\n"
-      "an espeak-ng voice (numbers in words, units by name), clean and with pink noise (sox) at each\n"
+      "an espeak-ng voice (numbers in words, units by name, a typo the pronunciation dictionary lacks\n"
+      "said as the standardizer corrects it), clean and with pink noise (sox) at each\n"
       "--snr. Writes OUT/wav/*.wav and OUT/spoken_set.tsv (wav, command, said, x_m, y_m, theta_deg,\n"
       "parts, kind, synthesizer, voice, snr_db; clean rows say \"clean\"), which dlm-speech-eval\n"
       "scores. Deterministic: the same arguments give the same audio."};
@@ -98,6 +101,11 @@ int main(int argc, char** argv) {
     std::ofstream index(out_dir + "/spoken_set.tsv");
     index << "wav\tcommand\tsaid\tx_m\ty_m\ttheta_deg\tparts\tkind\tsynthesizer\tvoice\tsnr_db\n";
     core::SplitMix64 rng(seed);
+    // A typed typo ("rigth") is said as the word it was meant to be: nobody speaks a typo.
+    const speech::PronunciationDictionary dictionary =
+        speech::PronunciationDictionary::load(speech::genericDictionary());
+    const dlm::text::Standardizer standardizer;
+    const auto pronounceable = [&](const std::string& w) { return dictionary.contains(w); };
     std::size_t row = 0, files = 0;
     for (std::size_t f = 0; f < command_files.size(); ++f) {
       const dlm::training::CommandSet set = dlm::training::readCommandSet(command_files[f]);
@@ -108,7 +116,7 @@ int main(int argc, char** argv) {
         wording.a_hundred = rng.chance(0.5);
         wording.with_and = rng.chance(0.7);
         wording.and_a_half = rng.chance(0.5);
-        const std::string said = dlm::text::spokenForm(c.command, wording);
+        const std::string said = dlm::text::spokenFormAsMeant(c.command, standardizer, pronounceable, wording);
         const std::string text_path = out_dir + "/said.txt";
         std::ofstream(text_path) << said << "\n";
         for (const std::string synth : {"flite", "espeak-ng"}) {

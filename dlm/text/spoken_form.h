@@ -14,12 +14,14 @@
 //   recognizer learns and what it is tested on are spelled alike. Pure function: thread-safe.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/random.h"
 #include "dlm/text/spoken_numbers.h"
+#include "dlm/text/standardizer.h"
 
 namespace s2t::dlm::text {
 
@@ -28,6 +30,13 @@ std::string spokenForm(std::string_view written, const NumberWording& wording = 
 
 /// The same, as a list of words.
 std::vector<std::string> spokenWords(std::string_view written, const NumberWording& wording = {});
+
+/// spokenForm() of `written` as its writer meant it: nobody says a typo, so a word that
+/// `pronounceable` rejects ("rigth") is said as `standardizer` corrects its spelling ("right");
+/// a rejected word with no spelling correction, and every other word, as spokenForm() says it.
+std::string spokenFormAsMeant(std::string_view written, const Standardizer& standardizer,
+                              const std::function<bool(const std::string&)>& pronounceable,
+                              const NumberWording& wording = {});
 
 /// `spoken` (a spokenForm() sentence) with every number in it replaced by another, drawn by
 /// `rng` (whole numbers to 20, multiples of five to 180, halves, quarters and tenths) and said in

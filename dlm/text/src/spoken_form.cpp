@@ -166,6 +166,20 @@ std::vector<std::string> spokenWords(std::string_view written, const NumberWordi
   return out;
 }
 
+std::string spokenFormAsMeant(std::string_view written, const Standardizer& standardizer,
+                              const std::function<bool(const std::string&)>& pronounceable,
+                              const NumberWording& wording) {
+  std::string out;
+  for (const std::string& w : spokenWords(written, wording)) {
+    std::string said = w;
+    if (!pronounceable(w))
+      for (const WordChange& c : standardizer.standardize(w).changes)
+        if (c.method == WordChange::Method::kSpelling && c.from == w) said = spokenForm(c.to);
+    out += (out.empty() ? "" : " ") + said;
+  }
+  return out;
+}
+
 std::string withOtherNumbers(const std::string& spoken, core::SplitMix64& rng) {
   std::vector<std::string> words;
   append(words, spoken);

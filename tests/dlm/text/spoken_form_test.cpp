@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
+#include "dlm/text/shared_standardizer.h"
+
 namespace s2t::dlm::text {
 namespace {
 
@@ -27,6 +31,18 @@ TEST(SpokenForm, AUnitSymbolAloneIsALetterButASpelledUnitIsNot) {
   EXPECT_EQ(spokenForm("go to m"), "go to m");
   EXPECT_EQ(spokenForm("sixty deg right"), "sixty degrees right");
   EXPECT_EQ(spokenForm("a few metres"), "a few meters");
+}
+
+// A typo is said as the word it was meant to be; a word the dictionary has, or one with no
+// correction, as written.
+TEST(SpokenForm, ATypoTheDictionaryLacksIsSaidAsItsSpellingCorrection) {
+  const std::set<std::string> dictionary = {"turn", "right", "ninety", "degrees", "please", "move", "forward"};
+  const auto pronounceable = [&](const std::string& w) { return dictionary.count(w) != 0; };
+  EXPECT_EQ(spokenFormAsMeant("tunr rigth 90 degres", test_support::standardizer(), pronounceable),
+            "turn right ninety degrees");
+  EXPECT_EQ(spokenFormAsMeant("move forward please", test_support::standardizer(), pronounceable),
+            "move forward please");
+  EXPECT_EQ(spokenFormAsMeant("move forward xqzv", test_support::standardizer(), pronounceable), "move forward xqzv");
 }
 
 TEST(SpokenForm, OtherNumbersReplaceEveryNumberAndNothingElse) {
