@@ -35,6 +35,31 @@ bool inNounPhrase(const Words& words, std::size_t i) {
   return !(words[i - 1] == "that" && i >= 2 && words[i - 2] == "after");
 }
 
+// "travel 8 feet bearing 65 degrees right": an -ing word after the clause's verb and its number
+// is no second verb (English joins two verbs of one clause with "and") but a participle that
+// says how the motion goes, and WordNet's verb senses ("bear" -> "move") misread it. The clause
+// runs back to a comma, "and" or a sequence marker ("followed by rotating right" is a verb).
+bool modifiesTheClause(const std::string& w, const Words& mapped) {
+  if (w.size() < 5 || w.compare(w.size() - 3, 3, "ing") != 0) return false;
+  bool verb = false, number = false;
+  for (std::size_t j = mapped.size(); j-- > 0;) {
+    const bool marker = std::any_of(sequenceMarkers().begin(), sequenceMarkers().end(),
+                                    [&](const Words& m) { return matchesAt(mapped, j, m); });
+    if (marker || mapped[j] == "," || mapped[j] == "and") break;
+    verb = verb || isMotionVerb(mapped[j]);
+    number = number || readDigits(mapped[j]).has_value();
+  }
+  return verb && number;
+}
+
+// WordNet read the word as a verb of motion by one of its senses (not by its spelling or a rule):
+// the reading that position in the sentence can overrule.
+bool motionVerbBySense(const Mapping& m) {
+  using Method = WordChange::Method;
+  const bool by_sense = m.method == Method::kSynonym || m.method == Method::kHypernym || m.method == Method::kMeaning;
+  return by_sense && !m.to.empty() && isMotionVerb(m.to.front());
+}
+
 // A 2,000-character "word" is reported by its start only.
 std::string reported(const std::string& w) {
   return w.size() > WordNet::kMaxWordLength ? w.substr(0, WordNet::kMaxWordLength) + "..." : w;
@@ -99,9 +124,7 @@ Mapping WordMapper::map(const std::string& w) const {
 
 Mapping WordMapper::mapInNounPhrase(const std::string& w) const {
   const Mapping m = map(w);
-  using Method = WordChange::Method;
-  const bool by_sense = m.method == Method::kSynonym || m.method == Method::kHypernym || m.method == Method::kMeaning;
-  if (!by_sense || m.to.empty() || !isMotionVerb(m.to.front())) return m;
+  if (!motionVerbBySense(m)) return m;
   // " " cannot occur inside a word: the key never clashes with a word's own.
   return cached(" noun " + w, [&] { return use_wordnet_ ? mapByNounClass(w).value_or(Mapping{}) : Mapping{}; });
 }
@@ -123,7 +146,8 @@ Words WordMapper::mapWords(const Words& words, StandardizedCommand& out) const {
       ++i;
       continue;
     }
-    const Mapping m = inNounPhrase(words, i) ? mapInNounPhrase(w) : map(w);
+    Mapping m = inNounPhrase(words, i) ? mapInNounPhrase(w) : map(w);
+    if (motionVerbBySense(m) && modifiesTheClause(w, mapped)) m = Mapping{};
     if (m.to.empty()) {
       out.unknown_words.push_back(reported(w));
       if (keep_unknown_words_) mapped.push_back(w);

@@ -7,6 +7,8 @@
 // meaning reader (src/meaning_reader.h); WordNet noun classes. A word right after a determiner ("the exit", "my
 // charging station") heads or modifies a noun: a motion verb found through WordNet's senses (synonym, hypernym,
 // meaning) is not taken there, only the word's noun class.
+// An -ing word that WordNet reads as a verb of motion, after a verb and a number of its own clause
+// ("move 8 ft bearing 65 deg right"), is a participle, not the clause's verb: it has no mapping.
 // Digits, "," and kBoundary pass unchanged. A word with no
 // mapping is listed in out.unknown_words and dropped (kept when options.keep_unknown_words); every mapping that changed
 // a word is listed in out.changes. Mappings are cached (bounded); the cache is guarded by a shared mutex, so mapWords()

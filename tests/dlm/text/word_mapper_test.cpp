@@ -94,6 +94,17 @@ TEST(Standardizer, AWordAfterADeterminerIsNotReadAsAMotionVerb) {
   EXPECT_EQ(standardizer().standardize("take a step back").text.find("step"), 7u);  // a known word stays
 }
 
+TEST(Standardizer, AnIngWordAfterTheClausesVerbAndNumberIsNoSecondVerb) {
+  // WordNet's "bear" is a verb of carrying: "bearing 65 degrees" says the direction of the move.
+  const auto r = standardizer().standardize("travel 8 feet bearing 65 degrees right");
+  EXPECT_EQ(r.text, "move <num> m <num> deg right");
+  EXPECT_EQ(r.unknown_words, (std::vector<std::string>{"bearing"}));
+  // The clause's only verb, and a verb after a sequence marker, stay verbs.
+  EXPECT_EQ(standardizer().standardize("would you mind moving 3 meters to the left").text, "move <num> m to the left");
+  EXPECT_EQ(standardizer().standardize("move forwards 4 meters followed by rotating right").text,
+            "move forward <num> m then turn right");
+}
+
 TEST(Standardizer, AVerbAfterTheMarkerAfterThatIsAVerb) {
   // "that" of "after that" is no determiner: the verb after it keeps its motion sense.
   EXPECT_EQ(standardizer().standardize("swivel right by 150 deg after that swivel to your left").text,
