@@ -131,23 +131,41 @@ def test_a_planner_needs_a_model(one_obstacle):
 
 
 def test_planning_releases_the_gil(planner):
-    """While one thread plans, Python code in another keeps running."""
+    """While one thread plans, Python code in another keeps running at much of its own pace."""
+
+    def count_until(stop):
+        ticks = 0
+        while not stop():
+            ticks += 1
+        return ticks
+
+    # The loop's pace alone, stopped the same way (an Event another thread sets).
+    timer_done = threading.Event()
+    timer = threading.Timer(0.05, timer_done.set)
+    began = time.perf_counter()
+    timer.start()
+    alone = count_until(timer_done.is_set) / (time.perf_counter() - began)
+    timer.join()
+
     done = threading.Event()
-    ticks = 0
 
     def plan():
-        planner.plan("move forward five meters", seed=1)
+        # Plans for 0.2 s, so the test does not hinge on how fast one plan is.
+        begun = time.perf_counter()
+        while time.perf_counter() - begun < 0.2:
+            planner.plan("move forward five meters", seed=1)
         done.set()
 
     worker = threading.Thread(target=plan)
     worker.start()
     started = time.perf_counter()
-    while not done.is_set():
-        ticks += 1
+    ticks = count_until(done.is_set)
     elapsed = time.perf_counter() - started
     worker.join()
-    # Held through the call, the GIL would let this loop run only around its edges.
-    assert elapsed > 0.05 and ticks > 10000, (elapsed, ticks)
+    # Released, the loop keeps its pace (measured 1.0 here); held through each call, the GIL
+    # would let it run only between the calls, a switch interval (5 ms) per call of about
+    # 20 ms (measured 0.25 with the release taken out of python/src/planner.cpp).
+    assert elapsed > 0.15 and ticks > 0.45 * alone * elapsed, (elapsed, ticks / elapsed / alone)
 
 
 # Four go round the box (OMPL and Ipopt), two are the DLM's prior as it is.
