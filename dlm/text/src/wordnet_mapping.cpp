@@ -98,6 +98,32 @@ Mapping relationMapping(const WordRelation& rel, const Vocabulary& vocabulary) {
   return Mapping{to, true, method};
 }
 
+// Times WordNet's tagged corpus saw `w` as `pos`, over all its senses.
+int timesSeenAs(const std::string& w, PartOfSpeech pos) {
+  int n = 0;
+  for (const auto& sense : WordNet::instance().senses(w, pos)) n += sense.tagged;
+  return n;
+}
+
+// "drive rear-right 4 m": a word people use more often as a noun or adjective than as a verb
+// ("rear": 26 tagged uses as a noun, 10 as a verb) whose noun or adjective synonym, in one of
+// its first senses, is a word of spatial direction reads as that direction ("rear" -> "back"),
+// not through a verb sense ("rear" -> "rise" -> "move"). Synonyms only: a noun's hypernyms
+// relate everything to everything.
+std::optional<Mapping> directionByNounOrAdjective(const std::string& w, const Vocabulary& vocabulary) {
+  const WordNet& wn = WordNet::instance();
+  const int as_verb = timesSeenAs(w, PartOfSpeech::kVerb);
+  if (timesSeenAs(w, PartOfSpeech::kNoun) + timesSeenAs(w, PartOfSpeech::kAdjective) <= as_verb) return std::nullopt;
+  static const std::unordered_set<std::string> spatial = {"forward", "back", "left", "right", "front", "ahead"};
+  RelateOptions o;
+  o.order = {PartOfSpeech::kAdjective, PartOfSpeech::kNoun};
+  o.hypernym_depth = 0;
+  const auto rel = wn.relate(
+      w, [&](const std::string& s) { return spatial.count(vocabulary.canonicalOf(s)) > 0; }, o);
+  if (!rel) return std::nullopt;
+  return vocabulary.knownWord(rel->known, WordChange::Method::kSynonym, true);
+}
+
 }  // namespace
 
 std::optional<Mapping> mapByWordNet(const std::string& w, const Vocabulary& vocabulary) {
@@ -108,6 +134,7 @@ std::optional<Mapping> mapByWordNet(const std::string& w, const Vocabulary& voca
       if (base != w && vocabulary.listed(base)) return vocabulary.knownWord(base, WordChange::Method::kLemma, true);
     }
   }
+  if (auto m = directionByNounOrAdjective(w, vocabulary)) return m;
   auto rel = relateVerb(w);
   if (!rel) {
     RelateOptions adverbs;

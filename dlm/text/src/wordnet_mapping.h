@@ -2,7 +2,9 @@
 // Private to dlm/text: mapping an unknown word into the vocabulary through WordNet.
 //
 // Contract: mapByWordNet() tries, first match wins: a lemma that is a vocabulary word
-// ("turning" -> "turn"); a verb synonym or hypernym that is a motion verb or "verb direction"
+// ("turning" -> "turn"); for a word WordNet's tagged corpus sees more often as a noun or
+// adjective than as a verb, an adjective or noun synonym that is a spatial direction ("rear" ->
+// "back"); a verb synonym or hypernym that is a motion verb or "verb direction"
 // ("rotate" -> "turn", "retreat" -> "move back"; "turn" only in its rotation sense); an adverb
 // synonym that is a motion adverb or "slightly" ("onward" -> "forward"). mapPairByWordNet()
 // maps a two-word WordNet verb ("stay put" -> "stay"). mapByNounClass() maps a concrete noun to

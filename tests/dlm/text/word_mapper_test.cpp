@@ -83,6 +83,16 @@ TEST(Standardizer, WordNetClassesAndIdioms) {
   EXPECT_EQ(standardizer().standardize("spin around").text, "turn around");
 }
 
+// "rear" is in no training text and no rule: WordNet says it is said mostly as a noun, one of
+// whose senses is "back", so it reads as that direction and not through its verb sense ("rise",
+// a motion). A word said mostly as a verb keeps its verb reading ("crawl 2 m": a move).
+TEST(Standardizer, AWordSaidMostlyAsANounReadsAsTheDirectionItsSynonymIs) {
+  const auto r = standardizer().standardize("drive rear-right 4 meters");
+  EXPECT_EQ(r.text, "move diagonally back right <num> m");
+  EXPECT_EQ(standardizer().standardize("drive rear 2 m").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("crawl 2 m").text, "move <num> m");
+}
+
 // One wording per direction: the network sees each meaning in one form.
 
 TEST(Standardizer, AWordAfterADeterminerIsNotReadAsAMotionVerb) {
