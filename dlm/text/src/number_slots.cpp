@@ -62,6 +62,10 @@ Words extractNumbers(const Words& w, std::vector<NumericSlot>& slots) {
       slot.value = n->value;
     }
     slots.push_back(slot);
+    // "about 3 m": a hedge says the number is not exact, and COMMANDS.md's target is the number;
+    // kept, it would carry the one meaning training texts gave it ("the door is on your left
+    // about <num> m"), and "back up about 0.8 m" was read as a place behind.
+    if (!out.empty() && isOneOf(out.back(), {"about", "approximately", "roughly"})) out.pop_back();
     out.emplace_back(Standardizer::kNumberToken);
     if (unit != nullptr) out.emplace_back(slotUnitWord(unit->kind));
     i = end;

@@ -6,7 +6,8 @@
 // the kind's canonical unit word ("m", "deg", none for a count) and appends one slot per number,
 // in order, value converted to metres or radians ("two meters and a half" and "a quarter of a
 // meter" tails included). A unit word without a number becomes its symbol ("meters" -> "m").
-// The slots' segment is left 0 (the segment step sets it). Pure, thread-safe.
+// A hedge right before a number ("about", "approximately", "roughly") is dropped: the number is
+// the target. The slots' segment is left 0 (the segment step sets it). Pure, thread-safe.
 
 #include <vector>
 

@@ -432,6 +432,16 @@ TEST(Standardizer, FeetAndInchesUseExactFactors) {
   EXPECT_EQ(r.slots[2].kind, QuantityKind::kAngle);
 }
 
+// A hedge before a number leaves the number; "about face" and "turn around" keep their words.
+TEST(Standardizer, AHedgeBeforeANumberIsDropped) {
+  EXPECT_EQ(standardizer().standardize("could you back up about zero point eight meters").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("the door is on your left, roughly 3 m").text,
+            "the door is on your left <num> m");
+  EXPECT_EQ(standardizer().standardize("rotate approximately 170 degrees to the right").text, "turn <num> deg right");
+  EXPECT_EQ(standardizer().standardize("about face").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("turn around 180 degrees").text, "turn around <num> deg");
+}
+
 TEST(Standardizer, VagueQuantitiesStayWords) {
   for (const char* text : {"go a couple of meters forward", "move a few meters", "move forward a little",
                            "turn slightly left", "a bit further ahead", "move several meters"}) {
