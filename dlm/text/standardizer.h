@@ -10,7 +10,8 @@
 //   drops terminal escape sequences ("\x1b[31m" is formatting, not "31 m") and control bytes;
 //   expands contractions; maps every word to the vocabulary, first match wins: canonical
 //   synonyms (go -> move), "-ward" directions (leftward -> left), WordNet lemmas (turning ->
-//   turn), WordNet verb/adverb synonyms and hypernyms (rotate -> turn, retreat -> "move back",
+//   turn), for a word said mostly as a noun or adjective its synonym that is a direction
+//   (rear -> back), WordNet verb/adverb synonyms and hypernyms (rotate -> turn, retreat -> "move back",
 //   onward -> forward; two-word WordNet verbs such as "stay put"), spelling correction against
 //   the vocabulary (forwrd -> forward; never for a common English word), the meaning reader
 //   (a word no table names, read by its WordNet senses, definitions and their relations:
@@ -20,7 +21,8 @@
 //   rare senses are an object and a person); words with no mapping are dropped and listed.
 //   Then it removes filler and politeness ("um", "please", "hey robot", "could you"); parses
 //   numbers in digits and words ("2.5", "two and a half", "a hundred and twenty", "one point
-//   five", "half a meter", "a meter") into slots; converts units (metres,
+//   five", "half a meter", "a meter") into slots, dropping a hedge before one ("about 3 m" is
+//   3 m); converts units (metres,
 //   centimetres, feet, inches, yards, degrees, radians); splits sequences on "then", "and
 //   then", "after that", ... and on "and" or "," before a new motion verb.
 // - Status: kOk when a motion word (verb, direction) or a unit remains; kEmpty when nothing
