@@ -49,11 +49,23 @@ struct DatasetConfig {
   DemoConfig demo;             ///< H and dt
   double min_distance = 0.1;   ///< m, shortest translation asked for (COMMANDS.md's range)
   double max_distance = 12.0;  ///< m, longest translation asked for (COMMANDS.md's range)
+  /// Share of translation distances drawn uniformly in [min_distance, max_distance]; the rest
+  /// are drawn short-biased, as people ask (short moves are the common ones).
+  double uniform_distance_share = 0.0;
+  /// Share of the translations drawn that are a diagonal at an angle said in degrees ("3 m at
+  /// 30 degrees to your right").
+  double angled_share = 0.1;
   /// m, side of the square the robot works in: an open field twice the paper's 8 m room, so a
   /// 12 m walk fits from most poses and the data covers the whole range of magnitudes.
   double area = 16.0;
 
-  /// >= 680 sessions, 19,040 base pairs, 590,240 pairs with K = 30.
+  /// >= 680 sessions, 19,040 base pairs, 590,240 pairs with K = 30. Long moves are covered
+  /// more densely than people ask for them, so that a model is as sure of 11 m as of 3 m:
+  /// translations reach 12.5 m (a guard band past COMMANDS.md's 12 m: its longest moves are not
+  /// the edge of what a model learns), half are drawn uniformly in distance, and the area is
+  /// 20 m, where long moves in every direction fit; a quarter of the translations are at an
+  /// angle said in degrees, whose bearing must be met to a degree at 6 m (the test sets keep
+  /// people's short-biased 0.1-12 m in 16 m, and one in ten at a said angle).
   static DatasetConfig training(std::uint64_t seed);
   /// 240 sessions, 6,720 pairs from 10 unseen leaders and 10 unseen drivers.
   static DatasetConfig testSet(std::uint64_t seed);

@@ -17,7 +17,6 @@ using geometry::Pose2;
 constexpr double kOvershoot = 1.15;      // 3 sigma of the widest subjective spread (5 %)
 constexpr double kMargin = 0.3;          // m the nominal path keeps from the area's edge
 constexpr double kReach = 0.5;           // m: a hidden target counts as reached
-constexpr double kAngledShare = 0.1;     // of the translations drawn: a diagonal at an angle said in degrees
 constexpr double kAngledShortest = 0.5;  // m: nobody gives an angle for a shorter move
 
 std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
@@ -32,8 +31,11 @@ struct SessionState {
   Pose2 target;  // hidden from the driver
 };
 
-double roughDistance(core::SplitMix64& r, double lo, double hi) {  // short moves are the common ones
+// Short moves are the common ones people ask for; a config may spread a share of the draws
+// uniformly (DatasetConfig::uniform_distance_share), drawing once more only then.
+double roughDistance(core::SplitMix64& r, double lo, double hi, const DatasetConfig& c) {
   const double u = r.uniform();
+  if (c.uniform_distance_share > 0 && r.chance(c.uniform_distance_share)) return lo + (hi - lo) * u;
   return lo + (hi - lo) * u * u;
 }
 
@@ -87,16 +89,16 @@ Step randomStep(const SessionState& s, core::SplitMix64& r) {
   const DatasetConfig& c = s.cfg;
   const double u = r.uniform();
   if (u < 0.6) {
-    if (r.chance(kAngledShare))
+    if (r.chance(c.angled_share))
       return angledDiagonal(std::copysign(r.uniform(0.17, 1.4), r.uniform() - 0.5),
-                            roughDistance(r, std::max(c.min_distance, kAngledShortest), c.max_distance), s, r);
+                            roughDistance(r, std::max(c.min_distance, kAngledShortest), c.max_distance, c), s, r);
     static const double bearings[] = {0, 0, kPi, kPi / 2, -kPi / 2, kPi / 4, -kPi / 4, 3 * kPi / 4, -3 * kPi / 4};
-    return translationToward(bearings[r.below(9)], roughDistance(r, c.min_distance, c.max_distance), s, r);
+    return translationToward(bearings[r.below(9)], roughDistance(r, c.min_distance, c.max_distance, c), s, r);
   }
   if (u < 0.84)
     return Step::turn(std::copysign(chooseAngle(r.uniform(0.17, kPi), s.leader, r.next()), r.uniform() - 0.5));
   if (u < 0.92) return Step::turnAround();
-  if (u < 0.96) return Step::undirected(chooseDistance(roughDistance(r, c.min_distance, 4.0), s.leader, r.next()));
+  if (u < 0.96) return Step::undirected(chooseDistance(roughDistance(r, c.min_distance, 4.0, c), s.leader, r.next()));
   return Step::stop();
 }
 
@@ -110,7 +112,7 @@ Step seekingStep(const SessionState& s, core::SplitMix64& r) {
     return translationToward(bearing, std::max(dist, s.cfg.min_distance), s, r);
   if (std::abs(std::abs(a - kPi / 2) - kPi / 4) < kPi / 12 && r.chance(0.5))  // near a diagonal
     return translationToward(bearing, std::max(dist, s.cfg.min_distance), s, r);
-  if (a > kPi / 18 && a < 4 * kPi / 9 && dist >= kAngledShortest && r.chance(kAngledShare))  // straight for it
+  if (a > kPi / 18 && a < 4 * kPi / 9 && dist >= kAngledShortest && r.chance(s.cfg.angled_share))  // straight for it
     return angledDiagonal(bearing, dist, s, r);
   if (a > 9 * kPi / 10)
     return r.chance(0.5) ? Step::turnAround() : Step::goal(chooseDistance(dist, s.leader, r.next()), kPi);
@@ -125,7 +127,8 @@ Step sequencePart(const SessionState& s, core::SplitMix64& r) {
   if (u < 0.34) return Step::turn(side * chooseAngle(r.uniform(0.17, kPi), s.leader, r.next()));
   if (u < 0.42) return Step::turnAround();
   if (u < 0.48) return vagueStep(r);
-  Step t = translationToward(bearings[r.below(8)], roughDistance(r, s.cfg.min_distance, s.cfg.max_distance), s, r);
+  Step t =
+      translationToward(bearings[r.below(8)], roughDistance(r, s.cfg.min_distance, s.cfg.max_distance, s.cfg), s, r);
   return t.action == Action::Goal ? Step::forward(t.distance) : t;  // a place is said alone, not as a later part
 }
 
@@ -181,6 +184,10 @@ Pose2 randomPose(core::SplitMix64& r, double area) {
 DatasetConfig DatasetConfig::training(std::uint64_t seed) {
   DatasetConfig c;
   c.seed = seed;
+  c.max_distance = 12.5;
+  c.uniform_distance_share = 0.5;
+  c.area = 20.0;
+  c.angled_share = 0.25;
   return c;
 }
 

@@ -155,3 +155,33 @@ TEST(Dataset, DiagonalsAtASaidAngleAreAskedAndDriven) {
   }
   EXPECT_GE(angled, 10);
 }
+
+// What a model learns of 11 m it learns from the training set: there, moves of 9 m and more
+// are asked in every direction (backward and the rear diagonals too, which people seldom ask
+// for so far), up to a guard band past 12 m; the test set keeps people's 0.1-12 m.
+TEST(Dataset, TheTrainingSetCoversLongMovesInEveryDirectionAndTheTestSetKeepsPeoplesRange) {
+  const auto longMovesByOctant = [](const Dataset& ds, double& longest) {
+    std::vector<int> octants(8, 0);
+    for (const auto& t : ds.trajectories) {
+      for (const Step& st : t.directive.steps)
+        if (isTranslation(st.action)) longest = std::max(longest, st.distance);
+      if (t.directive.steps.size() != 1 || !isTranslation(t.directive.steps[0].action)) continue;
+      const auto end = t.poses.back();
+      if (std::hypot(end.x, end.y) < 9.0) continue;
+      const int octant = int(std::lround(std::atan2(end.y, end.x) / (M_PI / 4)) + 8) % 8;
+      ++octants[std::size_t(octant)];
+    }
+    return octants;
+  };
+  DatasetConfig train = DatasetConfig::training(1);
+  train.sessions = 240;
+  train.paraphrases = 0;
+  double longest_train = 0, longest_test = 0;
+  const std::vector<int> octants = longMovesByOctant(generate(train), longest_train);
+  for (int o = 0; o < 8; ++o) EXPECT_GE(octants[std::size_t(o)], 36) << "octant at " << 45 * o << " deg";
+  EXPECT_GT(longest_train, 12.0);
+  EXPECT_LE(longest_train, 12.5 + 1e-9);
+  DatasetConfig test = DatasetConfig::testSet(1);
+  longMovesByOctant(generate(test), longest_test);
+  EXPECT_LE(longest_test, 12.0 + 1e-9);
+}
