@@ -27,10 +27,12 @@ void printPlan(const char* what, const DatasetPlan& p) {
               p.leader_styles, p.driver_styles, p.base_pairs, p.total_pairs);
 }
 
-int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool quiet) {
+int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool quiet, bool long_coverage) {
   std::filesystem::create_directories(dir);
   for (int i = 0; i < 3; ++i) {
-    dlm::synthetic::DatasetConfig cfg = i == 0   ? DatasetConfig::training(seed)
+    const DatasetConfig training =
+        long_coverage ? DatasetConfig::withLongCoverage(DatasetConfig::training(seed)) : DatasetConfig::training(seed);
+    dlm::synthetic::DatasetConfig cfg = i == 0   ? training
                                         : i == 1 ? DatasetConfig::testSet(seed)
                                                  : DatasetConfig::blindSet(seed);
     cfg.sessions = std::max(1, int(std::lround(cfg.sessions * scale)));
@@ -190,6 +192,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0001, 1.0))
       ->capture_default_str();
   gen->add_flag("--quiet", quiet, "no progress lines");
+  bool long_coverage = false;
+  gen->add_flag("--long-coverage", long_coverage,
+                "a training set that covers long moves and said angles more densely than people ask for them\n"
+                "(DatasetConfig::withLongCoverage; the test and blind sets are the same either way)");
 
   auto* dem = app.add_subcommand("demos", "write the demonstrations of one directive as dlm-render JSON");
   std::string spec, command, json_out;
@@ -225,7 +231,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (*gen) return generateSets(dir, seed, scale, quiet);
+    if (*gen) return generateSets(dir, seed, scale, quiet, long_coverage);
     if (*dem) return demos(spec, command, count, json_out, demo_seed);
     if (*sh) return show(file, records);
     if (*cmds) return writeCommands(commands_file, commands_out, with_paraphrases);

@@ -59,14 +59,15 @@ struct DatasetConfig {
   /// 12 m walk fits from most poses and the data covers the whole range of magnitudes.
   double area = 16.0;
 
-  /// >= 680 sessions, 19,040 base pairs, 590,240 pairs with K = 30. Long moves are covered
-  /// more densely than people ask for them, so that a model is as sure of 11 m as of 3 m:
-  /// translations reach 12.5 m (a guard band past COMMANDS.md's 12 m: its longest moves are not
-  /// the edge of what a model learns), half are drawn uniformly in distance, and the area is
-  /// 20 m, where long moves in every direction fit; a quarter of the translations are at an
-  /// angle said in degrees, whose bearing must be met to a degree at 6 m (the test sets keep
-  /// people's short-biased 0.1-12 m in 16 m, and one in ten at a said angle).
+  /// >= 680 sessions, 19,040 base pairs, 590,240 pairs with K = 30.
   static DatasetConfig training(std::uint64_t seed);
+  /// `config` (a training set) covering long moves and said angles more densely than people ask
+  /// for them, so that a model is as sure of 11 m as of 3 m: translations reach 12.5 m (a guard
+  /// band past COMMANDS.md's 12 m: its longest moves are not the edge of what a model learns),
+  /// half are drawn uniformly in distance, the area is 20 m (where long moves in every direction
+  /// fit), and a quarter are at an angle said in degrees. `dlm-dataset generate --long-coverage`;
+  /// the candidate model of docs/RESULTS.md (2026-12-24), not the shipped one, learnt from it.
+  static DatasetConfig withLongCoverage(DatasetConfig config);
   /// 240 sessions, 6,720 pairs from 10 unseen leaders and 10 unseen drivers.
   static DatasetConfig testSet(std::uint64_t seed);
   /// testSet() spoken by the blind leaders: a check of phrasings no rule was written for.

@@ -184,6 +184,10 @@ Pose2 randomPose(core::SplitMix64& r, double area) {
 DatasetConfig DatasetConfig::training(std::uint64_t seed) {
   DatasetConfig c;
   c.seed = seed;
+  return c;
+}
+
+DatasetConfig DatasetConfig::withLongCoverage(DatasetConfig c) {
   c.max_distance = 12.5;
   c.uniform_distance_share = 0.5;
   c.area = 20.0;

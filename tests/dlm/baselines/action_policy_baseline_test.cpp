@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "baseline_test_support.h"
 
 namespace s2t::dlm::training {
@@ -39,8 +42,13 @@ TEST(ActionPolicyBaseline, TheReplayOfADemonstrationStaysOnIt) {
   // Within a bin on the way (the coarsest bins, of fast turns, are 0.16 rad wide) ...
   const torch::Tensor error = (reached - targets).abs();
   EXPECT_LT(error.max().item<double>(), 0.1);
-  // ... and at the end, where the motion is slow and the bins are fine, to a few millimetres.
-  EXPECT_LT(error.select(1, 21).max().item<double>(), 0.005) << error.select(1, 21);
+  // ... and at the end, where the motion is slow and the bins are fine, to a few millimetres per
+  // unit travelled: the heading's bins are fine but not exact, and a long move (12.5 m, 3 units)
+  // carries their error sideways.
+  for (std::int64_t t = 0; t < 8; ++t) {
+    const double travelled = std::hypot(targets[t][21][0].item<double>(), targets[t][21][1].item<double>());
+    EXPECT_LT(error[t][21].max().item<double>(), 0.005 * std::max(1.0, travelled)) << t << ": " << error[t][21];
+  }
 }
 
 }  // namespace

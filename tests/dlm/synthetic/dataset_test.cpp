@@ -2,6 +2,7 @@
 // configs meet the minimums, a damaged file is refused clearly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -156,10 +157,11 @@ TEST(Dataset, DiagonalsAtASaidAngleAreAskedAndDriven) {
   EXPECT_GE(angled, 10);
 }
 
-// What a model learns of 11 m it learns from the training set: there, moves of 9 m and more
-// are asked in every direction (backward and the rear diagonals too, which people seldom ask
-// for so far), up to a guard band past 12 m; the test set keeps people's 0.1-12 m.
-TEST(Dataset, TheTrainingSetCoversLongMovesInEveryDirectionAndTheTestSetKeepsPeoplesRange) {
+// What a model learns of 11 m it learns from the training set: with long coverage, moves of 9 m
+// and more are asked in every direction (backward and the rear diagonals too, which people seldom
+// ask for so far), up to a guard band past 12 m; people's training set and the test set keep
+// 0.1-12 m.
+TEST(Dataset, LongCoverageAsksForLongMovesInEveryDirectionAndTheTestSetKeepsPeoplesRange) {
   const auto longMovesByOctant = [](const Dataset& ds, double& longest) {
     std::vector<int> octants(8, 0);
     for (const auto& t : ds.trajectories) {
@@ -173,15 +175,17 @@ TEST(Dataset, TheTrainingSetCoversLongMovesInEveryDirectionAndTheTestSetKeepsPeo
     }
     return octants;
   };
-  DatasetConfig train = DatasetConfig::training(1);
-  train.sessions = 240;
-  train.paraphrases = 0;
-  double longest_train = 0, longest_test = 0;
-  const std::vector<int> octants = longMovesByOctant(generate(train), longest_train);
+  DatasetConfig people = DatasetConfig::training(1);
+  people.sessions = 240;
+  people.paraphrases = 0;
+  double longest_long = 0, longest_people = 0, longest_test = 0;
+  const std::vector<int> octants = longMovesByOctant(generate(DatasetConfig::withLongCoverage(people)), longest_long);
+  const std::vector<int> fewer = longMovesByOctant(generate(people), longest_people);
   for (int o = 0; o < 8; ++o) EXPECT_GE(octants[std::size_t(o)], 36) << "octant at " << 45 * o << " deg";
-  EXPECT_GT(longest_train, 12.0);
-  EXPECT_LE(longest_train, 12.5 + 1e-9);
-  DatasetConfig test = DatasetConfig::testSet(1);
-  longMovesByOctant(generate(test), longest_test);
+  EXPECT_LT(*std::min_element(fewer.begin(), fewer.end()), 36);  // the gap it fills
+  EXPECT_GT(longest_long, 12.0);
+  EXPECT_LE(longest_long, 12.5 + 1e-9);
+  EXPECT_LE(longest_people, 12.0 + 1e-9);
+  longMovesByOctant(generate(DatasetConfig::testSet(1)), longest_test);
   EXPECT_LE(longest_test, 12.0 + 1e-9);
 }
