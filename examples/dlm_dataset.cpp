@@ -29,9 +29,9 @@ void printPlan(const char* what, const DatasetPlan& p) {
 
 int generateSets(const std::string& dir, std::uint64_t seed, double scale, bool quiet, bool long_coverage) {
   std::filesystem::create_directories(dir);
+  const DatasetConfig training =
+      long_coverage ? DatasetConfig::withLongCoverage(DatasetConfig::training(seed)) : DatasetConfig::training(seed);
   for (int i = 0; i < 3; ++i) {
-    const DatasetConfig training =
-        long_coverage ? DatasetConfig::withLongCoverage(DatasetConfig::training(seed)) : DatasetConfig::training(seed);
     dlm::synthetic::DatasetConfig cfg = i == 0   ? training
                                         : i == 1 ? DatasetConfig::testSet(seed)
                                                  : DatasetConfig::blindSet(seed);
