@@ -14,7 +14,8 @@ add_library(s2t_guidance
   src/localization.cpp
   src/path_tracker.cpp
   src/robot_execution.cpp
-  src/collision_monitor.cpp)
+  src/collision_monitor.cpp
+  src/approach_observer.cpp)
 target_link_libraries(s2t_guidance
   PUBLIC s2t::planning s2t::render s2t::maps s2t::dlm_synthetic
   PRIVATE nlohmann_json::nlohmann_json)

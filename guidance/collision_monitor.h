@@ -23,7 +23,14 @@
 // itself passes nearer (a turn in place beside a wall, a goal moved out of an
 // obstacle) is followed, and the monitor catches the robot straying nearer
 // than its plan. The monitor sees what the map holds: an obstacle not yet
-// sensed does not stop it.
+// sensed does not stop it. Every predicted clearance t seconds ahead is taken
+// `approach_rate` * t smaller: the drift the base has shown (approach_observer.h),
+// which the noise-free prediction cannot see.
+//
+// The pose is where the body stands relative to the map as the robot's range
+// sensor sees it: a collision monitor works in the body frame, from the scan,
+// as Nav2's does, so the pose estimate's error does not enter it (the robot's
+// plans and its tracker use the estimate).
 //
 // Units: metres, radians, seconds. Pure: const, thread-safe; deterministic.
 
@@ -49,11 +56,18 @@ class CollisionMonitor {
  public:
   CollisionMonitor(CollisionMonitorOptions options, RobotLimits limits);
 
-  /// True when `command`, held for `dt` from `estimate` at the current velocities (m/s, rad/s)
+  /// True when `command`, held for `dt` from `body` at the current velocities (m/s, rad/s)
   /// and followed by braking to a stand, brings the body under the floor (see above);
-  /// `planned_clearance`: the plan's clearance at its pose nearest the robot (m).
-  bool mustStop(const constraints::FootprintClearance& known, const geometry::Pose2& estimate, double speed,
-                double turn_rate, const VelocityCommand& command, double dt, double planned_clearance) const;
+  /// `planned_clearance`: the plan's clearance at its pose nearest the robot (m);
+  /// `approach_rate`: the drift toward obstacles seen so far (m/s, >= 0).
+  bool mustStop(const constraints::FootprintClearance& known, const geometry::Pose2& body, double speed,
+                double turn_rate, const VelocityCommand& command, double dt, double planned_clearance,
+                double approach_rate = 0.0) const;
+
+  /// The footprint clearance (m) after `command` held for `dt` from `body` at the current
+  /// velocities, without noise: what the observer compares the measured clearance with.
+  double predictedClearance(const constraints::FootprintClearance& known, const geometry::Pose2& body, double speed,
+                            double turn_rate, const VelocityCommand& command, double dt) const;
 
   /// The command that brakes the base, moving at (speed, turn_rate), for one step of `dt` along
   /// the arc it is on: both scaled down together, at the acceleration limits (a stand once stopped).

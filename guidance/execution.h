@@ -10,7 +10,9 @@
 // map (growing with a range sensor's scans, maps/range_sensor.h) puts an
 // obstacle near what is left of the path. A collision monitor brakes the
 // base before a command would bring its body nearer an obstacle than a few
-// centimetres; the robot then re-plans from where it stands. The robot's plans
+// centimetres, reading the body's clearance as its range sensor sees it (no
+// estimate error) and allowing for the drift the base has shown
+// (approach_observer.h); the robot then re-plans from where it stands. The robot's plans
 // keep their goals three sigma of its estimate's error off obstacles
 // (planning::PlannerOptions::goal_clearance: at least that, whatever lower value
 // SessionOptions::plan holds).

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/random.h"
+#include "guidance/approach_observer.h"
 #include "guidance/collision_monitor.h"
 #include "maps/range_sensor.h"
 #include "planning/reanchor.h"
@@ -18,6 +19,12 @@ constexpr double kDenseStep = 0.05;  // m between the poses whose clearance is w
 // (PlannerOptions::goal_clearance): a goal 2 cm from a box, kept as asked, was touched on
 // arriving, or by the turn that followed.
 constexpr double kGoalSigmas = 3.0;
+// s: the drift observer's time constant (approach_observer.h). Without the observer the monitor
+// let the drift carry the body into a box in 6 of 360 sessions of dlm-scenario's obstacle
+// scenarios (three boxes, a late box, one box; seeds 0-5) with the model of 2026-12-22 (md5
+// 4a999ea4...) and 9 with the long-coverage one; with it 5 and 2, at 1.4 and 1.6 points less
+// success (docs/RESULTS.md, 2026-12-24).
+constexpr double kDriftTimeConstant = 0.5;
 
 constexpr std::uint64_t kSeedStream = 0x632BE59BD9B4E019ull;  // this file's draws (core::mixSeed)
 
@@ -151,9 +158,16 @@ void GuidedSession::Robot::drive(const planning::PlanResult& plan, Leg& leg, std
   std::size_t prior_progress = 0;
   double t = 0, overtime = tracker->duration() + to.settle_s + x.max_overtime_s;
   leg.executed = {base_.pose()};
+  // The monitor's clearances are the body's on the robot's map, as its range sensor sees them
+  // (collision_monitor.h: the body frame, no estimate error); the observer learns the drift.
+  ApproachObserver drift(kDriftTimeConstant, x.actuation.correlation_s);
   const auto step = [&](double v, double omega) {
     const geometry::Pose2 before = base_.pose();
+    const double predicted =
+        monitor.predictedClearance(*known_->clearance(), before, base_.speed(), base_.turnRate(), {v, omega}, dt);
     base_.step(v, omega, dt);
+    const bool moving = std::abs(base_.speed()) > 1e-3 || std::abs(base_.turnRate()) > 1e-3;
+    drift.update(predicted, known_->clearance()->clearance(base_.pose()), dt, moving);
     leg.executed.push_back(base_.pose());
     leg.driving_s += dt;
     if (!world_->checker().checkPath({before, base_.pose()}, options_.check_step).collision_free) leg.collision = true;
@@ -178,8 +192,8 @@ void GuidedSession::Robot::drive(const planning::PlanResult& plan, Leg& leg, std
     if (reason.empty()) {
       const VelocityCommand c = tracker->command(estimate, t);
       watched.progress = planning::nearestPose(watched.poses, estimate, watched.progress, radius);
-      if (!monitor.mustStop(*known_->clearance(), estimate, base_.speed(), base_.turnRate(), c, dt,
-                            watched.clearance[watched.progress])) {
+      if (!monitor.mustStop(*known_->clearance(), base_.pose(), base_.speed(), base_.turnRate(), c, dt,
+                            watched.clearance[watched.progress], drift.approachRate())) {
         step(c.v, c.omega);
         t += dt;
         continue;

@@ -1,5 +1,7 @@
 // The collision monitor: a base driven at a wall brakes in time and stands off it; a base
-// moving away or along is left alone; a plan that itself passes nearer lowers the floor.
+// moving away or along is left alone; a plan that itself passes nearer lowers the floor; a base
+// that drifts toward a wall its commands only pass is stopped off it once the drift observer
+// has seen the drift, and without the observer the drift carries it into the wall.
 
 #include "guidance/collision_monitor.h"
 
@@ -7,6 +9,7 @@
 
 #include <cmath>
 
+#include "guidance/approach_observer.h"
 #include "guidance/box_world.h"
 #include "planning/world.h"
 
@@ -32,6 +35,35 @@ double driveAt(const planning::World& world, const CollisionMonitor* monitor, co
     least = std::min(least, world.clearance()->clearance(base.pose()));
   }
   if (end) *end = base.pose();
+  return least;
+}
+
+// Drives `command` from `start` while a drift of `drift` (m/s, world frame) the commands do not
+// explain moves the base whenever it moves, braking whenever the monitor says so; with
+// `observe` the monitor is given the drift observer's rate. Returns the least clearance.
+double driveDrifting(const planning::World& world, const CollisionMonitor& monitor, const geometry::Pose2& start,
+                     VelocityCommand command, const Eigen::Vector2d& drift, bool observe) {
+  const constraints::FootprintClearance& known = *world.clearance();
+  UnicycleRobot base(start, {}, {}, 1);
+  ApproachObserver observer;
+  double least = known.clearance(start);
+  for (int i = 0; i < 200; ++i) {
+    VelocityCommand c = command;
+    const double rate = observe ? observer.approachRate() : 0.0;
+    if (monitor.mustStop(known, base.pose(), base.speed(), base.turnRate(), c, kDt, 1.0, rate))
+      c = monitor.brakingCommand(base.speed(), base.turnRate(), kDt);
+    const double predicted = monitor.predictedClearance(known, base.pose(), base.speed(), base.turnRate(), c, kDt);
+    base.step(c.v, c.omega, kDt);
+    const bool moving = std::abs(base.speed()) > 1e-3 || std::abs(base.turnRate()) > 1e-3;
+    if (moving) {
+      geometry::Pose2 p = base.pose();
+      p.x += drift.x() * kDt;
+      p.y += drift.y() * kDt;
+      base = UnicycleRobot(p, {}, {}, 1, base.speed(), base.turnRate());
+    }
+    observer.update(predicted, known.clearance(base.pose()), kDt, moving);
+    least = std::min(least, known.clearance(base.pose()));
+  }
   return least;
 }
 
@@ -79,6 +111,20 @@ TEST(CollisionMonitor, APlanThatPassesNearerLowersTheFloor) {
   const double least = driveAt(*world, &monitor, {2.8, 4.0, 0.0}, slow, 0.04);
   EXPECT_LT(least, monitor.options().stop_clearance - 0.01);
   EXPECT_GE(least, monitor.options().least_clearance - 0.005);
+}
+
+TEST(CollisionMonitor, ADriftTowardAWallTheCommandsOnlyPassIsStoppedOffItOnceObserved) {
+  const auto world = boxWorld();
+  const CollisionMonitor monitor({}, {});
+  // Along the box's face x = 3.7 (heading +y), 9 cm off it, pushed toward it at 4 cm/s.
+  const geometry::Pose2 start{3.32, 2.9, geometry::kPi / 2};
+  ASSERT_GT(world->clearance()->clearance({start.x, 4.0, start.theta}), 0.07);
+  const VelocityCommand along{0.2, 0.0};
+  const Eigen::Vector2d drift(0.04, 0.0);
+  // Each step's noise-free prediction finds the command harmless, so without the observer the
+  // monitor lets the drift carry the body in a few millimetres at a time.
+  EXPECT_LT(driveDrifting(*world, monitor, start, along, drift, false), 0.0);
+  EXPECT_GT(driveDrifting(*world, monitor, start, along, drift, true), 0.01);
 }
 
 TEST(CollisionMonitor, BrakingKeepsTheArcAndReachesAStandInTheLimitsTime) {
