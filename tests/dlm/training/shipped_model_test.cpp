@@ -15,11 +15,11 @@ using namespace s2t::dlm::synthetic;
 using model::DirectiveModel;
 namespace {
 
-// The shipped model (md5 4a999ea4...) measures 96.3 %, 91.9 % and 90.0 % on these slices with
-// the default sampler and the reading of 2026-12-24 (91.3 % on the fresh blind slice before the
-// hedge rule; 93.7, 86.3 and 89.4 % with independent noise).
-constexpr double kTestFloor = 0.93;        // pose SR on the test slice
-constexpr double kFreshBlindFloor = 0.88;  // pose SR on the fresh blind slice
+// The shipped model (md5 5dc24a8d..., trained on the long-coverage set) measures 96.7 %, 94.4 %
+// and 90.0 % on these slices with the default sampler and the reading of 2026-12-24 (the model
+// before it, md5 4a999ea4..., trained on people's range alone: 96.3, 91.9 and 90.0 %).
+constexpr double kTestFloor = 0.94;        // pose SR on the test slice
+constexpr double kFreshBlindFloor = 0.91;  // pose SR on the fresh blind slice
 constexpr double kOldBlindFloor = 0.87;    // pose SR on the old blind slice
 const std::string kModel = std::string(S2T_SOURCE_DIR) + "/" + model::kDefaultModelFile;
 const std::string kBlind = std::string(S2T_SOURCE_DIR) + "/tests/dlm/blind/";
