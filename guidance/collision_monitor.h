@@ -77,6 +77,9 @@ class CollisionMonitor {
 
  private:
   double brakingTime(double speed, double turn_rate) const;  ///< s to a stand at the limits
+  /// The noise-free base after `command` held for `dt` from `body` at the current velocities.
+  UnicycleRobot stepped(const geometry::Pose2& body, double speed, double turn_rate, const VelocityCommand& command,
+                        double dt) const;
 
   CollisionMonitorOptions options_;
   RobotLimits limits_;

@@ -19,12 +19,17 @@ VelocityCommand CollisionMonitor::brakingCommand(double speed, double turn_rate,
   return {speed * left, turn_rate * left};
 }
 
+UnicycleRobot CollisionMonitor::stepped(const geometry::Pose2& body, double speed, double turn_rate,
+                                        const VelocityCommand& command, double dt) const {
+  UnicycleRobot base(body, limits_, ActuationNoise{}, 0, speed, turn_rate);
+  base.step(command.v, command.omega, dt);
+  return base;
+}
+
 double CollisionMonitor::predictedClearance(const constraints::FootprintClearance& known, const geometry::Pose2& body,
                                             double speed, double turn_rate, const VelocityCommand& command,
                                             double dt) const {
-  UnicycleRobot base(body, limits_, ActuationNoise{}, 0, speed, turn_rate);
-  base.step(command.v, command.omega, dt);
-  return known.clearance(base.pose());
+  return known.clearance(stepped(body, speed, turn_rate, command, dt).pose());
 }
 
 bool CollisionMonitor::mustStop(const constraints::FootprintClearance& known, const geometry::Pose2& body, double speed,
@@ -43,8 +48,7 @@ bool CollisionMonitor::mustStop(const constraints::FootprintClearance& known, co
   double ahead = 0;  // s predicted so far
   const auto unsafe = [&](const geometry::Pose2& p) { return known.clearance(p) - drift * ahead < least; };
   // The base itself, without noise, predicts the motion: the command for one step, then braking.
-  UnicycleRobot base(body, limits_, ActuationNoise{}, 0, speed, turn_rate);
-  base.step(command.v, command.omega, dt);
+  UnicycleRobot base = stepped(body, speed, turn_rate, command, dt);
   ahead = dt;
   if (unsafe(base.pose())) return true;
   // Then braking along the arc it is on (both velocities scaled down together, at the limits): a
