@@ -66,7 +66,7 @@ struct DatasetConfig {
   /// band past COMMANDS.md's 12 m: its longest moves are not the edge of what a model learns),
   /// half are drawn uniformly in distance, the area is 20 m (where long moves in every direction
   /// fit), and a quarter are at an angle said in degrees. `dlm-dataset generate --long-coverage`;
-  /// the candidate model of docs/RESULTS.md (2026-12-24), not the shipped one, learnt from it.
+  /// the shipped model learnt from it (docs/RESULTS.md, 2026-12-24).
   static DatasetConfig withLongCoverage(DatasetConfig config);
   /// 240 sessions, 6,720 pairs from 10 unseen leaders and 10 unseen drivers.
   static DatasetConfig testSet(std::uint64_t seed);
