@@ -2,6 +2,7 @@
 // metrics on a command set file (dlm/training/command_set.h).
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -35,13 +36,21 @@ const std::vector<std::pair<std::string, CorruptionKind>>& corruptionNames() {
 }
 
 void printBins(const char* title, const std::vector<BinResult>& bins) {
-  std::printf("%-16s %8s %8s %8s %9s\n", title, "commands", "refused", "SR %", "pose SR %");
+  // RMSE and MAOE columns only where the bins were scored against demonstrations (a test set).
+  const bool scored = std::any_of(bins.begin(), bins.end(), [](const BinResult& b) { return b.rmse_cm >= 0; });
+  std::printf("%-16s %8s %8s %8s %9s", title, "commands", "refused", "SR %", "pose SR %");
+  if (scored) std::printf(" %8s %9s", "RMSE cm", "MAOE deg");
+  std::printf("\n");
   for (const BinResult& b : bins) {
-    if (b.commands == 0)
-      std::printf("%-16s %8zu %8s %8s %9s\n", b.bin.c_str(), b.commands, "-", "-", "-");
-    else
-      std::printf("%-16s %8zu %8zu %8.1f %9.1f\n", b.bin.c_str(), b.commands, b.refused, 100 * b.success_rate,
+    if (b.commands == 0) {
+      std::printf("%-16s %8zu %8s %8s %9s", b.bin.c_str(), b.commands, "-", "-", "-");
+      if (scored) std::printf(" %8s %9s", "-", "-");
+    } else {
+      std::printf("%-16s %8zu %8zu %8.1f %9.1f", b.bin.c_str(), b.commands, b.refused, 100 * b.success_rate,
                   100 * b.pose_success_rate);
+      if (scored) std::printf(" %8.1f %9.2f", b.rmse_cm, b.maoe_deg);
+    }
+    std::printf("\n");
   }
 }
 
@@ -55,6 +64,8 @@ nlohmann::json binsJson(const std::vector<BinResult>& bins) {
                  {"pose_successes", b.pose_successes},
                  {"success_rate", b.success_rate},
                  {"pose_success_rate", b.pose_success_rate}});
+  for (std::size_t i = 0; i < bins.size(); ++i)
+    if (bins[i].rmse_cm >= 0) a[i]["rmse_cm"] = bins[i].rmse_cm, a[i]["maoe_deg"] = bins[i].maoe_deg;
   return a;
 }
 

@@ -77,6 +77,11 @@ struct BinResult {
   std::size_t pose_successes = 0;  ///< and heading within the tolerance
   double success_rate = 0;         ///< fraction; 0 for an empty bin
   double pose_success_rate = 0;    ///< fraction; 0 for an empty bin
+  /// Mean per-trajectory RMSE (cm) and MAOE (deg) of the bin's commands against their
+  /// demonstrations, as EvaluationResult's; -1 where none is scored (a command set has no
+  /// demonstration) or the bin is empty.
+  double rmse_cm = -1;
+  double maoe_deg = -1;
 };
 
 /// The magnitude bin of a directive: its largest translation in (0, 2], (2, 4], (4, 6], (6, 9]

@@ -33,24 +33,39 @@ class BinTable {
     r.successes += success;
     r.pose_successes += pose_success;
   }
+  /// The same, for a command scored against a demonstration as well (cm, deg).
+  void add(const std::string& bin, bool refused, bool success, bool pose_success, double rmse_cm, double maoe_deg) {
+    add(bin, refused, success, pose_success);
+    Sums& s = sums_[index(bin)];
+    s.rmse += rmse_cm, s.maoe += maoe_deg, ++s.scored;
+  }
   std::vector<BinResult> finish() {
-    for (BinResult& r : rows_) {
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+      BinResult& r = rows_[i];
       if (r.commands == 0) continue;
       r.success_rate = double(r.successes) / r.commands;
       r.pose_success_rate = double(r.pose_successes) / r.commands;
+      if (sums_[i].scored) r.rmse_cm = sums_[i].rmse / sums_[i].scored, r.maoe_deg = sums_[i].maoe / sums_[i].scored;
     }
     return rows_;
   }
 
  private:
-  BinResult& row(const std::string& bin) {
-    for (BinResult& r : rows_)
-      if (r.bin == bin) return r;
+  struct Sums {
+    double rmse = 0, maoe = 0;
+    std::size_t scored = 0;
+  };
+  std::size_t index(const std::string& bin) {
+    for (std::size_t i = 0; i < rows_.size(); ++i)
+      if (rows_[i].bin == bin) return i;
     rows_.push_back({});
     rows_.back().bin = bin;
-    return rows_.back();
+    sums_.push_back({});
+    return rows_.size() - 1;
   }
+  BinResult& row(const std::string& bin) { return rows_[index(bin)]; }
   std::vector<BinResult> rows_;
+  std::vector<Sums> sums_;  ///< beside rows_
 };
 
 /// The picked indices of a set of `size` entries.
@@ -206,14 +221,14 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
     const double heading_error = std::abs(geometry::wrapAngle(reached.theta - goal.theta));
     const bool pose_success = success && heading_error <= o.heading_tolerance;
     pose_successes += pose_success;
-    by_magnitude.add(magnitudeBin(truth.directive), !m.ok(), success, pose_success);
-    by_steps.add(stepsBin(truth.directive), !m.ok(), success, pose_success);
     double se = 0, ae = 0;
     for (std::size_t i = 0; i < ours.size(); ++i) {
       se += std::pow(geometry::distance(ours[i], truth.poses[i]), 2);
       ae += std::abs(geometry::wrapAngle(ours[i].theta - truth.poses[i].theta));
     }
     const double rmse = std::sqrt(se / ours.size()), maoe = ae / ours.size();  // m, rad
+    by_magnitude.add(magnitudeBin(truth.directive), !m.ok(), success, pose_success, 100.0 * rmse, maoe * 180.0 / M_PI);
+    by_steps.add(stepsBin(truth.directive), !m.ok(), success, pose_success, 100.0 * rmse, maoe * 180.0 / M_PI);
     rmse_sum += rmse;
     maoe_sum += maoe;
     r.per_command.push_back({picks[n], text, m.standardized, goal, reached, final_error, success, heading_error,

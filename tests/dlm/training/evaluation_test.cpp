@@ -99,17 +99,23 @@ TEST(Breakdown, EveryCommandLandsInOneBinOfEachTable) {
   for (const auto& [table, steps] : {std::pair{&r.by_magnitude, false}, std::pair{&r.by_steps, true}}) {
     const auto counts = countsOf(smallTestSet(), o.limit, steps);
     std::size_t commands = 0, pose_successes = 0;
+    double rmse = 0, maoe = 0;  // command-weighted sums of the bins' means
     for (const BinResult& b : *table) {
       SCOPED_TRACE(b.bin);
       EXPECT_EQ(b.commands, counts.count(b.bin) ? counts.at(b.bin) : 0u);
       EXPECT_LE(b.pose_successes, b.successes);
       EXPECT_LE(b.successes, b.commands);
       if (b.commands) EXPECT_DOUBLE_EQ(b.pose_success_rate, double(b.pose_successes) / b.commands);
+      // A bin of a test set is scored against its demonstrations; an empty one is not.
+      EXPECT_EQ(b.rmse_cm >= 0, b.commands > 0);
+      if (b.commands) rmse += b.rmse_cm * b.commands, maoe += b.maoe_deg * b.commands;
       commands += b.commands;
       pose_successes += b.pose_successes;
     }
     EXPECT_EQ(commands, r.commands);
     EXPECT_DOUBLE_EQ(double(pose_successes) / r.commands, r.pose_success_rate);
+    EXPECT_NEAR(rmse / r.commands, r.rmse_cm, 1e-9);
+    EXPECT_NEAR(maoe / r.commands, r.maoe_deg, 1e-9);
   }
   EXPECT_GT(r.by_magnitude.back().commands, 0u);  // the test set has turns and stops
 }
