@@ -16,7 +16,9 @@
 //   number said without a unit (at most the largest distance a command may ask), and no word of
 //   turning, takes that number as metres
 //   (COMMANDS.md: "a distance with no unit is metres"; "forward 7" is 7 m, not a count).
-//   The same rule serves training and sampling (ModelConfig::bare_metres).
+//   The same rule serves training and sampling (ModelConfig::bare_metres). Since 2026-12-24 the
+//   standardizer gives a translation's bare number its unit itself ("forward <num> m"), so the
+//   rule only reaches what the standardizer leaves a count ("take 7 steps forward").
 // Pure functions of their arguments; thread-safe.
 
 #include <vector>

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 
+#include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/words.h"
 
 namespace s2t::dlm::text::detail {
@@ -67,6 +68,35 @@ void degreesOfABareTurn(Words& s, std::vector<NumericSlot>& slots) {
     slot.spoken_unit = "deg";
     slot.value = slot.spoken * kDiagonal / 45.0;
     s.insert(s.begin() + static_cast<std::ptrdiff_t>(i + 1), "deg");
+  }
+}
+
+// "go right 9", "backward 7": a distance with no unit is metres (COMMANDS.md), said as the
+// trained wording says it, "move right <num> m". A translation has one distance, so a bare
+// number after it or after "at" is the angle said ("1.2 m 25 right", "2 m at forty five to the
+// front left"). Only for a segment that does not turn: there a bare number is degrees
+// (degreesOfABareTurn).
+// A number whose next word is a noun counts that noun ("two steps", "3 times"), not a distance:
+// a bare magnitude ends its clause or is followed by a direction or by glue.
+bool endsBare(const Words& s, std::size_t i) {
+  if (i + 1 >= s.size()) return true;
+  const std::string& next = s[i + 1];
+  return isNumber(next) || isDirection(next) || isGlue(next) || isOneOf(next, {"at", "then", "for", "away"});
+}
+
+void unitsOfBareNumbers(Words& s, std::vector<NumericSlot>& slots) {
+  bool has_distance =
+      std::any_of(slots.begin(), slots.end(), [](const NumericSlot& n) { return n.kind == QuantityKind::kDistance; });
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!isNumber(s[i]) || !endsBare(s, i)) continue;
+    NumericSlot& slot = slots[slotIndex(s, i)];
+    if (slot.kind != QuantityKind::kCount || !(slot.value > 0)) continue;
+    const bool angle = (has_distance || (i > 0 && s[i - 1] == "at")) && slot.value <= 180;
+    slot.kind = angle ? QuantityKind::kAngle : QuantityKind::kDistance;
+    slot.spoken_unit = angle ? "deg" : "m";
+    slot.value = angle ? slot.spoken * kDiagonal / 45.0 : slot.spoken;
+    s.insert(s.begin() + static_cast<std::ptrdiff_t>(i + 1), angle ? "deg" : "m");
+    has_distance = has_distance || !angle;
   }
 }
 
@@ -163,8 +193,40 @@ std::optional<double> saidAngle(const Words& s, const std::vector<NumericSlot>& 
   return std::nullopt;
 }
 
+// "go 75 deg to the right for 2 m", "move 3 m 30 deg left", "travel 11 m in a direction 15 deg
+// to the left": one distance, one angle of at most a right angle and one side, and no front, rear
+// or place, is a translation at the angle said, whatever the words between. Said in the wording
+// the model reads most precisely, "move <num> m at <num> deg to the left" (the others left it
+// 5-15 deg and up to half a metre off on the same command), and at 45 deg as the diagonal
+// ("at 45 deg" 12 cm off at 6-10 m where "diagonally forward left" is 2-3 cm).
+bool canonicalizeAngledTranslation(Words& s, std::vector<NumericSlot>& slots) {
+  if (slots.size() != 2) return false;
+  const bool distance_first = slots[0].kind == QuantityKind::kDistance && slots[1].kind == QuantityKind::kAngle;
+  const bool angle_first = slots[0].kind == QuantityKind::kAngle && slots[1].kind == QuantityKind::kDistance;
+  if (!distance_first && !angle_first) return false;
+  const NumericSlot distance = slots[distance_first ? 0 : 1], angle = slots[distance_first ? 1 : 0];
+  if (!(angle.value > 0 && angle.value <= 2 * kDiagonal)) return false;
+  std::string side;
+  for (const std::string& w : s) {
+    if (isFront(w) || isRear(w) || isOneOf(w, {"is", "am", "are", "diagonally", "around"})) return false;
+    if (!isSide(w)) continue;
+    if (!side.empty() && side != w) return false;
+    side = w;
+  }
+  if (side.empty()) return false;
+  if (std::abs(angle.value - kDiagonal) < 1e-6) {  // 45 degrees is the diagonal, as said at the front
+    s = {"move", Standardizer::kNumberToken, "m", "diagonally", "forward", side};
+    slots = {distance};
+    return true;
+  }
+  s = {"move", Standardizer::kNumberToken, "m", "at", Standardizer::kNumberToken, "deg", "to", "the", side};
+  slots = {distance, angle};
+  return true;
+}
+
 void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
   canonicalizeAngleWording(s);
+  if (canonicalizeAngledTranslation(s, slots)) return;
   Window w;
   if (!findDiagonal(s, w)) frontOfBareDiagonal(s);
   if (!findDiagonal(s, w)) return;
@@ -174,6 +236,7 @@ void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
   if (angle && w.along == "forward" && std::abs(*angle - kDiagonal) > 1e-6) {
     eraseRange(s, slots, w.first, w.last);
     s.insert(s.begin() + static_cast<std::ptrdiff_t>(w.first), {"to", "the", w.side});
+    canonicalizeAngledTranslation(s, slots);
     return;
   }
   std::size_t first = w.first;
@@ -196,12 +259,18 @@ void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
 
 // "move left 75 deg" (a verb of turning the mapper read as going, or none: "left 30 deg"): a
 // motion whose only magnitude is an angle turns in place; with a distance it would go.
+// "clockwise 120", "go counterclockwise": a spin word has no sense but rotation, so a motion
+// with one and no distance turns in place whatever its verb (a bare number is then degrees).
 void turnOfAnAngleAlone(Words& s, const std::vector<NumericSlot>& slots) {
   const auto angle = [](const NumericSlot& n) { return n.kind == QuantityKind::kAngle; };
-  if (slots.empty() || !std::all_of(slots.begin(), slots.end(), angle)) return;
+  const auto distance = [](const NumericSlot& n) { return n.kind == QuantityKind::kDistance; };
+  const auto spin = [](const std::string& w) { return w == "clockwise" || w == "counterclockwise"; };
+  const bool angle_alone = !slots.empty() && std::all_of(slots.begin(), slots.end(), angle);
+  const bool spins = std::any_of(s.begin(), s.end(), spin) && std::none_of(slots.begin(), slots.end(), distance);
+  if (!angle_alone && !spins) return;
   if (s[0] == "move")
     s[0] = "turn";
-  else if (isSide(s[0]) || s[0] == "clockwise" || s[0] == "counterclockwise" || isNumber(s[0]))
+  else if (isSide(s[0]) || spin(s[0]) || isNumber(s[0]))
     s.insert(s.begin(), "turn");
 }
 
@@ -219,6 +288,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
     s.erase(std::remove(s.begin() + 1, s.end(), std::string("right")), s.end());
     return;
   }
+  if (!isHold(s[0])) unitsOfBareNumbers(s, slots);
   canonicalizeDiagonal(s, slots);
 }
 

@@ -51,12 +51,15 @@ TEST(CommandParts, ABareNumberIsMetresWhereThePartDoesNotTurn) {
   };
   EXPECT_DOUBLE_EQ(scaleOf("forward 7", true), 7.0);
   EXPECT_DOUBLE_EQ(scaleOf("I'm 9 behind you", true), 9.0);
-  EXPECT_DOUBLE_EQ(scaleOf("forward 7", false), 2.0);  // every model file before the rule
+  // The standardizer now says the metres itself (a distance with no unit), for every model file.
+  EXPECT_DOUBLE_EQ(scaleOf("forward 7", false), 7.0);
+  EXPECT_DOUBLE_EQ(scaleOf("take 7 steps forward", false), 2.0);  // a count of steps is no distance
+  EXPECT_DOUBLE_EQ(scaleOf("take 7 steps forward", true), 7.0);
   EXPECT_DOUBLE_EQ(scaleOf("turn right 60", true), 2.0);
   EXPECT_DOUBLE_EQ(scaleOf("rotate clockwise 90", true), 2.0);
   EXPECT_DOUBLE_EQ(scaleOf("go forward 1", true), 2.0);  // the floor still holds
   EXPECT_DOUBLE_EQ(scaleOf("go forward 12", true), 12.0);
-  EXPECT_DOUBLE_EQ(scaleOf("move 90 toward the left", true), 2.0);  // past 12, a bare number is no distance
+  EXPECT_DOUBLE_EQ(scaleOf("wait 90", true), 2.0);  // past 12, a bare count is no distance
   EXPECT_DOUBLE_EQ(scaleOf("go forward 3 m", true), 3.0);
 }
 

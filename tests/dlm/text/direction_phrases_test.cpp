@@ -48,7 +48,7 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
   EXPECT_EQ(bare.slots[0].kind, QuantityKind::kAngle);
   EXPECT_NEAR(bare.slots[0].value, std::acos(0.0), 1e-12);
   EXPECT_EQ(standardizer().standardize("turn right 60 and go forward 5").text,
-            "turn right <num> deg then move forward <num>");
+            "turn right <num> deg then move forward <num> m");
   // A motion whose only number is an angle turns in place.
   EXPECT_EQ(standardizer().standardize("move left 75 degrees").text, "turn left <num> deg");
   EXPECT_EQ(standardizer().standardize("left 30 degrees").text, "turn left <num> deg");
@@ -56,9 +56,9 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
             "move <num> m at <num> deg to the left");
   // An angle said is the motion's: the forward diagonal only names the side.
   EXPECT_EQ(standardizer().standardize("head forward and to the right at forty degrees for 9 metres").text,
-            "move to the right at <num> deg for <num> m");
+            "move <num> m at <num> deg to the right");
   EXPECT_EQ(standardizer().standardize("go 2 meters at a 60 degree angle to your right").text,
-            "move <num> m at <num> deg to your right");
+            "move <num> m at <num> deg to the right");
   EXPECT_EQ(standardizer().standardize("go 2 m at an angle of 30 degrees to the left").text,
             "move <num> m at <num> deg to the left");
   EXPECT_EQ(standardizer().standardize("go back 1 m then left 2 m").text, "move back <num> m then left <num> m");
@@ -82,6 +82,65 @@ TEST(Standardizer, TurnsAndHoldsHaveOneWording) {
   EXPECT_EQ(standardizer().standardize("my position is 2 m to your right").text, "i am <num> m to your right");
   EXPECT_EQ(standardizer().standardize("you'll find me 3 m at your back").text, "i am <num> m behind you");
   EXPECT_EQ(standardizer().standardize("nudge left").text, "slightly left");
+}
+
+// A distance with no unit is metres (COMMANDS.md); a bare number after the distance or after
+// "at" is the angle said; a number that counts a noun is neither.
+TEST(Standardizer, BareNumbersOfATranslationGetTheirUnits) {
+  const auto right = standardizer().standardize("go right 9");
+  EXPECT_EQ(right.text, "move right <num> m");
+  ASSERT_EQ(right.slots.size(), 1u);
+  EXPECT_EQ(right.slots[0].kind, QuantityKind::kDistance);
+  EXPECT_DOUBLE_EQ(right.slots[0].value, 9.0);
+  EXPECT_EQ(standardizer().standardize("the crate is 4 behind you").text, "the object is <num> m behind you");
+  const auto angled = standardizer().standardize("roll 2 m at forty five to the front right");
+  EXPECT_EQ(angled.text, "move <num> m diagonally forward right");
+  const auto second = standardizer().standardize("go 1.2 m 25 right");
+  EXPECT_EQ(second.text, "move <num> m at <num> deg to the right");
+  ASSERT_EQ(second.slots.size(), 2u);
+  EXPECT_EQ(second.slots[1].kind, QuantityKind::kAngle);
+  EXPECT_NEAR(second.slots[1].value, 25.0 * std::acos(0.0) / 90.0, 1e-12);
+  EXPECT_EQ(standardizer().standardize("take two steps forward").text, "take <num> step forward");
+  // Over the 12 m a command may ask it stays a distance, refused downstream with its number.
+  const auto far = standardizer().standardize("drive leftward 200");
+  ASSERT_EQ(far.slots.size(), 1u);
+  EXPECT_EQ(far.slots[0].kind, QuantityKind::kDistance);
+  EXPECT_DOUBLE_EQ(far.slots[0].value, 200.0);
+}
+
+// One distance, one angle and one side say a translation at that angle in any order of words.
+TEST(Standardizer, AngledTranslationsHaveOneWording) {
+  for (const char* said : {"go 75 degrees to the right for 2 m", "move 2 m 75 deg right",
+                           "go 2 m at 75 degrees to the right", "travel 2 m in a direction 75 degrees to the right",
+                           "head off at 75 degrees right for 2 meters", "2 m at 75 degrees to your right"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_EQ(r.text, "move <num> m at <num> deg to the right") << said;
+    ASSERT_EQ(r.slots.size(), 2u) << said;
+    EXPECT_DOUBLE_EQ(r.slots[0].value, 2.0) << said;
+    EXPECT_NEAR(r.slots[1].value, 75.0 * std::acos(0.0) / 90.0, 1e-12) << said;
+  }
+  // At 45 degrees it is the diagonal.
+  const auto diagonal = standardizer().standardize("head off at 45 degrees to the left for 8 meters");
+  EXPECT_EQ(diagonal.text, "move <num> m diagonally forward left");
+  ASSERT_EQ(diagonal.slots.size(), 1u);
+  EXPECT_DOUBLE_EQ(diagonal.slots[0].value, 8.0);
+  // A place, a rear and an angle past the side are not this: they keep their words.
+  EXPECT_NE(standardizer().standardize("the door is 3 m away at 30 degrees to your left").text,
+            "move <num> m at <num> deg to the left");
+  EXPECT_NE(standardizer().standardize("go back 2 m at 30 degrees to the left").text,
+            "move <num> m at <num> deg to the left");
+  EXPECT_EQ(standardizer().standardize("go 2 m 120 degrees left").text, "move <num> m <num> deg left");
+}
+
+// "clockwise" has no sense but rotation: a command with one and no distance turns in place.
+TEST(Standardizer, SpinWordsTurnWhateverTheVerb) {
+  const auto bare = standardizer().standardize("clockwise a hundred twenty");
+  EXPECT_EQ(bare.text, "turn clockwise <num> deg");
+  ASSERT_EQ(bare.slots.size(), 1u);
+  EXPECT_EQ(bare.slots[0].kind, QuantityKind::kAngle);
+  EXPECT_EQ(standardizer().standardize("anticlockwise 45").text, "turn counterclockwise <num> deg");
+  EXPECT_EQ(standardizer().standardize("go clockwise").text, "turn right");
+  EXPECT_EQ(standardizer().standardize("move clockwise 2 meters").text, "move clockwise <num> m");
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ TEST(Standardizer, SequencesAreSplitIntoSegments) {
   EXPECT_EQ(three.segments, (std::vector<std::string>{"move forward <num> m", "turn left", "stop"}));
   // A comma before a direction with its own number starts the next part, once the part has both.
   EXPECT_EQ(standardizer().standardize("forward 1, left 1, forward 1").segments,
-            (std::vector<std::string>{"forward <num>", "left <num>", "forward <num>"}));
+            (std::vector<std::string>{"forward <num> m", "left <num> m", "forward <num> m"}));
   EXPECT_EQ(standardizer().standardize("I'm on your left, 3 meters away").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("go forward 2 m, forward").segments.size(), 1u);
   // "and" inside a number or between two directions does not split.

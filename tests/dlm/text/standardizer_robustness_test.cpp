@@ -76,7 +76,7 @@ TEST(Standardizer, WordCapIsConfigurable) {
   o.max_words = 3;
   const auto r = Standardizer(o).standardize("move forward two meters then turn left");
   EXPECT_TRUE(r.truncated);
-  EXPECT_EQ(r.text, "move forward <num>");
+  EXPECT_EQ(r.text, "move forward <num> m");
 }
 
 TEST(Standardizer, NonAsciiInputGetsAClearAnswer) {

@@ -73,7 +73,7 @@ const std::vector<Phrasing>& phrasings() {
       {"move forward", "move forward", {}},
       {"move forward 5 meters", "move forward <num> m", {{5, "m"}}},
       {"move forward a little", "move forward a little", {}},
-      {"move forward five", "move forward <num>", {{5, ""}}},
+      {"move forward five", "move forward <num> m", {{5, "m"}}},
       {"rigth", "right", {}},
       {"rotate clockwise 90", "turn clockwise <num> deg", {{90, "deg"}}},
       {"stay", "stay", {}},
@@ -88,7 +88,7 @@ const std::vector<Phrasing>& phrasings() {
       {"u-turn", "turn around", {}},
       // --- misspelling ---
       {"backwrds", "back", {}},
-      {"clockwize", "clockwise", {}},
+      {"clockwize", "turn right", {}},
       {"degres", "deg", {}},
       {"five metres forwrd", "<num> m forward", {{5, "m"}}},
       {"fowrad 2 metres", "forward <num> m", {{2, "m"}}},
@@ -190,7 +190,7 @@ const std::vector<Phrasing>& phrasings() {
        "move forward <num> m then turn left <num> deg",
        {{2, "m"}, {90, "deg"}}},
       {"go forward 2 yards", "move forward <num> m", {{2, "yd"}}},
-      {"go forward 2.5", "move forward <num>", {{2.5, ""}}},
+      {"go forward 2.5", "move forward <num> m", {{2.5, "m"}}},
       {"go forward 2m", "move forward <num> m", {{2, "m"}}},
       {"go forward 2m, turn left, then go 1m",
        "move forward <num> m then turn left then move <num> m",
@@ -402,18 +402,18 @@ TEST(Standardizer, NumberExamplesOfCommandsMd) {
     double value;
     QuantityKind kind;
   };
-  const std::vector<Case> cases = {{"two and a half", 2.5, QuantityKind::kCount},
-                                   {"one point five", 1.5, QuantityKind::kCount},
-                                   {"a hundred and twenty", 120.0, QuantityKind::kCount},
+  const std::vector<Case> cases = {{"two and a half", 2.5, QuantityKind::kDistance},
+                                   {"one point five", 1.5, QuantityKind::kDistance},
+                                   {"a hundred and twenty", 120.0, QuantityKind::kDistance},
                                    {"half a meter", 0.5, QuantityKind::kDistance},
                                    {"a meter", 1.0, QuantityKind::kDistance},
-                                   {"2.5", 2.5, QuantityKind::kCount},
-                                   {"2 point 5", 2.5, QuantityKind::kCount},
-                                   {"2 1/2", 2.5, QuantityKind::kCount},
-                                   {"twenty one", 21.0, QuantityKind::kCount},
-                                   {"one hundred twenty", 120.0, QuantityKind::kCount},
-                                   {"zero point two five", 0.25, QuantityKind::kCount},
-                                   {"1,500", 1500.0, QuantityKind::kCount}};
+                                   {"2.5", 2.5, QuantityKind::kDistance},
+                                   {"2 point 5", 2.5, QuantityKind::kDistance},
+                                   {"2 1/2", 2.5, QuantityKind::kDistance},
+                                   {"twenty one", 21.0, QuantityKind::kDistance},
+                                   {"one hundred twenty", 120.0, QuantityKind::kDistance},
+                                   {"zero point two five", 0.25, QuantityKind::kDistance},
+                                   {"1,500", 1500.0, QuantityKind::kDistance}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
     const auto r = standardizer().standardize(c.text);

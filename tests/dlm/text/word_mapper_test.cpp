@@ -107,7 +107,7 @@ TEST(Standardizer, AWordAfterADeterminerIsNotReadAsAMotionVerb) {
 TEST(Standardizer, AnIngWordAfterTheClausesVerbAndNumberIsNoSecondVerb) {
   // WordNet's "bear" is a verb of carrying: "bearing 65 degrees" says the direction of the move.
   const auto r = standardizer().standardize("travel 8 feet bearing 65 degrees right");
-  EXPECT_EQ(r.text, "move <num> m <num> deg right");
+  EXPECT_EQ(r.text, "move <num> m at <num> deg to the right");
   EXPECT_EQ(r.unknown_words, (std::vector<std::string>{"bearing"}));
   // The clause's only verb, and a verb after a sequence marker, stay verbs.
   EXPECT_EQ(standardizer().standardize("would you mind moving 3 meters to the left").text, "move <num> m to the left");
