@@ -100,8 +100,13 @@ void unitsOfBareNumbers(Words& s, std::vector<NumericSlot>& slots) {
   }
 }
 
-// A turn segment: "to the left" is the side, "by" only introduces the angle.
+// A turn segment: "to the left" is the side, "by" only introduces the angle, and "in place" says
+// what every turn of COMMANDS.md is.
 void canonicalizeTurn(Words& s) {
+  for (std::size_t i = 1; i + 1 < s.size() && s.size() > 3; ++i) {  // a bare "turn in place" keeps it
+    if (s[i] == "in" && s[i + 1] == "place")
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 2));
+  }
   for (std::size_t i = 1; i + 2 < s.size(); ++i) {
     if (s[i] == "to" && (s[i + 1] == "the" || s[i + 1] == "your") && isSide(s[i + 2])) {
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 2));
@@ -274,9 +279,27 @@ void turnOfAnAngleAlone(Words& s, const std::vector<NumericSlot>& slots) {
     s.insert(s.begin(), "turn");
 }
 
+// "left of you", "to the right of you": the place at the listener's side, as trained: "on your
+// left", "to your right".
+void sideOfYou(Words& s) {
+  for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+    if (!isSide(s[i]) || s[i + 1] != "of" || s[i + 2] != "you") continue;
+    const std::string side = s[i];
+    const bool the = i >= 1 && s[i - 1] == "the";
+    const bool prefixed = the && i >= 2 && (s[i - 2] == "to" || s[i - 2] == "on");
+    const std::size_t first = the ? i - 1 : i;
+    s.erase(s.begin() + static_cast<std::ptrdiff_t>(first), s.begin() + static_cast<std::ptrdiff_t>(i + 3));
+    if (prefixed)
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(first), {"your", side});
+    else
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(first), {"on", "your", side});
+  }
+}
+
 void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   if (s.empty()) return;
   dropOverBeforeTo(s);
+  sideOfYou(s);
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
   if (s[0] == "turn") {

@@ -13,16 +13,25 @@
 //     is that angle to the side: "to the left|right";
 //   - "at a <num> deg angle", "at an angle of <num> deg" -> "at <num> deg";
 //   - a motion whose only numbers are angles turns: "move left <num> deg" -> "turn left <num> deg"
-//     (a verb of turning read as going), "left <num> deg" -> "turn left <num> deg";
-//   - "over to the|your" -> "to the|your";
+//     (a verb of turning read as going), "left <num> deg" -> "turn left <num> deg"; so does one
+//     with a spin word and no distance ("clockwise <num>" -> "turn clockwise <num> deg");
+//   - a translation's number without a unit is metres ("move right <num>" -> "move right <num>
+//     m"), or, after its distance or after "at", the angle said ("<num> m <num> right" -> "<num>
+//     m <num> deg right"); a number before a noun it counts ("<num> step") stays a count;
+//   - one distance, one angle of at most 90 degrees and one side, with no front, rear or place:
+//     "move <num> m at <num> deg to the left|right" whatever the other words ("move <num> deg
+//     to the right for <num> m"), and at 45 degrees "move <num> m diagonally forward left|right";
+//   - "over to the|your" -> "to the|your"; "left of you" -> "on your left", "to|on the left of
+//     you" -> "to|on your left";
 //   - turns: a number without a unit is degrees ("turn right <num>" -> "turn right <num> deg");
-//     "turn to the|your left" -> "turn left"; "turn left by <num> deg" -> "turn left
+//     "turn to the|your left" -> "turn left"; "in place" is dropped (every turn is one);
+//     "turn left by <num> deg" -> "turn left
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left"; with no number,
 //     "turn clockwise|counterclockwise" -> "turn right|left" (a quarter turn, COMMANDS.md);
 //   - holds: "stop right (there|now)" -> "stop" ("right" is the intensifier there).
-// It never changes a direction's sense or a number's value (a turn's bare number gets the unit
-// COMMANDS.md gives it, degrees); a slot is removed only where the
-// number restates the diagonal.
+// It never changes a direction's sense or a number's value (a bare number gets the unit
+// COMMANDS.md gives it: degrees in a turn, metres in a translation); a slot is removed only
+// where the number restates the diagonal.
 
 #include <string>
 #include <vector>

@@ -143,5 +143,16 @@ TEST(Standardizer, SpinWordsTurnWhateverTheVerb) {
   EXPECT_EQ(standardizer().standardize("move clockwise 2 meters").text, "move clockwise <num> m");
 }
 
+// The place at the listener's side is said as trained; "in place" adds nothing to a turn.
+TEST(Standardizer, PlacesAtYourSideAndTurnsInPlaceHaveOneWording) {
+  EXPECT_EQ(standardizer().standardize("left of you, nine metres").text, "on your left <num> m");
+  EXPECT_EQ(standardizer().standardize("I'm to the right of you, 3 meters").text, "i am to your right <num> m");
+  EXPECT_EQ(standardizer().standardize("the door is on the left of you 2 m").text, "the door is on your left <num> m");
+  EXPECT_EQ(standardizer().standardize("I'm 2 m in front of you").text, "i am <num> m in front of you");
+  EXPECT_EQ(standardizer().standardize("rotate in place 60 degrees counterclockwise").text,
+            "turn <num> deg counterclockwise");
+  EXPECT_EQ(standardizer().standardize("spin in place").text, "turn in place");  // nothing else said
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text
