@@ -118,6 +118,13 @@ void canonicalizeTurn(Words& s) {
   // With no angle said, a turn is a quarter turn to its side (COMMANDS.md), and clockwise is
   // the right: "turn clockwise" is "turn right". With an angle the spin words stay as trained.
   if (hasNumber(s)) return;
+  // A half turn ends facing back whichever way it goes: "turn around to the left" is "turn around".
+  if (s.size() > 2 && s[1] == "around") {
+    s.erase(
+        std::remove_if(s.begin() + 2, s.end(),
+                       [](const std::string& w) { return isSide(w) || w == "clockwise" || w == "counterclockwise"; }),
+        s.end());
+  }
   for (auto& w : s) {
     if (w == "clockwise") w = "right";
     if (w == "counterclockwise") w = "left";
@@ -250,7 +257,13 @@ void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
     const NumericSlot& angle = slots[slotIndex(s, first - 2)];
     if (angle.kind == QuantityKind::kAngle && std::abs(angle.value - kDiagonal) < 1e-6) first -= 3;
   }
-  eraseRange(s, slots, first, w.last);
+  // So does one right after it ("forward and to the left at 45 deg").
+  std::size_t last = w.last;
+  if (last + 2 < s.size() && s[last] == "at" && isNumber(s[last + 1]) && s[last + 2] == "deg") {
+    const NumericSlot& angle = slots[slotIndex(s, last + 1)];
+    if (angle.kind == QuantityKind::kAngle && std::abs(angle.value - kDiagonal) < 1e-6) last += 3;
+  }
+  eraseRange(s, slots, first, last);
   // A "diagonally" elsewhere ("diagonally 2 m back left") says it once more.
   for (std::size_t i = s.size(); i-- > 0;) {
     if (s[i] != "diagonally") continue;

@@ -7,7 +7,8 @@
 // the vocabulary, numbers already "<num> unit") is rewritten by a small direction grammar:
 //   - translations: forward|ahead|front or back|behind, then left|right, joined only by
 //     "and", "to", "the", "your", "diagonally" -> "diagonally forward|back left|right";
-//     "at <num> deg" of 45 degrees before it is that same diagonal and is dropped with its slot;
+//     "at <num> deg" of 45 degrees just before or after it is that same diagonal and is dropped
+//     with its slot;
 //     "diagonally [to the] left|right" with neither front nor back is forward, as COMMANDS.md's
 //     diagonals are unless said back; a forward diagonal with "at <num> deg" of another angle
 //     is that angle to the side: "to the left|right";
@@ -27,7 +28,8 @@
 //     "turn to the|your left" -> "turn left"; "in place" is dropped (every turn is one);
 //     "turn left by <num> deg" -> "turn left
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left"; with no number,
-//     "turn clockwise|counterclockwise" -> "turn right|left" (a quarter turn, COMMANDS.md);
+//     "turn clockwise|counterclockwise" -> "turn right|left" (a quarter turn, COMMANDS.md), and
+//     "turn around" keeps no side ("turn around to the left" -> "turn around");
 //   - holds: "stop right (there|now)" -> "stop" ("right" is the intensifier there).
 // It never changes a direction's sense or a number's value (a bare number gets the unit
 // COMMANDS.md gives it: degrees in a turn, metres in a translation); a slot is removed only

@@ -135,6 +135,13 @@ const std::vector<Rewrite>& phraseRewrites() {
       {{"a", "little", "bit"}, {"a", "little"}},
       {{"a", "tiny", "bit"}, {"a", "bit"}},
       {{"u", "turn"}, {"turn", "around"}},
+      // Half a turn is the half turn of COMMANDS.md ("rotate half a turn" read -9 deg).
+      {{"make", "a", "half", "turn"}, {"turn", "around"}},
+      {{"do", "a", "half", "turn"}, {"turn", "around"}},
+      {{"make", "half", "a", "turn"}, {"turn", "around"}},
+      {{"do", "half", "a", "turn"}, {"turn", "around"}},
+      {{"half", "a", "turn"}, {"around"}},
+      {{"a", "half", "turn"}, {"around"}},
       {{"about", "face"}, {"turn", "around"}},
       {{"counter", "clockwise"}, {"counterclockwise"}},
       {{"anti", "clockwise"}, {"counterclockwise"}},
@@ -171,6 +178,12 @@ const std::vector<Rewrite>& phraseRewrites() {
       {{"a", "tad"}, {"a", "bit"}},
       {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
       {{"straight", "on"}, {"forward"}},
+      // A diagonal said as a noun is the adverb ("go 2 m on a diagonal to the right" went right).
+      {{"at", "a", "diagonal"}, {"diagonally"}},
+      {{"on", "a", "diagonal"}, {"diagonally"}},
+      {{"in", "a", "diagonal"}, {"diagonally"}},
+      {{"take", "the", "diagonal"}, {"move", "diagonally"}},
+      {{"take", "a", "diagonal"}, {"move", "diagonally"}},
       {{"at", "your", "back"}, {"behind", "you"}},
       // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a
       // slight turn like "slightly left", "nudge forward" a small move.

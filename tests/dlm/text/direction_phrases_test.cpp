@@ -154,5 +154,21 @@ TEST(Standardizer, PlacesAtYourSideAndTurnsInPlaceHaveOneWording) {
   EXPECT_EQ(standardizer().standardize("spin in place").text, "turn in place");  // nothing else said
 }
 
+// A diagonal said as a noun, or restated at 45 degrees after it, and a half turn said as a
+// fraction or with the side it swings to, have the trained wordings.
+TEST(Standardizer, DiagonalNounsAndHalfTurnsHaveOneWording) {
+  EXPECT_EQ(standardizer().standardize("go 2 m on a diagonal to the right").text,
+            "move <num> m diagonally forward right");
+  EXPECT_EQ(standardizer().standardize("take the diagonal to the left for 4 meters").text,
+            "move diagonally forward left for <num> m");
+  const auto restated = standardizer().standardize("travel 6 m forward and to the left at a 45 degree angle");
+  EXPECT_EQ(restated.text, "move <num> m diagonally forward left");
+  ASSERT_EQ(restated.slots.size(), 1u);
+  EXPECT_DOUBLE_EQ(restated.slots[0].value, 6.0);
+  for (const char* said : {"rotate half a turn", "do a half turn", "make half a turn to the left",
+                           "turn around to the right", "spin around clockwise"})
+    EXPECT_EQ(standardizer().standardize(said).text, "turn around") << said;
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text
