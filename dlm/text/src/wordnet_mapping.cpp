@@ -161,10 +161,20 @@ std::optional<Mapping> mapPairByWordNet(const std::string& pair, const Vocabular
 // an artifact or a natural object (a rock), not any "physical object": places ("direction": a
 // path, a line, a location) and living things (a dog, a tree) are physical objects too. A
 // banana, a fruit, is a natural object: "the banana is 2 m left" is a goal, not a motion.
+// A word people use more as an adjective or an adverb than as a noun is not a thing named
+// ("closer": never tagged as a noun, "a person who closes", its adjective "close" many times;
+// "move a little closer" read "move a little person").
 std::optional<Mapping> mapByNounClass(const std::string& w) {
   static const std::vector<std::pair<std::string, std::string>> classes = {
       {"small indefinite quantity", "bit"}, {"person", "person"}, {"artifact", "object"}, {"natural object", "object"}};
   constexpr int kCommonFraction = 3;
+  const auto uses = [&](PartOfSpeech pos) {
+    int n = 0;
+    for (const auto& sense : WordNet::instance().senses(w, pos)) n += sense.tagged;
+    return n;
+  };
+  const int as_noun = uses(PartOfSpeech::kNoun);
+  if (std::max(uses(PartOfSpeech::kAdjective), uses(PartOfSpeech::kAdverb)) > as_noun) return std::nullopt;
   const auto senses = WordNet::instance().senses(w, PartOfSpeech::kNoun);
   for (std::size_t s = 0; s < senses.size(); ++s) {
     const auto& sense = senses[s];

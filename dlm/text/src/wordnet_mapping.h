@@ -9,7 +9,8 @@
 // synonym that is a motion adverb or "slightly" ("onward" -> "forward"). mapPairByWordNet()
 // maps a two-word WordNet verb ("stay put" -> "stay"). mapByNounClass() maps a concrete noun to
 // its class by its common senses only ("crate" -> "object", "friend" -> "person", "smidge" ->
-// "bit", "table" -> "object"; "direction", "distance", "hand" stay unknown). Each answers
+// "bit", "table" -> "object"; "direction", "distance", "hand" stay unknown, and so does a word
+// WordNet's tagged corpus sees more as an adjective or adverb: "closer"). Each answers
 // nothing when WordNet is unavailable or has no such relation. Thread-safe (WordNet is).
 
 #include <optional>
