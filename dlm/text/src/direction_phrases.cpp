@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "dlm/text/src/lexicon.h"
+#include "dlm/text/src/number_slots.h"
 #include "dlm/text/src/words.h"
 
 namespace s2t::dlm::text::detail {
@@ -309,10 +310,27 @@ void sideOfYou(Words& s) {
   }
 }
 
+// "the person waiting for you is 2 m to your right", "your target is 6 m ahead": what a
+// statement of place names is the goal wherever it is (COMMANDS.md: go to that place), and the
+// words describing it say nothing of where. Its subject is said as the trained ones are, a
+// determiner and a noun ("the person is ..."); a subject with the speaker, a number or a
+// direction in it keeps its words.
+void subjectOfAPlace(Words& s) {
+  const auto is = std::find_if(s.begin(), s.end(), [](const std::string& w) { return w == "is" || w == "are"; });
+  if (is == s.end() || is - s.begin() < 2) return;
+  if (!isOneOf(s[0], {"the", "a", "an", "my", "your", "our", "this", "that"})) return;
+  for (auto w = s.begin() + 1; w != is; ++w)
+    if (*w == "i" || *w == "me" || isNumber(*w) || isDirection(*w) || isUnitWord(*w)) return;
+  const std::string determiner = s[0] == "my" ? "my" : "the", noun = s[1];
+  s.erase(s.begin(), is);
+  s.insert(s.begin(), {determiner, noun});
+}
+
 void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   if (s.empty()) return;
   dropOverBeforeTo(s);
   sideOfYou(s);
+  subjectOfAPlace(s);
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
   if (s[0] == "turn") {

@@ -22,6 +22,9 @@
 //   - one distance, one angle of at most 90 degrees and one side, with no front, rear or place:
 //     "move <num> m at <num> deg to the left|right" whatever the other words ("move <num> deg
 //     to the right for <num> m"), and at 45 degrees "move <num> m diagonally forward left|right";
+//   - a statement of place names its goal in two words, as trained: "the person waiting for
+//     you is ..." -> "the person is ...", "your target is" -> "the target is" (not where the
+//     subject holds the speaker, a number or a direction);
 //   - "over to the|your" -> "to the|your"; "left of you" -> "on your left", "to|on the left of
 //     you" -> "to|on your left";
 //   - turns: a number without a unit is degrees ("turn right <num>" -> "turn right <num> deg");

@@ -170,5 +170,21 @@ TEST(Standardizer, DiagonalNounsAndHalfTurnsHaveOneWording) {
     EXPECT_EQ(standardizer().standardize(said).text, "turn around") << said;
 }
 
+// What a statement of place names is the goal: words describing it say nothing of where.
+TEST(Standardizer, ThePlaceStatedHasATwoWordSubject) {
+  EXPECT_EQ(standardizer().standardize("the person waiting for you is 2 m to your right").text,
+            "the person is <num> m to your right");
+  EXPECT_EQ(standardizer().standardize("the chair with the red cushion is 2 meters behind you").text,
+            "the object is <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("your target is 6 m ahead").text, "the target is <num> m ahead");
+  EXPECT_EQ(standardizer().standardize("my colleague sitting over there is 3 m to your right").text,
+            "my person is <num> m to your right");
+  // The speaker, a number or a direction in the subject keeps its words.
+  EXPECT_EQ(standardizer().standardize("the spot I want you at is 4 m ahead").text,
+            "the spot i want you at is <num> m ahead");
+  EXPECT_EQ(standardizer().standardize("the door on the left is 2 m ahead").text.find("the door is"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text
