@@ -85,8 +85,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Evaluate a DLM model on the held-out test set: success rate (final position of the consensus\n"
       "within 10 cm of the COMMANDS.md pose), RMSE (cm) and MAOE (deg) against the demonstration,\n"
-      "and the median inference time of one command (K samples). Pose SR by the directive's largest\n"
-      "translation and by its number of steps beside them.\n"
+      "and the median inference time of one command (K samples). Pose SR, RMSE and MAOE by the\n"
+      "directive's largest translation and by its number of steps beside them (RMSE grows with the\n"
+      "distance whatever reads the words: --driver-floor gives each bin's floor).\n"
       "With --commands FILE.tsv: the final pose of each command of the file against the pose it gives\n"
       "(position SR, pose SR, refusals, median final error; by kind and by parts; no demonstration,\n"
       "so no RMSE or MAOE). The file: a header line 'command<TAB>x_m<TAB>y_m<TAB>theta_deg<TAB>parts<TAB>kind',\n"
