@@ -72,11 +72,6 @@ void degreesOfABareTurn(Words& s, std::vector<NumericSlot>& slots) {
   }
 }
 
-// "go right 9", "backward 7": a distance with no unit is metres (COMMANDS.md), said as the
-// trained wording says it, "move right <num> m". A translation has one distance, so a bare
-// number after it or after "at" is the angle said ("1.2 m 25 right", "2 m at forty five to the
-// front left"). Only for a segment that does not turn: there a bare number is degrees
-// (degreesOfABareTurn).
 // A number whose next word is a noun counts that noun ("two steps", "3 times"), not a distance:
 // a bare magnitude ends its clause or is followed by a direction or by glue.
 bool endsBare(const Words& s, std::size_t i) {
@@ -85,6 +80,11 @@ bool endsBare(const Words& s, std::size_t i) {
   return isNumber(next) || isDirection(next) || isGlue(next) || isOneOf(next, {"at", "then", "for", "away"});
 }
 
+// "go right 9", "backward 7": a distance with no unit is metres (COMMANDS.md), said as the
+// trained wording says it, "move right <num> m". A translation has one distance, so a bare
+// number after it or after "at" is the angle said ("1.2 m 25 right", "2 m at forty five to the
+// front left"). Only for a segment that does not turn: there a bare number is degrees
+// (degreesOfABareTurn).
 void unitsOfBareNumbers(Words& s, std::vector<NumericSlot>& slots) {
   bool has_distance =
       std::any_of(slots.begin(), slots.end(), [](const NumericSlot& n) { return n.kind == QuantityKind::kDistance; });
