@@ -211,7 +211,7 @@ std::optional<double> saidAngle(const Words& s, const std::vector<NumericSlot>& 
 // or place, is a translation at the angle said, whatever the words between. Said in the wording
 // the model reads most precisely, "move <num> m at <num> deg to the left" (the others left it
 // 5-15 deg and up to half a metre off on the same command), and at 45 deg as the diagonal
-// ("at 45 deg" 12 cm off at 6-10 m where "diagonally forward left" is 2-3 cm).
+// ("at 45 deg" 12 cm off at 6-10 m where "diagonally forward left" is 1.5-3 cm).
 bool canonicalizeAngledTranslation(Words& s, std::vector<NumericSlot>& slots) {
   if (slots.size() != 2) return false;
   const bool distance_first = slots[0].kind == QuantityKind::kDistance && slots[1].kind == QuantityKind::kAngle;

@@ -227,12 +227,13 @@ EvaluationResult score(const synthetic::Dataset& test, const EvaluationOptions& 
       ae += std::abs(geometry::wrapAngle(ours[i].theta - truth.poses[i].theta));
     }
     const double rmse = std::sqrt(se / ours.size()), maoe = ae / ours.size();  // m, rad
-    by_magnitude.add(magnitudeBin(truth.directive), !m.ok(), success, pose_success, 100.0 * rmse, maoe * 180.0 / M_PI);
-    by_steps.add(stepsBin(truth.directive), !m.ok(), success, pose_success, 100.0 * rmse, maoe * 180.0 / M_PI);
+    const double rmse_cm = 100.0 * rmse, maoe_deg = maoe * 180.0 / M_PI;
+    by_magnitude.add(magnitudeBin(truth.directive), !m.ok(), success, pose_success, rmse_cm, maoe_deg);
+    by_steps.add(stepsBin(truth.directive), !m.ok(), success, pose_success, rmse_cm, maoe_deg);
     rmse_sum += rmse;
     maoe_sum += maoe;
     r.per_command.push_back({picks[n], text, m.standardized, goal, reached, final_error, success, heading_error,
-                             pose_success, 100.0 * rmse, maoe * 180.0 / M_PI});
+                             pose_success, rmse_cm, maoe_deg});
     if (o.motion_measures && m.ok() && !m.consensus.empty())
       motion.add(test, truth, m, o.seed + picks[n], r.per_command.back());
     if (progress) progress(double(n + 1) / picks.size());
