@@ -35,7 +35,7 @@ const Words& otherKnownWords() {
         "roughly",
         // negation and sequences
         "do", "not", "no", "don't", "then", "after", "afterwards", "afterward", "finally", "first", "followed", "which",
-        "make", "take"};
+        "make", "take", "before", "when", "have"};
     // number words
     v.insert(v.end(), numberWordList().begin(), numberWordList().end());
     v.push_back("point");
@@ -126,76 +126,98 @@ const std::vector<Rewrite>& fillerRewrites() {
   return r;
 }
 
+// Half of a whole turn, whichever noun says the turn, is the half turn of COMMANDS.md ("rotate
+// half a turn" read -9 deg, "turn half a circle" 9 deg).
+void addHalfTurns(std::vector<Rewrite>& r) {
+  for (const char* noun : {"turn", "circle", "rotation", "revolution", "spin"}) {
+    for (const char* verb : {"make", "do"}) {
+      r.push_back({{verb, "a", "half", noun}, {"turn", "around"}});
+      r.push_back({{verb, "half", "a", noun}, {"turn", "around"}});
+    }
+    r.push_back({{"half", "a", noun}, {"around"}});
+    r.push_back({{"a", "half", noun}, {"around"}});
+  }
+}
+
+// A diagonal said as a noun or an adjective is the adverb ("go 2 m on a diagonal to the right"
+// and "go diagonal left 2 m" went right and left).
+void addDiagonals(std::vector<Rewrite>& r) {
+  for (const char* preposition : {"at", "on", "in", "along"}) {
+    for (const char* article : {"a", "the"}) r.push_back({{preposition, article, "diagonal"}, {"diagonally"}});
+  }
+  r.push_back({{"take", "the", "diagonal"}, {"move", "diagonally"}});
+  r.push_back({{"take", "a", "diagonal"}, {"move", "diagonally"}});
+  r.push_back({{"diagonal"}, {"diagonally"}});
+}
+
 const std::vector<Rewrite>& phraseRewrites() {
-  static const std::vector<Rewrite> r = {
-      {{"make", "a", "u", "turn"}, {"turn", "around"}},
-      {{"do", "a", "u", "turn"}, {"turn", "around"}},
-      {{"make", "a", "turn", "around"}, {"turn", "around"}},
-      {{"do", "a", "turn", "around"}, {"turn", "around"}},
-      {{"a", "little", "bit"}, {"a", "little"}},
-      {{"a", "tiny", "bit"}, {"a", "bit"}},
-      {{"u", "turn"}, {"turn", "around"}},
-      // Half a turn is the half turn of COMMANDS.md ("rotate half a turn" read -9 deg).
-      {{"make", "a", "half", "turn"}, {"turn", "around"}},
-      {{"do", "a", "half", "turn"}, {"turn", "around"}},
-      {{"make", "half", "a", "turn"}, {"turn", "around"}},
-      {{"do", "half", "a", "turn"}, {"turn", "around"}},
-      {{"half", "a", "turn"}, {"around"}},
-      {{"a", "half", "turn"}, {"around"}},
-      {{"about", "face"}, {"turn", "around"}},
-      {{"counter", "clockwise"}, {"counterclockwise"}},
-      {{"anti", "clockwise"}, {"counterclockwise"}},
-      {{"back", "up"}, {"move", "back"}},
-      {{"back", "it", "up"}, {"move", "back"}},
-      // Facing the way one came is a half turn, said as the state it ends in: "face around"
-      // until the parts are known (segments.cpp), since after "turn around" it says the same
-      // half turn again.
-      {{"face", "the", "other", "way"}, {"face", "around"}},
-      {{"face", "the", "opposite", "way"}, {"face", "around"}},
-      {{"face", "the", "other", "direction"}, {"face", "around"}},
-      {{"face", "the", "opposite", "direction"}, {"face", "around"}},
-      {{"turn", "to", "face", "around"}, {"face", "around"}},  // read by the pass after mapping
-      {{"face", "behind", "you"}, {"face", "around"}},
-      {{"face", "backward"}, {"face", "around"}},
-      {{"face", "backwards"}, {"face", "around"}},
-      // Driving backwards said as a gear; "go in reverse" would read "go in move back".
-      {{"in", "reverse"}, {"back"}},
-      // How far, said as a noun phrase: the number alone says it.
-      {{"at", "a", "distance", "of"}, {}},
-      {{"a", "distance", "of"}, {}},
-      // "slightly" is said of turns in the training texts; of a drive forward or back it is the
-      // small move those texts say "a little" ("move back slightly" turned 10 deg).
-      {{"forward", "slightly"}, {"forward", "a", "little"}},
-      {{"ahead", "slightly"}, {"ahead", "a", "little"}},
-      {{"back", "slightly"}, {"back", "a", "little"}},
-      {{"backward", "slightly"}, {"backward", "a", "little"}},
-      {{"backwards", "slightly"}, {"backwards", "a", "little"}},
-      {{"slightly", "forward"}, {"a", "little", "forward"}},
-      {{"slightly", "ahead"}, {"a", "little", "ahead"}},
-      {{"slightly", "back"}, {"a", "little", "back"}},
-      {{"slightly", "backward"}, {"a", "little", "backward"}},
-      {{"slightly", "backwards"}, {"a", "little", "backwards"}},
-      {{"a", "tad"}, {"a", "bit"}},
-      {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
-      {{"straight", "on"}, {"forward"}},
-      // A diagonal said as a noun is the adverb ("go 2 m on a diagonal to the right" went right).
-      {{"at", "a", "diagonal"}, {"diagonally"}},
-      {{"on", "a", "diagonal"}, {"diagonally"}},
-      {{"in", "a", "diagonal"}, {"diagonally"}},
-      {{"take", "the", "diagonal"}, {"move", "diagonally"}},
-      {{"take", "a", "diagonal"}, {"move", "diagonally"}},
-      {{"at", "your", "back"}, {"behind", "you"}},
-      // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a
-      // slight turn like "slightly left", "nudge forward" a small move.
-      {{"nudge"}, {"slightly"}},
-      // Where the person is: one wording for the goal phrases.
-      {{"my", "position", "is"}, {"i", "am"}},
-      {{"you", "will", "find", "me"}, {"i", "am"}},
-      {{"you", "can", "find", "me"}, {"i", "am"}},
-      {{"object", "sit"}, {"object", "is"}},
-      {{"object", "stand"}, {"object", "is"}},
-      {{"object", "lie"}, {"object", "is"}},
-  };
+  static const std::vector<Rewrite> r = [] {
+    std::vector<Rewrite> v = {
+        {{"make", "a", "u", "turn"}, {"turn", "around"}},
+        {{"do", "a", "u", "turn"}, {"turn", "around"}},
+        {{"make", "a", "turn", "around"}, {"turn", "around"}},
+        {{"do", "a", "turn", "around"}, {"turn", "around"}},
+        {{"a", "little", "bit"}, {"a", "little"}},
+        {{"a", "tiny", "bit"}, {"a", "bit"}},
+        {{"u", "turn"}, {"turn", "around"}},
+        {{"about", "face"}, {"turn", "around"}},
+        {{"counter", "clockwise"}, {"counterclockwise"}},
+        {{"anti", "clockwise"}, {"counterclockwise"}},
+        // A clause of time in one word, so that segments.cpp reads one lead ("as soon as you").
+        {{"as", "soon", "as"}, {"once"}},
+        {{"back", "up"}, {"move", "back"}},
+        {{"back", "it", "up"}, {"move", "back"}},
+        // Up is ahead when moving ("scoot up a bit", "go up and to the left diagonally"), once
+        // "back up" has been read above.
+        {{"move", "up"}, {"move", "forward"}},
+        {{"come", "up"}, {"come", "forward"}},
+        // Facing the way one came is a half turn, said as the state it ends in: "face around"
+        // until the parts are known (segments.cpp), since after "turn around" it says the same
+        // half turn again.
+        {{"face", "the", "other", "way"}, {"face", "around"}},
+        {{"face", "the", "opposite", "way"}, {"face", "around"}},
+        {{"face", "the", "other", "direction"}, {"face", "around"}},
+        {{"face", "the", "opposite", "direction"}, {"face", "around"}},
+        {{"turn", "to", "face", "around"}, {"face", "around"}},  // read by the pass after mapping
+        {{"face", "behind", "you"}, {"face", "around"}},
+        {{"face", "backward"}, {"face", "around"}},
+        {{"face", "backwards"}, {"face", "around"}},
+        // Driving backwards said as a gear; "go in reverse" would read "go in move back".
+        {{"in", "reverse"}, {"back"}},
+        // How far, said as a noun phrase: the number alone says it.
+        {{"at", "a", "distance", "of"}, {}},
+        {{"a", "distance", "of"}, {}},
+        // "slightly" is said of turns in the training texts; of a drive forward or back it is the
+        // small move those texts say "a little" ("move back slightly" turned 10 deg).
+        {{"forward", "slightly"}, {"forward", "a", "little"}},
+        {{"ahead", "slightly"}, {"ahead", "a", "little"}},
+        {{"back", "slightly"}, {"back", "a", "little"}},
+        {{"backward", "slightly"}, {"backward", "a", "little"}},
+        {{"backwards", "slightly"}, {"backwards", "a", "little"}},
+        {{"slightly", "forward"}, {"a", "little", "forward"}},
+        {{"slightly", "ahead"}, {"a", "little", "ahead"}},
+        {{"slightly", "back"}, {"a", "little", "back"}},
+        {{"slightly", "backward"}, {"a", "little", "backward"}},
+        {{"slightly", "backwards"}, {"a", "little", "backwards"}},
+        {{"a", "tad"}, {"a", "bit"}},
+        {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
+        {{"straight", "on"}, {"forward"}},
+        {{"at", "your", "back"}, {"behind", "you"}},
+        // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a
+        // slight turn like "slightly left", "nudge forward" a small move.
+        {{"nudge"}, {"slightly"}},
+        // Where the person is: one wording for the goal phrases.
+        {{"my", "position", "is"}, {"i", "am"}},
+        {{"you", "will", "find", "me"}, {"i", "am"}},
+        {{"you", "can", "find", "me"}, {"i", "am"}},
+        {{"object", "sit"}, {"object", "is"}},
+        {{"object", "stand"}, {"object", "is"}},
+        {{"object", "lie"}, {"object", "is"}},
+    };
+    addHalfTurns(v);
+    addDiagonals(v);
+    return v;
+  }();
   return r;
 }
 

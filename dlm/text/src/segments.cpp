@@ -31,8 +31,37 @@ bool startsTurnNoun(const Words& w, std::size_t next) {
          (w[next + 2] == "left" || w[next + 2] == "right");
 }
 
-// Splits on sequence markers, on "and" / "," before a motion verb or a turn said as a noun, and
-// on "and" / "," before a new direction with its own number.
+// "after you turn left", "once you've backed up", "as soon as you", "before you": a clause of
+// time whose part runs after (before, for "before") the part it is said with. Returns the
+// number of its lead words, 0 when none starts at `i`.
+std::size_t temporalLead(const Words& w, std::size_t i) {
+  std::size_t n = 0;
+  if (matchesAt(w, i, {"as", "soon", "as", "you"})) {
+    n = 4;
+  } else if (i + 1 < w.size() && isOneOf(w[i], {"after", "once", "when", "before"}) && w[i + 1] == "you") {
+    n = 2;
+  } else {
+    return 0;
+  }
+  if (i + n < w.size() && isOneOf(w[i + n], {"have", "are"})) ++n;  // "you've turned", "you're done"
+  return n;
+}
+
+// "when you've gone 2 m forward turn right": a clause of time said without a comma ends at the
+// next verb of motion once it has its own verb and a direction or number.
+bool endsTemporalClause(const Words& segment, const std::string& next) {
+  const std::size_t lead = temporalLead(segment, 0);
+  if (lead == 0 || !isMotionVerb(next)) return false;
+  bool verb = false, said = false;
+  for (std::size_t j = lead; j < segment.size(); ++j) {
+    verb = verb || isMotionVerb(segment[j]);
+    said = said || (verb && (isDirection(segment[j]) || segment[j] == Standardizer::kNumberToken));
+  }
+  return said;
+}
+
+// Splits on sequence markers, on "and" / "," / "next" before a motion verb or a turn said as a
+// noun, on "and" / "," before a new direction with its own number, and before a clause of time.
 std::vector<Words> splitSegments(const Words& w) {
   std::vector<Words> segments(1);
   for (std::size_t i = 0; i < w.size();) {
@@ -44,7 +73,9 @@ std::vector<Words> splitSegments(const Words& w) {
       }
     }
     const bool before_verb = i + 1 < w.size() && (isMotionVerb(w[i + 1]) || startsTurnNoun(w, i + 1));
-    if (skip == 0 && (w[i] == "and" || w[i] == ",") && before_verb) skip = 1;
+    if (skip == 0 && isOneOf(w[i], {"and", ",", "next"}) && before_verb) skip = 1;
+    if (skip == 0 && temporalLead(w, i) > 0 && !segments.back().empty()) segments.emplace_back();
+    if (skip == 0 && endsTemporalClause(segments.back(), w[i]) && !startsTurnNoun(w, i)) segments.emplace_back();
     if (skip == 0 && (w[i] == "," || w[i] == "and") && startsNewDirection(segments.back(), w, i + 1)) skip = 1;
     if (skip > 0) {
       if (!segments.back().empty()) segments.emplace_back();
@@ -62,6 +93,47 @@ std::vector<Words> splitSegments(const Words& w) {
     if (!s.empty()) cleaned.push_back(std::move(s));
   }
   return cleaned;
+}
+
+// The slots of each segment, in the segments' order.
+std::vector<std::vector<NumericSlot>> slotsBySegment(const std::vector<Words>& segments,
+                                                     const std::vector<NumericSlot>& slots) {
+  std::vector<std::vector<NumericSlot>> out;
+  std::size_t slot = 0;
+  for (const auto& s : segments) {
+    const auto n = static_cast<std::size_t>(std::count(s.begin(), s.end(), Standardizer::kNumberToken));
+    out.emplace_back(slots.begin() + static_cast<std::ptrdiff_t>(slot),
+                     slots.begin() + static_cast<std::ptrdiff_t>(slot + n));
+    slot += n;
+  }
+  return out;
+}
+
+// A clause of time runs in the order it says, not the order it is said in: "turn left after you
+// go forward 2 m" and "before you turn left, go forward 2 m" both go first. Its lead words are
+// dropped ("once you turn left, go forward" was read with "once you" in the turn).
+void orderTemporalClauses(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
+  auto own = slotsBySegment(segments, slots);
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::size_t lead = temporalLead(segments[i], 0);
+    if (lead == 0) continue;
+    const bool before = segments[i][0] == "before";
+    segments[i].erase(segments[i].begin(), segments[i].begin() + static_cast<std::ptrdiff_t>(lead));
+    // "before you Y, X" and "X after you Y": the clause trades places with its main part.
+    const bool first = i == 0;
+    if (before && first && segments.size() > 1) {
+      std::swap(segments[0], segments[1]);
+      std::swap(own[0], own[1]);
+      ++i;
+    } else if (!before && !first) {
+      std::swap(segments[i - 1], segments[i]);
+      std::swap(own[i - 1], own[i]);
+    }
+  }
+  slots.clear();
+  for (const auto& o : own) slots.insert(slots.end(), o.begin(), o.end());
+  segments.erase(std::remove_if(segments.begin(), segments.end(), [](const Words& s) { return s.empty(); }),
+                 segments.end());
 }
 
 // "go to it", "come here", "go over there", "come to where I am": a clause that only points back
@@ -127,23 +199,23 @@ void readFacingAround(std::vector<Words>& segments) {
     }
     segments[i++] = half_turn;
   }
+  // Going around with no place to go around is the half turn too ("wheel around": "move around").
+  for (auto& s : segments) {
+    if (s == Words{"move", "around"} || s == Words{"come", "around"}) s = half_turn;
+  }
 }
 
 // A part with no motion meaning beside parts that have one is left-over talk ("be so kind
 // and ..."): drop it with its slots. A lone part stays, so that the status can say what it is.
 void dropTalk(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
   if (segments.size() < 2 || std::none_of(segments.begin(), segments.end(), hasMotionMeaning)) return;
+  const auto own = slotsBySegment(segments, slots);
   std::vector<Words> kept;
   std::vector<NumericSlot> kept_slots;
-  std::size_t slot = 0;
-  for (auto& s : segments) {
-    const auto n = static_cast<std::size_t>(std::count(s.begin(), s.end(), Standardizer::kNumberToken));
-    if (hasMotionMeaning(s)) {
-      kept_slots.insert(kept_slots.end(), slots.begin() + static_cast<std::ptrdiff_t>(slot),
-                        slots.begin() + static_cast<std::ptrdiff_t>(slot + n));
-      kept.push_back(std::move(s));
-    }
-    slot += n;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    if (!hasMotionMeaning(segments[i])) continue;
+    kept_slots.insert(kept_slots.end(), own[i].begin(), own[i].end());
+    kept.push_back(std::move(segments[i]));
   }
   segments.swap(kept);
   slots.swap(kept_slots);
@@ -151,17 +223,12 @@ void dropTalk(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
 
 // One wording per direction (direction_phrases.h), segment by segment.
 void canonicalizeSegments(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
-  std::vector<NumericSlot> all;
-  std::size_t slot = 0;
-  for (auto& s : segments) {
-    const auto n = static_cast<std::size_t>(std::count(s.begin(), s.end(), Standardizer::kNumberToken));
-    std::vector<NumericSlot> own(slots.begin() + static_cast<std::ptrdiff_t>(slot),
-                                 slots.begin() + static_cast<std::ptrdiff_t>(slot + n));
-    detail::canonicalizeDirections(s, own);
-    all.insert(all.end(), own.begin(), own.end());
-    slot += n;
+  auto own = slotsBySegment(segments, slots);
+  slots.clear();
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    detail::canonicalizeDirections(segments[i], own[i]);
+    slots.insert(slots.end(), own[i].begin(), own[i].end());
   }
-  slots.swap(all);
 }
 
 }  // namespace
@@ -176,6 +243,7 @@ bool hasMotionMeaning(const Words& segment) {
 
 std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slots) {
   auto segments = splitSegments(words);
+  orderTemporalClauses(segments, slots);
   joinPointers(segments);
   readFacingAround(segments);
   dropTalk(segments, slots);

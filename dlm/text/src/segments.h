@@ -2,8 +2,10 @@
 // Private to dlm/text: a command's words split into the parts of a sequence.
 //
 // Contract: toSegments() splits on sequence markers ("then", "and then", "after that",
-// "followed by", a sentence end...), on "and" or "," before a motion verb, and on "," before a
-// direction with its own number when the part already has both ("forward 1, left 1"); drops a leading
+// "followed by", a sentence end...), on "and", "," or "next" before a motion verb, on "," before a
+// direction with its own number when the part already has both ("forward 1, left 1"), and around
+// a clause of time ("after you ...", "once you've ...", "before you ..."), which it puts in the
+// order it says and strips of its lead words; drops a leading
 // "first", stray "and"s and the commas; joins a part that only points at a place ("go to it",
 // "come here": no direction, number or unit, a pointing word, only verbs of going) to the part
 // before it (after it, when it comes first); drops a part without motion meaning when another part

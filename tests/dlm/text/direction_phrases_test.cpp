@@ -165,9 +165,22 @@ TEST(Standardizer, DiagonalNounsAndHalfTurnsHaveOneWording) {
   EXPECT_EQ(restated.text, "move <num> m diagonally forward left");
   ASSERT_EQ(restated.slots.size(), 1u);
   EXPECT_DOUBLE_EQ(restated.slots[0].value, 6.0);
-  for (const char* said : {"rotate half a turn", "do a half turn", "make half a turn to the left",
-                           "turn around to the right", "spin around clockwise"})
+  for (const char* said :
+       {"rotate half a turn", "do a half turn", "make half a turn to the left", "turn around to the right",
+        "spin around clockwise", "turn half a circle", "do a half rotation"})
     EXPECT_EQ(standardizer().standardize(said).text, "turn around") << said;
+  // The adjective is the adverb too, with the article "the" as with "a".
+  EXPECT_EQ(standardizer().standardize("go diagonal left 2 m").text, "move diagonally forward left <num> m");
+  EXPECT_EQ(standardizer().standardize("drive two meters on the diagonal to your right").text,
+            "move <num> m diagonally forward right");
+}
+
+// Up is ahead for a robot on the floor, once "back up" is read as backing.
+TEST(Standardizer, UpIsForwardWhenMoving) {
+  EXPECT_EQ(standardizer().standardize("move up a bit").text, "move forward a bit");
+  EXPECT_EQ(standardizer().standardize("go up and to the left diagonally 3 m").text,
+            "move diagonally forward left <num> m");
+  EXPECT_EQ(standardizer().standardize("back up 2 m").text, "move back <num> m");
 }
 
 // What a statement of place names is the goal: words describing it say nothing of where.

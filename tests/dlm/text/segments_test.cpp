@@ -90,5 +90,37 @@ TEST(Standardizer, TalkAroundTheMotionIsDropped) {
   EXPECT_EQ(standardizer().standardize("turn 1 1").slots.size(), 2u);
 }
 
+// A clause of time runs when it says, whatever its place in the sentence, and its slot goes
+// with it; "next" before a verb starts a part as "then" does.
+TEST(Standardizer, AClauseOfTimeRunsInTheOrderItSays) {
+  const auto after = standardizer().standardize("turn left 30 degrees after you go forward 2 meters");
+  EXPECT_EQ(after.text, "move forward <num> m then turn left <num> deg");
+  ASSERT_EQ(after.slots.size(), 2u);
+  EXPECT_DOUBLE_EQ(after.slots[0].value, 2.0);
+  EXPECT_EQ(after.slots[0].segment, 0u);
+  EXPECT_EQ(after.slots[1].segment, 1u);
+  EXPECT_EQ(standardizer().standardize("before you turn left, go forward 2 m").text,
+            "move forward <num> m then turn left");
+  EXPECT_EQ(standardizer().standardize("go forward 2 m before you turn left").text,
+            "move forward <num> m then turn left");
+  EXPECT_EQ(standardizer().standardize("once you've turned left, go forward 2 m").text,
+            "turn left then move forward <num> m");
+  EXPECT_EQ(standardizer().standardize("as soon as you back up 1 m, turn around").text,
+            "move back <num> m then turn around");
+  // Said without a comma, the clause ends at the verb after its own motion.
+  EXPECT_EQ(standardizer().standardize("when you've gone 2 meters forward turn right").text,
+            "move <num> m forward then turn right");
+  EXPECT_EQ(standardizer().standardize("go left 2 m, next turn left").segments.size(), 2u);
+  // "next to" is a place, not a part.
+  EXPECT_EQ(standardizer().standardize("the box next to the wall is 4 m to your left").segments.size(), 1u);
+}
+
+// Going around with nothing to go around is the half turn; around a thing it is not.
+TEST(Standardizer, GoingAroundAloneIsAHalfTurn) {
+  EXPECT_EQ(standardizer().standardize("come around").text, "turn around");
+  EXPECT_EQ(standardizer().standardize("move around and go 2 m").text, "turn around then move <num> m");
+  EXPECT_NE(standardizer().standardize("go around the chair").text.find("move around"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text
