@@ -313,17 +313,28 @@ void sideOfYou(Words& s) {
 // "the person waiting for you is 2 m to your right", "your target is 6 m ahead": what a
 // statement of place names is the goal wherever it is (COMMANDS.md: go to that place), and the
 // words describing it say nothing of where. Its subject is said as the trained ones are, a
-// determiner and a noun ("the person is ..."); a subject with the speaker, a number or a
-// direction in it keeps its words.
+// determiner and a noun ("the person is ..."; "where I want you is ..." names a spot); a
+// subject with a number or a direction in it keeps its words ("the door on the left").
 void subjectOfAPlace(Words& s) {
   const auto is = std::find_if(s.begin(), s.end(), [](const std::string& w) { return w == "is" || w == "are"; });
   if (is == s.end() || is - s.begin() < 2) return;
-  if (!isOneOf(s[0], {"the", "a", "an", "my", "your", "our", "this", "that"})) return;
+  if (!isOneOf(s[0], {"the", "a", "an", "my", "your", "our", "this", "that", "where"})) return;
   for (auto w = s.begin() + 1; w != is; ++w)
-    if (*w == "i" || *w == "me" || isNumber(*w) || isDirection(*w) || isUnitWord(*w)) return;
-  const std::string determiner = s[0] == "my" ? "my" : "the", noun = s[1];
+    if (isNumber(*w) || isDirection(*w) || isUnitWord(*w)) return;
+  const std::string determiner = s[0] == "my" ? "my" : "the", noun = s[0] == "where" ? "spot" : s[1];
   s.erase(s.begin(), is);
   s.insert(s.begin(), {determiner, noun});
+}
+
+// "wait 5", "stay there for 10 seconds": a number said with a verb of holding and with no
+// direction or unit of distance or angle is how long to hold ("seconds" is no known word), not
+// how far: the motion is the empty one ("wait 5" moved 15 cm).
+void holdForATime(Words& s, std::vector<NumericSlot>& slots) {
+  if (!isHold(s[0]) || !hasNumber(s)) return;
+  for (const auto& w : s)
+    if (isDirection(w) || isUnitWord(w)) return;
+  for (std::size_t i = s.size(); i-- > 1;)
+    if (isNumber(s[i])) eraseRange(s, slots, i, i + 1);
 }
 
 void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
@@ -338,6 +349,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
     canonicalizeTurn(s);
     return;
   }
+  holdForATime(s, slots);
   if (isHold(s[0]) && !hasNumber(s)) {
     s.erase(std::remove(s.begin() + 1, s.end(), std::string("right")), s.end());
     return;

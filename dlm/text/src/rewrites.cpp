@@ -90,9 +90,32 @@ Words readInchAsVerb(const Words& w) {
   return out;
 }
 
+Words readVagueCounts(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size();) {
+    std::size_t n = 0;
+    const char* count = nullptr;
+    if (matchesAt(w, i, {"a", "few"})) {
+      n = 2, count = "3";
+    } else if (matchesAt(w, i, {"a", "couple", "of"})) {
+      n = 3, count = "2";
+    } else if (matchesAt(w, i, {"a", "couple"})) {
+      n = 2, count = "2";
+    }
+    const auto unit = n > 0 && i + n < w.size() ? readUnit(w[i + n]) : std::nullopt;
+    if (!unit || *unit == SpokenUnit::kMetre || unitInfo(*unit).kind != QuantityKind::kDistance) {
+      out.push_back(w[i++]);
+      continue;
+    }
+    out.emplace_back(count);
+    i += n;
+  }
+  return out;
+}
+
 Words cleanUp(const Words& words) {
   const Words rewritten = applyRewrites(applyRewrites(words, fillerRewrites()), phraseRewrites());
-  return readInchAsVerb(dropIntensifiers(readHalfTurns(rewritten)));
+  return readInchAsVerb(readVagueCounts(dropIntensifiers(readHalfTurns(rewritten))));
 }
 
 Words collapseRepeats(const Words& w) {

@@ -30,6 +30,11 @@ Words dropIntensifiers(const Words& words);
 /// "move a little", the small move it means.
 Words readInchAsVerb(const Words& words);
 
+/// "a few feet", "a couple of inches": COMMANDS.md's vague counts (a few = 3, a couple = 2) of a
+/// unit other than metres are that number of the unit. With metres they keep the trained
+/// wording ("a few meters"), which the model reads as 3 m.
+Words readVagueCounts(const Words& words);
+
 /// applyRewrites() with the filler table, then with the phrase table, then the three readings
 /// above.
 Words cleanUp(const Words& words);

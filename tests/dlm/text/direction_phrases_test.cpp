@@ -192,11 +192,22 @@ TEST(Standardizer, ThePlaceStatedHasATwoWordSubject) {
   EXPECT_EQ(standardizer().standardize("your target is 6 m ahead").text, "the target is <num> m ahead");
   EXPECT_EQ(standardizer().standardize("my colleague sitting over there is 3 m to your right").text,
             "my person is <num> m to your right");
-  // The speaker, a number or a direction in the subject keeps its words.
-  EXPECT_EQ(standardizer().standardize("the spot I want you at is 4 m ahead").text,
-            "the spot i want you at is <num> m ahead");
+  // The speaker in the subject describes the place too; "where I want you" names a spot.
+  EXPECT_EQ(standardizer().standardize("the spot I want you at is 4 m ahead").text, "the spot is <num> m ahead");
+  EXPECT_EQ(standardizer().standardize("where I want you is 2 m to the left").text, "the spot is <num> m to the left");
+  // A number or a direction in the subject keeps its words.
   EXPECT_EQ(standardizer().standardize("the door on the left is 2 m ahead").text.find("the door is"),
             std::string::npos);
+}
+
+// A number with a verb of holding and nothing of distance or angle is a time: the hold is the
+// empty motion.
+TEST(Standardizer, ANumberOfHoldingIsATime) {
+  const auto r = standardizer().standardize("go forward 2 m, wait 5 seconds, then turn left");
+  EXPECT_EQ(r.text, "move forward <num> m then wait then turn left");
+  ASSERT_EQ(r.slots.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.slots[0].value, 2.0);
+  EXPECT_EQ(standardizer().standardize("wait 5").text, "wait");
 }
 
 }  // namespace

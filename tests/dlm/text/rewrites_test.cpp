@@ -57,6 +57,19 @@ TEST(Standardizer, SmallMovesForwardAndBackAreSaidAsTrainingSaysThem) {
   EXPECT_EQ(standardizer().standardize("drive an inch back").slots.size(), 1u);
 }
 
+// COMMANDS.md's vague counts of feet or inches are that many feet or inches; of metres they keep
+// the trained words.
+TEST(Standardizer, VagueCountsOfOtherUnitsAreTheirNumber) {
+  const auto few = standardizer().standardize("move a few inches forward");
+  EXPECT_EQ(few.text, "move <num> m forward");
+  ASSERT_EQ(few.slots.size(), 1u);
+  EXPECT_NEAR(few.slots[0].value, 3 * 0.0254, 1e-12);
+  const auto couple = standardizer().standardize("back up a couple of feet");
+  ASSERT_EQ(couple.slots.size(), 1u);
+  EXPECT_NEAR(couple.slots[0].value, 2 * 0.3048, 1e-12);
+  EXPECT_EQ(standardizer().standardize("go a few meters").text, "move a few m");
+}
+
 TEST(Standardizer, GearsFacingsAndDistanceNounsReadAsTheMotion) {
   EXPECT_EQ(standardizer().standardize("go in reverse for 9 feet").text, "move back for <num> m");
   EXPECT_EQ(standardizer().standardize("turn to face behind you").text, "turn around");

@@ -75,10 +75,9 @@ TEST(Standardizer, AndBeforeADirectionWithItsOwnDistanceStartsTheNextPart) {
 TEST(Standardizer, TalkAroundTheMotionIsDropped) {
   // A part with no motion meaning beside one that has it goes, with its numbers.
   const auto r = standardizer().standardize("be so nice and go forward 2 meters, and wait 5");
-  EXPECT_EQ(r.text, "move forward <num> m then wait <num>");
-  ASSERT_EQ(r.slots.size(), 2u);
+  EXPECT_EQ(r.text, "move forward <num> m then wait");
+  ASSERT_EQ(r.slots.size(), 1u);
   EXPECT_DOUBLE_EQ(r.slots[0].value, 2.0);
-  EXPECT_EQ(r.slots[1].segment, 1u);
   const auto talk = standardizer().standardize("what a day. turn left 3 degrees. I like 7 cats");
   EXPECT_EQ(talk.text, "turn left <num> deg");
   ASSERT_EQ(talk.slots.size(), 1u);

@@ -167,7 +167,7 @@ const std::vector<Phrasing>& phrasings() {
       {"first turn left then go forward", "turn left then move forward", {}},
       {"go 2.5m forward", "move <num> m forward", {{2.5, "m"}}},
       {"go a couple of meters forward", "move a couple of m forward", {}},
-      {"go a few feet forward", "move a few ft forward", {}},
+      {"go a few feet forward", "move <num> m forward", {{3, "ft"}}},  // COMMANDS.md: a few = 3
       {"go a hundred and twenty centimeters forward", "move <num> m forward", {{120, "cm"}}},
       {"go ahead 2 meters", "move ahead <num> m", {{2, "m"}}},
       {"go ahead and move forward 2 meters", "move forward <num> m", {{2, "m"}}},
