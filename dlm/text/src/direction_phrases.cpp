@@ -182,7 +182,15 @@ void frontOfBareDiagonal(Words& s) {
 }
 
 // "at a 60 deg angle", "at an angle of 60 deg": the angle said in one wording, "at <num> deg".
+// "30 deg left of straight ahead", "15 deg to the right of forward": the angle is from the
+// heading, as every angle of a translation is, so the reference says nothing more.
 void canonicalizeAngleWording(Words& s) {
+  for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+    if (!isSide(s[i]) || s[i + 1] != "of") continue;
+    const std::size_t front = s[i + 2] == "straight" ? i + 3 : i + 2;
+    if (front < s.size() && isFront(s[front]))
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.begin() + static_cast<std::ptrdiff_t>(front + 1));
+  }
   for (std::size_t i = 0; i + 2 < s.size(); ++i) {
     if (s[i] != "at") continue;
     const bool article = s[i + 1] == "a" || s[i + 1] == "an";
@@ -337,9 +345,25 @@ void holdForATime(Words& s, std::vector<NumericSlot>& slots) {
     if (isNumber(s[i])) eraseRange(s, slots, i, i + 1);
 }
 
+// "nudge forward a little" ("nudge" is read "slightly": "a little forward a little"): a small
+// amount said twice in one motion is one small amount (it went 36 cm, not 50).
+void smallAmountOnce(Words& s) {
+  bool said = false;
+  for (std::size_t i = 0; i + 1 < s.size();) {
+    const bool small = s[i] == "a" && (s[i + 1] == "little" || s[i + 1] == "bit");
+    if (small && said) {
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 2));
+      continue;
+    }
+    said = said || small;
+    ++i;
+  }
+}
+
 void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   if (s.empty()) return;
   dropOverBeforeTo(s);
+  smallAmountOnce(s);
   sideOfYou(s);
   subjectOfAPlace(s);
   turnOfAnAngleAlone(s, slots);

@@ -167,6 +167,28 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"as", "soon", "as"}, {"once"}},
         {{"back", "up"}, {"move", "back"}},
         {{"back", "it", "up"}, {"move", "back"}},
+        {{"back", "straight", "up"}, {"move", "back"}},
+        {{"back", "away"}, {"move", "back"}},
+        {{"back", "off"}, {"move", "back"}},
+        // The last part said as a purpose ("and to finish, go straight"; "finish" is read "stop").
+        {{"to", "finish"}, {"finally"}},
+        {{"to", "finish", "off"}, {"finally"}},
+        {{"lastly"}, {"finally"}},
+        // "turn round" is "turn around" (WordNet's "round" is a verb of going: "turn move").
+        {{"turn", "round"}, {"turn", "around"}},
+        {{"spin", "round"}, {"spin", "around"}},
+        {{"swing", "round"}, {"swing", "around"}},
+        {{"wheel", "round"}, {"wheel", "around"}},
+        {{"come", "round"}, {"come", "around"}},
+        {{"about", "turn"}, {"turn", "around"}},
+        // A corner named by its sides is that diagonal ("toward the back left corner").
+        {{"left", "corner"}, {"left"}},
+        {{"right", "corner"}, {"right"}},
+        // A place found is a place that is: "you'll find the cooler 9 m to your right".
+        {{"you", "will", "find"}, {"there", "is"}},
+        // Where the speaker is, said from them: "over here" adds nothing, "from you" is "away".
+        {{"i", "am", "over", "here"}, {"i", "am"}},
+        {{"from", "you"}, {"away"}},
         // Up is ahead when moving ("scoot up a bit", "go up and to the left diagonally"), once
         // "back up" has been read above.
         {{"move", "up"}, {"move", "forward"}},
@@ -201,6 +223,7 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"slightly", "backwards"}, {"a", "little", "backwards"}},
         {{"a", "tad"}, {"a", "bit"}},
         {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
+        {{"a", "hair"}, {"a", "bit"}},   // the hair's breadth, not the hair (a natural object)
         {{"straight", "on"}, {"forward"}},
         {{"at", "your", "back"}, {"behind", "you"}},
         // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a

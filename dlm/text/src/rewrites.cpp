@@ -42,8 +42,13 @@ Words readHalfTurns(const Words& w) {
   for (std::size_t i = 0; i < w.size();) {
     const bool idiom =
         isOneOf(w[i], {"do", "make", "pull", "hang", "perform", "execute"}) && i + 1 < w.size() && w[i + 1] == "a";
-    const std::size_t n = idiom ? halfTurnNumberAt(w, i + 2) : 0;
-    const std::size_t after = i + 2 + n;
+    // "spin one-eighty": a verb of turning and the number said the way people say a half turn
+    // (two numbers to the number reader, "one" and "eighty").
+    const bool turned =
+        isOneOf(w[i], {"turn", "spin", "rotate", "pivot", "swing", "whip"}) && matchesAt(w, i + 1, {"one", "eighty"});
+    const std::size_t lead = idiom ? 2 : 1;
+    const std::size_t n = idiom ? halfTurnNumberAt(w, i + 2) : turned ? 2 : 0;
+    const std::size_t after = i + lead + n;
     const bool unit_after = after < w.size() && isOneOf(w[after], {"degree", "degrees", "deg", "turn"});
     if (n == 0 || unit_after) {
       out.push_back(w[i++]);

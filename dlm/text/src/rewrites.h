@@ -16,7 +16,8 @@ namespace s2t::dlm::text::detail {
 Words applyRewrites(const Words& words, const std::vector<Rewrite>& rewrites);
 
 /// "do a 180", "pull a one eighty" (a verb, "a", the number 180 with no unit after it): the
-/// idiom of a half turn, rewritten "turn around". "make a 180 degree turn" is left as it is.
+/// idiom of a half turn, rewritten "turn around"; so is a verb of turning before "one eighty"
+/// ("spin one-eighty"). "make a 180 degree turn" is left as it is.
 Words readHalfTurns(const Words& words);
 
 /// Words that mean "directly", dropped: "right" before "behind" or "in front", and between a

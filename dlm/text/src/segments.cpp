@@ -19,8 +19,10 @@ bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) 
     return x == Standardizer::kNumberToken || x == "few" || x == "couple" || x == "several";
   };
   if (next >= w.size() || !isDirection(w[next]) || !has(number) || !has(isDirection)) return false;
-  for (std::size_t j = next + 1; j < w.size() && j < next + 4 && w[j] != ","; ++j)
+  for (std::size_t j = next + 1; j < w.size() && j < next + 4 && w[j] != ","; ++j) {
+    if (w[j] == "at") return false;  // "forward and left at 45 deg": the angle of the same motion
     if (number(w[j])) return true;
+  }
   return false;
 }
 
@@ -40,6 +42,8 @@ std::size_t temporalLead(const Words& w, std::size_t i) {
     n = 4;
   } else if (i + 1 < w.size() && isOneOf(w[i], {"after", "once", "when", "before"}) && w[i + 1] == "you") {
     n = 2;
+  } else if (i + 1 < w.size() && isOneOf(w[i], {"after", "before"}) && isMotionVerb(w[i + 1])) {
+    return 1;  // "after going 10 m", "before moving" (the mapper reads the verb's base form)
   } else {
     return 0;
   }
@@ -95,6 +99,21 @@ std::vector<Words> splitSegments(const Words& w) {
   return cleaned;
 }
 
+// "go to it", "come here", "go over there", "come to where I am": a clause that only points back
+// at a place the command names elsewhere ("there's a chair 3 m behind you, go to it") asks for no
+// motion of its own. It has no direction, no number and no unit, a word that points (it, there,
+// here, where, ...) and a verb of going, and no other verb.
+bool pointsBack(const Words& segment) {
+  bool points = false, goes = false;
+  for (const auto& w : segment) {
+    if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
+    if (isMotionVerb(w) && !isOneOf(w, {"move", "come", "return"})) return false;
+    points = points || isOneOf(w, {"it", "there", "here", "where", "that", "them", "me", "us"});
+    goes = goes || isMotionVerb(w);
+  }
+  return points && goes;  // "hey there" is talk, not a clause of going
+}
+
 // The slots of each segment, in the segments' order.
 std::vector<std::vector<NumericSlot>> slotsBySegment(const std::vector<Words>& segments,
                                                      const std::vector<NumericSlot>& slots) {
@@ -119,6 +138,13 @@ void orderTemporalClauses(std::vector<Words>& segments, std::vector<NumericSlot>
     if (lead == 0) continue;
     const bool before = segments[i][0] == "before";
     segments[i].erase(segments[i].begin(), segments[i].begin() + static_cast<std::ptrdiff_t>(lead));
+    // "and when you get there, ...", "once you're done", "when you're ready": a clause that says
+    // only when says what the order of the parts already says.
+    if (pointsBack(segments[i]) || !hasMotionMeaning(segments[i])) {
+      segments[i].clear();
+      own[i].clear();
+      continue;
+    }
     // "before you Y, X" and "X after you Y": the clause trades places with its main part.
     const bool first = i == 0;
     if (before && first && segments.size() > 1) {
@@ -134,21 +160,6 @@ void orderTemporalClauses(std::vector<Words>& segments, std::vector<NumericSlot>
   for (const auto& o : own) slots.insert(slots.end(), o.begin(), o.end());
   segments.erase(std::remove_if(segments.begin(), segments.end(), [](const Words& s) { return s.empty(); }),
                  segments.end());
-}
-
-// "go to it", "come here", "go over there", "come to where I am": a clause that only points back
-// at a place the command names elsewhere ("there's a chair 3 m behind you, go to it") asks for no
-// motion of its own. It has no direction, no number and no unit, a word that points (it, there,
-// here, where, ...) and a verb of going, and no other verb.
-bool pointsBack(const Words& segment) {
-  bool points = false, goes = false;
-  for (const auto& w : segment) {
-    if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
-    if (isMotionVerb(w) && !isOneOf(w, {"move", "come", "return"})) return false;
-    points = points || isOneOf(w, {"it", "there", "here", "where", "that", "them", "me", "us"});
-    goes = goes || isMotionVerb(w);
-  }
-  return points && goes;  // "hey there" is talk, not a clause of going
 }
 
 // "the door is 2 m ahead", "I'm on your left": a part that says where something is (a form of

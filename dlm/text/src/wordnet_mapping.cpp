@@ -160,7 +160,8 @@ std::optional<Mapping> mapPairByWordNet(const std::string& pair, const Vocabular
 // hand 5 times against 215 for the limb; "way": an artifact in its sixth sense). An object is
 // an artifact or a natural object (a rock), not any "physical object": places ("direction": a
 // path, a line, a location) and living things (a dog, a tree) are physical objects too. A
-// banana, a fruit, is a natural object: "the banana is 2 m left" is a goal, not a motion.
+// banana, a fruit, is a natural object: "the banana is 2 m left" is a goal, not a motion. A word
+// no sense of which was ever tagged takes the first sense that is a class.
 // A word people use more as an adjective or an adverb than as a noun is not a thing named
 // ("closer": never tagged as a noun, "a person who closes", its adjective "close" many times;
 // "move a little closer" read "move a little person").
@@ -178,7 +179,10 @@ std::optional<Mapping> mapByNounClass(const std::string& w) {
   const auto senses = WordNet::instance().senses(w, PartOfSpeech::kNoun);
   for (std::size_t s = 0; s < senses.size(); ++s) {
     const auto& sense = senses[s];
-    if (s > 0 && (sense.tagged == 0 || kCommonFraction * sense.tagged < senses[0].tagged)) continue;
+    // A word the tagged corpus never saw has no common sense to prefer: each sense counts
+    // ("pallet": a palette first, then the platform goods are stacked on).
+    const bool untagged = senses[0].tagged == 0;
+    if (s > 0 && !untagged && (sense.tagged == 0 || kCommonFraction * sense.tagged < senses[0].tagged)) continue;
     for (const auto& level : sense.hypernyms) {
       for (const auto& [hypernym, word] : classes) {
         if (std::find(level.begin(), level.end(), hypernym) != level.end()) {

@@ -175,6 +175,14 @@ TEST(Standardizer, DiagonalNounsAndHalfTurnsHaveOneWording) {
             "move <num> m diagonally forward right");
 }
 
+// An angle from straight ahead is the angle of every translation: the reference adds nothing.
+TEST(Standardizer, AnAngleFromStraightAheadIsTheAngleSaid) {
+  EXPECT_EQ(standardizer().standardize("head 55 degrees right of straight ahead for 1.2 metres").text,
+            "move <num> m at <num> deg to the right");
+  EXPECT_EQ(standardizer().standardize("travel 5.5 m in a direction 15 degrees to the left of forward").text,
+            "move <num> m at <num> deg to the left");
+}
+
 // Up is ahead for a robot on the floor, once "back up" is read as backing.
 TEST(Standardizer, UpIsForwardWhenMoving) {
   EXPECT_EQ(standardizer().standardize("move up a bit").text, "move forward a bit");

@@ -124,6 +124,9 @@ TEST(MeaningReader, OrdinaryNounsKeepTheirCommonSense) {
   EXPECT_EQ(standardizer().standardize("the crate is 2 m ahead").text, "the object is <num> m ahead");
   EXPECT_EQ(standardizer().standardize("my friend is 2 m ahead").text, "my person is <num> m ahead");
   EXPECT_EQ(standardizer().standardize("the table is 2 m ahead").text, "the object is <num> m ahead");
+  // A noun no sense of which was ever tagged has no common sense to prefer: "pallet" is first a
+  // palette, then the platform goods stand on.
+  EXPECT_EQ(standardizer().standardize("the pallet is 2 m ahead").text, "the object is <num> m ahead");
 }
 
 TEST(MeaningReader, SameWordSameReadingOnEveryThread) {

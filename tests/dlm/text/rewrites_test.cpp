@@ -57,6 +57,23 @@ TEST(Standardizer, SmallMovesForwardAndBackAreSaidAsTrainingSaysThem) {
   EXPECT_EQ(standardizer().standardize("drive an inch back").slots.size(), 1u);
 }
 
+// Idioms of backing, of the half turn and of a small amount, read as the motion they say.
+TEST(Standardizer, IdiomsOfBackingTurningRoundAndSmallAmounts) {
+  for (const char* said : {"back straight up 6 m", "back away 6 m", "back off 6 m"})
+    EXPECT_EQ(standardizer().standardize(said).text, "move back <num> m") << said;
+  for (const char* said : {"turn round", "could you spin round please", "about-turn", "spin one-eighty"})
+    EXPECT_EQ(standardizer().standardize(said).text, "turn around") << said;
+  EXPECT_EQ(standardizer().standardize("a hair to the left").text, "a bit to the left");
+  EXPECT_EQ(standardizer().standardize("nudge forward a little").text, "a little forward");
+  // A corner named by its sides is the diagonal; a place found is a place that is.
+  EXPECT_EQ(standardizer().standardize("go 4 m toward the back right corner").text,
+            "move <num> m toward diagonally back right");
+  EXPECT_EQ(standardizer().standardize("you'll find the crate 9 m to your right").text,
+            "there is the object <num> m to your right");
+  EXPECT_EQ(standardizer().standardize("I'm over here on your right, 30 inches from you").text,
+            "i am on your right <num> m away");
+}
+
 // COMMANDS.md's vague counts of feet or inches are that many feet or inches; of metres they keep
 // the trained words.
 TEST(Standardizer, VagueCountsOfOtherUnitsAreTheirNumber) {

@@ -110,6 +110,21 @@ TEST(Standardizer, AClauseOfTimeRunsInTheOrderItSays) {
   EXPECT_EQ(standardizer().standardize("when you've gone 2 meters forward turn right").text,
             "move <num> m forward then turn right");
   EXPECT_EQ(standardizer().standardize("go left 2 m, next turn left").segments.size(), 2u);
+  // The angle after "at" belongs to the motion before it, not to a next part.
+  EXPECT_EQ(standardizer().standardize("go 8.5 m forward and left at forty-five degrees").text,
+            "move <num> m diagonally forward left");
+  // A verb after "after" or "before" is the clause's own ("after going", read "after move").
+  EXPECT_EQ(standardizer().standardize("go 1 yard to the left after going ten meters straight ahead").text,
+            "move <num> m straight ahead then move <num> m to the left");
+  EXPECT_EQ(standardizer().standardize("do a u-turn before moving 6 yards forward").text,
+            "turn around then move <num> m forward");
+  // A clause that says only when is dropped with its words; the parts keep their order.
+  EXPECT_EQ(standardizer().standardize("move back 11.5 m, and when you get there, go 6 m straight ahead").text,
+            "move back <num> m then move <num> m straight ahead");
+  EXPECT_EQ(standardizer().standardize("turn right 45 degrees when you're ready").text, "turn right <num> deg");
+  // The last part said as a purpose: "to finish" is "finally", not "stop".
+  EXPECT_EQ(standardizer().standardize("go back 8 m, next go straight 22 ft, and to finish, turn right").segments,
+            (std::vector<std::string>{"move back <num> m", "move straight <num> m", "turn right"}));
   // "next to" is a place, not a part.
   EXPECT_EQ(standardizer().standardize("the box next to the wall is 4 m to your left").segments.size(), 1u);
 }
