@@ -214,6 +214,26 @@ std::optional<double> saidAngle(const Words& s, const std::vector<NumericSlot>& 
   return std::nullopt;
 }
 
+// "a couple m at 40 deg to your left": beside an angle, COMMANDS.md's vague count of metres is the
+// distance of the angled translation, a slot like a number's (alone, "a few m" keeps the trained
+// words).
+void addVagueDistance(const Words& s, std::vector<NumericSlot>& slots) {
+  if (slots.size() != 1 || slots[0].kind != QuantityKind::kAngle) return;
+  for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+    if (s[i] != "a") continue;
+    const bool couple = s[i + 1] == "couple", few = s[i + 1] == "few";
+    const std::size_t unit = couple && s[i + 2] == "of" ? i + 3 : i + 2;
+    if (!(couple || few) || unit >= s.size() || s[unit] != "m") continue;
+    NumericSlot distance;
+    distance.kind = QuantityKind::kDistance;
+    distance.value = distance.spoken = couple ? 2.0 : 3.0;
+    distance.spoken_unit = "m";
+    distance.segment = slots[0].segment;
+    slots.insert(slots.begin(), distance);
+    return;
+  }
+}
+
 // "go 75 deg to the right for 2 m", "move 3 m 30 deg left", "travel 11 m in a direction 15 deg
 // to the left": one distance, one angle of at most a right angle and one side, and no front, rear
 // or place, is a translation at the angle said, whatever the words between. Said in the wording
@@ -221,6 +241,7 @@ std::optional<double> saidAngle(const Words& s, const std::vector<NumericSlot>& 
 // 5-15 deg and up to half a metre off on the same command), and at 45 deg as the diagonal
 // ("at 45 deg" 12 cm off at 6-10 m where "diagonally forward left" is 1.5-3 cm).
 bool canonicalizeAngledTranslation(Words& s, std::vector<NumericSlot>& slots) {
+  addVagueDistance(s, slots);
   if (slots.size() != 2) return false;
   const bool distance_first = slots[0].kind == QuantityKind::kDistance && slots[1].kind == QuantityKind::kAngle;
   const bool angle_first = slots[0].kind == QuantityKind::kAngle && slots[1].kind == QuantityKind::kDistance;
@@ -292,7 +313,8 @@ void turnOfAnAngleAlone(Words& s, const std::vector<NumericSlot>& slots) {
   const auto angle = [](const NumericSlot& n) { return n.kind == QuantityKind::kAngle; };
   const auto distance = [](const NumericSlot& n) { return n.kind == QuantityKind::kDistance; };
   const auto spin = [](const std::string& w) { return w == "clockwise" || w == "counterclockwise"; };
-  const bool angle_alone = !slots.empty() && std::all_of(slots.begin(), slots.end(), angle);
+  const bool vague_distance = std::find(s.begin(), s.end(), std::string("m")) != s.end();  // "a couple m"
+  const bool angle_alone = !slots.empty() && std::all_of(slots.begin(), slots.end(), angle) && !vague_distance;
   const bool spins = std::any_of(s.begin(), s.end(), spin) && std::none_of(slots.begin(), slots.end(), distance);
   if (!angle_alone && !spins) return;
   if (s[0] == "move")

@@ -181,6 +181,11 @@ TEST(Standardizer, AnAngleFromStraightAheadIsTheAngleSaid) {
             "move <num> m at <num> deg to the right");
   EXPECT_EQ(standardizer().standardize("travel 5.5 m in a direction 15 degrees to the left of forward").text,
             "move <num> m at <num> deg to the left");
+  // Beside an angle, a vague count of metres is the distance, with its slot.
+  const auto vague = standardizer().standardize("go a couple metres at an angle of 40 degrees to your left");
+  EXPECT_EQ(vague.text, "move <num> m at <num> deg to the left");
+  ASSERT_EQ(vague.slots.size(), 2u);
+  EXPECT_DOUBLE_EQ(vague.slots[0].value, 2.0);
 }
 
 // Up is ahead for a robot on the floor, once "back up" is read as backing.
