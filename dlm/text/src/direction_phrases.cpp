@@ -182,12 +182,17 @@ void frontOfBareDiagonal(Words& s) {
 }
 
 // "at a 60 deg angle", "at an angle of 60 deg": the angle said in one wording, "at <num> deg".
-// "30 deg left of straight ahead", "15 deg to the right of forward": the angle is from the
+// "30 deg left of straight ahead", "15 deg to the right of forward", "30 deg off straight
+// ahead": the angle is from the
 // heading, as every angle of a translation is, so the reference says nothing more.
 void canonicalizeAngleWording(Words& s) {
   for (std::size_t i = 0; i + 2 < s.size(); ++i) {
-    if (!isSide(s[i]) || s[i + 1] != "of") continue;
-    const std::size_t front = s[i + 2] == "straight" ? i + 3 : i + 2;
+    if (!isSide(s[i]) && s[i] != "deg") continue;
+    // "off" is no known word: "30 deg off straight ahead" arrives as "<num> deg straight ahead".
+    const bool preposition = isOneOf(s[i + 1], {"of", "off", "from"});
+    if (!preposition && !(s[i] == "deg" && s[i + 1] == "straight")) continue;
+    const std::size_t after = preposition ? i + 2 : i + 1;
+    const std::size_t front = s[after] == "straight" ? after + 1 : after;
     if (front < s.size() && isFront(s[front]))
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.begin() + static_cast<std::ptrdiff_t>(front + 1));
   }
@@ -204,11 +209,12 @@ void canonicalizeAngleWording(Words& s) {
   }
 }
 
-/// The angle (rad) of the first "at <num> deg" of the segment, if any.
+/// The angle (rad) of the first "<num> deg" of the segment ("at" before it or not: "forward-left
+/// diagonal, 45 degrees, 9.5 m"), if any.
 std::optional<double> saidAngle(const Words& s, const std::vector<NumericSlot>& slots) {
-  for (std::size_t i = 0; i + 2 < s.size(); ++i)
-    if (s[i] == "at" && isNumber(s[i + 1]) && s[i + 2] == "deg") {
-      const NumericSlot& slot = slots[slotIndex(s, i + 1)];
+  for (std::size_t i = 0; i + 1 < s.size(); ++i)
+    if (isNumber(s[i]) && s[i + 1] == "deg") {
+      const NumericSlot& slot = slots[slotIndex(s, i)];
       if (slot.kind == QuantityKind::kAngle) return slot.value;
     }
   return std::nullopt;
@@ -250,7 +256,7 @@ bool canonicalizeAngledTranslation(Words& s, std::vector<NumericSlot>& slots) {
   if (!(angle.value > 0 && angle.value <= 2 * kDiagonal)) return false;
   std::string side;
   for (const std::string& w : s) {
-    if (isFront(w) || isRear(w) || isOneOf(w, {"is", "am", "are", "diagonally", "around"})) return false;
+    if (isFront(w) || isRear(w) || isOneOf(w, {"is", "am", "are", "around"})) return false;
     if (!isSide(w)) continue;
     if (!side.empty() && side != w) return false;
     side = w;
@@ -287,11 +293,12 @@ void canonicalizeDiagonal(Words& s, std::vector<NumericSlot>& slots) {
     const NumericSlot& angle = slots[slotIndex(s, first - 2)];
     if (angle.kind == QuantityKind::kAngle && std::abs(angle.value - kDiagonal) < 1e-6) first -= 3;
   }
-  // So does one right after it ("forward and to the left at 45 deg").
+  // So does one right after it ("forward and to the left at 45 deg", "forward-left, 45 deg").
   std::size_t last = w.last;
-  if (last + 2 < s.size() && s[last] == "at" && isNumber(s[last + 1]) && s[last + 2] == "deg") {
-    const NumericSlot& angle = slots[slotIndex(s, last + 1)];
-    if (angle.kind == QuantityKind::kAngle && std::abs(angle.value - kDiagonal) < 1e-6) last += 3;
+  const std::size_t at = last < s.size() && s[last] == "at" ? 1 : 0;
+  if (last + at + 1 < s.size() && isNumber(s[last + at]) && s[last + at + 1] == "deg") {
+    const NumericSlot& angle = slots[slotIndex(s, last + at)];
+    if (angle.kind == QuantityKind::kAngle && std::abs(angle.value - kDiagonal) < 1e-6) last += at + 2;
   }
   eraseRange(s, slots, first, last);
   // A "diagonally" elsewhere ("diagonally 2 m back left") says it once more.
@@ -356,6 +363,37 @@ void subjectOfAPlace(Words& s) {
   s.insert(s.begin(), {determiner, noun});
 }
 
+// "advance a little", "move slightly", "go a little further": a small move that names no
+// direction goes forward (COMMANDS.md: no direction is forward), said as trained.
+void smallMoveAhead(Words& s) {
+  if (s[0] != "move" || hasNumber(s)) return;
+  bool small = false;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (isDirection(s[i]) || isOneOf(s[i], {"straight", "is", "am", "are"})) return;
+    small = small || s[i] == "slightly" || (s[i] == "a" && i + 1 < s.size() && isOneOf(s[i + 1], {"little", "bit"}));
+  }
+  if (!small) return;
+  std::replace(s.begin(), s.end(), std::string("slightly"), std::string("little"));
+  for (std::size_t i = 1; i < s.size(); ++i)
+    if (s[i] == "little" && s[i - 1] != "a") s.insert(s.begin() + static_cast<std::ptrdiff_t>(i++), "a");
+  s.insert(s.begin() + 1, "forward");
+}
+
+// "cut left, eight yards" (WordNet's "cut" is a turn), "turn right 3 m": a turn to one side with
+// a distance and nothing else ends where going that way ends (COMMANDS.md: it turns to face that
+// side and goes), so it is said as the going ("move left <num> m").
+void goOfADistanceTurned(Words& s, const std::vector<NumericSlot>& slots) {
+  if (s[0] != "turn" || slots.empty()) return;
+  for (const auto& slot : slots)
+    if (slot.kind != QuantityKind::kDistance) return;
+  int sides = 0;
+  for (const auto& w : s) {
+    if (isOneOf(w, {"and", "around", "back", "then"}) || isFront(w)) return;
+    sides += isSide(w) ? 1 : 0;
+  }
+  if (sides == 1) s[0] = "move";
+}
+
 // "wait 5", "stay there for 10 seconds": a number said with a verb of holding and with no
 // direction or unit of distance or angle is how long to hold ("seconds" is no known word), not
 // how far: the motion is the empty one ("wait 5" moved 15 cm).
@@ -390,6 +428,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   subjectOfAPlace(s);
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
+  goOfADistanceTurned(s, slots);
   if (s[0] == "turn") {
     degreesOfABareTurn(s, slots);
     canonicalizeTurn(s);
@@ -400,6 +439,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
     s.erase(std::remove(s.begin() + 1, s.end(), std::string("right")), s.end());
     return;
   }
+  smallMoveAhead(s);
   if (!isHold(s[0])) unitsOfBareNumbers(s, slots);
   canonicalizeDiagonal(s, slots);
 }

@@ -111,6 +111,13 @@ const std::vector<Rewrite>& fillerRewrites() {
         {{"excuse", "me"}, {}},
         {{"be", "so", "kind", "as", "to"}, {}},
         {{"be", "so", "kind", "and"}, {}},
+        {{"if", "you", "please"}, {}},
+        {{"if", "you", "can"}, {}},
+        {{"if", "you", "could"}, {}},
+        {{"if", "you", "would"}, {}},
+        {{"if", "you", "do", "not", "mind"}, {}},
+        {{"if", "possible"}, {}},
+        {{"yourself"}, {}},  // "turn yourself round", "move yourself back"
         {{"that", "is", "it"}, {}},
         {{"that", "is", "all"}, {}},
     };
@@ -189,6 +196,18 @@ const std::vector<Rewrite>& phraseRewrites() {
         // Where the speaker is, said from them: "over here" adds nothing, "from you" is "away".
         {{"i", "am", "over", "here"}, {"i", "am"}},
         {{"from", "you"}, {"away"}},
+        // Backing said with a particle or an object between ("back on up", "back her up").
+        {{"back", "out"}, {"move", "back"}},
+        {{"back", "on", "up"}, {"move", "back"}},
+        {{"back", "her", "up"}, {"move", "back"}},
+        {{"back", "him", "up"}, {"move", "back"}},
+        // A quarter of a whole turn is the turn of COMMANDS.md, 90 degrees.
+        {{"make", "a", "quarter", "turn"}, {"turn", "90", "degrees"}},
+        {{"do", "a", "quarter", "turn"}, {"turn", "90", "degrees"}},
+        {{"a", "quarter", "turn"}, {"90", "degrees"}},
+        // "go little bit forward" (an article left out), "proceed a further 5 m" (the number says it).
+        {{"little", "bit"}, {"a", "little"}},
+        {{"a", "further"}, {}},
         // Up is ahead when moving ("scoot up a bit", "go up and to the left diagonally"), once
         // "back up" has been read above.
         {{"move", "up"}, {"move", "forward"}},

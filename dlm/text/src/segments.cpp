@@ -51,6 +51,49 @@ std::size_t temporalLead(const Words& w, std::size_t i) {
   return n;
 }
 
+// "Can you go left? Like, four meters.", "I'm behind you! Three meters behind you!": a part
+// that is only a magnitude (no verb, no direction the part before did not say) completes the
+// part before it when that part said no amount and does not turn ("turn right, then 3 m to the
+// right" is two motions).
+void joinMagnitudes(std::vector<Words>& segments, std::vector<bool>& sentence, std::vector<bool>& apart) {
+  const auto has = [](const Words& s, auto pred) { return std::any_of(s.begin(), s.end(), pred); };
+  const auto number = [](const std::string& w) {
+    return isOneOf(w, {Standardizer::kNumberToken, "few", "couple", "several", "turn", "around"});
+  };
+  for (std::size_t i = 1; i < segments.size();) {
+    Words& before = segments[i - 1];
+    const Words& part = segments[i];
+    const bool restates = std::all_of(part.begin(), part.end(), [&](const std::string& w) {
+      return !isDirection(w) || std::find(before.begin(), before.end(), w) != before.end();
+    });
+    const bool magnitude = has(part, [](const std::string& w) { return w == Standardizer::kNumberToken; });
+    if (!sentence[i] || !magnitude || has(part, isMotionVerb) || !restates || has(before, number)) {
+      ++i;
+      continue;
+    }
+    for (const auto& w : part)
+      if (!isDirection(w)) before.push_back(w);
+    segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(i));
+    sentence.erase(sentence.begin() + static_cast<std::ptrdiff_t>(i));
+    apart.erase(apart.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+}
+
+// "go go go!", "go on", "move it", "I'll ring you later" (WordNet reads "ring" as a verb of
+// going): a verb of going with nothing of where or how far urges or chats. Said apart, after a
+// comma or in a sentence of its own, beside a part that moves, it is no motion of its own
+// ("turn left and go" still goes: COMMANDS.md's 1 m forward).
+bool pointsBack(const Words& segment);
+
+bool urges(const Words& segment) {
+  if (pointsBack(segment)) return false;  // "go to it", read with the place it points at
+  for (const auto& w : segment) {
+    if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
+    if (isMotionVerb(w) && !isOneOf(w, {"move", "come"})) return false;
+  }
+  return true;
+}
+
 // "when you've gone 2 m forward turn right": a clause of time said without a comma ends at the
 // next verb of motion once it has its own verb and a direction or number.
 bool endsTemporalClause(const Words& segment, const std::string& next) {
@@ -68,6 +111,8 @@ bool endsTemporalClause(const Words& segment, const std::string& next) {
 // noun, on "and" / "," before a new direction with its own number, and before a clause of time.
 std::vector<Words> splitSegments(const Words& w) {
   std::vector<Words> segments(1);
+  std::vector<bool> apart(1, false);     // the part began at a comma or a sentence end
+  std::vector<bool> sentence(1, false);  // at a sentence end
   for (std::size_t i = 0; i < w.size();) {
     std::size_t skip = 0;
     for (const auto& m : sequenceMarkers()) {
@@ -77,21 +122,50 @@ std::vector<Words> splitSegments(const Words& w) {
       }
     }
     const bool before_verb = i + 1 < w.size() && (isMotionVerb(w[i + 1]) || startsTurnNoun(w, i + 1));
+    // ", you're in the way", ", we are lost": after a comma, another subject starts a clause of
+    // its own (dropped as talk when it says nothing of motion).
+    const bool before_subject = i + 1 < w.size() && isOneOf(w[i + 1], {"you", "we", "she", "he", "they"});
+    if (skip == 0 && w[i] == "," && before_subject && !segments.back().empty()) skip = 1;
     if (skip == 0 && isOneOf(w[i], {"and", ",", "next"}) && before_verb) skip = 1;
-    if (skip == 0 && temporalLead(w, i) > 0 && !segments.back().empty()) segments.emplace_back();
-    if (skip == 0 && endsTemporalClause(segments.back(), w[i]) && !startsTurnNoun(w, i)) segments.emplace_back();
+    const bool clause = (temporalLead(w, i) > 0 && !segments.back().empty()) ||
+                        (endsTemporalClause(segments.back(), w[i]) && !startsTurnNoun(w, i));
+    if (skip == 0 && clause) {
+      segments.emplace_back();
+      apart.push_back(false);
+      sentence.push_back(false);
+    }
     if (skip == 0 && (w[i] == "," || w[i] == "and") && startsNewDirection(segments.back(), w, i + 1)) skip = 1;
     if (skip > 0) {
-      if (!segments.back().empty()) segments.emplace_back();
+      if (!segments.back().empty()) {
+        segments.emplace_back();
+        apart.push_back(false);
+        sentence.push_back(false);
+      }
+      apart.back() = isOneOf(w[i], {",", kBoundary});
+      sentence.back() = w[i] == kBoundary;
       i += skip;
       continue;
     }
     if (w[i] != ",") segments.back().push_back(w[i]);
     ++i;
   }
+  apart.resize(segments.size(), false);
+  sentence.resize(segments.size(), false);
+  for (std::size_t i = segments.size(); i-- > 1;) {
+    if (segments[i].empty()) {  // a sentence end right after a split: nothing of its own
+      segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(i));
+      apart.erase(apart.begin() + static_cast<std::ptrdiff_t>(i));
+      sentence.erase(sentence.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  }
+  joinMagnitudes(segments, sentence, apart);
+  const bool moves = std::any_of(segments.begin(), segments.end(), [](const Words& s) { return !urges(s); });
+  for (std::size_t i = segments.size(); i-- > 1;)
+    if (moves && apart[i] && urges(segments[i])) segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(i));
   std::vector<Words> cleaned;
   for (auto& s : segments) {
     if (!s.empty() && s.front() == "first") s.erase(s.begin());
+    if (s.size() > 1 && s.front() == "do" && isMotionVerb(s[1])) s.erase(s.begin());  // "do turn around"
     while (!s.empty() && s.front() == "and") s.erase(s.begin());
     while (!s.empty() && s.back() == "and") s.pop_back();
     if (!s.empty()) cleaned.push_back(std::move(s));

@@ -188,6 +188,20 @@ TEST(Standardizer, AnAngleFromStraightAheadIsTheAngleSaid) {
   EXPECT_DOUBLE_EQ(vague.slots[0].value, 2.0);
 }
 
+// A turn to one side with only a distance ends where going that way ends; a small move with no
+// direction goes forward; a said 45 deg restates a diagonal even without "at".
+TEST(Standardizer, TurnsWithADistanceAndSmallMovesWithoutADirection) {
+  EXPECT_EQ(standardizer().standardize("cut left, eight yards").text, "move left <num> m");
+  EXPECT_EQ(standardizer().standardize("turn left 90 degrees").text, "turn left <num> deg");
+  EXPECT_EQ(standardizer().standardize("advance slightly").text, "move forward a little");
+  EXPECT_EQ(standardizer().standardize("move straight a bit").text, "move straight a bit");
+  EXPECT_EQ(standardizer().standardize("forward-left diagonal, 45 degrees, 9.5 m").text,
+            "diagonally forward left <num> m");
+  EXPECT_EQ(standardizer().standardize("move forward and to the left, thirty degrees off straight ahead, 5 m").text,
+            "move <num> m at <num> deg to the left");
+  EXPECT_EQ(standardizer().standardize("turn right a quarter turn").text, "turn right <num> deg");
+}
+
 // Up is ahead for a robot on the floor, once "back up" is read as backing.
 TEST(Standardizer, UpIsForwardWhenMoving) {
   EXPECT_EQ(standardizer().standardize("move up a bit").text, "move forward a bit");

@@ -59,9 +59,11 @@ TEST(Standardizer, SmallMovesForwardAndBackAreSaidAsTrainingSaysThem) {
 
 // Idioms of backing, of the half turn and of a small amount, read as the motion they say.
 TEST(Standardizer, IdiomsOfBackingTurningRoundAndSmallAmounts) {
-  for (const char* said : {"back straight up 6 m", "back away 6 m", "back off 6 m"})
+  for (const char* said : {"back straight up 6 m", "back away 6 m", "back off 6 m", "back out 6 m", "back on up 6 m",
+                           "kindly reverse 6 m, if you please"})
     EXPECT_EQ(standardizer().standardize(said).text, "move back <num> m") << said;
-  for (const char* said : {"turn round", "could you spin round please", "about-turn", "spin one-eighty"})
+  for (const char* said : {"turn round", "could you spin round please", "about-turn", "spin one-eighty",
+                           "turn yourself round", "do turn around"})
     EXPECT_EQ(standardizer().standardize(said).text, "turn around") << said;
   EXPECT_EQ(standardizer().standardize("a hair to the left").text, "a bit to the left");
   EXPECT_EQ(standardizer().standardize("nudge forward a little").text, "a little forward");

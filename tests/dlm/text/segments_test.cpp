@@ -129,6 +129,29 @@ TEST(Standardizer, AClauseOfTimeRunsInTheOrderItSays) {
   EXPECT_EQ(standardizer().standardize("the box next to the wall is 4 m to your left").segments.size(), 1u);
 }
 
+// Said apart (after a comma or in a sentence of its own), a verb of going with nothing of where
+// or how far urges or chats, and a clause with another subject is talk; "and go" still goes.
+TEST(Standardizer, UrgingAndChatSaidApartAreNoMotion) {
+  EXPECT_EQ(standardizer().standardize("Go left 8 meters, go go go!").text, "move left <num> m");
+  EXPECT_EQ(standardizer().standardize("Back up two meters. Sorry, I'll ring you later.").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("Back up a few meters, you're in the way.").text, "move back a few m");
+  EXPECT_EQ(standardizer().standardize("turn left and go").segments.size(), 2u);
+  // A pointing clause stays, read with its place.
+  EXPECT_EQ(standardizer().standardize("there is a chair 3 m behind you, go to it").text,
+            "there is a object <num> m behind you move to it");
+}
+
+// A sentence that is only the amount completes the one before it when that one said none.
+TEST(Standardizer, AnAmountSaidInASentenceOfItsOwnCompletesThePartBefore) {
+  const auto r = standardizer().standardize("Can you go left? Like, four meters.");
+  EXPECT_EQ(r.text, "move left <num> m");
+  ASSERT_EQ(r.slots.size(), 1u);
+  EXPECT_EQ(r.slots[0].segment, 0u);
+  EXPECT_EQ(standardizer().standardize("I'm behind you! Three meters behind you!").segments.size(), 1u);
+  // After "then", or after a turn, it is a part of its own.
+  EXPECT_EQ(standardizer().standardize("turn right, then 3 m to the right").segments.size(), 2u);
+}
+
 // Going around with nothing to go around is the half turn; around a thing it is not.
 TEST(Standardizer, GoingAroundAloneIsAHalfTurn) {
   EXPECT_EQ(standardizer().standardize("come around").text, "turn around");

@@ -82,9 +82,10 @@ TEST(Standardizer, WordNetClassesAndIdioms) {
   // The second word of a pair is known: no pair mapping ("spin around" keeps "around").
   EXPECT_EQ(standardizer().standardize("spin around").text, "turn around");
   // A word said as an adjective or adverb is no thing named: "closer" (WordNet's rare noun, a
-  // person who closes) stays unknown, as the other words of the command say the move.
+  // person who closes) stays unknown, as the other words of the command say the move (a small
+  // one, which with no direction said goes forward).
   const auto closer = standardizer().standardize("move a little closer");
-  EXPECT_EQ(closer.text, "move a little");
+  EXPECT_EQ(closer.text, "move forward a little");
   EXPECT_EQ(closer.unknown_words, (std::vector<std::string>{"closer"}));
 }
 
