@@ -55,27 +55,32 @@ std::size_t temporalLead(const Words& w, std::size_t i) {
 // that is only a magnitude (no verb, no direction the part before did not say) completes the
 // part before it when that part said no amount and does not turn ("turn right, then 3 m to the
 // right" is two motions).
-void joinMagnitudes(std::vector<Words>& segments, std::vector<bool>& sentence, std::vector<bool>& apart) {
+// A part as cut: its words, and how it began.
+struct Part {
+  Words words;
+  bool apart = false;     ///< at a comma or a sentence end
+  bool sentence = false;  ///< at a sentence end
+};
+
+void joinMagnitudes(std::vector<Part>& parts) {
   const auto has = [](const Words& s, auto pred) { return std::any_of(s.begin(), s.end(), pred); };
-  const auto number = [](const std::string& w) {
+  const auto amount = [](const std::string& w) {
     return isOneOf(w, {Standardizer::kNumberToken, "few", "couple", "several", "turn", "around"});
   };
-  for (std::size_t i = 1; i < segments.size();) {
-    Words& before = segments[i - 1];
-    const Words& part = segments[i];
+  for (std::size_t i = 1; i < parts.size();) {
+    Words& before = parts[i - 1].words;
+    const Words& part = parts[i].words;
     const bool restates = std::all_of(part.begin(), part.end(), [&](const std::string& w) {
       return !isDirection(w) || std::find(before.begin(), before.end(), w) != before.end();
     });
     const bool magnitude = has(part, [](const std::string& w) { return w == Standardizer::kNumberToken; });
-    if (!sentence[i] || !magnitude || has(part, isMotionVerb) || !restates || has(before, number)) {
+    if (!parts[i].sentence || !magnitude || has(part, isMotionVerb) || !restates || has(before, amount)) {
       ++i;
       continue;
     }
     for (const auto& w : part)
       if (!isDirection(w)) before.push_back(w);
-    segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(i));
-    sentence.erase(sentence.begin() + static_cast<std::ptrdiff_t>(i));
-    apart.erase(apart.begin() + static_cast<std::ptrdiff_t>(i));
+    parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
   }
 }
 
@@ -94,6 +99,12 @@ bool urges(const Words& segment) {
   return true;
 }
 
+void dropUrging(std::vector<Part>& parts) {
+  const bool moves = std::any_of(parts.begin(), parts.end(), [](const Part& p) { return !urges(p.words); });
+  for (std::size_t i = parts.size(); moves && i-- > 1;)
+    if (parts[i].apart && urges(parts[i].words)) parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
+}
+
 // "when you've gone 2 m forward turn right": a clause of time said without a comma ends at the
 // next verb of motion once it has its own verb and a direction or number.
 bool endsTemporalClause(const Words& segment, const std::string& next) {
@@ -107,12 +118,9 @@ bool endsTemporalClause(const Words& segment, const std::string& next) {
   return said;
 }
 
-// Splits on sequence markers, on "and" / "," / "next" before a motion verb or a turn said as a
-// noun, on "and" / "," before a new direction with its own number, and before a clause of time.
-std::vector<Words> splitSegments(const Words& w) {
-  std::vector<Words> segments(1);
-  std::vector<bool> apart(1, false);     // the part began at a comma or a sentence end
-  std::vector<bool> sentence(1, false);  // at a sentence end
+// The command cut into parts at its markers (splitSegments), each with how it began.
+std::vector<Part> cutParts(const Words& w) {
+  std::vector<Part> parts(1);
   for (std::size_t i = 0; i < w.size();) {
     std::size_t skip = 0;
     for (const auto& m : sequenceMarkers()) {
@@ -121,49 +129,41 @@ std::vector<Words> splitSegments(const Words& w) {
         break;
       }
     }
+    const Words& current = parts.back().words;
     const bool before_verb = i + 1 < w.size() && (isMotionVerb(w[i + 1]) || startsTurnNoun(w, i + 1));
     // ", you're in the way", ", we are lost": after a comma, another subject starts a clause of
     // its own (dropped as talk when it says nothing of motion).
     const bool before_subject = i + 1 < w.size() && isOneOf(w[i + 1], {"you", "we", "she", "he", "they"});
-    if (skip == 0 && w[i] == "," && before_subject && !segments.back().empty()) skip = 1;
+    if (skip == 0 && w[i] == "," && before_subject && !current.empty()) skip = 1;
     if (skip == 0 && isOneOf(w[i], {"and", ",", "next"}) && before_verb) skip = 1;
-    const bool clause = (temporalLead(w, i) > 0 && !segments.back().empty()) ||
-                        (endsTemporalClause(segments.back(), w[i]) && !startsTurnNoun(w, i));
-    if (skip == 0 && clause) {
-      segments.emplace_back();
-      apart.push_back(false);
-      sentence.push_back(false);
-    }
-    if (skip == 0 && (w[i] == "," || w[i] == "and") && startsNewDirection(segments.back(), w, i + 1)) skip = 1;
+    const bool clause =
+        (temporalLead(w, i) > 0 && !current.empty()) || (endsTemporalClause(current, w[i]) && !startsTurnNoun(w, i));
+    if (skip == 0 && clause) parts.emplace_back();
+    if (skip == 0 && (w[i] == "," || w[i] == "and") && startsNewDirection(parts.back().words, w, i + 1)) skip = 1;
     if (skip > 0) {
-      if (!segments.back().empty()) {
-        segments.emplace_back();
-        apart.push_back(false);
-        sentence.push_back(false);
-      }
-      apart.back() = isOneOf(w[i], {",", kBoundary});
-      sentence.back() = w[i] == kBoundary;
+      if (!parts.back().words.empty()) parts.emplace_back();
+      parts.back().apart = isOneOf(w[i], {",", kBoundary});
+      parts.back().sentence = w[i] == kBoundary;
       i += skip;
       continue;
     }
-    if (w[i] != ",") segments.back().push_back(w[i]);
+    if (w[i] != ",") parts.back().words.push_back(w[i]);
     ++i;
   }
-  apart.resize(segments.size(), false);
-  sentence.resize(segments.size(), false);
-  for (std::size_t i = segments.size(); i-- > 1;) {
-    if (segments[i].empty()) {  // a sentence end right after a split: nothing of its own
-      segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(i));
-      apart.erase(apart.begin() + static_cast<std::ptrdiff_t>(i));
-      sentence.erase(sentence.begin() + static_cast<std::ptrdiff_t>(i));
-    }
-  }
-  joinMagnitudes(segments, sentence, apart);
-  const bool moves = std::any_of(segments.begin(), segments.end(), [](const Words& s) { return !urges(s); });
-  for (std::size_t i = segments.size(); i-- > 1;)
-    if (moves && apart[i] && urges(segments[i])) segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(i));
+  parts.erase(std::remove_if(parts.begin(), parts.end(), [](const Part& p) { return p.words.empty(); }), parts.end());
+  return parts;
+}
+
+// Splits on sequence markers, on "and" / "," / "next" before a motion verb or a turn said as a
+// noun, on "and" / "," before a new direction with its own number, before a clause of time and
+// before another subject after a comma; then joins an amount said on its own and drops urging.
+std::vector<Words> splitSegments(const Words& w) {
+  std::vector<Part> parts = cutParts(w);
+  joinMagnitudes(parts);
+  dropUrging(parts);
   std::vector<Words> cleaned;
-  for (auto& s : segments) {
+  for (auto& part : parts) {
+    Words& s = part.words;
     if (!s.empty() && s.front() == "first") s.erase(s.begin());
     if (s.size() > 1 && s.front() == "do" && isMotionVerb(s[1])) s.erase(s.begin());  // "do turn around"
     while (!s.empty() && s.front() == "and") s.erase(s.begin());
