@@ -118,6 +118,11 @@ const std::vector<Rewrite>& fillerRewrites() {
         {{"if", "you", "do", "not", "mind"}, {}},
         {{"if", "possible"}, {}},
         {{"yourself"}, {}},  // "turn yourself round", "move yourself back"
+        // A reason or a time said beside the command is a sentence of its own ("back up 2 m,
+        // because I'm trying to get past", "go right 7 m while I finish this call").
+        {{"because"}, {kBoundary}},
+        {{"while", "i"}, {kBoundary, "i"}},
+        {{"while", "we"}, {kBoundary, "we"}},
         {{"that", "is", "it"}, {}},
         {{"that", "is", "all"}, {}},
     };

@@ -101,8 +101,11 @@ bool urges(const Words& segment) {
 
 void dropUrging(std::vector<Part>& parts) {
   const bool moves = std::any_of(parts.begin(), parts.end(), [](const Part& p) { return !urges(p.words); });
-  for (std::size_t i = parts.size(); moves && i-- > 1;)
-    if (parts[i].apart && urges(parts[i].words)) parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
+  // The first part is apart when the next one is ("hang on, go forward 3 m", "coming through!").
+  for (std::size_t i = parts.size(); moves && i-- > 0;) {
+    const bool apart = i > 0 ? parts[i].apart : parts.size() > 1 && parts[1].apart;
+    if (apart && urges(parts[i].words)) parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
+  }
 }
 
 // "when you've gone 2 m forward turn right": a clause of time said without a comma ends at the

@@ -45,7 +45,13 @@ TEST(Standardizer, AClauseThatOnlyPointsAtAPlaceIsReadWithIt) {
   // A bare verb of going beside a part that says where the place is goes there.
   EXPECT_EQ(standardizer().standardize("I'm 3 meters to your left. Come.").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("the elevator is 12 meters ahead, go").segments.size(), 1u);
-  EXPECT_EQ(standardizer().standardize("turn left and go").segments.size(), 2u);  // no place said
+  EXPECT_EQ(standardizer().standardize("turn left and go").segments.size(), 2u);
+  // The first part too, when the next is said apart; a reason or a time beside the command is
+  // a sentence of its own.
+  EXPECT_EQ(standardizer().standardize("Coming through! Back up a meter!").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("back up 2 meters because I'm trying to get past").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("go right 7 meters while I finish this call").segments.front(),
+            "move right <num> m");  // no place said
   // A pointing word with no verb of going is talk, dropped as before.
   EXPECT_EQ(standardizer().standardize("over there, turn left").text, "turn left");
   // A clause with a direction, a number or a turn is a part of its own.
@@ -136,6 +142,12 @@ TEST(Standardizer, UrgingAndChatSaidApartAreNoMotion) {
   EXPECT_EQ(standardizer().standardize("Back up two meters. Sorry, I'll ring you later.").text, "move back <num> m");
   EXPECT_EQ(standardizer().standardize("Back up a few meters, you're in the way.").text, "move back a few m");
   EXPECT_EQ(standardizer().standardize("turn left and go").segments.size(), 2u);
+  // The first part too, when the next is said apart; a reason or a time beside the command is
+  // a sentence of its own.
+  EXPECT_EQ(standardizer().standardize("Coming through! Back up a meter!").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("back up 2 meters because I'm trying to get past").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("go right 7 meters while I finish this call").segments.front(),
+            "move right <num> m");
   // A pointing clause stays, read with its place.
   EXPECT_EQ(standardizer().standardize("there is a chair 3 m behind you, go to it").text,
             "there is a object <num> m behind you move to it");
