@@ -17,11 +17,12 @@ namespace {
 
 // The shipped model (md5 5dc24a8d..., trained on the long-coverage set) measures 96.7 %, 94.4 %
 // and 90.0 % on these slices with the default sampler and the reading of 2026-12-24, 98.0, 95.0
-// and 90.0 % with the reading rules of that evening (the model
-// before it, md5 4a999ea4..., trained on people's range alone: 96.3, 91.9 and 90.0 %).
+// and 90.0 % with the reading rules of that evening, 98.0, 98.1 and 93.8 % with those of that
+// night (the model before it, md5 4a999ea4..., trained on people's range alone: 96.3, 91.9 and
+// 90.0 % with the reading of 2026-12-24).
 constexpr double kTestFloor = 0.94;        // pose SR on the test slice
-constexpr double kFreshBlindFloor = 0.91;  // pose SR on the fresh blind slice
-constexpr double kOldBlindFloor = 0.87;    // pose SR on the old blind slice
+constexpr double kFreshBlindFloor = 0.94;  // pose SR on the fresh blind slice
+constexpr double kOldBlindFloor = 0.90;    // pose SR on the old blind slice
 const std::string kModel = std::string(S2T_SOURCE_DIR) + "/" + model::kDefaultModelFile;
 const std::string kBlind = std::string(S2T_SOURCE_DIR) + "/tests/dlm/blind/";
 
