@@ -89,7 +89,7 @@ TEST(Tokenizer, NumericChannelCarriesUnseenValues) {
   const Standardizer s;
   const auto tok = Tokenizer::build(corpus());
   // 7.3 m and 137 degrees never occur in the corpus; their values still reach the model.
-  const auto e = tok.encode(s.standardize("move forward 7.3 meters then turn left 137 degrees then wait 4"));
+  const auto e = tok.encode(s.standardize("move forward 7.3 meters then turn left 137 degrees then take 4 steps"));
   std::vector<float> values;
   for (std::size_t i = 0; i < e.length; ++i) {
     if (e.ids[i] == Tokenizer::kNum) {
