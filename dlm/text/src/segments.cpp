@@ -51,16 +51,17 @@ std::size_t temporalLead(const Words& w, std::size_t i) {
   return n;
 }
 
-// "Can you go left? Like, four meters.", "I'm behind you! Three meters behind you!": a part
-// that is only a magnitude (no verb, no direction the part before did not say) completes the
-// part before it when that part said no amount and does not turn ("turn right, then 3 m to the
-// right" is two motions).
 // A part as cut: its words, and how it began.
 struct Part {
   Words words;
   bool apart = false;     ///< at a comma or a sentence end
   bool sentence = false;  ///< at a sentence end
 };
+
+// "Can you go left? Like, four meters.", "I'm behind you! Three meters behind you!": a part
+// said in a sentence of its own that is only a magnitude (no verb, no direction the part before
+// did not say) completes the part before it when that part said no amount and does not turn
+// ("turn right, then 3 m to the right" is two motions).
 
 void joinMagnitudes(std::vector<Part>& parts) {
   const auto has = [](const Words& s, auto pred) { return std::any_of(s.begin(), s.end(), pred); };
