@@ -12,7 +12,10 @@
 //     "diagonally [to the] left|right" with neither front nor back is forward, as COMMANDS.md's
 //     diagonals are unless said back; a forward diagonal with "at <num> deg" of another angle
 //     is that angle to the side: "to the left|right";
-//   - "at a <num> deg angle", "at an angle of <num> deg" -> "at <num> deg";
+//   - "at a <num> deg angle", "at an angle of <num> deg" -> "at <num> deg"; an angle's
+//     reference "of|off|from [straight] ahead|forward" after its side or its "deg" is dropped
+//     (every translation's angle is from the heading); 45 deg after a diagonal restates it with
+//     or without "at";
 //   - a motion whose only numbers are angles turns: "move left <num> deg" -> "turn left <num> deg"
 //     (a verb of turning read as going), "left <num> deg" -> "turn left <num> deg"; so does one
 //     with a spin word and no distance ("clockwise <num>" -> "turn clockwise <num> deg");
@@ -22,9 +25,14 @@
 //   - one distance, one angle of at most 90 degrees and one side, with no front, rear or place:
 //     "move <num> m at <num> deg to the left|right" whatever the other words ("move <num> deg
 //     to the right for <num> m"), and at 45 degrees "move <num> m diagonally forward left|right";
+//     beside an angle, "a couple [of] m" / "a few m" is that distance, with a slot of its own;
+//   - "turn left|right <num> m" (only distances, one side) -> "move left|right <num> m": it ends
+//     where going that way ends;
+//   - a small move with no direction and no number goes forward ("move a little" -> "move
+//     forward a little", "move slightly" likewise); a small amount said twice is said once;
 //   - a statement of place names its goal in two words, as trained: "the person waiting for
 //     you is ..." -> "the person is ...", "your target is" -> "the target is" (not where the
-//     subject holds the speaker, a number or a direction);
+//     subject holds a number or a direction); "where ... is" names "the spot";
 //   - "over to the|your" -> "to the|your"; "left of you" -> "on your left", "to|on the left of
 //     you" -> "to|on your left";
 //   - turns: a number without a unit is degrees ("turn right <num>" -> "turn right <num> deg");
@@ -33,10 +41,13 @@
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left"; with no number,
 //     "turn clockwise|counterclockwise" -> "turn right|left" (a quarter turn, COMMANDS.md), and
 //     "turn around" keeps no side ("turn around to the left" -> "turn around");
-//   - holds: "stop right (there|now)" -> "stop" ("right" is the intensifier there).
+//   - holds: "stop right (there|now)" -> "stop" ("right" is the intensifier there); a number
+//     with a verb of holding and no direction or unit is a time, dropped with its slot ("wait
+//     <num>" -> "wait").
 // It never changes a direction's sense or a number's value (a bare number gets the unit
 // COMMANDS.md gives it: degrees in a turn, metres in a translation); a slot is removed only
-// where the number restates the diagonal.
+// where the number restates the diagonal or is a time to hold, and added only for a vague
+// distance beside an angle.
 
 #include <string>
 #include <vector>
