@@ -225,14 +225,12 @@ std::optional<double> saidAngle(const Words& s, const std::vector<NumericSlot>& 
 // words).
 void addVagueDistance(const Words& s, std::vector<NumericSlot>& slots) {
   if (slots.size() != 1 || slots[0].kind != QuantityKind::kAngle) return;
-  for (std::size_t i = 0; i + 2 < s.size(); ++i) {
-    if (s[i] != "a") continue;
-    const bool couple = s[i + 1] == "couple", few = s[i + 1] == "few";
-    const std::size_t unit = couple && s[i + 2] == "of" ? i + 3 : i + 2;
-    if (!(couple || few) || unit >= s.size() || s[unit] != "m") continue;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto vague = vagueCountAt(s, i);
+    if (!vague || i + vague->words >= s.size() || s[i + vague->words] != "m") continue;
     NumericSlot distance;
     distance.kind = QuantityKind::kDistance;
-    distance.value = distance.spoken = couple ? 2.0 : 3.0;
+    distance.value = distance.spoken = vague->count;
     distance.spoken_unit = "m";
     distance.segment = slots[0].segment;
     slots.insert(slots.begin(), distance);

@@ -296,6 +296,13 @@ bool isMotionWord(const std::string& word) {
   return isMotionVerb(word) || isDirection(word);
 }
 
+std::optional<VagueCount> vagueCountAt(const Words& w, std::size_t i) {
+  if (matchesAt(w, i, {"a", "few"})) return VagueCount{3, 2};
+  if (matchesAt(w, i, {"a", "couple", "of"})) return VagueCount{2, 3};
+  if (matchesAt(w, i, {"a", "couple"})) return VagueCount{2, 2};
+  return std::nullopt;
+}
+
 bool isFiller(const std::string& w) {
   for (const auto& r : fillerRewrites()) {
     if (r.from.size() == 1 && r.from[0] == w) return true;

@@ -7,6 +7,8 @@
 // fixed order (it must not depend on hashing: the tokenizer and spelling use it). Number words
 // and unit words come from dlm/text/spoken_numbers.h. Thread-safe (read-only after first use).
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +44,15 @@ const std::vector<Words>& sequenceMarkers();
 
 /// A filler word: known (never spelling-corrected into something else) but not a target.
 bool isFiller(const std::string& word);
+
+/// COMMANDS.md's vague counts said as words: "a few" is 3, "a couple [of]" is 2.
+struct VagueCount {
+  int count = 0;
+  std::size_t words = 0;  ///< how many words say it
+};
+
+/// The vague count said at `i`, if one is.
+std::optional<VagueCount> vagueCountAt(const Words& words, std::size_t i);
 
 /// Every built-in word, canonical words and variants, without duplicates, in fixed order.
 const Words& builtinVocabulary();

@@ -98,22 +98,15 @@ Words readInchAsVerb(const Words& w) {
 Words readVagueCounts(const Words& w) {
   Words out;
   for (std::size_t i = 0; i < w.size();) {
-    std::size_t n = 0;
-    const char* count = nullptr;
-    if (matchesAt(w, i, {"a", "few"})) {
-      n = 2, count = "3";
-    } else if (matchesAt(w, i, {"a", "couple", "of"})) {
-      n = 3, count = "2";
-    } else if (matchesAt(w, i, {"a", "couple"})) {
-      n = 2, count = "2";
-    }
-    const auto unit = n > 0 && i + n < w.size() ? readUnit(w[i + n]) : std::nullopt;
+    const auto vague = vagueCountAt(w, i);
+    const std::size_t after = vague ? i + vague->words : i;
+    const auto unit = vague && after < w.size() ? readUnit(w[after]) : std::nullopt;
     if (!unit || *unit == SpokenUnit::kMetre || unitInfo(*unit).kind != QuantityKind::kDistance) {
       out.push_back(w[i++]);
       continue;
     }
-    out.emplace_back(count);
-    i += n;
+    out.push_back(std::to_string(vague->count));
+    i = after;
   }
   return out;
 }

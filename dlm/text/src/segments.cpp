@@ -133,15 +133,14 @@ std::vector<Part> cutParts(const Words& w) {
         break;
       }
     }
-    const Words& current = parts.back().words;
     const bool before_verb = i + 1 < w.size() && (isMotionVerb(w[i + 1]) || startsTurnNoun(w, i + 1));
     // ", you're in the way", ", we are lost": after a comma, another subject starts a clause of
     // its own (dropped as talk when it says nothing of motion).
     const bool before_subject = i + 1 < w.size() && isOneOf(w[i + 1], {"you", "we", "she", "he", "they"});
-    if (skip == 0 && w[i] == "," && before_subject && !current.empty()) skip = 1;
+    if (skip == 0 && w[i] == "," && before_subject && !parts.back().words.empty()) skip = 1;
     if (skip == 0 && isOneOf(w[i], {"and", ",", "next"}) && before_verb) skip = 1;
-    const bool clause =
-        (temporalLead(w, i) > 0 && !current.empty()) || (endsTemporalClause(current, w[i]) && !startsTurnNoun(w, i));
+    const bool clause = (temporalLead(w, i) > 0 && !parts.back().words.empty()) ||
+                        (endsTemporalClause(parts.back().words, w[i]) && !startsTurnNoun(w, i));
     if (skip == 0 && clause) parts.emplace_back();
     if (skip == 0 && (w[i] == "," || w[i] == "and") && startsNewDirection(parts.back().words, w, i + 1)) skip = 1;
     if (skip > 0) {
