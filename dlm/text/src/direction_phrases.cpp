@@ -113,8 +113,12 @@ void canonicalizeTurn(Words& s) {
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 2));
     }
   }
-  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    if (s[i] == "by" && isNumber(s[i + 1])) s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {  // "to left", "left side": the side said plainly
+    if (s[i] == "to" && isSide(s[i + 1])) s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+    if (isSide(s[i]) && s[i + 1] == "side") s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 1));
+  }
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {  // "by 30 deg", "of seventy five degree"
+    if ((s[i] == "by" || s[i] == "of") && isNumber(s[i + 1])) s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
   }
   // With no angle said, a turn is a quarter turn to its side (COMMANDS.md), and clockwise is
   // the right: "turn clockwise" is "turn right". With an angle the spin words stay as trained.
@@ -142,6 +146,22 @@ bool canonicalizeTurnNoun(Words& s) {
   s.erase(s.begin(), s.begin() + (trailing_turn ? 4 : 3));
   s.insert(s.begin(), {"turn", side});
   return true;
+}
+
+// "make a turn to the left", "make turn to left", "then a left turn", "followed by a u-turn"
+// (read "a turn around"): a turn said as a noun, with or without a verb of doing, is the turn
+// ("a left turn" turned 18 deg, "make a turn to the left" 16).
+void turnOfATurnNoun(Words& s) {
+  std::size_t i = isOneOf(s[0], {"make", "take", "do"}) ? 1 : 0;
+  if (i < s.size() && s[i] == "a") ++i;
+  if (i == 0 || i + 1 >= s.size()) return;
+  if (s[i] == "turn") {
+    s.erase(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i));
+  } else if (i + 1 < s.size() && isSide(s[i]) && s[i + 1] == "turn") {
+    const std::string side = s[i];
+    s.erase(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i + 2));
+    s.insert(s.begin(), {"turn", side});
+  }
 }
 
 // The first front/rear ... side window, widened over the glue words around it.
@@ -418,14 +438,30 @@ void smallAmountOnce(Words& s) {
   }
 }
 
+// "then 3 m more", "two more meters": "more" beside a distance says it adds to what was done,
+// which every part of a sequence does (each runs from where the last ended); the distance is said
+// as trained ("two meters more" went 1.3 m).
+void dropMoreOfADistance(Words& s) {
+  for (std::size_t i = 1; i < s.size();) {
+    const bool after_distance =
+        isUnitWord(s[i - 1]) || (isNumber(s[i - 1]) && i + 1 < s.size() && isUnitWord(s[i + 1]));
+    if (s[i] == "more" && after_distance)
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+    else
+      ++i;
+  }
+}
+
 void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   if (s.empty()) return;
+  dropMoreOfADistance(s);
   dropOverBeforeTo(s);
   smallAmountOnce(s);
   sideOfYou(s);
   subjectOfAPlace(s);
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
+  turnOfATurnNoun(s);
   goOfADistanceTurned(s, slots);
   if (s[0] == "turn") {
     degreesOfABareTurn(s, slots);

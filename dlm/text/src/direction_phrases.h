@@ -40,7 +40,12 @@
 //     "turn left by <num> deg" -> "turn left
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left"; with no number,
 //     "turn clockwise|counterclockwise" -> "turn right|left" (a quarter turn, COMMANDS.md), and
-//     "turn around" keeps no side ("turn around to the left" -> "turn around");
+//     "turn around" keeps no side ("turn around to the left" -> "turn around"); "turn to left",
+//     "turn left side" -> "turn left", "of <num> deg" -> "<num> deg"; a turn said as a noun,
+//     with or without make|take|do, is the turn ("make a turn to the left" -> "turn left", "a
+//     left turn" -> "turn left");
+//   - "more" beside a distance is dropped ("<num> m more", "<num> more m"): every part of a
+//     sequence runs from where the last one ended;
 //   - holds: "stop right (there|now)" -> "stop" ("right" is the intensifier there); a number
 //     with a verb of holding and no direction or unit is a time, dropped with its slot ("wait
 //     <num>" -> "wait").

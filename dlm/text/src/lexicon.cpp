@@ -162,6 +162,14 @@ void addDiagonals(std::vector<Rewrite>& r) {
   r.push_back({{"diagonal"}, {"diagonally"}});
 }
 
+// A step said small is the small move ("take a small step forward" went 1.25 m).
+void addSmallSteps(std::vector<Rewrite>& r) {
+  for (const char* size : {"small", "little", "tiny", "baby", "short"}) {
+    r.push_back({{"take", "a", size, "step"}, {"move", "a", "little"}});
+    r.push_back({{"a", size, "step"}, {"a", "little"}});
+  }
+}
+
 const std::vector<Rewrite>& phraseRewrites() {
   static const std::vector<Rewrite> r = [] {
     std::vector<Rewrite> v = {
@@ -253,6 +261,8 @@ const std::vector<Rewrite>& phraseRewrites() {
         // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a
         // slight turn like "slightly left", "nudge forward" a small move.
         {{"nudge"}, {"slightly"}},
+        // "barely" says how much as "slightly" does ("turn left but just barely").
+        {{"barely"}, {"slightly"}},
         // Where the person is: one wording for the goal phrases.
         {{"my", "position", "is"}, {"i", "am"}},
         {{"you", "will", "find", "me"}, {"i", "am"}},
@@ -263,6 +273,7 @@ const std::vector<Rewrite>& phraseRewrites() {
     };
     addHalfTurns(v);
     addDiagonals(v);
+    addSmallSteps(v);
     return v;
   }();
   return r;

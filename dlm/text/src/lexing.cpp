@@ -149,6 +149,9 @@ void pushToken(std::string token, Words& out) {
   }
 }
 
+// A list item's number closed by a bracket, "1)", kept as a word of its own (readListMarkers).
+constexpr const char* kItemBracket = ")";
+
 Words lex(const std::string& s) {
   Words out;
   std::string token;
@@ -156,10 +159,19 @@ Words lex(const std::string& s) {
     pushToken(std::move(token), out);
     token.clear();
   };
+  int open_brackets = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const char c = s[i];
     const char prev = i > 0 ? s[i - 1] : ' ';
     const char next = i + 1 < s.size() ? s[i + 1] : ' ';
+    open_brackets += c == '(' ? 1 : 0;
+    if (c == ')' && open_brackets == 0 && !token.empty() &&
+        std::all_of(token.begin(), token.end(), isDigit)) {  // "2)", not "(about 2)"
+      flush();
+      out.emplace_back(kItemBracket);
+      continue;
+    }
+    if (c == ')' && open_brackets > 0) --open_brackets;
     if (isAlpha(c) || isDigit(c) || c == '\'') {
       token.push_back(c);
     } else if ((c == '.' || c == '/') && isDigit(next) && (isDigit(prev) || (c == '.' && token.empty()))) {
@@ -182,6 +194,44 @@ Words lex(const std::string& s) {
     }
   }
   flush();
+  return out;
+}
+
+// The number of a list item `n` at w[i] ("2", "two"), with "step" before it or not: how many
+// words, 0 when none. Its closing mark (")", ".", ",", ":") must follow.
+std::size_t listItemAt(const Words& w, std::size_t i, int n) {
+  static const Words kWords = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine"};
+  const std::size_t lead = i < w.size() && w[i] == "step" ? 1 : 0;
+  const std::size_t at = i + lead;
+  if (at + 1 >= w.size() || n < 1 || n > static_cast<int>(kWords.size())) return 0;
+  const bool number = w[at] == std::to_string(n) || (lead == 1 && w[at] == kWords[static_cast<std::size_t>(n - 1)]);
+  const bool mark = w[at + 1] == kItemBracket || w[at + 1] == kBoundary || w[at + 1] == ",";
+  return number && mark ? lead + 2 : 0;
+}
+
+// "1) forward 3 m 2) turn right 90 degrees", "1. forward 2 m 2. turn right", "Step one, turn
+// left. Step two, ...": steps numbered 1, 2, 3 ... in order, the first at the start (after
+// filler), are the parts of a sequence: each number and its mark become a sentence end (the
+// numbers were read as distances). Fewer than two items is no list. Brackets left are dropped.
+Words readListMarkers(const Words& w) {
+  std::size_t first = 0;
+  while (first < w.size() && (isFiller(w[first]) || w[first] == "," || w[first] == kBoundary)) ++first;
+  std::vector<std::pair<std::size_t, std::size_t>> items;  // [begin, end) of each item's number
+  for (std::size_t i = first; i < w.size(); ++i) {
+    if (items.empty() && i > first) break;
+    const std::size_t n = listItemAt(w, i, static_cast<int>(items.size()) + 1);
+    if (n > 0) items.emplace_back(i, i + n), i += n - 1;
+  }
+  Words out;
+  std::size_t item = 0;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (items.size() >= 2 && item < items.size() && i == items[item].first) {
+      out.emplace_back(kBoundary);
+      i = items[item++].second - 1;
+      continue;
+    }
+    if (w[i] != kItemBracket) out.push_back(w[i]);
+  }
   return out;
 }
 
@@ -224,7 +274,7 @@ Words lexWords(std::string_view text, const StandardizerOptions& options, Standa
   out.invalid_utf8 = d.invalid_utf8;
   Words words;
   std::size_t count = 0;
-  for (const auto& w : lex(d.ascii)) {
+  for (const auto& w : readListMarkers(lex(d.ascii))) {
     // Hesitations carry no motion and do not count: twenty "um"s must not push the command's
     // own words past the cap (max_chars still bounds the work).
     if (w != kBoundary && w != "," && !isFiller(w) && ++count > options.max_words) {

@@ -7,7 +7,10 @@
 // keeping numbers whole ("2.5", "-3", "1/2", "1,000" -> "1000") and splitting glued units
 // ("5m" -> "5" "m", "5in" -> "5" "inch", "2nd" -> "2"); a sentence end becomes kBoundary and a
 // ',' or ':' stays a word ","; contractions are expanded ("don't" -> "do not", "robot's" ->
-// "robot"). The truncated / non_ascii / invalid_utf8 flags of `out` are set. Pure, thread-safe.
+// "robot"). Steps numbered 1, 2, 3 ... in order from the start ("1) forward 3 m 2) turn right",
+// "Step one, turn left. Step two, ..."; at least two) are sentences: each number and its mark
+// becomes kBoundary, as a number it would be read as a distance. The truncated / non_ascii /
+// invalid_utf8 flags of `out` are set. Pure, thread-safe.
 
 #include <string_view>
 

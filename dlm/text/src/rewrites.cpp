@@ -95,6 +95,20 @@ Words readInchAsVerb(const Words& w) {
   return out;
 }
 
+Words readSmallAsAmount(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const bool amount =
+        w[i] == "small" && (i == 0 || w[i - 1] != "a") &&
+        (i + 1 == w.size() || isDirection(w[i + 1]) || isOneOf(w[i + 1], {"to", "and", ","}) || w[i + 1] == kBoundary);
+    if (amount)
+      out.insert(out.end(), {"a", "little"});
+    else
+      out.push_back(w[i]);
+  }
+  return out;
+}
+
 Words readVagueCounts(const Words& w) {
   Words out;
   for (std::size_t i = 0; i < w.size();) {
@@ -113,7 +127,7 @@ Words readVagueCounts(const Words& w) {
 
 Words cleanUp(const Words& words) {
   const Words rewritten = applyRewrites(applyRewrites(words, fillerRewrites()), phraseRewrites());
-  return readInchAsVerb(readVagueCounts(dropIntensifiers(readHalfTurns(rewritten))));
+  return readSmallAsAmount(readInchAsVerb(readVagueCounts(dropIntensifiers(readHalfTurns(rewritten)))));
 }
 
 Words collapseRepeats(const Words& w) {

@@ -31,13 +31,17 @@ Words dropIntensifiers(const Words& words);
 /// "move a little", the small move it means.
 Words readInchAsVerb(const Words& words);
 
+/// "small" said of how far, not of a thing ("you go forward, only small", "turn small to the
+/// left": at the end, or before a direction, "to", "and" or a comma): the small amount "a
+/// little". "a small step" is a phrase of the lexicon.
+Words readSmallAsAmount(const Words& words);
+
 /// "a few feet", "a couple of inches": COMMANDS.md's vague counts (a few = 3, a couple = 2) of a
 /// unit other than metres are that number of the unit. With metres they keep the trained
 /// wording ("a few meters"), which the model reads as 3 m.
 Words readVagueCounts(const Words& words);
 
-/// applyRewrites() with the filler table, then with the phrase table, then the three readings
-/// above.
+/// applyRewrites() with the filler table, then with the phrase table, then the readings above.
 Words cleanUp(const Words& words);
 
 /// "go go forward", "proceed onward" (-> "move forward forward"): one of each repeat. Digits

@@ -15,8 +15,10 @@ namespace {
 // own number in a segment that already has a direction and a number starts the next motion.
 bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) {
   auto has = [&](auto pred) { return std::any_of(segment.begin(), segment.end(), pred); };
-  const auto number = [](const std::string& x) {  // a vague count says a distance as a number does
-    return x == Standardizer::kNumberToken || x == "few" || x == "couple" || x == "several";
+  // A vague count says a distance as a number does, and a small amount an amount ("turn right a
+  // bit, forward half a meter").
+  const auto number = [](const std::string& x) {
+    return isOneOf(x, {Standardizer::kNumberToken, "few", "couple", "several", "little", "bit", "slightly"});
   };
   if (next >= w.size() || !isDirection(w[next]) || !has(number) || !has(isDirection)) return false;
   for (std::size_t j = next + 1; j < w.size() && j < next + 4 && w[j] != ","; ++j) {
@@ -29,8 +31,9 @@ bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) 
 // "take a left", "make a right turn": a turn said as a noun, which starts a motion as a verb
 // does ("turn around and take a left" is two parts).
 bool startsTurnNoun(const Words& w, std::size_t next) {
-  return next + 2 < w.size() && isOneOf(w[next], {"take", "make", "do"}) && w[next + 1] == "a" &&
-         (w[next + 2] == "left" || w[next + 2] == "right");
+  if (next + 1 >= w.size() || !isOneOf(w[next], {"take", "make", "do"})) return false;
+  if (w[next + 1] == "turn" || matchesAt(w, next + 1, {"a", "turn"})) return true;  // "make a turn to the left"
+  return next + 2 < w.size() && w[next + 1] == "a" && (w[next + 2] == "left" || w[next + 2] == "right");
 }
 
 // "after you turn left", "once you've backed up", "as soon as you", "before you": a clause of
@@ -48,7 +51,20 @@ std::size_t temporalLead(const Words& w, std::size_t i) {
     return 0;
   }
   if (i + n < w.size() && isOneOf(w[i + n], {"have", "are"})) ++n;  // "you've turned", "you're done"
+  // "once you're done backing up 2 m" (the mapper reads "done" as its base form, "do").
+  if (i + n + 1 < w.size() && w[i + n] == "do" && isMotionVerb(w[i + n + 1])) ++n;
   return n;
+}
+
+// "don't hit the wall", "careful not to bump the chair", "never stop": a clause that says what
+// not to do. Beside a part that moves it is a caution, no motion of its own; alone ("don't
+// move") it is the command.
+bool startsCaution(const Words& w, std::size_t i) {
+  return matchesAt(w, i, {"do", "not"}) || matchesAt(w, i, {"not", "to"}) || (i < w.size() && w[i] == "never");
+}
+
+bool cautions(const Words& part) {
+  return startsCaution(part, 0) || matchesAt(part, 0, {"and", "do", "not"});
 }
 
 // A part as cut: its words, and how it began.
@@ -96,8 +112,15 @@ bool urges(const Words& segment) {
   for (const auto& w : segment) {
     if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
     if (isMotionVerb(w) && !isOneOf(w, {"move", "come"})) return false;
+    if (isOneOf(w, {"little", "bit", "slightly", "further"})) return false;  // how far: a small move
   }
   return true;
+}
+
+void dropCautions(std::vector<Part>& parts) {
+  const auto caution = [](const Part& p) { return cautions(p.words); };
+  if (std::all_of(parts.begin(), parts.end(), caution)) return;
+  parts.erase(std::remove_if(parts.begin(), parts.end(), caution), parts.end());
 }
 
 void dropUrging(std::vector<Part>& parts) {
@@ -106,6 +129,35 @@ void dropUrging(std::vector<Part>& parts) {
   for (std::size_t i = parts.size(); moves && i-- > 0;) {
     const bool apart = i > 0 ? parts[i].apart : parts.size() > 1 && parts[1].apart;
     if (apart && urges(parts[i].words)) parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+}
+
+// "nudge a bit" (read "slightly a bit"), "then just a little further": a part that is only a
+// small amount ("a bit", "a little"), with no verb or direction, is COMMANDS.md's small move,
+// said as trained ("move a little", forward by direction_phrases.h). After a turn without
+// "further" it is more of that turn and is left alone ("turn left, a bit more"); after a part
+// that already said a small amount, without "more" or "further", it restates that amount and is
+// dropped ("go forward a tiny bit more? Just a little." went twice as far). A bare "slightly"
+// (a lone "nudge") says no amount of anything and is left alone.
+void moveOfASmallAmount(std::vector<Part>& parts) {
+  const auto has = [](const Words& s, std::initializer_list<const char*> words) {
+    return std::any_of(s.begin(), s.end(), [&](const std::string& w) { return isOneOf(w, words); });
+  };
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    Words& s = parts[i].words;
+    const bool only_amount = std::all_of(s.begin(), s.end(), [](const std::string& w) {
+      return isOneOf(w, {"a", "little", "bit", "slightly", "further", "more"});
+    });
+    if (!only_amount || !has(s, {"little", "bit"})) continue;
+    const Words* before = i > 0 ? &parts[i - 1].words : nullptr;
+    const bool adds = has(s, {"further", "more"});
+    if (before != nullptr && !before->empty() && before->front() == "turn" && !has(s, {"further"})) continue;
+    if (before != nullptr && has(*before, {"little", "bit", "slightly"}) && !adds) {
+      parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i--));
+      continue;
+    }
+    s.erase(std::remove_if(s.begin(), s.end(), [](const std::string& w) { return w != "further"; }), s.end());
+    s.insert(s.begin(), {"move", "a", "little"});
   }
 }
 
@@ -141,7 +193,7 @@ std::vector<Part> cutParts(const Words& w) {
     if (skip == 0 && isOneOf(w[i], {"and", ",", "next"}) && before_verb) skip = 1;
     const bool clause = (temporalLead(w, i) > 0 && !parts.back().words.empty()) ||
                         (endsTemporalClause(parts.back().words, w[i]) && !startsTurnNoun(w, i));
-    if (skip == 0 && clause) parts.emplace_back();
+    if (skip == 0 && (clause || (startsCaution(w, i) && !parts.back().words.empty()))) parts.emplace_back();
     if (skip == 0 && (w[i] == "," || w[i] == "and") && startsNewDirection(parts.back().words, w, i + 1)) skip = 1;
     if (skip > 0) {
       if (!parts.back().words.empty()) parts.emplace_back();
@@ -163,12 +215,16 @@ std::vector<Part> cutParts(const Words& w) {
 std::vector<Words> splitSegments(const Words& w) {
   std::vector<Part> parts = cutParts(w);
   joinMagnitudes(parts);
+  dropCautions(parts);
+  moveOfASmallAmount(parts);
   dropUrging(parts);
   std::vector<Words> cleaned;
   for (auto& part : parts) {
     Words& s = part.words;
     if (!s.empty() && s.front() == "first") s.erase(s.begin());
     if (s.size() > 1 && s.front() == "do" && isMotionVerb(s[1])) s.erase(s.begin());  // "do turn around"
+    // "you go front 2 meter", "you turn left": the listener named before the verb.
+    if (s.size() > 1 && s.front() == "you" && isMotionVerb(s[1])) s.erase(s.begin());
     while (!s.empty() && s.front() == "and") s.erase(s.begin());
     while (!s.empty() && s.back() == "and") s.pop_back();
     if (!s.empty()) cleaned.push_back(std::move(s));

@@ -5,12 +5,16 @@
 // "followed by", a sentence end...), on "and", "," or "next" before a motion verb, on "," before a
 // direction with its own number when the part already has both ("forward 1, left 1"), and around
 // a clause of time ("after you ...", "once you've ...", "before you ..."), which it puts in the
-// order it says and strips of its lead words (dropping one that only says when: "when you're
-// ready"), and after a comma before another subject (", you're in the way"). A part said in a
-// sentence of its own that is only an amount completes the part before it ("Go left? Like, four
-// meters."); a part said apart (after a comma or a sentence end) whose only motion is a verb of
-// going with nothing of where or how far ("go go go", "go on") is dropped when another part
-// moves. It drops a leading "first", stray "and"s and the commas; joins a part that only points
+// order it says and strips of its lead words ("once you're done backing up"; dropping one that only says when: "when
+// you're ready"), and after a comma before another subject (", you're in the way"). A part said in a sentence of its
+// own that is only an amount completes the part before it ("Go left? Like, four meters."); a part said apart (after a
+// comma or a sentence end) whose only motion is a verb of going with nothing of where or how far ("go go go", "go on")
+// is dropped when another part moves. A part that says what not to do ("don't hit the wall", "careful not to ...",
+// "never
+// ...") is a caution, dropped beside a part that moves ("don't move" alone is kept). A part that
+// is only a small amount ("a bit", "just a little further") is the small move "move a little
+// [further]", except after a turn without "further" (more of that turn). It drops a leading
+// "first", a "you" before the verb ("you turn left"), stray "and"s and the commas; joins a part that only points
 // at a place ("go to it", "come here": no direction, number or unit, a pointing word, only verbs
 // of going) to the part before it (after it, when it comes first); drops a part without motion
 // meaning when another part has one ("be so kind and ..."), with its slots; rewrites each part's

@@ -237,5 +237,20 @@ TEST(Standardizer, ANumberOfHoldingIsATime) {
   EXPECT_EQ(standardizer().standardize("wait 5").text, "wait");
 }
 
+// A turn said as a noun, with or without a verb of doing, is the turn; "more" beside a distance
+// adds nothing a part does not.
+TEST(Standardizer, TurnNounsAndMoreOfADistance) {
+  EXPECT_EQ(standardizer().standardize("make a turn to the left").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("make turn to left").text, "turn left");
+  EXPECT_EQ(standardizer().standardize("go right 3 meters followed by a left turn").segments,
+            (std::vector<std::string>{"move right <num> m", "turn left"}));
+  EXPECT_EQ(standardizer().standardize("move to the left 3 meters followed by a u-turn").segments.back(),
+            "turn around");
+  EXPECT_EQ(standardizer().standardize("make a turn to the left side of seventy five degree").text,
+            "turn left <num> deg");
+  EXPECT_EQ(standardizer().standardize("turn right, then 3 m more").segments.back(), "<num> m");
+  EXPECT_EQ(standardizer().standardize("go 2 more meters").text, "move <num> m");
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text

@@ -103,5 +103,14 @@ TEST(Standardizer, ClockwiseAbbreviationsAreTheirWords) {
   EXPECT_EQ(standardizer().standardize("turn ccw 45 degrees").text, "turn counterclockwise <num> deg");
 }
 
+// "small" said of how far, a small step and "barely" are the small amount; a small thing is not.
+TEST(Standardizer, SmallSaidOfHowFarIsTheSmallAmount) {
+  EXPECT_EQ(standardizer().standardize("you go forward, only small").text, "move forward a little");
+  EXPECT_EQ(standardizer().standardize("take a small step forward").text, "move a little forward");
+  EXPECT_EQ(standardizer().standardize("turn left but just barely").text, "turn left slightly");
+  EXPECT_EQ(standardizer().standardize("you turn small to left side").text, "turn a little left");
+  EXPECT_EQ(standardizer().standardize("move the small box").text, "move the small object");
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text

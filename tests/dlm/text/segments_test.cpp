@@ -171,5 +171,59 @@ TEST(Standardizer, GoingAroundAloneIsAHalfTurn) {
   EXPECT_NE(standardizer().standardize("go around the chair").text.find("move around"), std::string::npos);
 }
 
+// Steps numbered in order are the parts of a sequence; a number that only looks like one is not.
+TEST(Standardizer, NumberedStepsAreTheParts) {
+  const std::vector<std::string> three = {"forward <num> m", "turn right <num> deg", "forward <num> m"};
+  const auto bracketed = standardizer().standardize("1) forward 3 meters 2) turn right 90 degrees 3) forward 2 meters");
+  EXPECT_EQ(bracketed.segments, three);
+  ASSERT_EQ(bracketed.slots.size(), 3u);
+  EXPECT_DOUBLE_EQ(bracketed.slots[0].value, 3.0);
+  EXPECT_EQ(standardizer().standardize("1. forward 2 m 2. turn right 30 degrees").segments,
+            (std::vector<std::string>{"forward <num> m", "turn right <num> deg"}));
+  EXPECT_EQ(standardizer().standardize("Step one, turn left. Step two, forward four meters.").segments,
+            (std::vector<std::string>{"turn left", "forward <num> m"}));
+  EXPECT_EQ(standardizer().standardize("Step 1: turn around. Step 2: move forward 4 meters.").segments,
+            (std::vector<std::string>{"turn around", "move forward <num> m"}));
+  // A number in brackets, a number ending a sentence, a step of a distance: no list.
+  EXPECT_EQ(standardizer().standardize("go forward (about 2) meters").text, "move forward <num> m");
+  const auto sentence = standardizer().standardize("move forward 2. then turn left");
+  ASSERT_EQ(sentence.slots.size(), 1u);
+  EXPECT_DOUBLE_EQ(sentence.slots[0].value, 2.0);
+  EXPECT_EQ(standardizer().standardize("step 2 m forward").text, "step <num> m forward");
+}
+
+// What not to do, said beside a motion, is a caution; said alone it is the command.
+TEST(Standardizer, WhatNotToDoBesideAMotionIsNoMotion) {
+  EXPECT_EQ(standardizer().standardize("go forward 3 m, don't hit the wall").text, "move forward <num> m");
+  EXPECT_EQ(standardizer().standardize("go back 2 m but careful not to bump the chair").text, "move back <num> m");
+  EXPECT_EQ(standardizer().standardize("don't go left, go right 2 m").text, "move right <num> m");
+  EXPECT_EQ(standardizer().standardize("don't move").text, "do not move");
+}
+
+// A part that is only a small amount is the small move, forward; after a turn it is more turn.
+TEST(Standardizer, ASmallAmountAloneIsTheSmallMove) {
+  EXPECT_EQ(standardizer().standardize("go forward 2 m, then a little further").segments,
+            (std::vector<std::string>{"move forward <num> m", "move forward a little further"}));
+  EXPECT_EQ(standardizer().standardize("um, nudge a bit").text, "move forward a little");
+  EXPECT_EQ(standardizer().standardize("turn left. move a little").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("turn left, a bit more").segments.size(), 1u);
+  // Said again in a sentence of its own, the amount is the same one, not a second move; a lone
+  // "slightly" ("nudge") says no amount of anything.
+  EXPECT_EQ(standardizer().standardize("go forward a tiny bit more? Just a little.").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("move forward a little, then a little more").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("nudge, retreat 0.5 meters please").segments,
+            (std::vector<std::string>{"move back <num> m"}));
+  // A small amount counts as the amount after which a new direction starts a part.
+  EXPECT_EQ(standardizer().standardize("turn right a bit, forward half a meter").segments,
+            (std::vector<std::string>{"turn right a bit", "forward <num> m"}));
+}
+
+// The listener named before the verb, and "done" in a clause of time, are not the motion.
+TEST(Standardizer, TheListenerBeforeTheVerbIsNoWord) {
+  EXPECT_EQ(standardizer().standardize("you go forward 3 m").text, "move forward <num> m");
+  EXPECT_EQ(standardizer().standardize("once you're done backing up 2 meters, turn left").segments,
+            (std::vector<std::string>{"move back <num> m", "turn left"}));
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text
