@@ -99,6 +99,9 @@ std::map<std::string, SaidAs> saidAsOf(const speech::PronunciationDictionary& di
   return out;
 }
 
+// The stream of the corpus's variant draws (core::mixSeed's stream constant, this tool's own).
+constexpr std::uint64_t kVariantStream = 0x5be3c4a1d2f09e87ull;
+
 // One of the words, by weight (uniformly when there are no weights).
 const std::string& draw(const SaidAs& s, core::SplitMix64& rng) {
   if (s.weights.empty()) return s.words[rng.next() % s.words.size()];
@@ -174,7 +177,6 @@ int main(int argc, char** argv) {
         for (std::string w; in >> w;) corpus << " " << w, words.insert(w);
         corpus << " </s>\n";
       };
-      core::SplitMix64 rng(1);
       std::vector<std::string> said_commands;
       std::set<std::string> corpus_words;
       for (std::size_t i = 0; i < commands.size(); ++i) {
@@ -184,8 +186,12 @@ int main(int argc, char** argv) {
       }
       const auto saidAs = word_variants > 0 ? saidAsOf(dictionary, variant_weights == "semcor", corpus_words)
                                             : std::map<std::string, SaidAs>{};
-      for (const std::string& said : said_commands) {
+      for (std::size_t i = 0; i < said_commands.size(); ++i) {
+        const std::string& said = said_commands[i];
         if (said.empty()) continue;
+        // Each command draws its variants from a stream of its own, so that a word read another
+        // way changes the sentences of the commands that say it and no others.
+        core::SplitMix64 rng(core::mixSeed(1, i, kVariantStream));
         write(said);
         for (int v = 0; v < variants; ++v) {
           const std::string other = dlm::text::withOtherNumbers(said, rng);
