@@ -381,6 +381,37 @@ void subjectOfAPlace(Words& s) {
   s.insert(s.begin(), {determiner, noun});
 }
 
+// "the station is 3 meters back", "the door is 3 m behind", "I'm 2 m back", "the cart is 4 m to
+// the back": in a statement of place the rear is behind the listener, said as trained ("behind
+// you"); read as a motion, "back" reversed the robot to the place facing away from it
+// (COMMANDS.md: turn around and go). Said twice, it is said once.
+void rearOfAPlace(Words& s) {
+  const bool place = matchesAt(s, 0, {"i", "am"}) || matchesAt(s, 0, {"there", "is"}) ||
+                     matchesAt(s, 0, {"it", "is"}) ||
+                     (s.size() > 2 && isOneOf(s[0], {"the", "my"}) && isOneOf(s[2], {"is", "are"}));
+  if (!place) return;
+  for (std::size_t i = 2; i < s.size(); ++i) {
+    const bool listener = i + 1 < s.size() && isOneOf(s[i + 1], {"you", "me"});
+    if (s[i] == "behind" && !listener) {
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(i + 1), "you");
+    } else if (s[i] == "back" && !listener) {
+      std::size_t first = i, last = i + 1;
+      if (first >= 2 && s[first - 1] == "the" && s[first - 2] == "to") first -= 2;  // "to the back"
+      if (first >= 3 && s[first - 1] == "move") --first;                            // "back from you", read "back away"
+      if (matchesAt(s, last, {"from", "you"}) || matchesAt(s, last, {"of", "you"})) last += 2;
+      if (last < s.size() && s[last] == "there") ++last;
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(first), s.begin() + static_cast<std::ptrdiff_t>(last));
+      // "I'm behind you, 2.5 m back": the rear said twice is said once.
+      if (std::find(s.begin(), s.end(), "behind") != s.end()) {
+        i = first - 1;
+        continue;
+      }
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(first), {"behind", "you"});
+      i = first + 1;
+    }
+  }
+}
+
 // "advance a little", "move slightly", "go a little further": a small move that names no
 // direction goes forward (COMMANDS.md: no direction is forward), said as trained.
 void smallMoveAhead(Words& s) {
@@ -459,6 +490,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   smallAmountOnce(s);
   sideOfYou(s);
   subjectOfAPlace(s);
+  rearOfAPlace(s);
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
   turnOfATurnNoun(s);

@@ -32,7 +32,9 @@
 //     forward a little", "move slightly" likewise); a small amount said twice is said once;
 //   - a statement of place names its goal in two words, as trained: "the person waiting for
 //     you is ..." -> "the person is ...", "your target is" -> "the target is" (not where the
-//     subject holds a number or a direction); "where ... is" names "the spot";
+//     subject holds a number or a direction); "where ... is" names "the spot"; in a statement
+//     of place the rear is "behind you" ("the door is 3 m back", "... behind", "... to the
+//     back", "I'm 2 m back from you"), said once;
 //   - "over to the|your" -> "to the|your"; "left of you" -> "on your left", "to|on the left of
 //     you" -> "to|on your left";
 //   - turns: a number without a unit is degrees ("turn right <num>" -> "turn right <num> deg");

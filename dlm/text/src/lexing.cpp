@@ -91,7 +91,8 @@ Decoded decode(std::string_view text, std::size_t max_chars) {
       continue;
     }
     if (c < 0x80) {
-      d.ascii.push_back(c < 0x20 || c == 0x7F ? ' ' : static_cast<char>(std::tolower(c)));
+      // A line break ends a typed step as a full stop does; other control characters are spaces.
+      d.ascii.push_back(c == '\n' ? ';' : c < 0x20 || c == 0x7F ? ' ' : static_cast<char>(std::tolower(c)));
       ++i;
       continue;
     }
@@ -152,6 +153,21 @@ void pushToken(std::string token, Words& out) {
 // A list item's number closed by a bracket, "1)", kept as a word of its own (readListMarkers).
 constexpr const char* kItemBracket = ")";
 
+// "three steps: forward 2 m, ...", "do two things: turn right, then ...": a count of the steps
+// announced before a colon at the start says how many parts follow, not how far (the count was
+// read as a distance of steps). Dropped from `out`, the words so far, at the colon.
+void dropAnnouncedCount(Words& out) {
+  if (out.size() < 2 || !isOneOf(out.back(), {"steps", "things", "parts", "moves", "instructions", "commands"})) return;
+  const std::string& n = out[out.size() - 2];
+  const bool count = (n.size() == 1 && n[0] >= '2' && n[0] <= '9') ||
+                     isOneOf(n, {"two", "three", "four", "five", "six", "seven", "eight", "nine"});
+  const std::size_t at = out.size() - 2;
+  const bool first = std::all_of(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(at), [](const std::string& w) {
+    return isFiller(w) || w == "," || w == kBoundary || isOneOf(w, {"do", "in", "just"});
+  });
+  if (count && first) out.resize(at);
+}
+
 Words lex(const std::string& s) {
   Words out;
   std::string token;
@@ -183,11 +199,15 @@ Words lex(const std::string& s) {
       // thousands separator "1,000": dropped
     } else if (c == '.' && (next == '.' || prev == '.')) {
       flush();  // "..." is hesitation, not the end of a sentence
-    } else if (c == '.' || c == '!' || c == '?' || c == ';') {
+    } else if (c == '.' || c == '!' || c == '?' || c == ';' || c == '|' || ((c == '-' || c == '=') && next == '>') ||
+               (c == '/' && prev == ' ' && next == ' ')) {
+      // Typed steps are sentences too: "forward 2 m -> turn left", "forward 2 m / turn right".
       flush();
       out.emplace_back(kBoundary);
+      if (next == '>') ++i;
     } else if (c == ',' || c == ':') {
       flush();
+      if (c == ':') dropAnnouncedCount(out);
       out.emplace_back(",");
     } else {
       flush();  // spaces, hyphens, brackets, quotes, symbols

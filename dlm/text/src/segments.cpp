@@ -28,6 +28,24 @@ bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) 
   return false;
 }
 
+// "turn left, forward 1 m", "turn right and 2 m ahead": after a turn that has its side, a way
+// ahead or back, with its distance or not, is the next motion, not more of the turn (a turn in place goes
+// nowhere); an angle ("turn left, 30 degrees") still completes it.
+bool startsMotionAfterTurn(const Words& segment, const Words& w, std::size_t next) {
+  if (segment.empty() || segment.front() != "turn" || next >= w.size()) return false;
+  const bool sided = std::any_of(segment.begin(), segment.end(), [](const std::string& x) {
+    return isOneOf(x, {"left", "right", "around", "clockwise", "counterclockwise"});
+  });
+  if (!sided) return false;
+  const auto way = [&](std::size_t j) {
+    return j < w.size() && isOneOf(w[j], {"forward", "ahead", "back", "backward", "straight"});
+  };
+  // "turn left, 2 m forward"; a distance alone ("cut left, eight yards") is the going that way
+  // of direction_phrases.h, which ends in the same pose.
+  return way(next) ||
+         (w[next] == Standardizer::kNumberToken && next + 1 < w.size() && w[next + 1] == "m" && way(next + 2));
+}
+
 // "take a left", "make a right turn": a turn said as a noun, which starts a motion as a verb
 // does ("turn around and take a left" is two parts).
 bool startsTurnNoun(const Words& w, std::size_t next) {
@@ -161,11 +179,29 @@ void moveOfASmallAmount(std::vector<Part>& parts) {
   }
 }
 
+// "go to it", "come here", "go over there", "come to where I am": a clause that only points back
+// at a place the command names elsewhere ("there's a chair 3 m behind you, go to it") asks for no
+// motion of its own. It has no direction, no number and no unit, a word that points (it, there,
+// here, where, ...) and a verb of going, and no other verb.
+bool pointsBack(const Words& segment) {
+  bool points = false, goes = false;
+  for (const auto& w : segment) {
+    if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
+    if (isMotionVerb(w) && !isOneOf(w, {"move", "come", "return"})) return false;
+    points = points || isOneOf(w, {"it", "there", "here", "where", "that", "them", "me", "us"});
+    goes = goes || isMotionVerb(w);
+  }
+  return points && goes;  // "hey there" is talk, not a clause of going
+}
+
 // "when you've gone 2 m forward turn right": a clause of time said without a comma ends at the
-// next verb of motion once it has its own verb and a direction or number.
+// next verb of motion once it has its own verb and a direction or number, or once it points at
+// the place ("when you get there turn left": the turn was read inside the clause).
 bool endsTemporalClause(const Words& segment, const std::string& next) {
   const std::size_t lead = temporalLead(segment, 0);
   if (lead == 0 || !isMotionVerb(next)) return false;
+  const Words clause(segment.begin() + static_cast<std::ptrdiff_t>(lead), segment.end());
+  if (pointsBack(clause) || clause == Words{"there"} || clause == Words{"here"}) return true;  // "once you're there"
   bool verb = false, said = false;
   for (std::size_t j = lead; j < segment.size(); ++j) {
     verb = verb || isMotionVerb(segment[j]);
@@ -194,7 +230,9 @@ std::vector<Part> cutParts(const Words& w) {
     const bool clause = (temporalLead(w, i) > 0 && !parts.back().words.empty()) ||
                         (endsTemporalClause(parts.back().words, w[i]) && !startsTurnNoun(w, i));
     if (skip == 0 && (clause || (startsCaution(w, i) && !parts.back().words.empty()))) parts.emplace_back();
-    if (skip == 0 && (w[i] == "," || w[i] == "and") && startsNewDirection(parts.back().words, w, i + 1)) skip = 1;
+    if (skip == 0 && (w[i] == "," || w[i] == "and") &&
+        (startsNewDirection(parts.back().words, w, i + 1) || startsMotionAfterTurn(parts.back().words, w, i + 1)))
+      skip = 1;
     if (skip > 0) {
       if (!parts.back().words.empty()) parts.emplace_back();
       parts.back().apart = isOneOf(w[i], {",", kBoundary});
@@ -230,21 +268,6 @@ std::vector<Words> splitSegments(const Words& w) {
     if (!s.empty()) cleaned.push_back(std::move(s));
   }
   return cleaned;
-}
-
-// "go to it", "come here", "go over there", "come to where I am": a clause that only points back
-// at a place the command names elsewhere ("there's a chair 3 m behind you, go to it") asks for no
-// motion of its own. It has no direction, no number and no unit, a word that points (it, there,
-// here, where, ...) and a verb of going, and no other verb.
-bool pointsBack(const Words& segment) {
-  bool points = false, goes = false;
-  for (const auto& w : segment) {
-    if (w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w)) return false;
-    if (isMotionVerb(w) && !isOneOf(w, {"move", "come", "return"})) return false;
-    points = points || isOneOf(w, {"it", "there", "here", "where", "that", "them", "me", "us"});
-    goes = goes || isMotionVerb(w);
-  }
-  return points && goes;  // "hey there" is talk, not a clause of going
 }
 
 // The slots of each segment, in the segments' order.

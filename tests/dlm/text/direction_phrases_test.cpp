@@ -252,5 +252,16 @@ TEST(Standardizer, TurnNounsAndMoreOfADistance) {
   EXPECT_EQ(standardizer().standardize("go 2 more meters").text, "move <num> m");
 }
 
+// In a statement of place the rear is behind the listener, as the trained statements say; a
+// motion "back" stays the reversing it is.
+TEST(Standardizer, TheRearOfAPlaceIsBehindYou) {
+  EXPECT_EQ(standardizer().standardize("the door is 3 meters back").text, "the door is <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("the door is 3 meters behind").text, "the door is <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("I'm 2 m back from you").text, "i am <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("the door is 4 m to the back").text, "the door is <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("I am behind you 3 m").text, "i am behind you <num> m");
+  EXPECT_EQ(standardizer().standardize("go back 3 m").text, "move back <num> m");
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text

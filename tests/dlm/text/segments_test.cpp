@@ -225,5 +225,38 @@ TEST(Standardizer, TheListenerBeforeTheVerbIsNoWord) {
             (std::vector<std::string>{"move back <num> m", "turn left"}));
 }
 
+// After a turn that has its side, a way ahead or back or a distance is the next part; an angle
+// still completes the turn.
+TEST(Standardizer, AMotionAfterASidedTurnIsTheNextPart) {
+  EXPECT_EQ(standardizer().standardize("turn left, forward 1 m").segments,
+            (std::vector<std::string>{"turn left", "forward <num> m"}));
+  EXPECT_EQ(standardizer().standardize("turn right and 2 m ahead").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("turn left, 30 degrees").segments,
+            (std::vector<std::string>{"turn left <num> deg"}));
+  EXPECT_EQ(standardizer().standardize("turn, forward 1 m").segments.size(), 1u);
+}
+
+// A clause of time that only points at the place ends there, comma or not, and says nothing the
+// order of the parts does not.
+TEST(Standardizer, WhenYouGetThereEndsItsClause) {
+  EXPECT_EQ(standardizer().standardize("go forward 2 m and when you get there turn left").segments,
+            (std::vector<std::string>{"move forward <num> m", "turn left"}));
+  EXPECT_EQ(standardizer().standardize("go forward 2 m, once you're there turn right").segments,
+            (std::vector<std::string>{"move forward <num> m", "turn right"}));
+}
+
+// Typed steps: arrows, bars, a slash between spaces and line breaks end a step; a count of steps
+// announced before a colon is no distance.
+TEST(Standardizer, TypedStepMarksAndAnnouncedCounts) {
+  const std::vector<std::string> two = {"forward <num> m", "turn left"};
+  EXPECT_EQ(standardizer().standardize("forward 2 m -> turn left").segments, two);
+  EXPECT_EQ(standardizer().standardize("forward 2 m / turn left").segments, two);
+  EXPECT_EQ(standardizer().standardize("forward 2 m | turn left").segments, two);
+  EXPECT_EQ(standardizer().standardize("forward 2 m\nturn left").segments, two);
+  EXPECT_EQ(standardizer().standardize("two steps: forward 2 m, turn left").segments, two);
+  EXPECT_EQ(standardizer().standardize("go 1/2 m").slots.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("go three steps forward").text, "move <num> step forward");
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text
