@@ -471,7 +471,7 @@ void smallAmountOnce(Words& s) {
 
 // "then 3 m more", "two more meters": "more" beside a distance says it adds to what was done,
 // which every part of a sequence does (each runs from where the last ended); the distance is said
-// as trained ("two meters more" went 1.3 m).
+// as trained ("go forward 1 m then two meters more" ended 0.82 m short).
 void dropMoreOfADistance(Words& s) {
   for (std::size_t i = 1; i < s.size();) {
     const bool after_distance =

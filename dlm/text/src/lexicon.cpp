@@ -162,7 +162,7 @@ void addDiagonals(std::vector<Rewrite>& r) {
   r.push_back({{"diagonal"}, {"diagonally"}});
 }
 
-// A step said small is the small move ("take a small step forward" went 1.25 m).
+// A step said small is the small move ("take a small step forward" went 1.36 m).
 void addSmallSteps(std::vector<Rewrite>& r) {
   for (const char* size : {"small", "little", "tiny", "baby", "short"}) {
     r.push_back({{"take", "a", size, "step"}, {"move", "a", "little"}});

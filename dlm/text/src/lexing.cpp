@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/utf8.h"
+#include "dlm/text/spoken_numbers.h"
 #include "dlm/text/src/lexicon.h"
 
 namespace s2t::dlm::text::detail {
@@ -153,14 +154,20 @@ void pushToken(std::string token, Words& out) {
 // A list item's number closed by a bracket, "1)", kept as a word of its own (readListMarkers).
 constexpr const char* kItemBracket = ")";
 
+// A single digit or number word from 1 to 9 ("3", "three"): its value, 0 otherwise. Steps of a
+// list and counts of them are small.
+int smallCount(const std::string& w) {
+  if (w.size() == 1 && w[0] >= '1' && w[0] <= '9') return w[0] - '0';
+  const NumberWord* n = numberWord(w);
+  return n != nullptr && n->kind == NumberWord::Kind::kUnit ? n->value : 0;
+}
+
 // "three steps: forward 2 m, ...", "do two things: turn right, then ...": a count of the steps
 // announced before a colon at the start says how many parts follow, not how far (the count was
 // read as a distance of steps). Dropped from `out`, the words so far, at the colon.
 void dropAnnouncedCount(Words& out) {
   if (out.size() < 2 || !isOneOf(out.back(), {"steps", "things", "parts", "moves", "instructions", "commands"})) return;
-  const std::string& n = out[out.size() - 2];
-  const bool count = (n.size() == 1 && n[0] >= '2' && n[0] <= '9') ||
-                     isOneOf(n, {"two", "three", "four", "five", "six", "seven", "eight", "nine"});
+  const bool count = smallCount(out[out.size() - 2]) >= 2;
   const std::size_t at = out.size() - 2;
   const bool first = std::all_of(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(at), [](const std::string& w) {
     return isFiller(w) || w == "," || w == kBoundary || isOneOf(w, {"do", "in", "just"});
@@ -220,11 +227,11 @@ Words lex(const std::string& s) {
 // The number of a list item `n` at w[i] ("2", "two"), with "step" before it or not: how many
 // words, 0 when none. Its closing mark (")", ".", ",", ":") must follow.
 std::size_t listItemAt(const Words& w, std::size_t i, int n) {
-  static const Words kWords = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine"};
   const std::size_t lead = i < w.size() && w[i] == "step" ? 1 : 0;
   const std::size_t at = i + lead;
-  if (at + 1 >= w.size() || n < 1 || n > static_cast<int>(kWords.size())) return 0;
-  const bool number = w[at] == std::to_string(n) || (lead == 1 && w[at] == kWords[static_cast<std::size_t>(n - 1)]);
+  if (at + 1 >= w.size()) return 0;
+  const bool digit = w[at].size() == 1 && std::isdigit(static_cast<unsigned char>(w[at][0]));
+  const bool number = smallCount(w[at]) == n && (digit || lead == 1);  // "2)", "step two,"
   const bool mark = w[at + 1] == kItemBracket || w[at + 1] == kBoundary || w[at + 1] == ",";
   return number && mark ? lead + 2 : 0;
 }
