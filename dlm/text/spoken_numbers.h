@@ -78,8 +78,10 @@ std::optional<ReadNumber> readNumber(const std::vector<std::string>& words, std:
 std::size_t readFractionTail(const std::vector<std::string>& words, std::size_t i, double& value);
 
 /// A quantity said without a number before a unit word (informal spellings included): "a
-/// meter" (1), "a half meter", "half a meter", "half of a meter", "half meter" (0.5). `end`
-/// is the index of the unit word, which the caller reads.
+/// meter" (1), "a half meter", "half a meter", "half of a meter", "half meter" (0.5), and
+/// quarters the same ways, counted or not ("a quarter of a meter" 0.25, "three quarters of a
+/// metre" 0.75, "one quarter foot"). `end` is the index of the unit word, which the caller
+/// reads.
 std::optional<ReadNumber> readImplicitQuantity(const std::vector<std::string>& words, std::size_t i);
 
 /// A number at words[i] in the forms the writers below produce: plain digits (isPlainDecimal),

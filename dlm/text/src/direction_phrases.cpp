@@ -206,6 +206,18 @@ void frontOfBareDiagonal(Words& s) {
 // ahead": the angle is from the
 // heading, as every angle of a translation is, so the reference says nothing more.
 void canonicalizeAngleWording(Words& s) {
+  // "forward and to the left at an angle, about two metres": with no angle said, "at an angle"
+  // says the diagonal itself.
+  for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+    if (s[i] != "at" || !isOneOf(s[i + 1], {"a", "an"}) || s[i + 2] != "angle") continue;
+    if (i + 3 < s.size() && s[i + 3] == "of") continue;
+    const bool diagonal =
+        std::find(s.begin(), s.end(), "diagonally") != s.end() ||
+        (std::any_of(s.begin(), s.end(), [](const std::string& w) { return isFront(w) || isRear(w); }) &&
+         std::any_of(s.begin(), s.end(), isSide));
+    if (!diagonal) continue;
+    s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 3));
+  }
   for (std::size_t i = 0; i + 2 < s.size(); ++i) {
     if (!isSide(s[i]) && s[i] != "deg") continue;
     // "off" is no known word: "30 deg off straight ahead" arrives as "<num> deg straight ahead".
@@ -371,14 +383,52 @@ void sideOfYou(Words& s) {
 // determiner and a noun ("the person is ..."; "where I want you is ..." names a spot); a
 // subject with a number or a direction in it keeps its words ("the door on the left").
 void subjectOfAPlace(Words& s) {
+  // "Toilet is at your left": the determiner people leave out.
+  if (s.size() > 2 && isOneOf(s[1], {"is", "are"}) && !isMotionWord(s[0]) && !isNumber(s[0]) && !isUnitWord(s[0]) &&
+      !isOneOf(s[0], {"i",     "you",  "we",  "he",    "she", "they", "there", "it", "that", "this", "here",
+                      "where", "what", "who", "which", "a",   "an",   "the",   "my", "your", "our"}))
+    s.insert(s.begin(), "the");
+  // "our group is waiting ..." with its noun unknown (read "your is ..."): the goal, unnamed.
+  if (s.size() > 2 && isOneOf(s[0], {"the", "my", "your", "our"}) && isOneOf(s[1], {"is", "are"}))
+    s.insert(s.begin() + 1, "target");
   const auto is = std::find_if(s.begin(), s.end(), [](const std::string& w) { return w == "is" || w == "are"; });
   if (is == s.end() || is - s.begin() < 2) return;
   if (!isOneOf(s[0], {"the", "a", "an", "my", "your", "our", "this", "that", "where"})) return;
-  for (auto w = s.begin() + 1; w != is; ++w)
+  // "the back door is 7 m ahead": a direction before the thing's own noun names the thing (read
+  // as a motion, the robot went 6 m back); one after it ("the door on the left") says which.
+  if (is - s.begin() >= 3 && isDirection(s[1]) && !isDirection(s[2]) && !isNumber(s[2]) && !isUnitWord(s[2]) &&
+      s[2] != "of")
+    s.erase(s.begin() + 1);
+  const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) { return w == "is" || w == "are"; });
+  for (auto w = s.begin() + 1; w != be; ++w)
     if (isNumber(*w) || isDirection(*w) || isUnitWord(*w)) return;
+  const auto is_at = be;
   const std::string determiner = s[0] == "my" ? "my" : "the", noun = s[0] == "where" ? "spot" : s[1];
-  s.erase(s.begin(), is);
+  s.erase(s.begin(), is_at);
   s.insert(s.begin(), {determiner, noun});
+}
+
+// "I'm parked behind you" (read "i am move behind you"), "our group is waiting 8 m behind you",
+// "grandma's at the table, 2 m to your right" (read "... is at the object <num> m ..."): in a
+// statement of place, a verb the mapper read between "am|is|are" and the place says how the
+// goal stands there, and a thing it stands at, before the place said by a direction or a
+// distance, only names it: neither says where.
+void placeAfterBe(Words& s) {
+  const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
+    return isOneOf(w, {"am", "is", "are"});
+  });
+  if (be == s.end() || be == s.begin()) return;
+  auto after = be + 1;
+  while (after != s.end() && isOneOf(*after, {"move", "stay", "wait", "waiting", "hold", "keep", "come"}))
+    after = s.erase(after);
+  const bool named = after != s.end() && isOneOf(*after, {"at", "by", "near"}) && after + 2 < s.end() &&
+                     isOneOf(*(after + 1), {"the", "a", "my", "your", "our"}) && !isMotionWord(*(after + 2));
+  const bool placed_after =
+      named && std::any_of(after + 3, s.end(), [](const std::string& w) { return isNumber(w) || isDirection(w); });
+  if (placed_after) s.erase(after, after + 3);
+  // "Toilet is at your left, 5 meter": a side of the listener is "on" it, as trained.
+  for (std::size_t i = 0; i + 2 < s.size(); ++i)
+    if (s[i] == "at" && s[i + 1] == "your" && isSide(s[i + 2])) s[i] = "on";
 }
 
 // "the station is 3 meters back", "the door is 3 m behind", "I'm 2 m back", "the cart is 4 m to
@@ -412,6 +462,31 @@ void rearOfAPlace(Words& s) {
   }
 }
 
+// "I'm behind you and to your left, 4 m", "my cart is behind you on the right, six metres": a
+// place behind and to one side is the diagonal back to that side (COMMANDS.md: go to the place
+// and face the way travelled, which is that diagonal's pose). Training says goals ahead, to a
+// side, behind and ahead to a side only, and read as one the model went some 25 degrees wide;
+// said as the diagonal it is the motion it knows.
+void rearDiagonalOfAPlace(Words& s, const std::vector<NumericSlot>& slots) {
+  // A statement: its "am|is|are" with no direction or number before it ("go left 2 m, I am
+  // behind you" is a motion and a remark).
+  const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
+    return isOneOf(w, {"am", "is", "are"});
+  });
+  if (be == s.end() || std::any_of(s.begin(), be, [](const std::string& w) { return isDirection(w) || isNumber(w); }))
+    return;
+  if (slots.size() != 1 || slots[0].kind != QuantityKind::kDistance) return;
+  if (std::find(s.begin(), s.end(), "behind") == s.end() || std::any_of(s.begin(), s.end(), isFront)) return;
+  std::optional<std::string> side;
+  for (const auto& w : s) {
+    if (!isSide(w)) continue;
+    if (side && *side != w) return;
+    side = w;
+  }
+  if (!side) return;
+  s = {"move", "diagonally", "back", *side, Standardizer::kNumberToken, "m"};
+}
+
 // "advance a little", "move slightly", "go a little further": a small move that names no
 // direction goes forward (COMMANDS.md: no direction is forward), said as trained.
 void smallMoveAhead(Words& s) {
@@ -435,12 +510,47 @@ void goOfADistanceTurned(Words& s, const std::vector<NumericSlot>& slots) {
   if (s[0] != "turn" || slots.empty()) return;
   for (const auto& slot : slots)
     if (slot.kind != QuantityKind::kDistance) return;
+  // "cut diagonally ahead to the right, 8 metres": a diagonal with a distance is the going too.
+  if (std::find(s.begin(), s.end(), "diagonally") != s.end()) {
+    s[0] = "move";
+    return;
+  }
   int sides = 0;
   for (const auto& w : s) {
     if (isOneOf(w, {"and", "around", "back", "then"}) || isFront(w)) return;
     sides += isSide(w) ? 1 : 0;
   }
   if (sides == 1) s[0] = "move";
+}
+
+// "move diagonally ahead-left ten metres toward the far corner", "go back 3 m to the door": a
+// way and a distance said, a place it leads to that has no direction or number of its own only
+// names where that is ("corner" read as "turn"); "you go to back, four meter": "to" before a
+// bare way says the way.
+void dropPlaceOfAMotion(Words& s) {
+  if (!isMotionVerb(s[0]) || isHold(s[0]) || !hasNumber(s)) return;
+  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+    if (s[i] == "to" && isOneOf(s[i + 1], {"back", "forward", "ahead"}) && (i + 2 == s.size() || isNumber(s[i + 2]))) {
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+      continue;
+    }
+    if (!isOneOf(s[i], {"toward", "to"}) || !isOneOf(s[i + 1], {"the", "a", "my", "your", "our"})) continue;
+    const bool said_before = std::any_of(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i), isNumber) &&
+                             std::any_of(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i), isDirection);
+    const bool nothing_after = std::none_of(
+        s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.end(),
+        [](const std::string& w) { return isNumber(w) || isDirection(w) || isMotionVerb(w) || isUnitWord(w); });
+    // "turn" is the mapper's corner: a place, not a second turn, once a motion is said.
+    const bool turn_named = std::count(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.end(), "turn") ==
+                            std::count_if(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.end(), isMotionVerb);
+    if (said_before && (nothing_after || (turn_named && std::none_of(s.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                                                                     s.end(), [](const std::string& w) {
+                                                                       return isNumber(w) || isDirection(w);
+                                                                     })))) {
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.end());
+      return;
+    }
+  }
 }
 
 // "wait 5", "stay there for 10 seconds": a number said with a verb of holding and with no
@@ -490,7 +600,9 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   smallAmountOnce(s);
   sideOfYou(s);
   subjectOfAPlace(s);
+  placeAfterBe(s);
   rearOfAPlace(s);
+  rearDiagonalOfAPlace(s, slots);
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
   turnOfATurnNoun(s);
@@ -506,6 +618,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
     return;
   }
   smallMoveAhead(s);
+  dropPlaceOfAMotion(s);
   if (!isHold(s[0])) unitsOfBareNumbers(s, slots);
   canonicalizeDiagonal(s, slots);
 }

@@ -34,7 +34,20 @@
 //     you is ..." -> "the person is ...", "your target is" -> "the target is" (not where the
 //     subject holds a number or a direction); "where ... is" names "the spot"; in a statement
 //     of place the rear is "behind you" ("the door is 3 m back", "... behind", "... to the
-//     back", "I'm 2 m back from you"), said once;
+//     back", "I'm 2 m back from you"), said once; its subject has a determiner ("toilet is"
+//     -> "the object is"; an unknown noun dropped leaves "the target is"), a direction before
+//     the subject's noun names the thing ("the back door is 7 m ahead" -> "the door is ..."),
+//     a verb between "am|is|are" and the place is dropped ("i am parked" read "i am move"; "is
+//     waiting"), so is a thing the goal is at before the place said ("grandma's at the table,
+//     2 m to your right"), and "at your left" is "on your left"; a place behind and to one side
+//     with one distance is the rear diagonal's motion, which ends in its pose ("I'm behind you
+//     and to your left, 4 m" -> "move diagonally back left <num> m": training has no such goal);
+//   - a motion that says its way and distance and then "to|toward the <place>" with no
+//     direction or number of its own only names where it ends: the place is dropped ("ten
+//     metres toward the far corner", "corner" read "turn"); "move to back <num> m" -> "move
+//     back <num> m"; "at an angle" with no number in a diagonal says the diagonal, dropped; a
+//     verb of turning read for a diagonal with a distance goes ("cut diagonally ahead to the
+//     right, 8 m");
 //   - "over to the|your" -> "to the|your"; "left of you" -> "on your left", "to|on the left of
 //     you" -> "to|on your left";
 //   - turns: a number without a unit is degrees ("turn right <num>" -> "turn right <num> deg");

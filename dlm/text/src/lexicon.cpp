@@ -268,6 +268,21 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"you", "will", "find", "me"}, {"i", "am"}},
         {{"you", "can", "find", "me"}, {"i", "am"}},
         {{"object", "sit"}, {"object", "is"}},
+        // Typed as people chat: "scoot forward a lil", "on ur right" (your), "ur in the way"
+        // (you are).
+        {{"lil"}, {"little"}},
+        {{"ur"}, {"you", "are"}},
+        {{"on", "ur"}, {"on", "your"}},
+        {{"to", "ur"}, {"to", "your"}},
+        {{"at", "ur"}, {"at", "your"}},
+        {{"of", "ur"}, {"of", "your"}},
+        {{"behind", "ur"}, {"behind", "your"}},
+        {{"from", "ur"}, {"from", "your"}},
+        // "No move, please", "no moving": a motion refused is the hold of COMMANDS.md.
+        {{"no", "move"}, {"stop"}},
+        {{"no", "moving"}, {"stop"}},
+        {{"no", "movement"}, {"stop"}},
+        {{"no", "motion"}, {"stop"}},
         {{"object", "stand"}, {"object", "is"}},
         {{"object", "lie"}, {"object", "is"}},
     };

@@ -262,7 +262,10 @@ Words readListMarkers(const Words& w) {
   return out;
 }
 
-// "don't" -> "do not", "i'm" -> "i am", "robot's" -> "robot".
+// The mark expandContraction() leaves for a "'s" that may be "is" (placeOfAnS reads it).
+constexpr const char* kApostropheS = "\x01s";
+
+// "don't" -> "do not", "i'm" -> "i am", "robot's" -> "robot" (and the mark of its "'s").
 void expandContraction(const std::string& w, Words& out) {
   static const std::unordered_map<std::string, Words> special = {
       {"don't", {"do", "not"}},     {"can't", {"can", "not"}}, {"won't", {"will", "not"}}, {"let's", {"let", "us"}},
@@ -284,12 +287,34 @@ void expandContraction(const std::string& w, Words& out) {
       stem.erase(std::remove(stem.begin(), stem.end(), '\''), stem.end());
       if (!stem.empty()) out.push_back(stem);
       if (!expansion.empty()) out.push_back(expansion);
+      if (suffix == "'s" && !stem.empty()) out.push_back(kApostropheS);
       return;
     }
   }
   std::string plain = w;
   plain.erase(std::remove(plain.begin(), plain.end(), '\''), plain.end());
   if (!plain.empty()) out.push_back(plain);
+}
+
+// "Grandma's at the table", "the cart's 3 m behind you": a "'s" before a word of place or a
+// number is "is"; before anything else it was a possessive ("the robot's left"), dropped.
+Words placeOfAnS(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (w[i] != kApostropheS) {
+      out.push_back(w[i]);
+      continue;
+    }
+    const std::string next = i + 1 < w.size() ? w[i + 1] : "";
+    const bool place =
+        isOneOf(next,
+                {"at",    "on",       "in",      "behind",        "over",    "by",       "near",     "next", "beside",
+                 "right", "just",     "about",   "around",        "like",    "ahead",    "straight", "to",   "up",
+                 "down",  "directly", "roughly", "approximately", "waiting", "standing", "sitting"}) ||
+        readDigits(next) || numberWord(next) != nullptr;
+    if (place) out.emplace_back("is");
+  }
+  return out;
 }
 
 }  // namespace
@@ -310,7 +335,7 @@ Words lexWords(std::string_view text, const StandardizerOptions& options, Standa
     }
     expandContraction(w, words);
   }
-  return words;
+  return placeOfAnS(words);
 }
 
 }  // namespace s2t::dlm::text::detail

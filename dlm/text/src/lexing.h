@@ -7,12 +7,12 @@
 // keeping numbers whole ("2.5", "-3", "1/2", "1,000" -> "1000") and splitting glued units
 // ("5m" -> "5" "m", "5in" -> "5" "inch", "2nd" -> "2"); a sentence end becomes kBoundary and a
 // ',' or ':' stays a word ","; contractions are expanded ("don't" -> "do not", "robot's" ->
-// "robot"). Steps numbered 1, 2, 3 ... in order from the start ("1) forward 3 m 2) turn right",
-// "Step one, turn left. Step two, ..."; at least two) are sentences: each number and its mark
-// becomes kBoundary, as a number it would be read as a distance. Typed step marks end a step
-// as a full stop does ("->", "=>", "|", a line break, a "/" between spaces); a count of steps
-// announced before a colon at the start ("three steps: ...") is dropped. The truncated / non_ascii /
-// invalid_utf8 flags of `out` are set. Pure, thread-safe.
+// "robot"; a "'s" before a word of place or a number is "is": "grandma's at the table"). Steps numbered 1, 2, 3 ... in
+// order from the start ("1) forward 3 m 2) turn right", "Step one, turn left. Step two, ..."; at least two) are
+// sentences: each number and its mark becomes kBoundary, as a number it would be read as a distance. Typed step marks
+// end a step as a full stop does ("->", "=>", "|", a line break, a "/" between spaces); a count of steps announced
+// before a colon at the start ("three steps: ...") is dropped. The truncated / non_ascii / invalid_utf8 flags of `out`
+// are set. Pure, thread-safe.
 
 #include <string_view>
 

@@ -20,6 +20,33 @@ Words applyRewrites(const Words& words, const std::vector<Rewrite>& rewrites);
 /// ("spin one-eighty"). "make a 180 degree turn" is left as it is.
 Words readHalfTurns(const Words& words);
 
+/// A correction said in the same breath is what the person finally meant: after a mark ("no",
+/// "sorry", "i mean", "no wait", "make it", "or rather"; ", actually", ", rather"), a direction
+/// replaces the last one of its kind (a side for a side, ahead or back for ahead or back) in the
+/// part before ("go left, no, right, two metres" -> "go right, two metres"), a number the last
+/// number, with its unit when it says one ("go forward 3 m, no wait, 4 m", "turn left 30
+/// degrees, sorry, 60"), and a verb or a direction with a number of its own says the part again
+/// ("turn around, then go forward, sorry, go right" -> "turn around, then go right"). A mark
+/// with nothing before it in its sentence, or before anything else, is left to the filler.
+Words readCorrections(const Words& words);
+
+/// "reverse 7 m so the group can gather here", "go left 2 m because the door opens": a clause of
+/// reason or purpose right after a direction, a number or a unit is said apart, as after a comma
+/// (segments.h drops it as a remark when it says nothing of where).
+Words readReasons(const Words& words);
+
+/// "First you turn left, after go front two meter": "after" at the start of a clause, right
+/// before a verb in its bare form (no "you", not "going"), is "then", as a learner says it; "after
+/// you go" and "after going" stay clauses of time.
+Words readAfterAsThen(const Words& words);
+
+/// A fraction of a whole turn said after a verb of turning, with or without its side between
+/// ("rotate a quarter to the right", "turn left a quarter", "spin halfway round", "turn a half of
+/// a circle"): a quarter is the 90 degrees of COMMANDS.md's turn ("rotate 90 degrees to the
+/// right"), a half is "turn around", whatever its side. "a quarter turn" is a phrase of the
+/// lexicon; a fraction of a length ("turn left, then a quarter of a meter") is left as it is.
+Words readTurnFractions(const Words& words);
+
 /// Words that mean "directly", dropped: "right" before "behind" or "in front", and between a
 /// form of "be" and a word of place ("I'm right behind you", "the door is right there"; "turn
 /// right here" keeps it); "straight" before any direction but forward ("straight back",

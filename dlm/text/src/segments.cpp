@@ -74,6 +74,22 @@ std::size_t temporalLead(const Words& w, std::size_t i) {
   return n;
 }
 
+// "go forward two meters turn left", "turn right go forward three meters": a speech
+// recogniser writes no comma, so a verb of motion right after a part that is complete (its own
+// verb and its way, then a direction, a unit or an amount just before) starts the next part as
+// "and" would.
+// After an article or a preposition the verb is a noun ("toward the turn").
+bool startsUnmarkedVerb(const Words& segment, const Words& w, std::size_t next) {
+  if (next == 0 || next >= w.size() || segment.empty() || !isMotionVerb(w[next])) return false;
+  const std::string& before = w[next - 1];
+  const bool ended = isDirection(before) || isUnitWord(before) ||
+                     isOneOf(before, {"m", "deg", "around", "little", "bit", "slightly", "further", "more"});
+  // The part says its way: "travel 2 m bearing 60 degrees right" (the mapper's "bearing" -> "turn")
+  // is one angled motion, and no way is said before it.
+  return ended && std::any_of(segment.begin(), segment.end(), isMotionVerb) &&
+         std::any_of(segment.begin(), segment.end(), isDirection) && temporalLead(segment, 0) == 0;
+}
+
 // "don't hit the wall", "careful not to bump the chair", "never stop": a clause that says what
 // not to do. Beside a part that moves it is a caution, no motion of its own; alone ("don't
 // move") it is the command.
@@ -147,6 +163,47 @@ void dropUrging(std::vector<Part>& parts) {
   for (std::size_t i = parts.size(); moves && i-- > 0;) {
     const bool apart = i > 0 ? parts[i].apart : parts.size() > 1 && parts[1].apart;
     if (apart && urges(parts[i].words)) parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+}
+
+// "Go left 10 m, across the lane", "forward 7 m, everyone is waiting at the next painting",
+// "back 8 m, I need the aisle clear", "reverse 7 m so the group can gather here": a part said
+// apart that says nothing of where, how far or how much (no direction, number, unit, amount or
+// turn) and is no order (it does not start with a verb of motion or of holding; "keep facing
+// me" is one) is a remark on a part that does say where; the mapper's guesses for its words
+// ("gather" -> "move", "is waiting" -> "is wait") are no motion.
+bool remarks(const Words& part) {
+  // "keep facing me": the heading a part keeps, which every way ahead or back keeps.
+  const bool keeps_facing = matchesAt(part, 0, {"keep", "face"}) || matchesAt(part, 0, {"stay", "face"});
+  if (part.empty() || (isMotionVerb(part.front()) && !keeps_facing)) return false;
+  // ", after that, ...", ", then come here": a clause that a marker of order or time opens is a part.
+  const bool marked = std::any_of(sequenceMarkers().begin(), sequenceMarkers().end(),
+                                  [&](const Words& m) { return matchesAt(part, 0, m); });
+  if (marked || isOneOf(part.front(), {"and", "next", "first"}) || temporalLead(part, 0) > 0 || cautions(part))
+    return false;
+  return std::none_of(part.begin(), part.end(), [](const std::string& w) {
+    return w == Standardizer::kNumberToken || isDirection(w) || isUnitWord(w) ||
+           isOneOf(w, {"little", "bit", "slightly", "further", "turn", "few", "couple"});
+  });
+}
+
+bool saysWhere(const Words& part) {
+  return std::any_of(part.begin(), part.end(),
+                     [](const std::string& w) { return w == Standardizer::kNumberToken || isDirection(w); });
+}
+
+// The words from `i` to the next comma or sentence end.
+Words clauseAt(const Words& w, std::size_t i) {
+  Words clause;
+  for (; i < w.size() && w[i] != "," && w[i] != kBoundary; ++i) clause.push_back(w[i]);
+  return clause;
+}
+
+void dropRemarks(std::vector<Part>& parts) {
+  if (std::none_of(parts.begin(), parts.end(), [](const Part& p) { return saysWhere(p.words); })) return;
+  for (std::size_t i = parts.size(); i-- > 0;) {
+    const bool apart = i > 0 ? parts[i].apart : parts.size() > 1 && parts[1].apart;
+    if (apart && remarks(parts[i].words)) parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
   }
 }
 
@@ -226,10 +283,17 @@ std::vector<Part> cutParts(const Words& w) {
     // its own (dropped as talk when it says nothing of motion).
     const bool before_subject = i + 1 < w.size() && isOneOf(w[i + 1], {"you", "we", "she", "he", "they"});
     if (skip == 0 && w[i] == "," && before_subject && !parts.back().words.empty()) skip = 1;
+    // A remark after a part that says where is said to the end of its clause and dropped there
+    // (its "next" or "and" before a word the mapper made a verb starts nothing).
+    if (skip == 0 && w[i] == "," && saysWhere(parts.back().words) && remarks(clauseAt(w, i + 1))) {
+      i += 1 + clauseAt(w, i + 1).size();
+      continue;
+    }
     if (skip == 0 && isOneOf(w[i], {"and", ",", "next"}) && before_verb) skip = 1;
     const bool clause = (temporalLead(w, i) > 0 && !parts.back().words.empty()) ||
                         (endsTemporalClause(parts.back().words, w[i]) && !startsTurnNoun(w, i));
-    if (skip == 0 && (clause || (startsCaution(w, i) && !parts.back().words.empty()))) parts.emplace_back();
+    const bool unmarked = startsUnmarkedVerb(parts.back().words, w, i) && !startsTurnNoun(w, i);
+    if (skip == 0 && (clause || unmarked || (startsCaution(w, i) && !parts.back().words.empty()))) parts.emplace_back();
     if (skip == 0 && (w[i] == "," || w[i] == "and") &&
         (startsNewDirection(parts.back().words, w, i + 1) || startsMotionAfterTurn(parts.back().words, w, i + 1)))
       skip = 1;
@@ -254,6 +318,7 @@ std::vector<Words> splitSegments(const Words& w) {
   std::vector<Part> parts = cutParts(w);
   joinMagnitudes(parts);
   dropCautions(parts);
+  dropRemarks(parts);
   moveOfASmallAmount(parts);
   dropUrging(parts);
   std::vector<Words> cleaned;

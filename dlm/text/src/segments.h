@@ -4,7 +4,9 @@
 // Contract: toSegments() splits on sequence markers ("then", "and then", "after that", "followed
 // by", a sentence end...), on "and", "," or "next" before a motion verb, on "," before a direction
 // with its own number when the part already has both ("forward 1, left 1"), on "," or "and" before
-// a way ahead or back after a turn that has its side ("turn left, forward 1 m"), and around a
+// a way ahead or back after a turn that has its side ("turn left, forward 1 m"), before a verb of
+// motion right after a complete part with no mark at all, as a speech recogniser writes it ("go
+// forward two meters turn left"; not after an article: "toward the turn"), and around a
 // clause of time ("after you ...", "once you've ...", "before you ..."), which it puts in the
 // order it says and strips of its lead words ("once you're done backing up"; dropping one that
 // only says when: "when you're ready"; one that only points at the place ends there, comma or not:
@@ -12,17 +14,18 @@
 // way"). A part said in a sentence of its own that is only an amount completes the part before it
 // ("Go left? Like, four meters."); a part said apart (after a comma or a sentence end) whose only
 // motion is a verb of going with nothing of where or how far ("go go go", "go on") is dropped when
-// another part moves. A part that says what not to do ("don't hit the wall", "careful not to ...",
-// "never ...") is a caution, dropped beside a part that moves ("don't move" alone is kept). A part
-// that is only a small amount ("a bit", "just a little further") is the small move "move a little
-// [further]", except after a turn without "further" (more of that turn) and after a part that said
-// a small amount already (the same amount, dropped). It drops a leading "first", a "you" before
-// the verb ("you turn left"), stray "and"s and the commas; joins a part that only points at a
-// place ("go to it", "come here": no direction, number or unit, a pointing word, only verbs of
-// going) to the part before it (after it, when it comes first); drops a part without motion
-// meaning when another part has one ("be so kind and ..."), with its slots; rewrites each part's
-// direction phrases to one wording (direction_phrases.h). `slots` are the command's, one per
-// kNumberToken, in order; they are kept in step with the words. Pure, thread-safe.
+// another part moves. A clause said apart that says nothing of where, how far or how much and
+// gives no order is a remark, dropped beside a part that says where ("forward 7 m, everyone is
+// waiting at the next painting", "go left 10 m, across the lane", "keep facing me"); a clause a
+// marker of order or time opens is never one. A part that says what not to do ("don't hit the wall", "careful not to
+// ...", "never ...") is a caution, dropped beside a part that moves ("don't move" alone is kept). A part that is only a
+// small amount ("a bit", "just a little further") is the small move "move a little [further]", except after a turn
+// without "further" (more of that turn) and after a part that said a small amount already (the same amount, dropped).
+// It drops a leading "first", a "you" before the verb ("you turn left"), stray "and"s and the commas; joins a part that
+// only points at a place ("go to it", "come here": no direction, number or unit, a pointing word, only verbs of going)
+// to the part before it (after it, when it comes first); drops a part without motion meaning when another part has one
+// ("be so kind and ..."), with its slots; rewrites each part's direction phrases to one wording (direction_phrases.h).
+// `slots` are the command's, one per kNumberToken, in order; they are kept in step with the words. Pure, thread-safe.
 
 #include <vector>
 

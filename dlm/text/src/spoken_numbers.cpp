@@ -255,14 +255,32 @@ std::size_t readFractionTail(const Words& w, std::size_t i, double& value) {
   return i;
 }
 
+namespace {
+
+// The share of a unit a fraction word names: half, quarter(s); 0 for any other word.
+double fractionOfAUnit(const std::string& word, bool plural_too) {
+  if (word == "half") return 0.5;
+  if (word == "quarter" || (plural_too && word == "quarters")) return 0.25;
+  return 0.0;
+}
+
+}  // namespace
+
 std::optional<ReadNumber> readImplicitQuantity(const Words& w, std::size_t i) {
   auto unitAt = [&w](std::size_t k) { return k < w.size() && readUnit(w[k]).has_value(); };
   const bool article = w[i] == "a" || w[i] == "an";
   if (article && unitAt(i + 1)) return ReadNumber{1.0, i + 1};
-  if (article && i + 1 < w.size() && w[i + 1] == "half" && unitAt(i + 2)) return ReadNumber{0.5, i + 2};
-  if (w[i] != "half") return std::nullopt;
+  // "half a meter", "a quarter of a metre", "three quarters of a meter", "one quarter meter":
+  // a count of the fraction (an article, "one" or a number word up to nine, or none), the
+  // fraction, a link and the unit.
+  const NumberWord* count = numberWord(w[i]);
+  const int times = article ? 1 : count != nullptr && count->value >= 1 && count->value <= 9 ? count->value : 0;
+  const std::size_t at = times > 0 ? i + 1 : i;
+  const double share = at < w.size() ? fractionOfAUnit(w[at], times > 1) : 0.0;
+  if (share == 0.0) return std::nullopt;
   for (const Words& link : {Words{"of", "a"}, Words{"of", "an"}, Words{"a"}, Words{"an"}, Words{}}) {
-    if (matchesAt(w, i + 1, link) && unitAt(i + 1 + link.size())) return ReadNumber{0.5, i + 1 + link.size()};
+    if (matchesAt(w, at + 1, link) && unitAt(at + 1 + link.size()))
+      return ReadNumber{std::max(times, 1) * share, at + 1 + link.size()};
   }
   return std::nullopt;
 }

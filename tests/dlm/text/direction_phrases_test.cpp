@@ -263,5 +263,44 @@ TEST(Standardizer, TheRearOfAPlaceIsBehindYou) {
   EXPECT_EQ(standardizer().standardize("go back 3 m").text, "move back <num> m");
 }
 
+TEST(Standardizer, AStatementOfPlaceSaysOnlyWhere) {
+  const auto text = [](const char* said) { return standardizer().standardize(said).text; };
+  // A "'s" before a place is "is"; a thing the goal stands at only names it.
+  EXPECT_EQ(text("Grandma's at the table, two metres to your right."), "the person is <num> m to your right");
+  EXPECT_EQ(text("the cart's 3 m behind you"), "the object is <num> m behind you");
+  EXPECT_EQ(text("the robot's wheel is stuck"), text("the robot wheel is stuck"));
+  // A direction before the thing's noun names it ("the back door ... ahead" went 6.2 m back).
+  EXPECT_EQ(text("The back door is seven metres ahead of you."), "the door is <num> m ahead of you");
+  EXPECT_EQ(text("the door on the left is 3 m ahead"), "the door on the left is <num> m ahead");
+  // How the goal stands there, a determiner left out, a noun nobody knows.
+  EXPECT_EQ(text("I am parked 2 m to your left"), "i am <num> m to your left");
+  EXPECT_EQ(text("my friend is waiting 3 m to your left"), text("my friend is 3 m to your left"));
+  EXPECT_EQ(text("Toilet is at your left, 5 meter."), "the object is on your left <num> m");
+  EXPECT_EQ(text("Our group is waiting eight meters behind you."), "the target is <num> m behind you");
+}
+
+TEST(Standardizer, APlaceBehindAndToASideIsTheRearDiagonal) {
+  for (const char* said : {"I'm behind you and to your left, about 4 metres", "my cart is behind you on the left, 4 m",
+                           "come to me, I am behind you to the left, 4 m"})
+    EXPECT_EQ(standardizer().standardize(said).text, "move diagonally back left <num> m") << said;
+  EXPECT_EQ(standardizer().standardize("I am behind you, 4 m").text, "i am behind you <num> m");
+  EXPECT_EQ(standardizer().standardize("I am in front of you and to your left, 4 m").text,
+            "i am in front of you and to your left <num> m");
+  // A motion said before it is no statement of place.
+  EXPECT_NE(standardizer().standardize("go left 2 m, I am behind you").text, "move diagonally back left <num> m");
+}
+
+TEST(Standardizer, APlaceAMotionLeadsToOnlyNamesIt) {
+  const auto text = [](const char* said) { return standardizer().standardize(said).text; };
+  EXPECT_EQ(text("Please move diagonally ahead-left ten metres toward the far corner."),
+            "move diagonally forward left <num> m");
+  EXPECT_EQ(text("go back 3 m to the door"), "move back <num> m");
+  EXPECT_EQ(text("You go to back, four meter, please."), "move back <num> m");
+  EXPECT_EQ(text("go forward 2 m to the left"), "move forward <num> m to the left");  // a direction: kept
+  EXPECT_EQ(text("move to the door"), "move to the door");                            // no motion said before
+  EXPECT_EQ(text("Cut diagonally ahead to the right, 8 metres."), "move diagonally forward right <num> m");
+  EXPECT_EQ(text("Go forward and to the left at an angle, about two metres"), "move diagonally forward left <num> m");
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text

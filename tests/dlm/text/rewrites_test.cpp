@@ -2,6 +2,7 @@
 // phrase tables): half turns, words that mean "directly", small moves, gears and facings.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,26 @@ TEST(Standardizer, HalfTurnIdiomsAreTurnsAround) {
   EXPECT_EQ(standardizer().standardize("go forward 2 m and face the other way").text,
             "move forward <num> m then turn around");
   EXPECT_EQ(standardizer().standardize("u-turn then make a u-turn").segments.size(), 2u);
+}
+
+TEST(Standardizer, AFractionOfAWholeTurnIsItsAngle) {
+  // A quarter after a verb of turning is COMMANDS.md's 90 degrees, its side where it was said
+  // ("rotate a quarter to the right" turned 15 degrees, read as a slight amount).
+  for (const char* said : {"rotate a quarter to the right", "turn right a quarter", "spin a quarter of a turn right"}) {
+    const auto r = standardizer().standardize(said);
+    ASSERT_EQ(r.slots.size(), 1u) << said << " -> " << r.text;
+    EXPECT_EQ(r.slots[0].kind, QuantityKind::kAngle) << said;
+    EXPECT_NEAR(r.slots[0].value, M_PI / 2, 1e-9) << said;
+    EXPECT_NE(r.text.find("right"), std::string::npos) << said << " -> " << r.text;
+  }
+  // A half is the half turn, whatever its side ("turn half way round" went 23 cm back).
+  for (const char* said :
+       {"turn half way round", "rotate halfway", "turn left halfway around", "spin a half of a circle"})
+    EXPECT_EQ(standardizer().standardize(said).text, "turn around") << said;
+  // Not after a verb of turning, or of a length, a fraction stays what it was.
+  EXPECT_EQ(standardizer().standardize("go halfway").text, standardizer().standardize("go").text);
+  EXPECT_EQ(standardizer().standardize("turn left and go a quarter of a meter").slots.size(), 1u);
+  EXPECT_NEAR(standardizer().standardize("turn left and go a quarter of a meter").slots[0].value, 0.25, 1e-9);
 }
 
 TEST(Standardizer, WordsThatMeanDirectlyAreNoDirection) {
@@ -110,6 +131,35 @@ TEST(Standardizer, SmallSaidOfHowFarIsTheSmallAmount) {
   EXPECT_EQ(standardizer().standardize("turn left but just barely").text, "turn left slightly");
   EXPECT_EQ(standardizer().standardize("you turn small to left side").text, "turn a little left");
   EXPECT_EQ(standardizer().standardize("move the small box").text, "move the small object");
+}
+
+TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
+  const auto same = [](const char* said, const char* meant) {
+    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
+  };
+  same("go left, no, right, 2 m", "go right 2 m");         // a side for a side
+  same("go forward 3 m, no wait, 4 m", "go forward 4 m");  // a number with its unit
+  same("turn left thirty degrees uh i mean sixty", "turn left 60 degrees");
+  same("turn right 45, no, make it 30 degrees", "turn right 30 degrees");
+  same("forward five meters then left no then right two meters", "forward 5 meters then right 2 meters");
+  same("turn around, then go forward, sorry, go right, one metre", "turn around, then go right one metre");
+  same("go forward 2 m, no, right 3 m", "right 3 m");  // a direction with its own number says the part again
+  same("move back 2 m, actually 3 m", "move back 3 m");
+  // A mark with nothing before it, or before anything but a direction, a number or a verb, is talk.
+  same("no, go left", "go left");
+  same("sorry, could you go left 2 m", "could you go left 2 m");
+  same("go forward, i mean, slowly", "go forward slowly");
+  ASSERT_EQ(standardizer().standardize("turn left 30 degrees, sorry, 60").slots.size(), 1u);
+  EXPECT_NEAR(standardizer().standardize("turn left 30 degrees, sorry, 60").slots[0].value, M_PI / 3, 1e-9);
+}
+
+TEST(Standardizer, ChattedSpellingsAndARefusedMotion) {
+  EXPECT_EQ(standardizer().standardize("scoot forward a lil").text, "move forward a little");
+  EXPECT_EQ(standardizer().standardize("the station is 12 m on ur right").text,
+            standardizer().standardize("the station is 12 m on your right").text);
+  EXPECT_EQ(standardizer().standardize("ur in the way, back up 1 m").text, "move back <num> m");
+  for (const char* said : {"No move, please.", "no moving", "no movement please"})
+    EXPECT_EQ(standardizer().standardize(said).text, "stop") << said;
 }
 
 }  // namespace

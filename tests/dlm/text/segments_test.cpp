@@ -258,5 +258,44 @@ TEST(Standardizer, TypedStepMarksAndAnnouncedCounts) {
   EXPECT_EQ(standardizer().standardize("go three steps forward").text, "move <num> step forward");
 }
 
+TEST(Standardizer, AVerbAfterACompletePartStartsTheNextWithoutAMark) {
+  // A speech recogniser writes no comma: "go forward two meters turn left" went 0.33 m and 34 deg.
+  using V = std::vector<std::string>;
+  EXPECT_EQ(standardizer().standardize("go forward two meters turn left").segments,
+            (V{"move forward <num> m", "turn left"}));
+  EXPECT_EQ(standardizer().standardize("turn right go forward three meters go back one meter").segments,
+            (V{"turn right", "move forward <num> m", "move back <num> m"}));
+  // A verb after an article is a noun; a part with no verb of its own yet goes on.
+  EXPECT_EQ(standardizer().standardize("move toward the turn").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("when you have gone 2 m forward turn right").segments,
+            (V{"move <num> m forward", "turn right"}));
+}
+
+TEST(Standardizer, ARemarkBesideAMotionIsNoPart) {
+  using V = std::vector<std::string>;
+  // Said apart, saying nothing of where ("everyone is waiting" went 4.8 m and 2 m aside).
+  for (const char* said : {"Please proceed forward seven metres, everyone is waiting at the next painting.",
+                           "go forward 7 m, that's where the loading bay is", "go forward 7 m, across the lane",
+                           "go forward 7 m so the group can gather here", "go forward 7 m because I need the aisle",
+                           "everyone is waiting, go forward 7 m"})
+    EXPECT_EQ(standardizer().standardize(said).segments, (V{"move forward <num> m"})) << said;
+  EXPECT_EQ(standardizer().standardize("backwards three metres, keep facing me").segments, (V{"back <num> m"}));
+  // A clause a marker opens is a part; a clause that points at the place stays with it.
+  EXPECT_EQ(standardizer().standardize("go 3 m left, after that, 2 m forward").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("I am on your left, 2 m away, then come here").segments,
+            (V{"i am on your left <num> m away come here"}));
+  // Alone, a remark is what it is.
+  EXPECT_FALSE(standardizer().standardize("everyone is waiting").ok());
+}
+
+TEST(Standardizer, AfterBeforeABareVerbIsThen) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(standardizer().standardize("First you turn left, after go front two meter.").segments,
+            (V{"turn left", "move front <num> m"}));
+  // A clause of time keeps its order: the going first.
+  EXPECT_EQ(standardizer().standardize("turn left, after you go forward 2 m").segments,
+            (V{"move forward <num> m", "turn left"}));
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace s2t::dlm::text {
@@ -60,6 +61,19 @@ TEST(SpokenNumbers, ReadsAHalfAndImplicitQuantities) {
   ASSERT_TRUE(one.has_value());
   EXPECT_DOUBLE_EQ(one->value, 1.0);
   EXPECT_FALSE(readImplicitQuantity(split("a half"), 0).has_value());  // no unit: not a quantity
+  // Quarters, counted or not ("a quarter meter" went 2.6 m, "three quarters of a meter" 1.4).
+  for (const auto& [said, value] : std::vector<std::pair<const char*, double>>{{"a quarter of a meter", 0.25},
+                                                                               {"quarter of a metre", 0.25},
+                                                                               {"a quarter meter", 0.25},
+                                                                               {"three quarters of a meter", 0.75},
+                                                                               {"one quarter foot", 0.25}}) {
+    const auto q = readImplicitQuantity(split(said), 0);
+    ASSERT_TRUE(q.has_value()) << said;
+    EXPECT_DOUBLE_EQ(q->value, value) << said;
+    EXPECT_TRUE(readUnit(split(said)[q->end]).has_value()) << said;  // ends at the unit
+  }
+  EXPECT_FALSE(readImplicitQuantity(split("quarters of a meter"), 0).has_value());  // "quarters" needs its count
+  EXPECT_FALSE(readImplicitQuantity(split("a quarter turn"), 0).has_value());
 }
 
 TEST(SpokenNumbers, ReadsFeetAndDegrees) {

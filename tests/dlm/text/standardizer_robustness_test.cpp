@@ -118,7 +118,8 @@ TEST(Standardizer, RandomBytesNeverCrash) {
 
 TEST(Standardizer, UnknownWordsCanBeKeptAndVocabularyExtended) {
   const char* text = "the blorp is three meters behind you";
-  EXPECT_EQ(standardizer().standardize(text).text, "the is <num> m behind you");
+  // Dropped, the unknown noun leaves its statement of place unnamed: the goal ("the target is").
+  EXPECT_EQ(standardizer().standardize(text).text, "the target is <num> m behind you");
   StandardizerOptions keep;
   keep.keep_unknown_words = true;
   EXPECT_EQ(Standardizer(keep).standardize(text).text, "the blorp is <num> m behind you");
