@@ -254,8 +254,9 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"slightly", "backward"}, {"a", "little", "backward"}},
         {{"slightly", "backwards"}, {"a", "little", "backwards"}},
         {{"a", "tad"}, {"a", "bit"}},
-        {{"a", "touch"}, {"a", "bit"}},  // WordNet's verb "touch" would make it a move
-        {{"a", "hair"}, {"a", "bit"}},   // the hair's breadth, not the hair (a natural object)
+        {{"a", "touch"}, {"a", "bit"}},     // WordNet's verb "touch" would make it a move
+        {{"a", "hair"}, {"a", "bit"}},      // the hair's breadth, not the hair (a natural object)
+        {{"a", "fraction"}, {"a", "bit"}},  // "move a fraction forward" went 0.64 m
         {{"straight", "on"}, {"forward"}},
         {{"at", "your", "back"}, {"behind", "you"}},
         // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a

@@ -86,8 +86,16 @@ bool startsUnmarkedVerb(const Words& segment, const Words& w, std::size_t next) 
                      isOneOf(before, {"m", "deg", "around", "little", "bit", "slightly", "further", "more"});
   // The part says its way: "travel 2 m bearing 60 degrees right" (the mapper's "bearing" -> "turn")
   // is one angled motion, and no way is said before it.
-  return ended && std::any_of(segment.begin(), segment.end(), isMotionVerb) &&
-         std::any_of(segment.begin(), segment.end(), isDirection) && temporalLead(segment, 0) == 0;
+  if (!ended || std::none_of(segment.begin(), segment.end(), isMotionVerb) ||
+      std::none_of(segment.begin(), segment.end(), isDirection) || temporalLead(segment, 0) > 0)
+    return false;
+  // A way said without how far, then a second verb of going, says that way again ("go straight
+  // proceed for 1.5 m", "drive back-right advance 11.5 m"); a turn or a hold after it, or any verb
+  // after a part with its amount or after a turn, is the next part.
+  const bool amount = std::any_of(segment.begin(), segment.end(), [](const std::string& x) {
+    return isOneOf(x, {Standardizer::kNumberToken, "little", "bit", "slightly", "few", "couple"});
+  });
+  return amount || segment.front() == "turn" || isOneOf(w[next], {"turn", "stop", "stay", "wait", "face"});
 }
 
 // "don't hit the wall", "careful not to bump the chair", "never stop": a clause that says what

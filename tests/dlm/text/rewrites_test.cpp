@@ -155,6 +155,7 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
 
 TEST(Standardizer, ChattedSpellingsAndARefusedMotion) {
   EXPECT_EQ(standardizer().standardize("scoot forward a lil").text, "move forward a little");
+  EXPECT_EQ(standardizer().standardize("move a fraction forward").text, "move a bit forward");
   EXPECT_EQ(standardizer().standardize("the station is 12 m on ur right").text,
             standardizer().standardize("the station is 12 m on your right").text);
   EXPECT_EQ(standardizer().standardize("ur in the way, back up 1 m").text, "move back <num> m");

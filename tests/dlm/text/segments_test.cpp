@@ -265,6 +265,10 @@ TEST(Standardizer, AVerbAfterACompletePartStartsTheNextWithoutAMark) {
             (V{"move forward <num> m", "turn left"}));
   EXPECT_EQ(standardizer().standardize("turn right go forward three meters go back one meter").segments,
             (V{"turn right", "move forward <num> m", "move back <num> m"}));
+  // A way said without how far and a second verb of going says that way again; a turn after it
+  // is the next part.
+  EXPECT_EQ(standardizer().standardize("go straight proceed for 1.5 meters").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("go forward turn left").segments, (V{"move forward", "turn left"}));
   // A verb after an article is a noun; a part with no verb of its own yet goes on.
   EXPECT_EQ(standardizer().standardize("move toward the turn").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("when you have gone 2 m forward turn right").segments,
