@@ -95,7 +95,15 @@ bool startsUnmarkedVerb(const Words& segment, const Words& w, std::size_t next) 
   const bool amount = std::any_of(segment.begin(), segment.end(), [](const std::string& x) {
     return isOneOf(x, {Standardizer::kNumberToken, "little", "bit", "slightly", "few", "couple"});
   });
-  return amount || segment.front() == "turn" || isOneOf(w[next], {"turn", "stop", "stay", "wait", "face"});
+  // A verb with nothing after it in its clause is no part ("... 150 degrees okay turn": a
+  // recogniser's "erm"), and a turn after a way said without how far needs its own side ("wheel
+  // left turn forty five degrees" is the recogniser's "through", "proceed right turn 5.5 m" its
+  // "rightward").
+  const auto said = [&](std::size_t j) { return j < w.size() && w[j] != "," && w[j] != kBoundary; };
+  if (!said(next + 1)) return false;
+  if (amount || segment.front() == "turn") return true;
+  if (w[next] == "turn") return isOneOf(w[next + 1], {"left", "right", "around", "clockwise", "counterclockwise"});
+  return isOneOf(w[next], {"stop", "stay", "wait", "face"});
 }
 
 // "don't hit the wall", "careful not to bump the chair", "never stop": a clause that says what

@@ -6,7 +6,9 @@
 // with its own number when the part already has both ("forward 1, left 1"), on "," or "and" before
 // a way ahead or back after a turn that has its side ("turn left, forward 1 m"), before a verb of
 // motion right after a complete part with no mark at all, as a speech recogniser writes it ("go
-// forward two meters turn left"; not after an article: "toward the turn"), and around a
+// forward two meters turn left"; not after an article, "toward the turn", nor a verb that ends
+// its clause, nor after a way said without how far a second verb of going or a turn with no side
+// of its own: "go straight proceed 1.5 m", "wheel left turn 45 degrees"), and around a
 // clause of time ("after you ...", "once you've ...", "before you ..."), which it puts in the
 // order it says and strips of its lead words ("once you're done backing up"; dropping one that
 // only says when: "when you're ready"; one that only points at the place ends there, comma or not:

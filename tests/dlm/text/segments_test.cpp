@@ -269,6 +269,11 @@ TEST(Standardizer, AVerbAfterACompletePartStartsTheNextWithoutAMark) {
   // is the next part.
   EXPECT_EQ(standardizer().standardize("go straight proceed for 1.5 meters").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("go forward turn left").segments, (V{"move forward", "turn left"}));
+  // A recogniser's "turn" for "through" or "-ward" (no side of its own after a way without how
+  // far), or a verb with nothing after it, starts nothing.
+  EXPECT_EQ(standardizer().standardize("wheel left turn forty five degrees").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("proceed right turn five point five meters").segments.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("go forward 2 m turn").segments.size(), 1u);
   // A verb after an article is a noun; a part with no verb of its own yet goes on.
   EXPECT_EQ(standardizer().standardize("move toward the turn").segments.size(), 1u);
   EXPECT_EQ(standardizer().standardize("when you have gone 2 m forward turn right").segments,
