@@ -462,6 +462,49 @@ void rearOfAPlace(Words& s) {
   }
 }
 
+// "my desk is two meters ahead and one to your left", "the bench is 3 m ahead and 2 m to your
+// right": a place said by two offsets, ahead and to a side, is where the translation at its
+// bearing ends, facing the way travelled (COMMANDS.md's implicit goal), said as the trained
+// angled translation ("move <num> m at <num> deg to the left"; training says no goal by two
+// offsets, and the model went to a point between them, a metre short).
+void twoOffsetsOfAPlace(Words& s, std::vector<NumericSlot>& slots) {
+  const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
+    return isOneOf(w, {"am", "is", "are"});
+  });
+  if (be == s.end() || slots.size() != 2 ||
+      std::any_of(s.begin(), be, [](const std::string& w) { return isDirection(w) || isNumber(w); }))
+    return;
+  if (std::any_of(s.begin(), s.end(), [](const std::string& w) { return isRear(w) || w == "back"; })) return;
+  double ahead = 0, aside = 0;
+  std::string side;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!isNumber(s[i])) continue;
+    const NumericSlot& slot = slots[k++];
+    if (!(slot.kind == QuantityKind::kDistance || slot.kind == QuantityKind::kCount) || !(slot.value > 0)) return;
+    std::size_t j = i + 1;
+    while (j < s.size() && !isNumber(s[j]) && !isDirection(s[j])) ++j;
+    if (j >= s.size() || isNumber(s[j])) return;
+    if (isFront(s[j]) && ahead == 0)
+      ahead = slot.value;
+    else if (isSide(s[j]) && side.empty())
+      aside = slot.value, side = s[j];
+    else
+      return;
+  }
+  if (ahead == 0 || side.empty()) return;
+  NumericSlot distance = slots[0], angle = slots[0];
+  distance.kind = QuantityKind::kDistance;
+  distance.value = distance.spoken = std::hypot(ahead, aside);
+  distance.spoken_unit = "m";
+  angle.kind = QuantityKind::kAngle;
+  angle.value = std::atan2(aside, ahead);
+  angle.spoken = angle.value * 45.0 / kDiagonal;
+  angle.spoken_unit = "deg";
+  slots = {distance, angle};
+  s = {"move", Standardizer::kNumberToken, "m", "at", Standardizer::kNumberToken, "deg", "to", "the", side};
+}
+
 // "I'm behind you and to your left, 4 m", "my cart is behind you on the right, six metres": a
 // place behind and to one side is the diagonal back to that side (COMMANDS.md: go to the place
 // and face the way travelled, which is that diagonal's pose). Training says goals ahead, to a
@@ -602,6 +645,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   subjectOfAPlace(s);
   placeAfterBe(s);
   rearOfAPlace(s);
+  twoOffsetsOfAPlace(s, slots);
   rearDiagonalOfAPlace(s, slots);
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;

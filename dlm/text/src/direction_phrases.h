@@ -41,7 +41,10 @@
 //     waiting"), so is a thing the goal is at before the place said ("grandma's at the table,
 //     2 m to your right"), and "at your left" is "on your left"; a place behind and to one side
 //     with one distance is the rear diagonal's motion, which ends in its pose ("I'm behind you
-//     and to your left, 4 m" -> "move diagonally back left <num> m": training has no such goal);
+//     and to your left, 4 m" -> "move diagonally back left <num> m": training has no such goal),
+//     and a place by two offsets, ahead and to a side, is the translation at its bearing ("the
+//     desk is 2 m ahead and 1 to your left" -> "move <num> m at <num> deg to the left", 2.24 m at
+//     26.6 deg, two new slots; training has no goal by two offsets either);
 //   - a motion that says its way and distance and then "to|toward the <place>" with no
 //     direction or number of its own only names where it ends: the place is dropped ("ten
 //     metres toward the far corner", "corner" read "turn"); "move to back <num> m" -> "move

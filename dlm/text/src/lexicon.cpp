@@ -163,6 +163,11 @@ void addDiagonals(std::vector<Rewrite>& r) {
 }
 
 // A step said small is the small move ("take a small step forward" went 1.36 m).
+// "go forward another metre": one more of the unit (every part runs from where the last ended).
+void addAnotherUnit(std::vector<Rewrite>& r) {
+  for (const char* unit : {"meter", "metre", "m", "foot", "yard"}) r.push_back({{"another", unit}, {"a", unit}});
+}
+
 void addSmallSteps(std::vector<Rewrite>& r) {
   for (const char* size : {"small", "little", "tiny", "baby", "short"}) {
     r.push_back({{"take", "a", size, "step"}, {"move", "a", "little"}});
@@ -279,6 +284,18 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"of", "ur"}, {"of", "your"}},
         {{"behind", "ur"}, {"behind", "your"}},
         {{"from", "ur"}, {"from", "your"}},
+        // Typed short: "fwd 2m", "diag right", "im behind u", "turn l", "rotate cw 90" (a lone "u"
+        // stays unknown: the recogniser says it for the "u" of "u-turn" before a misheard word).
+        {{"fwd"}, {"forward"}},
+        {{"fwds"}, {"forward"}},
+        {{"diag"}, {"diagonally"}},
+        {{"im"}, {"i", "am"}},
+        {{"cw"}, {"clockwise"}},
+        {{"ccw"}, {"counterclockwise"}},
+        {{"turn", "l"}, {"turn", "left"}},
+        {{"turn", "r"}, {"turn", "right"}},
+        {{"rotate", "l"}, {"rotate", "left"}},
+        {{"rotate", "r"}, {"rotate", "right"}},
         // "No move, please", "no moving": a motion refused is the hold of COMMANDS.md.
         {{"no", "move"}, {"stop"}},
         {{"no", "moving"}, {"stop"}},
@@ -290,6 +307,7 @@ const std::vector<Rewrite>& phraseRewrites() {
     addHalfTurns(v);
     addDiagonals(v);
     addSmallSteps(v);
+    addAnotherUnit(v);
     return v;
   }();
   return r;

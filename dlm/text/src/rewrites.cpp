@@ -138,10 +138,13 @@ std::size_t correctionMarkAt(const Words& w, std::size_t i) {
   std::size_t j = i;
   for (bool more = true; more;) {
     more = false;
-    for (const Words& mark : {Words{"no", "wait"}, Words{"wait", "no"}, Words{"i", "mean"}, Words{"i", "meant"},
-                              Words{"or", "rather"}, Words{"scratch", "that"}, Words{"make", "it"}, Words{"my", "bad"},
-                              Words{"no"}, Words{"sorry"}, Words{"actually"}, Words{"rather"}, Words{"correction"},
-                              Words{"oops"}, Words{","}, Words{"uh"}, Words{"um"}, Words{"er"}, Words{"erm"}}) {
+    for (const Words& mark : {Words{"no", "wait"}, Words{"wait", "no"},   Words{"i", "mean"},
+                              Words{"i", "meant"}, Words{"or", "rather"}, Words{"scratch", "that"},
+                              Words{"make", "it"}, Words{"make", "that"}, Words{"my", "bad"},
+                              Words{"no"},         Words{"sorry"},        Words{"actually"},
+                              Words{"rather"},     Words{"correction"},   Words{"oops"},
+                              Words{","},          Words{"uh"},           Words{"um"},
+                              Words{"er"},         Words{"erm"}}) {
       if (!matchesAt(w, j, mark)) continue;
       if (j == i && (mark == Words{","} || isHesitation(mark[0]))) continue;  // a mark starts it
       j += mark.size();
@@ -183,8 +186,18 @@ std::size_t partStart(const Words& w, std::size_t c) {
 std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t n) {
   std::size_t c = i;  // the last word said before the mark
   while (c > 0 && (w[c - 1] == "," || isHesitation(w[c - 1]))) --c;
-  if (c == 0 || w[c - 1] == kBoundary || i + n >= w.size()) return std::nullopt;
+  if (c == 0 || i + n >= w.size()) return std::nullopt;
   const std::size_t r = i + n;  // the replacement
+  if (w[c - 1] == kBoundary) {
+    // "Go left 2 m. Actually no, go forward 2 m.": a sentence that opens with a mark and a verb
+    // says the sentence before it again.
+    if (c < 2 || !isSaidVerb(w[r]) || !isOneOf(w[i], {"no", "sorry", "actually", "i"})) return std::nullopt;
+    std::size_t start = c - 1;
+    while (start > 0 && w[start - 1] != kBoundary) --start;
+    Words out(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(start));
+    out.insert(out.end(), w.begin() + static_cast<std::ptrdiff_t>(r), w.end());
+    return out;
+  }
   const auto tail = [&](std::size_t from) { return Words(w.begin() + static_cast<std::ptrdiff_t>(from), w.end()); };
   const auto head = [&](std::size_t to) { return Words(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(to)); };
   const auto restart = [&]() -> std::optional<Words> {
@@ -259,13 +272,26 @@ Words readAfterAsThen(const Words& w) {
   return out;
 }
 
+Words readOpeningRight(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const bool opens = i == 0 || w[i - 1] == kBoundary;
+    if (opens && matchesAt(w, i, {"right", "then", ","})) {
+      i += 2;
+      continue;
+    }
+    out.push_back(w[i]);
+  }
+  return out;
+}
+
 Words readCorrections(const Words& words) {
   Words w = words;
   for (std::size_t i = 1; i < w.size(); ++i) {
     const std::size_t n = correctionMarkAt(w, i);
     if (n == 0) continue;
     // "actually" and "rather" correct only after a pause ("go left, actually right").
-    if (isOneOf(w[i], {"actually", "rather"}) && w[i - 1] != ",") continue;
+    if (isOneOf(w[i], {"actually", "rather"}) && w[i - 1] != "," && w[i - 1] != kBoundary) continue;
     if (auto corrected = applyCorrection(w, i, n)) {
       w = std::move(*corrected);
       i = 0;  // a later mark corrects what the earlier one left
@@ -341,7 +367,8 @@ Words readVagueCounts(const Words& w) {
 
 Words cleanUp(const Words& words) {
   const Words rewritten = applyRewrites(
-      applyRewrites(readAfterAsThen(readReasons(readCorrections(words))), fillerRewrites()), phraseRewrites());
+      applyRewrites(readAfterAsThen(readReasons(readCorrections(readOpeningRight(words)))), fillerRewrites()),
+      phraseRewrites());
   return readSmallAsAmount(
       readInchAsVerb(readVagueCounts(dropIntensifiers(readTurnFractions(readHalfTurns(rewritten))))));
 }

@@ -26,8 +26,10 @@ Words readHalfTurns(const Words& words);
 /// part before ("go left, no, right, two metres" -> "go right, two metres"), a number the last
 /// number, with its unit when it says one ("go forward 3 m, no wait, 4 m", "turn left 30
 /// degrees, sorry, 60"), and a verb or a direction with a number of its own says the part again
-/// ("turn around, then go forward, sorry, go right" -> "turn around, then go right"). A mark
-/// with nothing before it in its sentence, or before anything else, is left to the filler.
+/// ("turn around, then go forward, sorry, go right" -> "turn around, then go right"); a sentence
+/// that opens with a mark and a verb says the sentence before it again ("go left 2 m. Actually
+/// no, go forward 2 m"). A mark with nothing before it, or before anything else, is left to the
+/// filler.
 Words readCorrections(const Words& words);
 
 /// "reverse 7 m so the group can gather here", "go left 2 m because the door opens": a clause of
@@ -39,6 +41,10 @@ Words readReasons(const Words& words);
 /// before a verb in its bare form (no "you", not "going"), is "then", as a learner says it; "after
 /// you go" and "after going" stay clauses of time.
 Words readAfterAsThen(const Words& words);
+
+/// "Right then, go forward ten metres" (it went 10 m to the right): "right then" and a comma
+/// opening a sentence is a word of starting, no side ("turn right then, go" keeps it).
+Words readOpeningRight(const Words& words);
 
 /// A fraction of a whole turn said after a verb of turning, with or without its side between
 /// ("rotate a quarter to the right", "turn left a quarter", "spin halfway round", "turn a half of

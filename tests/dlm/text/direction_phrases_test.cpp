@@ -290,6 +290,23 @@ TEST(Standardizer, APlaceBehindAndToASideIsTheRearDiagonal) {
   EXPECT_NE(standardizer().standardize("go left 2 m, I am behind you").text, "move diagonally back left <num> m");
 }
 
+TEST(Standardizer, APlaceByTwoOffsetsIsTheTranslationAtItsBearing) {
+  // "2 m ahead and 1 to your left": 2.24 m at 26.6 deg to the left (the model went to 0.1 m).
+  const auto r = standardizer().standardize("my desk is two meters ahead and one to your left");
+  EXPECT_EQ(r.text, "move <num> m at <num> deg to the left");
+  ASSERT_EQ(r.slots.size(), 2u);
+  EXPECT_NEAR(r.slots[0].value, std::hypot(2.0, 1.0), 1e-9);
+  EXPECT_NEAR(r.slots[1].value, std::atan2(1.0, 2.0), 1e-9);
+  EXPECT_EQ(standardizer().standardize("I'm 1 m to your right and 4 m ahead").text,
+            "move <num> m at <num> deg to the right");
+  EXPECT_EQ(standardizer().standardize("the door is 2 m ahead and 2 m to your left").text,
+            "move <num> m diagonally forward left");
+  // One offset, or a rear, or a motion said first: not this reading.
+  EXPECT_EQ(standardizer().standardize("the door is 2 m ahead").text, "the door is <num> m ahead");
+  EXPECT_NE(standardizer().standardize("my car is 2 m behind you and 1 m to your left").text.rfind("move", 0), 0u);
+  EXPECT_EQ(standardizer().standardize("go forward 2 m and left 1 m").segments.size(), 2u);
+}
+
 TEST(Standardizer, APlaceAMotionLeadsToOnlyNamesIt) {
   const auto text = [](const char* said) { return standardizer().standardize(said).text; };
   EXPECT_EQ(text("Please move diagonally ahead-left ten metres toward the far corner."),

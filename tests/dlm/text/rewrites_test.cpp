@@ -149,6 +149,11 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
   same("no, go left", "go left");
   same("sorry, could you go left 2 m", "could you go left 2 m");
   same("go forward, i mean, slowly", "go forward slowly");
+  // "make that" marks one too; a sentence that opens with a mark and a verb says the one before again.
+  same("back up two meters no make that one", "back up one meter");
+  same("go left 2 m. actually no, go forward 2 m", "go forward 2 m");
+  same("turn left. go left 2 m. no, go forward 2 m", "turn left. go forward 2 m");
+  same("go left 2 m. no worries, i can wait", "go left 2 m. no worries, i can wait");
   ASSERT_EQ(standardizer().standardize("turn left 30 degrees, sorry, 60").slots.size(), 1u);
   EXPECT_NEAR(standardizer().standardize("turn left 30 degrees, sorry, 60").slots[0].value, M_PI / 3, 1e-9);
 }
@@ -156,6 +161,16 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
 TEST(Standardizer, ChattedSpellingsAndARefusedMotion) {
   EXPECT_EQ(standardizer().standardize("scoot forward a lil").text, "move forward a little");
   EXPECT_EQ(standardizer().standardize("move a fraction forward").text, "move a bit forward");
+  EXPECT_EQ(standardizer().standardize("fwd 2m, turn l, fwd 1m").text,
+            standardizer().standardize("forward 2 m, turn left, forward 1 m").text);
+  EXPECT_EQ(standardizer().standardize("im behind u 4m").text, "i am behind you <num> m");  // "u" dropped
+  EXPECT_EQ(standardizer().standardize("rotate cw 90").text, standardizer().standardize("rotate clockwise 90").text);
+  EXPECT_EQ(standardizer().standardize("u turn").text, "turn around");
+  // One more of the unit: "another metre" is a metre.
+  EXPECT_EQ(standardizer().standardize("then go forward another metre").slots.size(), 1u);
+  // "Right then," opening a sentence is no side (it went 10 m to the right); after a turn it is.
+  EXPECT_EQ(standardizer().standardize("Right then, go forward ten metres.").text, "move forward <num> m");
+  EXPECT_EQ(standardizer().standardize("turn right then, go forward").segments.size(), 2u);
   EXPECT_EQ(standardizer().standardize("the station is 12 m on ur right").text,
             standardizer().standardize("the station is 12 m on your right").text);
   EXPECT_EQ(standardizer().standardize("ur in the way, back up 1 m").text, "move back <num> m");
