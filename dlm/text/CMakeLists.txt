@@ -9,6 +9,7 @@ add_library(s2t_dlm_text
   src/lexicon.cpp
   src/lexing.cpp
   src/rewrites.cpp
+  src/corrections.cpp
   src/vocabulary.cpp
   src/spelling.cpp
   src/wordnet_mapping.cpp

@@ -580,16 +580,13 @@ void dropPlaceOfAMotion(Words& s) {
     if (!isOneOf(s[i], {"toward", "to"}) || !isOneOf(s[i + 1], {"the", "a", "my", "your", "our"})) continue;
     const bool said_before = std::any_of(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i), isNumber) &&
                              std::any_of(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i), isDirection);
-    const bool nothing_after = std::none_of(
-        s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.end(),
-        [](const std::string& w) { return isNumber(w) || isDirection(w) || isMotionVerb(w) || isUnitWord(w); });
-    // "turn" is the mapper's corner: a place, not a second turn, once a motion is said.
-    const bool turn_named = std::count(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.end(), "turn") ==
-                            std::count_if(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.end(), isMotionVerb);
-    if (said_before && (nothing_after || (turn_named && std::none_of(s.begin() + static_cast<std::ptrdiff_t>(i + 1),
-                                                                     s.end(), [](const std::string& w) {
-                                                                       return isNumber(w) || isDirection(w);
-                                                                     })))) {
+    // Nothing of where after it, and no verb but "turn", the mapper's corner: a place, not a
+    // second turn, once a motion is said.
+    const bool names_a_place =
+        std::none_of(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.end(), [](const std::string& w) {
+          return isNumber(w) || isDirection(w) || isUnitWord(w) || (isMotionVerb(w) && w != "turn");
+        });
+    if (said_before && names_a_place) {
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.end());
       return;
     }

@@ -329,6 +329,18 @@ const std::vector<Words>& sequenceMarkers() {
   return m;
 }
 
+bool isSaidDirection(const std::string& x) {
+  return isOneOf(x, {"left", "right", "forward", "forwards", "ahead", "back", "backward", "backwards", "straight",
+                     "around", "clockwise", "counterclockwise", "anticlockwise"});
+}
+bool isSideWord(const std::string& x) {
+  return isOneOf(x, {"left", "right", "clockwise", "counterclockwise", "anticlockwise"});
+}
+bool isSaidVerb(const std::string& x) {
+  return isMotionVerb(x) || isOneOf(x, {"go", "drive", "walk", "rotate", "spin", "head", "reverse", "roll", "step",
+                                        "pivot", "proceed", "travel"});
+}
+
 bool isMotionVerb(const std::string& word) {
   return motionVerbs().count(word) > 0;
 }

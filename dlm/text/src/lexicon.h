@@ -28,6 +28,12 @@ bool isMotionVerb(const std::string& word);
 bool isDirection(const std::string& word);
 /// A motion verb or a direction.
 bool isMotionWord(const std::string& word);
+/// Words as said, before mapping (the passes of rewrites.h and corrections.h read them): a
+/// direction in its common spellings ("forwards", "anticlockwise"), a side of it, a verb of
+/// motion (canonical or a common one: "go", "drive", "rotate").
+bool isSaidDirection(const std::string& word);
+bool isSideWord(const std::string& word);
+bool isSaidVerb(const std::string& word);
 
 /// A multi-word rewrite; an empty `to` deletes the match.
 struct Rewrite {

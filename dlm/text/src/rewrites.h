@@ -3,7 +3,8 @@
 //
 // Contract: applyRewrites() replaces, left to right, the longest `from` matching at each
 // position by its `to` (non-overlapping; the first of equally long ones wins); cleanUp() is the
-// standardizer's pass before and after word mapping: filler removed, then idioms rewritten.
+// standardizer's pass before and after word mapping: corrections read (corrections.h), filler
+// removed, then idioms rewritten.
 // collapseRepeats() says a word said twice in a row once, never numbers. Pure, thread-safe.
 
 #include <vector>
@@ -19,18 +20,6 @@ Words applyRewrites(const Words& words, const std::vector<Rewrite>& rewrites);
 /// idiom of a half turn, rewritten "turn around"; so is a verb of turning before "one eighty"
 /// ("spin one-eighty"). "make a 180 degree turn" is left as it is.
 Words readHalfTurns(const Words& words);
-
-/// A correction said in the same breath is what the person finally meant: after a mark ("no",
-/// "sorry", "i mean", "no wait", "make it", "or rather"; ", actually", ", rather"), a direction
-/// replaces the last one of its kind (a side for a side, ahead or back for ahead or back) in the
-/// part before ("go left, no, right, two metres" -> "go right, two metres"), a number the last
-/// number, with its unit when it says one ("go forward 3 m, no wait, 4 m", "turn left 30
-/// degrees, sorry, 60"), and a verb or a direction with a number of its own says the part again
-/// ("turn around, then go forward, sorry, go right" -> "turn around, then go right"); a sentence
-/// that opens with a mark and a verb says the sentence before it again ("go left 2 m. Actually
-/// no, go forward 2 m"). A mark with nothing before it, or before anything else, is left to the
-/// filler.
-Words readCorrections(const Words& words);
 
 /// "reverse 7 m so the group can gather here", "go left 2 m because the door opens": a clause of
 /// reason or purpose right after a direction, a number or a unit is said apart, as after a comma

@@ -1,0 +1,149 @@
+#include "dlm/text/src/corrections.h"
+
+#include <algorithm>
+#include <optional>
+#include <utility>
+
+#include "dlm/text/spoken_numbers.h"
+#include "dlm/text/src/lexicon.h"
+
+namespace s2t::dlm::text::detail {
+namespace {
+
+bool isHesitation(const std::string& x) {
+  return isOneOf(x, {"uh", "um", "umm", "er", "erm", "uhm", "hmm", "ah", "oh"});
+}
+// How many words of a correction's mark start at `i` ("no", "sorry", "i mean", "no wait",
+// "make it", "or rather"), the marks said in a row taken together ("no, sorry, make it"); 0: none.
+std::size_t correctionMarkAt(const Words& w, std::size_t i) {
+  std::size_t j = i;
+  for (bool more = true; more;) {
+    more = false;
+    for (const Words& mark : {Words{"no", "wait"}, Words{"wait", "no"},   Words{"i", "mean"},
+                              Words{"i", "meant"}, Words{"or", "rather"}, Words{"scratch", "that"},
+                              Words{"make", "it"}, Words{"make", "that"}, Words{"my", "bad"},
+                              Words{"no"},         Words{"sorry"},        Words{"actually"},
+                              Words{"rather"},     Words{"correction"},   Words{"oops"},
+                              Words{","},          Words{"uh"},           Words{"um"},
+                              Words{"er"},         Words{"erm"}}) {
+      if (!matchesAt(w, j, mark)) continue;
+      if (j == i && (mark == Words{","} || isHesitation(mark[0]))) continue;  // a mark starts it
+      j += mark.size();
+      more = true;
+      break;
+    }
+  }
+  if (j > i && j < w.size() && w[j] == "then") ++j;  // "left no then right two meters"
+  return j - i;
+}
+
+// The last number said in w[0, end): its first word and the word after it (its unit's, when
+// `with_unit` and one follows). Nothing when none.
+std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words& w, std::size_t end, bool with_unit) {
+  std::optional<std::pair<std::size_t, std::size_t>> last;
+  for (std::size_t a = 0; a < end;) {
+    const auto n = readNumber(w, a);
+    if (!n || n->end > end) {
+      ++a;
+      continue;
+    }
+    std::size_t b = n->end;
+    if (with_unit && b < end && readUnit(w[b])) ++b;
+    last = std::make_pair(a, b);
+    a = n->end;
+  }
+  return last;
+}
+
+// Where the part holding w[c] starts: after the last comma, "then", "and" or sentence end before it.
+std::size_t partStart(const Words& w, std::size_t c) {
+  for (std::size_t k = c; k-- > 0;)
+    if (isOneOf(w[k], {",", "then", "and"}) || w[k] == kBoundary) return k + 1;
+  return 0;
+}
+
+// The correction at mark `i` (its `n` words) applied: what the person finally meant, or nothing
+// when the words after the mark are not a direction, a number or a verb, or nothing precedes it.
+std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t n) {
+  std::size_t c = i;  // the last word said before the mark
+  while (c > 0 && (w[c - 1] == "," || isHesitation(w[c - 1]))) --c;
+  if (c == 0 || i + n >= w.size()) return std::nullopt;
+  const std::size_t r = i + n;  // the replacement
+  if (w[c - 1] == kBoundary) {
+    // "Go left 2 m. Actually no, go forward 2 m.": a sentence that opens with a mark and a verb
+    // says the sentence before it again.
+    if (c < 2 || !isSaidVerb(w[r]) || !isOneOf(w[i], {"no", "sorry", "actually", "i"})) return std::nullopt;
+    std::size_t start = c - 1;
+    while (start > 0 && w[start - 1] != kBoundary) --start;
+    Words out(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(start));
+    out.insert(out.end(), w.begin() + static_cast<std::ptrdiff_t>(r), w.end());
+    return out;
+  }
+  const auto tail = [&](std::size_t from) { return Words(w.begin() + static_cast<std::ptrdiff_t>(from), w.end()); };
+  const auto head = [&](std::size_t to) { return Words(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(to)); };
+  const auto restart = [&]() -> std::optional<Words> {
+    // Only a part that said something of the motion is said again ("alrighty, sorry, come back"
+    // corrects nothing).
+    const std::size_t start = partStart(w, c - 1);
+    const bool said = std::any_of(
+        w.begin() + static_cast<std::ptrdiff_t>(start), w.begin() + static_cast<std::ptrdiff_t>(c),
+        [&](const std::string& x) { return isSaidVerb(x) || isSaidDirection(x) || readDigits(x) || numberWord(x); });
+    if (!said) return std::nullopt;
+    Words out = head(start);
+    const Words rest = tail(r);
+    out.insert(out.end(), rest.begin(), rest.end());
+    return out;
+  };
+  if (const auto said = readNumber(w, r)) {
+    const bool own_unit = said->end < w.size() && readUnit(w[said->end]);
+    const auto old = lastNumberBefore(w, c, own_unit);
+    if (!old || old->first < partStart(w, c - 1)) return std::nullopt;
+    Words out = head(old->first);
+    out.insert(out.end(), w.begin() + static_cast<std::ptrdiff_t>(r),
+               w.begin() + static_cast<std::ptrdiff_t>(said->end + (own_unit ? 1 : 0)));
+    for (std::size_t k = old->second; k < c; ++k) out.push_back(w[k]);  // "degrees" of "30 degrees, sorry, 60"
+    const Words rest = tail(said->end + (own_unit ? 1 : 0));
+    out.insert(out.end(), rest.begin(), rest.end());
+    return out;
+  }
+  if (isSaidDirection(w[r])) {
+    // A direction with a number of its own says the part again ("forward 2 m, no, right 3 m").
+    for (std::size_t k = r + 1; k < w.size() && k <= r + 3 && w[k] != "," && w[k] != kBoundary; ++k)
+      if (readNumber(w, k)) return restart();
+    std::optional<std::size_t> old, any;
+    for (std::size_t k = partStart(w, c - 1); k < c; ++k) {
+      if (!isSaidDirection(w[k])) continue;
+      any = k;
+      if (isSideWord(w[k]) == isSideWord(w[r])) old = k;
+    }
+    if (!old) old = any;
+    if (!old) return std::nullopt;
+    Words out = head(*old);
+    out.push_back(w[r]);
+    for (std::size_t k = *old + 1; k < c; ++k) out.push_back(w[k]);
+    const Words rest = tail(r + 1);
+    out.insert(out.end(), rest.begin(), rest.end());
+    return out;
+  }
+  if (isSaidVerb(w[r])) return restart();
+  return std::nullopt;
+}
+
+}  // namespace
+
+Words readCorrections(const Words& words) {
+  Words w = words;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const std::size_t n = correctionMarkAt(w, i);
+    if (n == 0) continue;
+    // "actually" and "rather" correct only after a pause ("go left, actually right").
+    if (isOneOf(w[i], {"actually", "rather"}) && w[i - 1] != "," && w[i - 1] != kBoundary) continue;
+    if (auto corrected = applyCorrection(w, i, n)) {
+      w = std::move(*corrected);
+      i = 0;  // a later mark corrects what the earlier one left
+    }
+  }
+  return w;
+}
+
+}  // namespace s2t::dlm::text::detail

@@ -1,0 +1,23 @@
+#pragma once
+// Private to dlm/text: a correction said in the same breath, read as what the person finally
+// meant, on the words as lexed (before filler is removed and words are mapped).
+//
+// Contract: readCorrections() below. Pure, thread-safe.
+
+#include "dlm/text/src/words.h"
+
+namespace s2t::dlm::text::detail {
+
+/// A correction said in the same breath is what the person finally meant: after a mark ("no",
+/// "sorry", "i mean", "no wait", "make it", "or rather"; ", actually", ", rather"), a direction
+/// replaces the last one of its kind (a side for a side, ahead or back for ahead or back) in the
+/// part before ("go left, no, right, two metres" -> "go right, two metres"), a number the last
+/// number, with its unit when it says one ("go forward 3 m, no wait, 4 m", "turn left 30
+/// degrees, sorry, 60"), and a verb or a direction with a number of its own says the part again
+/// ("turn around, then go forward, sorry, go right" -> "turn around, then go right"); a sentence
+/// that opens with a mark and a verb says the sentence before it again ("go left 2 m. Actually
+/// no, go forward 2 m"). A mark with nothing before it, or before anything else, is left to the
+/// filler.
+Words readCorrections(const Words& words);
+
+}  // namespace s2t::dlm::text::detail
