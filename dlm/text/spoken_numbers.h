@@ -68,7 +68,8 @@ std::optional<double> readDigits(const std::string& word);
 bool isPlainDecimal(const std::string& word);
 
 /// A number at words[i] as anyone may say it: digits ("2.5", "2 1/2", "3 hundred"), number
-/// words ("a hundred and twenty", "two thousand three hundred", "one two" is two numbers),
+/// words ("a hundred and twenty", "two thousand three hundred", "one two" is two numbers, "one
+/// thirty five" is 135: "one" before a tens word says a hundred),
 /// "point" decimals ("one point five", "point two five", "2 point 25"), "and a half" / "and a
 /// quarter" tails. Nothing when no number starts at i.
 std::optional<ReadNumber> readNumber(const std::vector<std::string>& words, std::size_t i);

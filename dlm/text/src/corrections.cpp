@@ -17,6 +17,12 @@ bool isHesitation(const std::string& x) {
 // "make it", "or rather"), the marks said in a row taken together ("no, sorry, make it"); 0: none.
 std::size_t correctionMarkAt(const Words& w, std::size_t i) {
   std::size_t j = i;
+  // "wait, make that three": the hold verb said as a pause, only before another mark.
+  if (matchesAt(w, i, {"wait"}) && !matchesAt(w, i + 1, {"no"})) {
+    const std::size_t k = i + 1 < w.size() && w[i + 1] == "," ? i + 2 : i + 1;
+    if (k >= w.size() || w[k] == "wait" || correctionMarkAt(w, k) == 0) return 0;
+    j = k;
+  }
   for (bool more = true; more;) {
     more = false;
     for (const Words& mark : {Words{"no", "wait"}, Words{"wait", "no"},   Words{"i", "mean"},
@@ -68,8 +74,14 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
   std::size_t c = i;  // the last word said before the mark
   while (c > 0 && (w[c - 1] == "," || isHesitation(w[c - 1]))) --c;
   if (c == 0 || i + n >= w.size()) return std::nullopt;
-  const std::size_t r = i + n;  // the replacement
-  if (w[c - 1] == kBoundary) {
+  // "move 3 m to the left, or rather to the right": the way said with its preposition.
+  std::size_t r = i + n;  // the replacement
+  while (r + 1 < w.size() && isOneOf(w[r], {"to", "the", "your"}) && !isSaidDirection(w[r]) &&
+         (isSaidDirection(w[r + 1]) || isOneOf(w[r + 1], {"the", "your"})))
+    ++r;
+  if (w[c - 1] == kBoundary && c >= 2 && isSaidDirection(w[r]) && isOneOf(w[i], {"no", "sorry", "actually", "i"})) {
+    --c;  // "Go back 2 m. No, forward.": the way of the sentence before, said again
+  } else if (w[c - 1] == kBoundary) {
     // "Go left 2 m. Actually no, go forward 2 m.": a sentence that opens with a mark and a verb
     // says the sentence before it again.
     if (c < 2 || !isSaidVerb(w[r]) || !isOneOf(w[i], {"no", "sorry", "actually", "i"})) return std::nullopt;
@@ -129,10 +141,40 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
   return std::nullopt;
 }
 
+// "not left, right, 2 metres", "not left but right", "go right, not left": a way said with "not"
+// beside another way of its kind is the one not meant; the other is.
+Words readNegatedWays(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const bool negated = w[i] == "not" && i + 1 < w.size() && isSaidDirection(w[i + 1]) && (i == 0 || w[i - 1] != "do");
+    if (!negated) {
+      out.push_back(w[i]);
+      continue;
+    }
+    const std::string& way = w[i + 1];
+    const auto sameKind = [&](const std::string& x) { return isSaidDirection(x) && isSideWord(x) == isSideWord(way); };
+    // Before the way meant: "not left, right" / "not left but right".
+    const std::size_t k = i + 2 < w.size() && isOneOf(w[i + 2], {",", "but"}) ? i + 3 : w.size();
+    if (k < w.size() && sameKind(w[k])) {
+      i += 2;  // the "," or "but" goes with the words not meant
+      continue;
+    }
+    // After it: "go right, not left".
+    const bool after = !out.empty() && out.back() == "," && out.size() >= 2 && sameKind(out[out.size() - 2]);
+    if (after) {
+      out.pop_back();
+      ++i;
+      continue;
+    }
+    out.push_back(w[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 Words readCorrections(const Words& words) {
-  Words w = words;
+  Words w = readNegatedWays(words);
   for (std::size_t i = 1; i < w.size(); ++i) {
     const std::size_t n = correctionMarkAt(w, i);
     if (n == 0) continue;

@@ -16,8 +16,11 @@ namespace s2t::dlm::text::detail {
 /// degrees, sorry, 60"), and a verb or a direction with a number of its own says the part again
 /// ("turn around, then go forward, sorry, go right" -> "turn around, then go right"); a sentence
 /// that opens with a mark and a verb says the sentence before it again ("go left 2 m. Actually
-/// no, go forward 2 m"). A mark with nothing before it, or before anything else, is left to the
-/// filler.
+/// no, go forward 2 m"), one that opens with a mark and a way says that way of it ("go back 2 m.
+/// No, forward."). A way may come with its preposition ("or rather to the right"); "wait" is a
+/// pause before another mark ("wait, make that three"). A way said with "not" beside another of
+/// its kind is not meant ("not left, right", "not left but right", "go right, not left"). A mark
+/// with nothing before it, or before anything else, is left to the filler.
 Words readCorrections(const Words& words);
 
 }  // namespace s2t::dlm::text::detail

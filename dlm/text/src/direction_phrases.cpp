@@ -188,7 +188,8 @@ bool findDiagonal(const Words& s, Window& w) {
   return false;
 }
 
-// "diagonally left" names no front or rear: COMMANDS.md's diagonals go forward unless told back.
+// "diagonally left", "to the right diagonally" name no front or rear: COMMANDS.md's diagonals go
+// forward unless told back.
 void frontOfBareDiagonal(Words& s) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] != "diagonally") continue;
@@ -198,6 +199,15 @@ void frontOfBareDiagonal(Words& s) {
       s.insert(s.begin() + static_cast<std::ptrdiff_t>(j), "forward");
       return;
     }
+  }
+  // "to the right diagonally", "off to the right on a diagonal": the side said first.
+  if (std::any_of(s.begin(), s.end(), [](const std::string& w) { return isFront(w) || isRear(w); })) return;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    if (s[i] != "diagonally" || !isSide(s[i - 1])) continue;
+    std::size_t k = i - 1;
+    while (k > 0 && isGlue(s[k - 1]) && s[k - 1] != "diagonally" && s[k - 1] != "and") --k;
+    s.insert(s.begin() + static_cast<std::ptrdiff_t>(k), "forward");
+    return;
   }
 }
 
@@ -405,6 +415,9 @@ void subjectOfAPlace(Words& s) {
   const auto is_at = be;
   const std::string determiner = s[0] == "my" ? "my" : "the", noun = s[0] == "where" ? "spot" : s[1];
   s.erase(s.begin(), is_at);
+  // "the chairs are on your right, 3 m": things are said as one thing is, as trained ("the
+  // object are ..." went 0.75 m of 3).
+  s.front() = "is";
   s.insert(s.begin(), {determiner, noun});
 }
 
@@ -462,47 +475,76 @@ void rearOfAPlace(Words& s) {
   }
 }
 
+// The offsets of a place said by two, each a number and a way in a clause of its own (either
+// order: "two meters ahead", "up ahead of you four metres"): ahead (+) or behind (-), and to
+// which side how far. Nothing when the words after "am|is|are" say anything else.
+struct TwoOffsets {
+  double along = 0, aside = 0;
+  std::string side;
+};
+
+std::optional<TwoOffsets> twoOffsetsAfter(const Words& s, std::size_t from, const std::vector<NumericSlot>& slots) {
+  TwoOffsets o;
+  std::size_t k = 0;
+  for (std::size_t i = from; i <= s.size();) {
+    std::size_t end = i;
+    while (end < s.size() && s[end] != "and" && s[end] != ",") ++end;
+    const Words clause(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(end));
+    i = end + 1;
+    if (clause.empty()) continue;
+    const auto numbers = std::count_if(clause.begin(), clause.end(), isNumber);
+    const auto ways = std::count_if(clause.begin(), clause.end(), isDirection);
+    if (numbers != 1 || ways != 1 || k >= slots.size()) return std::nullopt;
+    const NumericSlot& slot = slots[k++];
+    if (!(slot.kind == QuantityKind::kDistance || slot.kind == QuantityKind::kCount) || !(slot.value > 0))
+      return std::nullopt;
+    const std::string& way = *std::find_if(clause.begin(), clause.end(), isDirection);
+    if ((isFront(way) || isRear(way)) && o.along == 0)
+      o.along = isFront(way) ? slot.value : -slot.value;
+    else if (isSide(way) && o.side.empty())
+      o.aside = slot.value, o.side = way;
+    else
+      return std::nullopt;
+  }
+  if (o.along == 0 || o.side.empty() || k != slots.size()) return std::nullopt;
+  return o;
+}
+
 // "my desk is two meters ahead and one to your left", "the bench is 3 m ahead and 2 m to your
-// right": a place said by two offsets, ahead and to a side, is where the translation at its
-// bearing ends, facing the way travelled (COMMANDS.md's implicit goal), said as the trained
-// angled translation ("move <num> m at <num> deg to the left"; training says no goal by two
-// offsets, and the model went to a point between them, a metre short).
-void twoOffsetsOfAPlace(Words& s, std::vector<NumericSlot>& slots) {
+// right", "the tractor is two metres behind you and one metre to your right": a place said by
+// two offsets is where the translation at its bearing ends, facing the way travelled
+// (COMMANDS.md's implicit goal). Training says no goal by two offsets (the model went to a point
+// between them, a metre short), so it is said in trained words: ahead, as the angled translation
+// ("move <num> m at <num> deg to the left", two new slots); behind, past 90 degrees where no
+// trained translation goes, as the turn to face it and the drive there ("turn right <num> deg
+// then move forward <num> m": the same final pose), a sequence the caller splits at "then".
+// True when it said such a sequence.
+bool twoOffsetsOfAPlace(Words& s, std::vector<NumericSlot>& slots) {
   const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
     return isOneOf(w, {"am", "is", "are"});
   });
   if (be == s.end() || slots.size() != 2 ||
       std::any_of(s.begin(), be, [](const std::string& w) { return isDirection(w) || isNumber(w); }))
-    return;
-  if (std::any_of(s.begin(), s.end(), [](const std::string& w) { return isRear(w) || w == "back"; })) return;
-  double ahead = 0, aside = 0;
-  std::string side;
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!isNumber(s[i])) continue;
-    const NumericSlot& slot = slots[k++];
-    if (!(slot.kind == QuantityKind::kDistance || slot.kind == QuantityKind::kCount) || !(slot.value > 0)) return;
-    std::size_t j = i + 1;
-    while (j < s.size() && !isNumber(s[j]) && !isDirection(s[j])) ++j;
-    if (j >= s.size() || isNumber(s[j])) return;
-    if (isFront(s[j]) && ahead == 0)
-      ahead = slot.value;
-    else if (isSide(s[j]) && side.empty())
-      aside = slot.value, side = s[j];
-    else
-      return;
-  }
-  if (ahead == 0 || side.empty()) return;
+    return false;
+  const auto o = twoOffsetsAfter(s, static_cast<std::size_t>(be - s.begin()) + 1, slots);
+  if (!o) return false;
   NumericSlot distance = slots[0], angle = slots[0];
   distance.kind = QuantityKind::kDistance;
-  distance.value = distance.spoken = std::hypot(ahead, aside);
+  distance.value = distance.spoken = std::hypot(o->along, o->aside);
   distance.spoken_unit = "m";
   angle.kind = QuantityKind::kAngle;
-  angle.value = std::atan2(aside, ahead);
+  angle.value = std::atan2(o->aside, o->along);
   angle.spoken = angle.value * 45.0 / kDiagonal;
   angle.spoken_unit = "deg";
-  slots = {distance, angle};
-  s = {"move", Standardizer::kNumberToken, "m", "at", Standardizer::kNumberToken, "deg", "to", "the", side};
+  const std::string num = Standardizer::kNumberToken;
+  if (o->along > 0) {
+    slots = {distance, angle};
+    s = {"move", num, "m", "at", num, "deg", "to", "the", o->side};
+    return false;
+  }
+  slots = {angle, distance};
+  s = {"turn", o->side, num, "deg", "then", "move", "forward", num, "m"};
+  return true;
 }
 
 // "I'm behind you and to your left, 4 m", "my cart is behind you on the right, six metres": a
@@ -516,7 +558,10 @@ void rearDiagonalOfAPlace(Words& s, const std::vector<NumericSlot>& slots) {
   const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
     return isOneOf(w, {"am", "is", "are"});
   });
-  if (be == s.end() || std::any_of(s.begin(), be, [](const std::string& w) { return isDirection(w) || isNumber(w); }))
+  // Shouted without a subject, "BEHIND YOU ON THE RIGHT! TWO METRES!" says the place alone.
+  const bool subjectless = be == s.end() && s.front() == "behind";
+  if (!subjectless &&
+      (be == s.end() || std::any_of(s.begin(), be, [](const std::string& w) { return isDirection(w) || isNumber(w); })))
     return;
   if (slots.size() != 1 || slots[0].kind != QuantityKind::kDistance) return;
   if (std::find(s.begin(), s.end(), "behind") == s.end() || std::any_of(s.begin(), s.end(), isFront)) return;
@@ -593,6 +638,23 @@ void dropPlaceOfAMotion(Words& s) {
   }
 }
 
+// "walk down the corridor 8 m", "walk on down the platform", "go along the fence 3 m": a motion
+// along a path it names goes ahead; the path says which way ahead is, not where (the model read
+// "down the object" as a place and went 3.4 m of 8).
+void dropPathOfAMotion(Words& s) {
+  if (!isMotionVerb(s[0]) || isHold(s[0]) || s[0] == "turn") return;
+  for (std::size_t i = 1; i + 2 < s.size(); ++i) {
+    const bool path = isOneOf(s[i], {"down", "up", "along", "across", "through"}) &&
+                      isOneOf(s[i + 1], {"the", "this", "that", "a"}) && !isDirection(s[i + 2]) &&
+                      !isNumber(s[i + 2]) && !isUnitWord(s[i + 2]) && !isOneOf(s[i + 2], {"you", "me"});
+    if (!path) continue;
+    const std::size_t first = s[i - 1] == "on" && i >= 2 ? i - 1 : i;  // "walk on down"
+    s.erase(s.begin() + static_cast<std::ptrdiff_t>(first), s.begin() + static_cast<std::ptrdiff_t>(i + 3));
+    if (std::none_of(s.begin(), s.end(), isDirection)) s.insert(s.begin() + 1, "forward");
+    return;
+  }
+}
+
 // "wait 5", "stay there for 10 seconds": a number said with a verb of holding and with no
 // direction or unit of distance or angle is how long to hold ("seconds" is no known word), not
 // how far: the motion is the empty one ("wait 5" moved 15 cm).
@@ -642,7 +704,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
   subjectOfAPlace(s);
   placeAfterBe(s);
   rearOfAPlace(s);
-  twoOffsetsOfAPlace(s, slots);
+  if (twoOffsetsOfAPlace(s, slots)) return;
   rearDiagonalOfAPlace(s, slots);
   turnOfAnAngleAlone(s, slots);
   if (canonicalizeTurnNoun(s)) return;
@@ -659,6 +721,7 @@ void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {
     return;
   }
   smallMoveAhead(s);
+  dropPathOfAMotion(s);
   dropPlaceOfAMotion(s);
   if (!isHold(s[0])) unitsOfBareNumbers(s, slots);
   canonicalizeDiagonal(s, slots);

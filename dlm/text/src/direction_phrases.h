@@ -9,7 +9,8 @@
 //     "and", "to", "the", "your", "diagonally" -> "diagonally forward|back left|right";
 //     "at <num> deg" of 45 degrees just before or after it is that same diagonal and is dropped
 //     with its slot;
-//     "diagonally [to the] left|right" with neither front nor back is forward, as COMMANDS.md's
+//     "diagonally [to the] left|right" (or the side first: "to the right diagonally") with
+//     neither front nor back is forward, as COMMANDS.md's
 //     diagonals are unless said back; a forward diagonal with "at <num> deg" of another angle
 //     is that angle to the side: "to the left|right";
 //   - "at a <num> deg angle", "at an angle of <num> deg" -> "at <num> deg"; an angle's
@@ -42,9 +43,16 @@
 //     2 m to your right"), and "at your left" is "on your left"; a place behind and to one side
 //     with one distance is the rear diagonal's motion, which ends in its pose ("I'm behind you
 //     and to your left, 4 m" -> "move diagonally back left <num> m": training has no such goal),
-//     and a place by two offsets, ahead and to a side, is the translation at its bearing ("the
-//     desk is 2 m ahead and 1 to your left" -> "move <num> m at <num> deg to the left", 2.24 m at
-//     26.6 deg, two new slots; training has no goal by two offsets either);
+//     and a place by two offsets, ahead and to a side, each way before or after its number, is
+//     the translation at its bearing ("the desk is 2 m ahead and 1 to your left" -> "move <num>
+//     m at <num> deg to the left", 2.24 m at 26.6 deg, two new slots; training has no goal by two
+//     offsets either); behind and to a side, past 90 degrees where no trained translation goes,
+//     it is the turn to face the place and the drive there, "turn right <num> deg then move
+//     forward <num> m" (the only "then" this step writes: segments.h splits there); shouted
+//     without a subject ("behind you on the right <num> m") a place behind and to a side is the
+//     rear diagonal too; things said as "are" are said as one thing ("the object is");
+//   - a motion along a path it names goes ahead: "move down|up|along|across|through the <noun>"
+//     -> "move forward" ("walk on down the platform", read as a place, went 3.4 m of 8);
 //   - a motion that says its way and distance and then "to|toward the <place>" with no
 //     direction or number of its own only names where it ends: the place is dropped ("ten
 //     metres toward the far corner", "corner" read "turn"); "move to back <num> m" -> "move

@@ -125,6 +125,19 @@ const std::vector<Rewrite>& fillerRewrites() {
         {{"while", "we"}, {kBoundary, "we"}},
         {{"that", "is", "it"}, {}},
         {{"that", "is", "all"}, {}},
+        // A request's lead ("give me a quarter turn to the left") and hedges said after the
+        // number ("eight metres or so"): the number is the target, as for "about".
+        {{"give", "me"}, {}},
+        {{"or", "so"}, {}},
+        {{"or", "thereabouts"}, {}},
+        {{"or", "something"}, {}},
+        {{"or", "something", "like", "that"}, {}},
+        {{"give", "or", "take"}, {}},
+        // How far or how at once, said as emphasis: "reverse all the way back, seven metres",
+        // "forward and left at the same time".
+        {{"all", "the", "way"}, {}},
+        {{"all", "the", "way", "around"}, {"all", "the", "way", "around"}},  // the trained half turn
+        {{"at", "the", "same", "time"}, {}},
     };
     for (const char* w :
          {"um",       "umm",       "uh",    "uhh",    "er",   "erm",   "hmm",     "ah",   "eh",  "oh",
@@ -148,6 +161,7 @@ void addHalfTurns(std::vector<Rewrite>& r) {
     }
     r.push_back({{"half", "a", noun}, {"around"}});
     r.push_back({{"a", "half", noun}, {"around"}});
+    r.push_back({{"half", noun}, {"turn", "around"}});  // "Half turn, please."
   }
 }
 
@@ -162,10 +176,25 @@ void addDiagonals(std::vector<Rewrite>& r) {
   r.push_back({{"diagonal"}, {"diagonally"}});
 }
 
+// "slightly" is said of turns in the training texts; of a drive forward or back it is the small
+// move those texts say "a little" ("move back slightly" turned 10 deg), after a comma too ("back
+// up, um, just slightly").
+void addSlightMoves(std::vector<Rewrite>& r) {
+  for (const char* way : {"forward", "ahead", "back", "backward", "backwards"}) {
+    r.push_back({{way, "slightly"}, {way, "a", "little"}});
+    r.push_back({{way, ",", "slightly"}, {way, "a", "little"}});
+    r.push_back({{"slightly", way}, {"a", "little", way}});
+  }
+}
+
 // A step said small is the small move ("take a small step forward" went 1.36 m).
 // "go forward another metre": one more of the unit (every part runs from where the last ended).
 void addAnotherUnit(std::vector<Rewrite>& r) {
-  for (const char* unit : {"meter", "metre", "m", "foot", "yard"}) r.push_back({{"another", unit}, {"a", unit}});
+  for (const char* unit : {"meter", "metre", "m", "foot", "yard"}) {
+    r.push_back({{"another", unit}, {"a", unit}});
+    // "go back a fraction of a meter": less than one, the small move ("a bit of 1 m" went 0.75 m).
+    r.push_back({{"a", "fraction", "of", "a", unit}, {"a", "bit"}});
+  }
 }
 
 void addSmallSteps(std::vector<Rewrite>& r) {
@@ -223,6 +252,9 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"make", "a", "quarter", "turn"}, {"turn", "90", "degrees"}},
         {{"do", "a", "quarter", "turn"}, {"turn", "90", "degrees"}},
         {{"a", "quarter", "turn"}, {"90", "degrees"}},
+        // So is a right angle ("turn left a right angle", "make a right angle turn to the right").
+        {{"a", "right", "angle", "turn"}, {"turn", "90", "degrees"}},
+        {{"a", "right", "angle"}, {"90", "degrees"}},
         // "go little bit forward" (an article left out), "proceed a further 5 m" (the number says it).
         {{"little", "bit"}, {"a", "little"}},
         {{"a", "further"}, {}},
@@ -246,18 +278,6 @@ const std::vector<Rewrite>& phraseRewrites() {
         // How far, said as a noun phrase: the number alone says it.
         {{"at", "a", "distance", "of"}, {}},
         {{"a", "distance", "of"}, {}},
-        // "slightly" is said of turns in the training texts; of a drive forward or back it is the
-        // small move those texts say "a little" ("move back slightly" turned 10 deg).
-        {{"forward", "slightly"}, {"forward", "a", "little"}},
-        {{"ahead", "slightly"}, {"ahead", "a", "little"}},
-        {{"back", "slightly"}, {"back", "a", "little"}},
-        {{"backward", "slightly"}, {"backward", "a", "little"}},
-        {{"backwards", "slightly"}, {"backwards", "a", "little"}},
-        {{"slightly", "forward"}, {"a", "little", "forward"}},
-        {{"slightly", "ahead"}, {"a", "little", "ahead"}},
-        {{"slightly", "back"}, {"a", "little", "back"}},
-        {{"slightly", "backward"}, {"a", "little", "backward"}},
-        {{"slightly", "backwards"}, {"a", "little", "backwards"}},
         {{"a", "tad"}, {"a", "bit"}},
         {{"a", "touch"}, {"a", "bit"}},     // WordNet's verb "touch" would make it a move
         {{"a", "hair"}, {"a", "bit"}},      // the hair's breadth, not the hair (a natural object)
@@ -308,6 +328,7 @@ const std::vector<Rewrite>& phraseRewrites() {
     addDiagonals(v);
     addSmallSteps(v);
     addAnotherUnit(v);
+    addSlightMoves(v);
     return v;
   }();
   return r;

@@ -204,6 +204,9 @@ Words lex(const std::string& s) {
     } else if (c == ',' && isDigit(prev) && i + 3 < s.size() && isDigit(s[i + 1]) && isDigit(s[i + 2]) &&
                isDigit(s[i + 3]) && (i + 4 >= s.size() || !isDigit(s[i + 4]))) {
       // thousands separator "1,000": dropped
+    } else if (c == ',' && isDigit(prev) && isDigit(next) && std::all_of(token.begin(), token.end(), isDigit) &&
+               (i + 2 >= s.size() || !isDigit(s[i + 2]) || i + 3 >= s.size() || !isDigit(s[i + 3]))) {
+      token.push_back('.');  // a decimal comma, "2,5 m" as much of Europe writes 2.5 (read "2 , 5")
     } else if (c == '.' && (next == '.' || prev == '.')) {
       flush();  // "..." is hesitation, not the end of a sentence
     } else if (c == '.' || c == '!' || c == '?' || c == ';' || c == '|' || ((c == '-' || c == '=') && next == '>') ||

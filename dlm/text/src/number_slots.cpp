@@ -26,6 +26,34 @@ const char* slotUnitWord(QuantityKind kind) {
   return "";
 }
 
+// Where a clause ends: nothing more of its amount can follow.
+bool endsClause(const Words& w, std::size_t i) {
+  return i >= w.size() || isOneOf(w[i], {",", kBoundary, "then", "and"});
+}
+
+// "five feet six inches", "two metres and fifty centimetres", "one metre twenty", "five foot
+// six": a length said in two units, the larger first, is their sum. A bare second number ends
+// its clause and is the larger unit's usual smaller one (inches of feet, centimetres of a metre);
+// either way the second is less than one of the first.
+// Returns the index after the second amount and adds it to `metres`, or `end` when none.
+std::size_t readSecondUnit(const Words& w, std::size_t end, const UnitInfo& first, double& metres) {
+  if (first.kind != QuantityKind::kDistance) return end;
+  const std::size_t at = end < w.size() && w[end] == "and" ? end + 1 : end;
+  const std::optional<ReadNumber> n = at < w.size() ? readNumber(w, at) : std::nullopt;
+  if (!n) return end;
+  if (const UnitInfo* second = unitAt(w, n->end)) {
+    // The smaller unit says the remainder of one larger unit ("6 feet and 200 cm" is two lengths).
+    if (second->kind != QuantityKind::kDistance || n->value * second->factor >= first.factor) return end;
+    metres += n->value * second->factor;
+    return n->end + 1;
+  }
+  const double smaller = first.symbol == "ft" ? kMetresPerInch : first.symbol == "m" ? 0.01 : 0.0;
+  const double limit = first.symbol == "ft" ? 12.0 : 100.0;
+  if (smaller == 0.0 || at != end || n->value <= 0.0 || n->value >= limit || !endsClause(w, n->end)) return end;
+  metres += n->value * smaller;
+  return n->end;
+}
+
 }  // namespace
 
 bool isUnitWord(const std::string& word) {
@@ -57,6 +85,9 @@ Words extractNumbers(const Words& w, std::vector<NumericSlot>& slots) {
       slot.kind = unit->kind;
       slot.value = slot.spoken * unit->factor;
       slot.spoken_unit = unit->symbol;
+      const std::size_t after = readSecondUnit(w, end, *unit, slot.value);
+      if (after != end) slot.spoken = slot.value / unit->factor;
+      end = after;
     } else {
       slot.kind = QuantityKind::kCount;
       slot.value = n->value;

@@ -66,14 +66,16 @@ Words readHalfTurns(const Words& w) {
 
 namespace {
 
-// How many words of a fraction of a whole turn start at `i` ("a quarter", "halfway", "half way",
-// "a half", each with an optional "of a turn|circle|rotation|revolution|spin"); 0: none there,
-// or the fraction counts a length ("a quarter mile", "a quarter of a meter").
-std::size_t turnFractionAt(const Words& w, std::size_t i, bool& half) {
+// How many words of a fraction of a whole turn start at `i` ("a quarter", "an eighth", "halfway",
+// "half way", "a half", each with an optional "of a turn|circle|rotation|revolution|spin"), and
+// its `degrees`; 0: none there, or the fraction counts a length ("a quarter mile", "a quarter of
+// a meter").
+std::size_t turnFractionAt(const Words& w, std::size_t i, double& degrees) {
   std::size_t n = 0;
-  if (matchesAt(w, i, {"a", "quarter"}) || matchesAt(w, i, {"one", "quarter"})) n = 2, half = false;
-  if (matchesAt(w, i, {"a", "half"}) || matchesAt(w, i, {"half", "way"})) n = 2, half = true;
-  if (matchesAt(w, i, {"halfway"})) n = 1, half = true;
+  if (matchesAt(w, i, {"a", "quarter"}) || matchesAt(w, i, {"one", "quarter"})) n = 2, degrees = 90;
+  if (matchesAt(w, i, {"an", "eighth"}) || matchesAt(w, i, {"one", "eighth"})) n = 2, degrees = 45;
+  if (matchesAt(w, i, {"a", "half"}) || matchesAt(w, i, {"half", "way"})) n = 2, degrees = 180;
+  if (matchesAt(w, i, {"halfway"})) n = 1, degrees = 180;
   if (n == 0) return 0;
   if (matchesAt(w, i + n, {"of", "a"}) && i + n + 2 < w.size()) {
     if (!isOneOf(w[i + n + 2], {"turn", "circle", "rotation", "revolution", "spin"})) return 0;
@@ -92,17 +94,20 @@ Words readTurnFractions(const Words& w) {
       out.push_back(w[i++]);
       continue;
     }
-    std::size_t j = i + 1;  // past the side, said before the fraction ("turn to the left a quarter")
-    while (j < w.size() && j - i <= 4 &&
-           isOneOf(w[j], {"left", "right", "to", "the", "your", "clockwise", "counterclockwise", "anticlockwise"}))
-      ++j;
-    bool half = false;
-    const std::size_t n = turnFractionAt(w, j, half);
+    // Past the side, said before the fraction ("turn to the left a quarter", "rotate to the right
+    // by a quarter").
+    const auto sideWord = [](const std::string& x) {
+      return isOneOf(x, {"left", "right", "to", "the", "your", "by", "clockwise", "counterclockwise", "anticlockwise"});
+    };
+    std::size_t j = i + 1;
+    while (j < w.size() && j - i <= 5 && sideWord(w[j])) ++j;
+    double degrees = 0;
+    const std::size_t n = turnFractionAt(w, j, degrees);
     if (n == 0) {
       out.push_back(w[i++]);
       continue;
     }
-    if (half) {
+    if (degrees == 180) {
       // A half turn ends facing back whichever way it goes: its side says nothing of the pose.
       out.insert(out.end(), {"turn", "around"});
       i = j + n;
@@ -110,7 +115,8 @@ Words readTurnFractions(const Words& w) {
       continue;
     }
     out.insert(out.end(), w.begin() + static_cast<std::ptrdiff_t>(i), w.begin() + static_cast<std::ptrdiff_t>(j));
-    out.insert(out.end(), {"90", "degrees"});
+    if (!out.empty() && out.back() == "by") out.pop_back();
+    out.insert(out.end(), {degrees == 90 ? "90" : "45", "degrees"});
     i = j + n;
   }
   return out;
@@ -216,10 +222,23 @@ Words readVagueCounts(const Words& w) {
   return out;
 }
 
+namespace {
+
+// "back up, um, just slightly": filler said between commas leaves two, which would keep apart
+// the words a phrase rewrite reads together.
+Words joinEmptyClauses(const Words& w) {
+  Words out;
+  for (const auto& x : w) {
+    if (x != "," || out.empty() || out.back() != ",") out.push_back(x);
+  }
+  return out;
+}
+
+}  // namespace
+
 Words cleanUp(const Words& words) {
-  const Words rewritten = applyRewrites(
-      applyRewrites(readAfterAsThen(readReasons(readCorrections(readOpeningRight(words)))), fillerRewrites()),
-      phraseRewrites());
+  const Words said = readAfterAsThen(readReasons(readCorrections(readOpeningRight(words))));
+  const Words rewritten = applyRewrites(joinEmptyClauses(applyRewrites(said, fillerRewrites())), phraseRewrites());
   return readSmallAsAmount(
       readInchAsVerb(readVagueCounts(dropIntensifiers(readTurnFractions(readHalfTurns(rewritten))))));
 }

@@ -36,10 +36,11 @@ Words readAfterAsThen(const Words& words);
 Words readOpeningRight(const Words& words);
 
 /// A fraction of a whole turn said after a verb of turning, with or without its side between
-/// ("rotate a quarter to the right", "turn left a quarter", "spin halfway round", "turn a half of
-/// a circle"): a quarter is the 90 degrees of COMMANDS.md's turn ("rotate 90 degrees to the
-/// right"), a half is "turn around", whatever its side. "a quarter turn" is a phrase of the
-/// lexicon; a fraction of a length ("turn left, then a quarter of a meter") is left as it is.
+/// ("rotate a quarter to the right", "turn left a quarter", "rotate to the right by a quarter",
+/// "spin halfway round", "turn a half of a circle"): a quarter is the 90 degrees of COMMANDS.md's
+/// turn ("rotate 90 degrees to the right"), an eighth 45 degrees, a half is "turn around",
+/// whatever its side. "a quarter turn" is a phrase of the lexicon; a fraction of a length ("turn
+/// left, then a quarter of a meter") is left as it is.
 Words readTurnFractions(const Words& words);
 
 /// Words that mean "directly", dropped: "right" before "behind" or "in front", and between a

@@ -1,6 +1,7 @@
 #include "dlm/text/src/segments.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 
@@ -124,24 +125,43 @@ struct Part {
   bool sentence = false;  ///< at a sentence end
 };
 
-// "Can you go left? Like, four meters.", "I'm behind you! Three meters behind you!": a part
-// said in a sentence of its own that is only a magnitude (no verb, no direction the part before
-// did not say) completes the part before it when that part said no amount and does not turn
-// ("turn right, then 3 m to the right" is two motions).
+bool pointsBack(const Words& segment);
+bool statesPlace(const Words& segment);
 
+// The part an amount said on its own completes, counting back from `i - 1`: past a thing only
+// named ("BEHIND YOU! THE LADDER! FIVE METRES!") and past a pointing at a place stated just
+// before it ("I'm on your left! Come to me! Three metres!"), both read with that place.
+std::size_t partAnAmountCompletes(const std::vector<Part>& parts, std::size_t i) {
+  std::size_t t = i - 1;
+  const auto named = [](const Words& s) {
+    return !hasMotionMeaning(s) && std::find(s.begin(), s.end(), Standardizer::kNumberToken) == s.end();
+  };
+  while (t > 0 && named(parts[t].words)) --t;
+  if (t > 0 && pointsBack(parts[t].words) && statesPlace(parts[t - 1].words)) --t;
+  return t;
+}
+
+// "Can you go left? Like, four meters.", "I'm behind you! Three meters behind you!", "TURN
+// LEFT! ONE THIRTY-FIVE!": a part said in a sentence of its own that is only a magnitude (no
+// verb, no direction the part before did not say) completes the part before it when that part
+// said no amount; of a turn only an angle or a bare number does ("turn right, then 3 m to the
+// right" is two motions).
 void joinMagnitudes(std::vector<Part>& parts) {
   const auto has = [](const Words& s, auto pred) { return std::any_of(s.begin(), s.end(), pred); };
   const auto amount = [](const std::string& w) {
-    return isOneOf(w, {Standardizer::kNumberToken, "few", "couple", "several", "turn", "around"});
+    return isOneOf(w, {Standardizer::kNumberToken, "few", "couple", "several"});
   };
+  const auto turns = [](const std::string& w) { return isOneOf(w, {"turn", "around"}); };
   for (std::size_t i = 1; i < parts.size();) {
-    Words& before = parts[i - 1].words;
+    Words& before = parts[partAnAmountCompletes(parts, i)].words;
     const Words& part = parts[i].words;
     const bool restates = std::all_of(part.begin(), part.end(), [&](const std::string& w) {
       return !isDirection(w) || std::find(before.begin(), before.end(), w) != before.end();
     });
     const bool magnitude = has(part, [](const std::string& w) { return w == Standardizer::kNumberToken; });
-    if (!parts[i].sentence || !magnitude || has(part, isMotionVerb) || !restates || has(before, amount)) {
+    const bool angle = !has(part, [](const std::string& w) { return w == "m"; });
+    if (!parts[i].sentence || !magnitude || has(part, isMotionVerb) || !restates || has(before, amount) ||
+        (has(before, turns) && !angle)) {
       ++i;
       continue;
     }
@@ -151,11 +171,49 @@ void joinMagnitudes(std::vector<Part>& parts) {
   }
 }
 
+// A part of nothing but ways and sides ("BACK!", "left", "DIAGONAL!").
+bool onlyDirections(const Words& part) {
+  return !part.empty() && std::all_of(part.begin(), part.end(), isDirection);
+}
+
+// `part` says the way `word` says: the word itself, or a diagonal by its way and side.
+bool says(const Words& part, const std::string& word) {
+  const auto has = [&](std::initializer_list<const char*> words) {
+    return std::any_of(part.begin(), part.end(), [&](const std::string& w) { return isOneOf(w, words); });
+  };
+  if (std::find(part.begin(), part.end(), word) != part.end()) return true;
+  return isOneOf(word, {"diagonal", "diagonally"}) && has({"forward", "ahead", "back", "backward"}) &&
+         has({"left", "right"});
+}
+
+bool saysAll(const Words& part, const Words& ways) {
+  return std::all_of(ways.begin(), ways.end(), [&](const std::string& w) { return says(part, w); });
+}
+
+// "BACK A BIT! BACK!", "Look left, robot! Turn left!", "DIAGONAL! BACK-LEFT! TWO METRES!": a part
+// said apart that is only ways and sides the part beside it says too is that part said again
+// (shouted, or said first and then in full), no motion of its own; the fuller one is kept.
+void dropRestatedWays(std::vector<Part>& parts) {
+  for (std::size_t i = 1; i < parts.size();) {
+    const Words& before = parts[i - 1].words;
+    const Words& part = parts[i].words;
+    if (!parts[i].apart) {
+      ++i;
+    } else if (onlyDirections(part) && saysAll(before, part)) {
+      parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
+    } else if (onlyDirections(before) && saysAll(part, before)) {
+      parts[i].apart = parts[i - 1].apart;
+      parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i - 1));
+    } else {
+      ++i;
+    }
+  }
+}
+
 // "go go go!", "go on", "move it", "I'll ring you later" (WordNet reads "ring" as a verb of
 // going): a verb of going with nothing of where or how far urges or chats. Said apart, after a
 // comma or in a sentence of its own, beside a part that moves, it is no motion of its own
 // ("turn left and go" still goes: COMMANDS.md's 1 m forward).
-bool pointsBack(const Words& segment);
 
 bool urges(const Words& segment) {
   if (pointsBack(segment)) return false;  // "go to it", read with the place it points at
@@ -333,6 +391,7 @@ std::vector<Part> cutParts(const Words& w) {
 std::vector<Words> splitSegments(const Words& w) {
   std::vector<Part> parts = cutParts(w);
   joinMagnitudes(parts);
+  dropRestatedWays(parts);
   dropCautions(parts);
   dropRemarks(parts);
   moveOfASmallAmount(parts);
@@ -344,6 +403,9 @@ std::vector<Words> splitSegments(const Words& w) {
     if (s.size() > 1 && s.front() == "do" && isMotionVerb(s[1])) s.erase(s.begin());  // "do turn around"
     // "you go front 2 meter", "you turn left": the listener named before the verb.
     if (s.size() > 1 && s.front() == "you" && isMotionVerb(s[1])) s.erase(s.begin());
+    // "then nip forward two metres" (WordNet's "nip" is a bit): an amount's noun with no article
+    // before a way is a verb of going, as no clause starts with an amount.
+    if (s.size() > 1 && s.front() == "bit" && isDirection(s[1])) s.front() = "move";
     while (!s.empty() && s.front() == "and") s.erase(s.begin());
     while (!s.empty() && s.back() == "and") s.pop_back();
     if (!s.empty()) cleaned.push_back(std::move(s));
@@ -397,6 +459,41 @@ void orderTemporalClauses(std::vector<Words>& segments, std::vector<NumericSlot>
   for (const auto& o : own) slots.insert(slots.end(), o.begin(), o.end());
   segments.erase(std::remove_if(segments.begin(), segments.end(), [](const Words& s) { return s.empty(); }),
                  segments.end());
+}
+
+// "turn left twice", "go forward 2 m two times": a part said with how many times it is done is
+// that part done so many times, each from where the last ended (COMMANDS.md's sequence): "turn
+// left twice" is the half turn. Two to four times, and only of a part that moves.
+void repeatCountedParts(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
+  auto own = slotsBySegment(segments, slots);
+  std::vector<Words> said;
+  std::vector<NumericSlot> said_slots;
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    Words s = segments[i];
+    std::vector<NumericSlot> o = own[i];
+    int times = 1;
+    if (s.size() > 1 && s.back() == "twice") {
+      times = 2;
+      s.pop_back();
+    } else if (s.size() > 2 && s.back() == "times" && s[s.size() - 2] == Standardizer::kNumberToken && !o.empty() &&
+               o.back().kind == QuantityKind::kCount && o.back().value >= 2 && o.back().value <= 4 &&
+               o.back().value == std::floor(o.back().value)) {
+      times = static_cast<int>(o.back().value);
+      s.resize(s.size() - 2);
+      o.pop_back();
+    }
+    if (times > 1 && !hasMotionMeaning(s)) {
+      s = segments[i];
+      o = own[i];
+      times = 1;
+    }
+    for (int t = 0; t < times; ++t) {
+      said.push_back(s);
+      said_slots.insert(said_slots.end(), o.begin(), o.end());
+    }
+  }
+  segments.swap(said);
+  slots.swap(said_slots);
 }
 
 // "the door is 2 m ahead", "I'm on your left": a part that says where something is (a form of
@@ -469,14 +566,71 @@ void dropTalk(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
   slots.swap(kept_slots);
 }
 
-// One wording per direction (direction_phrases.h), segment by segment.
+// "The hay bales are on your left, turn to face them", "turn so you're facing the desk, it's
+// to your right": a turn to face a thing said to be on one side, with no side or angle of its
+// own, is the turn to that side (the model turned back, or not at all). The statement said
+// beside it goes with it.
+void turnToFaceAPlace(std::vector<Words>& segments) {
+  const auto number = [](const Words& s) {
+    return std::find(s.begin(), s.end(), Standardizer::kNumberToken) != s.end();
+  };
+  const auto sideOf = [](const Words& s, std::size_t from) -> std::string {
+    std::string side;
+    for (std::size_t i = from; i < s.size(); ++i) {
+      if (!isOneOf(s[i], {"left", "right"})) continue;
+      if (!side.empty() && side != s[i]) return "";
+      side = s[i];
+    }
+    return side;
+  };
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    Words& s = segments[i];
+    const auto face = std::find(s.begin(), s.end(), "face");
+    if (s.empty() || !isOneOf(s[0], {"turn", "face"}) || face == s.end() || number(s) ||
+        !sideOf(Words(s.begin(), face), 0).empty())
+      continue;
+    // The thing's place said in the same part, after the facing ("... facing the desk, it's to
+    // your right"); a side of the facing's own ("turn to face left") is the turn already.
+    const auto be = std::find_if(face, s.end(), [](const std::string& w) { return isOneOf(w, {"is", "are"}); });
+    if (!sideOf(Words(s.begin(), be), 0).empty()) continue;
+    if (const std::string side = sideOf(s, static_cast<std::size_t>(be - s.begin())); be != s.end() && !side.empty()) {
+      s = {"turn", side};
+      continue;
+    }
+    for (const std::size_t j : {i - 1, i + 1}) {
+      if (j >= segments.size() || !statesPlace(segments[j]) || number(segments[j])) continue;
+      const std::string side = sideOf(segments[j], 0);
+      if (side.empty()) continue;
+      s = {"turn", side};
+      segments.erase(segments.begin() + static_cast<std::ptrdiff_t>(j));
+      if (j < i) --i;
+      break;
+    }
+  }
+}
+
+// One wording per direction (direction_phrases.h), segment by segment; a segment the wording
+// says as a sequence ("turn right <num> deg then move forward <num> m", a place behind and to
+// a side) becomes its parts.
 void canonicalizeSegments(std::vector<Words>& segments, std::vector<NumericSlot>& slots) {
   auto own = slotsBySegment(segments, slots);
   slots.clear();
+  std::vector<Words> said;
   for (std::size_t i = 0; i < segments.size(); ++i) {
     detail::canonicalizeDirections(segments[i], own[i]);
     slots.insert(slots.end(), own[i].begin(), own[i].end());
+    Words part;
+    for (auto& w : segments[i]) {
+      if (w != "then") {
+        part.push_back(std::move(w));
+      } else if (!part.empty()) {
+        said.push_back(std::move(part));
+        part.clear();
+      }
+    }
+    if (!part.empty()) said.push_back(std::move(part));
   }
+  segments.swap(said);
 }
 
 }  // namespace
@@ -492,8 +646,10 @@ bool hasMotionMeaning(const Words& segment) {
 std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slots) {
   auto segments = splitSegments(words);
   orderTemporalClauses(segments, slots);
+  repeatCountedParts(segments, slots);
   joinPointers(segments);
   readFacingAround(segments);
+  turnToFaceAPlace(segments);
   dropTalk(segments, slots);
   canonicalizeSegments(segments, slots);
   return segments;

@@ -115,7 +115,14 @@ std::optional<ReadNumber> readNumberWords(const Words& w, std::size_t i) {
     if (found == nullptr) break;
     const NumberWord n = *found;
     const bool follows_small = any && (last == Kind::kUnit || last == Kind::kTeen);
-    if (n.kind == Kind::kHundred) {
+    // "turn left one eighty", "one thirty five": a hundred and more said as people say angles
+    // of a turn (at most 180), the "hundred" left out; only after a first word "one" ("three
+    // thirty degrees" is 3 m at 30 degrees, "one two" two numbers).
+    const bool hundreds_unsaid =
+        follows_small && last == Kind::kUnit && k == i + 1 && current == 1.0 && n.kind == Kind::kTen;
+    if (hundreds_unsaid) {
+      current = current * 100.0 + n.value;
+    } else if (n.kind == Kind::kHundred) {
       current = (current == 0.0 ? 1.0 : current) * 100.0;
     } else if (n.kind == Kind::kThousand) {
       total += (current == 0.0 ? 1.0 : current) * 1000.0;

@@ -60,6 +60,20 @@ bool motionVerbBySense(const Mapping& m) {
   return by_sense && !m.to.empty() && isMotionVerb(m.to.front());
 }
 
+// "go off at an angle, forward and to your right", "go off to the left 2 m": WordNet's pair
+// for a going away ("go off" -> "stop": to cease operating) is no hold when the sentence goes on
+// to say where (a way, a side or a number before its end or "then").
+bool saysWhereAfter(const Words& words, std::size_t i) {
+  for (; i < words.size() && words[i] != kBoundary && words[i] != "then"; ++i) {
+    if (isSaidDirection(words[i]) || readDigits(words[i]) || readNumber(words, i)) return true;
+  }
+  return false;
+}
+
+bool holds(const Mapping& m) {
+  return m.to.size() == 1 && isOneOf(m.to.front(), {"stop", "stay", "wait", "hold"});
+}
+
 // A 2,000-character "word" is reported by its start only.
 std::string reported(const std::string& w) {
   return w.size() > WordNet::kMaxWordLength ? w.substr(0, WordNet::kMaxWordLength) + "..." : w;
@@ -140,6 +154,7 @@ Words WordMapper::mapWords(const Words& words, StandardizedCommand& out) const {
     }
     std::optional<Mapping> pair;
     if (i + 1 < words.size()) pair = mapPair(w, words[i + 1]);
+    if (pair && holds(*pair) && saysWhereAfter(words, i + 2)) pair.reset();
     if (pair) {
       out.changes.push_back({w + " " + words[i + 1], join(pair->to), pair->method});
       mapped.insert(mapped.end(), pair->to.begin(), pair->to.end());

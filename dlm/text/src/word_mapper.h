@@ -9,6 +9,8 @@
 // meaning) is not taken there, only the word's noun class.
 // An -ing word that WordNet reads as a verb of motion, after a verb and a number of its own clause
 // ("move 8 ft bearing 65 deg right"), is a participle, not the clause's verb: it has no mapping.
+// A two-word verb that WordNet reads as a hold ("go off" -> "stop") is not taken when its sentence
+// goes on to say a way, a side or a number ("go off to the left 2 m"): its words map one by one.
 // Digits, "," and kBoundary pass unchanged. A word with no
 // mapping is listed in out.unknown_words and dropped (kept when options.keep_unknown_words); every mapping that changed
 // a word is listed in out.changes. Mappings are cached (bounded); the cache is guarded by a shared mutex, so mapWords()

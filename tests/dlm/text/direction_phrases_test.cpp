@@ -303,8 +303,36 @@ TEST(Standardizer, APlaceByTwoOffsetsIsTheTranslationAtItsBearing) {
             "move <num> m diagonally forward left");
   // One offset, or a rear, or a motion said first: not this reading.
   EXPECT_EQ(standardizer().standardize("the door is 2 m ahead").text, "the door is <num> m ahead");
-  EXPECT_NE(standardizer().standardize("my car is 2 m behind you and 1 m to your left").text.rfind("move", 0), 0u);
+  EXPECT_EQ(standardizer().standardize("I'm up ahead of you four metres, and one metre over to your left.").text,
+            "move <num> m at <num> deg to the left");  // each way before or after its number
+  EXPECT_EQ(standardizer().standardize("the door is 2 m ahead").text, "the door is <num> m ahead");
   EXPECT_EQ(standardizer().standardize("go forward 2 m and left 1 m").segments.size(), 2u);
+}
+
+TEST(Standardizer, APlaceBehindByTwoOffsetsIsTheTurnToFaceItAndTheDrive) {
+  // Past 90 deg no trained translation goes: the turn to face the place, then the drive there,
+  // end in its pose (the model went 1 m wide).
+  const auto r = standardizer().standardize("The tractor is two metres behind you and one metre to your right.");
+  EXPECT_EQ(r.segments, (std::vector<std::string>{"turn right <num> deg", "move forward <num> m"}));
+  ASSERT_EQ(r.slots.size(), 2u);
+  EXPECT_NEAR(r.slots[0].value, std::atan2(1.0, -2.0), 1e-9);
+  EXPECT_EQ(r.slots[0].kind, QuantityKind::kAngle);
+  EXPECT_NEAR(r.slots[1].value, std::hypot(2.0, 1.0), 1e-9);
+  EXPECT_EQ(standardizer().standardize("I'm six feet behind you and four feet to your left.").segments.front(),
+            "turn left <num> deg");
+  // Shouted without a subject, a place behind and to a side with one distance is the rear diagonal.
+  EXPECT_EQ(standardizer().standardize("BEHIND YOU ON THE RIGHT! TWO METRES! THE PALLET! GET TO IT!").text,
+            "move diagonally back right <num> m");
+}
+
+TEST(Standardizer, AMotionAlongAPathGoesAhead) {
+  const auto text = [](const char* said) { return standardizer().standardize(said).text; };
+  EXPECT_EQ(text("walk down the corridor 8 m"), "move forward <num> m");  // went 3.4 m
+  EXPECT_EQ(text("Walk on down the platform, eight metres or so."), "move forward <num> m");
+  EXPECT_EQ(text("go back down the hall 2 m"), "move back <num> m");
+  // The side said first of a diagonal, and things said as one thing is.
+  EXPECT_EQ(text("to the right diagonally 2 m"), "diagonally forward right <num> m");
+  EXPECT_EQ(text("the chairs are on your right 3 m"), "the object is on your right <num> m");
 }
 
 TEST(Standardizer, APlaceAMotionLeadsToOnlyNamesIt) {

@@ -156,6 +156,32 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
   same("go left 2 m. no worries, i can wait", "go left 2 m. no worries, i can wait");
   ASSERT_EQ(standardizer().standardize("turn left 30 degrees, sorry, 60").slots.size(), 1u);
   EXPECT_NEAR(standardizer().standardize("turn left 30 degrees, sorry, 60").slots[0].value, M_PI / 3, 1e-9);
+  // A sentence that opens with a mark and a way says that way of the sentence before; a way
+  // with its preposition; "wait" as the pause before a mark.
+  same("go back 2 m. No, forward.", "go forward 2 m");
+  same("move 3 m to the left, or rather to the right", "move 3 m to the right");
+  same("go forward five meters, wait, make that three", "go forward 3 meters");
+  same("wait, then go forward", "wait, then go forward");  // a hold, not a pause
+  // A way said with "not" beside another of its kind is not meant.
+  same("not left, right, 2 metres", "right 2 metres");
+  same("not left but right 2 m", "right 2 m");
+  same("go right, not left, 2 m", "go right 2 m");
+  same("do not go left, go right 2 m", "do not go left, go right 2 m");  // a caution
+}
+
+TEST(Standardizer, FractionsAndRightAnglesOfATurn) {
+  const auto same = [](const char* said, const char* meant) {
+    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
+  };
+  same("turn left a right angle", "turn left 90 degrees");
+  same("make a right angle turn to the right", "turn 90 degrees to the right");
+  same("turn an eighth of a turn left", "turn 45 degrees left");
+  same("rotate to the right by a quarter", "rotate to the right 90 degrees");
+  same("go back a fraction of a meter", "go back a bit");  // went 0.75 m
+  same("go forward like 3 meters or something", "go forward 3 meters");
+  const auto r = standardizer().standardize("turn an eighth of a turn left");
+  ASSERT_EQ(r.slots.size(), 1u);
+  EXPECT_NEAR(r.slots[0].value, M_PI / 4, 1e-9);
 }
 
 TEST(Standardizer, ChattedSpellingsAndARefusedMotion) {
@@ -176,6 +202,40 @@ TEST(Standardizer, ChattedSpellingsAndARefusedMotion) {
   EXPECT_EQ(standardizer().standardize("ur in the way, back up 1 m").text, "move back <num> m");
   for (const char* said : {"No move, please.", "no moving", "no movement please"})
     EXPECT_EQ(standardizer().standardize(said).text, "stop") << said;
+}
+
+TEST(Standardizer, ALengthInTwoUnitsIsTheirSum) {
+  const auto metres = [](const char* said) {
+    const auto r = standardizer().standardize(said);
+    return r.slots.size() == 1 ? r.slots[0].value : -1.0;
+  };
+  // "five feet six inches" went 0.37 m (read as two lengths).
+  EXPECT_NEAR(metres("Go forward five feet six inches."), 5 * 0.3048 + 6 * 0.0254, 1e-9);
+  EXPECT_NEAR(metres("move forward two metres and fifty centimetres"), 2.5, 1e-9);
+  EXPECT_NEAR(metres("go forward one metre twenty"), 1.2, 1e-9);
+  EXPECT_NEAR(metres("walk five foot six forward"), -1.0, 1e-9);  // the bare number does not end its clause
+  EXPECT_NEAR(metres("back up five foot six"), 5 * 0.3048 + 6 * 0.0254, 1e-9);
+  // A second unit no smaller, or of an angle, is a second amount.
+  EXPECT_EQ(standardizer().standardize("forward 2 m and 30 degrees left").slots.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("go forward 1 m and 1 m left").slots.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("go 20 cm 2 m").slots.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("go forward 6 feet and 200 cm forward").slots.size(), 2u);
+}
+
+TEST(Standardizer, HedgesEmphasisAndLeadsSayNothingOfTheMotion) {
+  const auto text = [](const char* said) { return standardizer().standardize(said).text; };
+  EXPECT_EQ(text("go forward 8 metres or so"), "move forward <num> m");
+  EXPECT_EQ(text("Reverse all the way back, seven metres"), "move back <num> m");
+  EXPECT_EQ(text("turn all the way around"), "turn all the way around");  // the trained half turn
+  EXPECT_EQ(text("Go forward and left at the same time, two metres!"), "move diagonally forward left <num> m");
+  EXPECT_EQ(text("Give me a quarter turn to the left."), text("turn 90 degrees to the left"));
+  EXPECT_EQ(text("Half turn, please."), "turn around");
+  EXPECT_EQ(text("Half turn, please, face the other way."), "turn around");
+  // Filler between commas keeps no comma between the words a phrase reads together.
+  EXPECT_EQ(text("Maybe back up, um, just slightly?"), "move back a little");
+  // "go off" is a going when the sentence says where (WordNet's pair read "stop").
+  EXPECT_EQ(text("go off to the left 2 m").rfind("stop", 0), std::string::npos);
+  EXPECT_EQ(text("Go off at an angle, forward and to your right, 2 metres."), "move diagonally forward right <num> m");
 }
 
 }  // namespace

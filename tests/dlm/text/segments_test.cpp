@@ -2,6 +2,7 @@
 // start a part, clauses that only point at a place, talk around the motion.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -304,6 +305,52 @@ TEST(Standardizer, AfterBeforeABareVerbIsThen) {
   // A clause of time keeps its order: the going first.
   EXPECT_EQ(standardizer().standardize("turn left, after you go forward 2 m").segments,
             (V{"move forward <num> m", "turn left"}));
+}
+
+TEST(Standardizer, AShoutedCommandIsReadWhole) {
+  using V = std::vector<std::string>;
+  const auto parts = [](const char* said) { return standardizer().standardize(said).segments; };
+  // A way said again on its own is no second motion ("BACK A BIT! BACK!" went 1.45 m back).
+  EXPECT_EQ(parts("BACK A BIT! BACK!"), (V{"back a bit"}));
+  EXPECT_EQ(parts("LEFT A BIT! LEFT!"), (V{"left a bit"}));
+  EXPECT_EQ(parts("Look left, robot! Turn left!"), (V{"turn left"}));
+  EXPECT_EQ(parts("DIAGONAL! BACK-LEFT! TWO METRES!"), (V{"diagonally back left <num> m"}));
+  // An angle said on its own completes the turn before it.
+  const auto turn = standardizer().standardize("TURN LEFT! ONE THIRTY-FIVE!");
+  EXPECT_EQ(turn.segments, (V{"turn left <num> deg"}));
+  ASSERT_EQ(turn.slots.size(), 1u);
+  EXPECT_NEAR(turn.slots[0].value, 135.0 * std::acos(-1.0) / 180.0, 1e-9);
+  EXPECT_EQ(parts("Turn left! 45 degrees!"), (V{"turn left <num> deg"}));
+  // A distance said on its own goes to the place, past a thing only named and a pointing.
+  EXPECT_EQ(parts("BEHIND YOU! THE LADDER! FIVE METRES! GO TO IT!").size(), 1u);
+  EXPECT_EQ(parts("I'm on your left! Come to me! Three metres!"), (V{"i am on your left <num> m come to me"}));
+  // Still two motions: a new way, a distance after a turn, a turn again with a mark.
+  EXPECT_EQ(parts("Go back. Left.").size(), 2u);
+  EXPECT_EQ(parts("Turn around. 2 metres.").size(), 2u);
+  EXPECT_EQ(parts("turn left, then turn left again").size(), 2u);
+}
+
+TEST(Standardizer, ATurnToFaceAThingOnASideIsTheTurnToThatSide) {
+  using V = std::vector<std::string>;
+  const auto parts = [](const char* said) { return standardizer().standardize(said).segments; };
+  EXPECT_EQ(parts("The hay bales are on your left, turn to face them."), (V{"turn left"}));
+  EXPECT_EQ(parts("Turn so you're facing the reception desk, it's directly to your right."), (V{"turn right"}));
+  // With its own side, or with a distance to the place, it is not this reading.
+  EXPECT_NE(parts("turn to face left, the door is on your right"), (V{"turn right"}));
+  EXPECT_NE(parts("the door is 3 m on your right, turn to face it"), (V{"turn right"}));
+}
+
+TEST(Standardizer, APartSaidWithHowManyTimesIsDoneSoManyTimes) {
+  using V = std::vector<std::string>;
+  const auto parts = [](const char* said) { return standardizer().standardize(said).segments; };
+  EXPECT_EQ(parts("turn left twice"), (V{"turn left", "turn left"}));  // the half turn (went 90 deg)
+  const auto three = standardizer().standardize("go forward 1 m three times");
+  EXPECT_EQ(three.segments, (V{"move forward <num> m", "move forward <num> m", "move forward <num> m"}));
+  ASSERT_EQ(three.slots.size(), 3u);
+  EXPECT_DOUBLE_EQ(three.slots[2].value, 1.0);
+  // Not more than four times, and not of a part that does not move.
+  EXPECT_EQ(parts("go forward 2 m 10 times").size(), 1u);
+  EXPECT_EQ(parts("turn left, then go forward twice"), (V{"turn left", "move forward", "move forward"}));
 }
 
 }  // namespace

@@ -49,6 +49,22 @@ TEST(SpokenNumbers, ReadsHundredsThousandsAndTails) {
   EXPECT_FALSE(readNumber(split("left"), 0).has_value());
 }
 
+TEST(SpokenNumbers, HundredsSaidWithoutTheWordHundred) {
+  // "turn left one eighty", "one thirty five": as people say angles (read 1 and 80 before).
+  EXPECT_DOUBLE_EQ(readNumber(split("one eighty"), 0)->value, 180.0);
+  const auto n = readNumber(split("one thirty five degrees"), 0);
+  ASSERT_TRUE(n.has_value());
+  EXPECT_DOUBLE_EQ(n->value, 135.0);
+  EXPECT_EQ(n->end, 3u);
+  // Only after "one" (an angle of a turn is at most 180): "three thirty degrees" is 3 m at 30
+  // degrees in the leaders' words, "twenty thirty", "zero twenty", "twelve thirty" stay apart.
+  EXPECT_EQ(readNumber(split("three thirty degrees"), 0)->end, 1u);
+  EXPECT_EQ(readNumber(split("twenty thirty"), 0)->end, 1u);
+  EXPECT_EQ(readNumber(split("zero twenty"), 0)->end, 1u);
+  EXPECT_EQ(readNumber(split("twelve thirty"), 0)->end, 1u);
+  EXPECT_EQ(readNumber(split("one two"), 0)->end, 1u);
+}
+
 TEST(SpokenNumbers, ReadsAHalfAndImplicitQuantities) {
   double value = 3.0;
   EXPECT_EQ(readFractionTail(split("and a half"), 0, value), 3u);

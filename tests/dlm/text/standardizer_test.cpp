@@ -254,6 +254,8 @@ const std::vector<Phrasing>& phrasings() {
        {{1, "m"}, {90, "deg"}}},
       {"move forward 1 m, then turn left", "move forward <num> m then turn left", {{1, "m"}}},
       {"move forward 1,000 mm", "move forward <num> m", {{1000, "mm"}}},
+      {"move forward 2,5 m", "move forward <num> m", {{2.5, "m"}}},  // a decimal comma
+      {"move 1,25 metres to the left", "move <num> m to the left", {{1.25, "m"}}},
       {"move forward 2 m", "move forward <num> m", {{2, "m"}}},
       {"move forward 2 meter", "move forward <num> m", {{2, "m"}}},
       {"move forward 2 meters, turn right 90 degrees, then move forward 1 meter",
