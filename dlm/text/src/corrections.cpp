@@ -25,13 +25,30 @@ std::size_t correctionMarkAt(const Words& w, std::size_t i) {
   }
   for (bool more = true; more;) {
     more = false;
-    for (const Words& mark : {Words{"no", "wait"}, Words{"wait", "no"},   Words{"i", "mean"},
-                              Words{"i", "meant"}, Words{"or", "rather"}, Words{"scratch", "that"},
-                              Words{"make", "it"}, Words{"make", "that"}, Words{"my", "bad"},
-                              Words{"no"},         Words{"sorry"},        Words{"actually"},
-                              Words{"rather"},     Words{"correction"},   Words{"oops"},
-                              Words{","},          Words{"uh"},           Words{"um"},
-                              Words{"er"},         Words{"erm"}}) {
+    for (const Words& mark : {Words{"no", "wait"},
+                              Words{"wait", "no"},
+                              Words{"i", "mean"},
+                              Words{"i", "meant"},
+                              Words{"or", "rather"},
+                              Words{"scratch", "that"},
+                              Words{"make", "it"},
+                              Words{"make", "that"},
+                              Words{"my", "bad"},
+                              Words{"no"},
+                              Words{"sorry"},
+                              Words{"actually"},
+                              Words{"rather"},
+                              Words{"correction"},
+                              Words{"oops"},
+                              Words{"hang", "on"},
+                              Words{"forget", "that"},
+                              Words{"never", "mind"},
+                              Words{"cancel", "that"},
+                              Words{","},
+                              Words{"uh"},
+                              Words{"um"},
+                              Words{"er"},
+                              Words{"erm"}}) {
       if (!matchesAt(w, j, mark)) continue;
       if (j == i && (mark == Words{","} || isHesitation(mark[0]))) continue;  // a mark starts it
       j += mark.size();
@@ -61,10 +78,14 @@ std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words&
   return last;
 }
 
-// Where the part holding w[c] starts: after the last comma, "then", "and" or sentence end before it.
+// Where the part holding w[c] starts: after the last comma, "then", "and" or sentence end before
+// it (not the "and" of a number: "four and a half meters").
 std::size_t partStart(const Words& w, std::size_t c) {
-  for (std::size_t k = c; k-- > 0;)
-    if (isOneOf(w[k], {",", "then", "and"}) || w[k] == kBoundary) return k + 1;
+  for (std::size_t k = c; k-- > 0;) {
+    const bool of_a_number =
+        w[k] == "and" && (matchesAt(w, k + 1, {"a", "half"}) || matchesAt(w, k + 1, {"a", "quarter"}));
+    if ((isOneOf(w[k], {",", "then", "and"}) && !of_a_number) || w[k] == kBoundary) return k + 1;
+  }
   return 0;
 }
 
@@ -146,24 +167,28 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
 Words readNegatedWays(const Words& w) {
   Words out;
   for (std::size_t i = 0; i < w.size(); ++i) {
-    const bool negated = w[i] == "not" && i + 1 < w.size() && isSaidDirection(w[i + 1]) && (i == 0 || w[i - 1] != "do");
+    // "not your left": the way with its determiner.
+    const std::size_t d = i + 2 < w.size() && isOneOf(w[i + 1], {"your", "the"}) ? 1 : 0;
+    const bool negated =
+        w[i] == "not" && i + 1 + d < w.size() && isSaidDirection(w[i + 1 + d]) && (i == 0 || w[i - 1] != "do");
     if (!negated) {
       out.push_back(w[i]);
       continue;
     }
-    const std::string& way = w[i + 1];
+    const std::string& way = w[i + 1 + d];
     const auto sameKind = [&](const std::string& x) { return isSaidDirection(x) && isSideWord(x) == isSideWord(way); };
     // Before the way meant: "not left, right" / "not left but right".
-    const std::size_t k = i + 2 < w.size() && isOneOf(w[i + 2], {",", "but"}) ? i + 3 : w.size();
+    const std::size_t k = i + 2 + d < w.size() && isOneOf(w[i + 2 + d], {",", "but"}) ? i + 3 + d : w.size();
     if (k < w.size() && sameKind(w[k])) {
-      i += 2;  // the "," or "but" goes with the words not meant
+      i += 2 + d;  // the "," or "but" goes with the words not meant
       continue;
     }
-    // After it: "go right, not left".
-    const bool after = !out.empty() && out.back() == "," && out.size() >= 2 && sameKind(out[out.size() - 2]);
-    if (after) {
-      out.pop_back();
-      ++i;
+    // After it: "go right, not left", "to your right not your left" (a recogniser writes no comma).
+    const bool comma = !out.empty() && out.back() == ",";
+    const std::size_t before = out.size() - (comma ? 1 : 0);
+    if (before >= 1 && sameKind(out[before - 1]) && out[before - 1] != way) {
+      if (comma) out.pop_back();
+      i += d + 1;
       continue;
     }
     out.push_back(w[i]);
@@ -171,10 +196,39 @@ Words readNegatedWays(const Words& w) {
   return out;
 }
 
+// "go left 2 m, no, the other way", "no the other way right": after a mark, "the other way" is
+// the opposite of the side said last; before a side it only announces that side.
+Words readOtherWay(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const bool marked =
+        i > 0 && (correctionMarkAt(w, i - 1) > 0 || (w[i - 1] == "," && i > 1 && correctionMarkAt(w, i - 2) > 0));
+    const bool other = matchesAt(w, i, {"the", "other", "way"}) && marked &&
+                       !(i + 3 < w.size() && isOneOf(w[i + 3], {"is", "are"}));  // "the other way is blocked"
+    if (!other) {
+      out.push_back(w[i]);
+      continue;
+    }
+    if (i + 3 < w.size() && isSideWord(w[i + 3])) {
+      i += 2;
+      continue;
+    }
+    const auto last =
+        std::find_if(out.rbegin(), out.rend(), [](const std::string& x) { return x == "left" || x == "right"; });
+    if (last == out.rend()) {
+      out.push_back(w[i]);
+      continue;
+    }
+    out.push_back(*last == "left" ? "right" : "left");
+    i += 2;
+  }
+  return out;
+}
+
 }  // namespace
 
 Words readCorrections(const Words& words) {
-  Words w = readNegatedWays(words);
+  Words w = readOtherWay(readNegatedWays(words));
   for (std::size_t i = 1; i < w.size(); ++i) {
     const std::size_t n = correctionMarkAt(w, i);
     if (n == 0) continue;

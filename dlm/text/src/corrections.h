@@ -19,8 +19,10 @@ namespace s2t::dlm::text::detail {
 /// no, go forward 2 m"), one that opens with a mark and a way says that way of it ("go back 2 m.
 /// No, forward."). A way may come with its preposition ("or rather to the right"); "wait" is a
 /// pause before another mark ("wait, make that three"). A way said with "not" beside another of
-/// its kind is not meant ("not left, right", "not left but right", "go right, not left"). A mark
-/// with nothing before it, or before anything else, is left to the filler.
+/// its kind is not meant ("not left, right", "not left but right", "go right, not left", "to
+/// your right not your left"); after a mark "the other way" is the other side ("go left 2 m, no,
+/// the other way"); "hang on", "forget that", "never mind" are marks. A mark with nothing before
+/// it, or before anything else, is left to the filler.
 Words readCorrections(const Words& words);
 
 }  // namespace s2t::dlm::text::detail

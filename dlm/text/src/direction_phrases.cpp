@@ -101,12 +101,14 @@ void unitsOfBareNumbers(Words& s, std::vector<NumericSlot>& slots) {
   }
 }
 
-// A turn segment: "to the left" is the side, "by" only introduces the angle, and "in place" says
-// what every turn of COMMANDS.md is.
+// A turn segment: "to the left" is the side, "by" only introduces the angle, and "in place" ("on
+// the spot") says what every turn of COMMANDS.md is.
 void canonicalizeTurn(Words& s) {
   for (std::size_t i = 1; i + 1 < s.size() && s.size() > 3; ++i) {  // a bare "turn in place" keeps it
     if (s[i] == "in" && s[i + 1] == "place")
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 2));
+    if (i + 2 < s.size() && s[i] == "on" && s[i + 1] == "the" && s[i + 2] == "spot")
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 3));
   }
   for (std::size_t i = 1; i + 2 < s.size(); ++i) {
     if (s[i] == "to" && (s[i + 1] == "the" || s[i + 1] == "your") && isSide(s[i + 2])) {
@@ -237,6 +239,11 @@ void canonicalizeAngleWording(Words& s) {
     const std::size_t front = s[after] == "straight" ? after + 1 : after;
     if (front < s.size() && isFront(s[front]))
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.begin() + static_cast<std::ptrdiff_t>(front + 1));
+  }
+  // "go 3 m forward, angled 45 deg to your left": the way the angle is measured from.
+  for (std::size_t i = 0; i + 3 < s.size(); ++i) {
+    if (isFront(s[i]) && s[i + 1] == "at" && isNumber(s[i + 2]) && s[i + 3] == "deg")
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
   }
   for (std::size_t i = 0; i + 2 < s.size(); ++i) {
     if (s[i] != "at") continue;
@@ -617,6 +624,14 @@ void goOfADistanceTurned(Words& s, const std::vector<NumericSlot>& slots) {
 // bare way says the way.
 void dropPlaceOfAMotion(Words& s) {
   if (!isMotionVerb(s[0]) || isHold(s[0]) || !hasNumber(s)) return;
+  for (std::size_t i = 1; i + 2 < s.size(); ++i) {
+    // "make your way to the lifebuoy a couple of meters straight ahead": the place's noun unknown
+    // and dropped, "to the" before the distance names nothing.
+    const bool named_nothing = s[i] == "to" && s[i + 1] == "the" && s[i + 2] == "a" && i + 3 < s.size() &&
+                               isOneOf(s[i + 3], {"couple", "few"});
+    if (named_nothing)
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(i + 2));
+  }
   for (std::size_t i = 1; i + 1 < s.size(); ++i) {
     if (s[i] == "to" && isOneOf(s[i + 1], {"back", "forward", "ahead"}) && (i + 2 == s.size() || isNumber(s[i + 2]))) {
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));

@@ -13,7 +13,8 @@
 //     neither front nor back is forward, as COMMANDS.md's
 //     diagonals are unless said back; a forward diagonal with "at <num> deg" of another angle
 //     is that angle to the side: "to the left|right";
-//   - "at a <num> deg angle", "at an angle of <num> deg" -> "at <num> deg"; an angle's
+//   - "at a <num> deg angle", "at an angle of <num> deg" -> "at <num> deg", and "forward at <num>
+//     deg" -> "at <num> deg" (the way it is measured from); an angle's
 //     reference "of|off|from [straight] ahead|forward" after its side or its "deg" is dropped
 //     (every translation's angle is from the heading); 45 deg after a diagonal restates it with
 //     or without "at";
@@ -62,7 +63,8 @@
 //   - "over to the|your" -> "to the|your"; "left of you" -> "on your left", "to|on the left of
 //     you" -> "to|on your left";
 //   - turns: a number without a unit is degrees ("turn right <num>" -> "turn right <num> deg");
-//     "turn to the|your left" -> "turn left"; "in place" is dropped (every turn is one);
+//     "turn to the|your left" -> "turn left"; "in place" and "on the spot" are dropped (every
+//     turn is one);
 //     "turn left by <num> deg" -> "turn left
 //     <num> deg"; "take|make|hang a left [turn]" (no number) -> "turn left"; with no number,
 //     "turn clockwise|counterclockwise" -> "turn right|left" (a quarter turn, COMMANDS.md), and

@@ -128,6 +128,11 @@ const std::vector<Rewrite>& fillerRewrites() {
         // A request's lead ("give me a quarter turn to the left") and hedges said after the
         // number ("eight metres or so"): the number is the target, as for "about".
         {{"give", "me"}, {}},
+        {{"if", "it", "is", "no", "trouble"}, {}},
+        {{"if", "it", "is", "not", "too", "much", "trouble"}, {}},
+        {{"i", "think"}, {}},
+        {{"in", "a", "rush"}, {}},
+        {{"in", "a", "hurry"}, {}},
         {{"or", "so"}, {}},
         {{"or", "thereabouts"}, {}},
         {{"or", "something"}, {}},
@@ -220,6 +225,12 @@ const std::vector<Rewrite>& phraseRewrites() {
         // A clause of time in one word, so that segments.cpp reads one lead ("as soon as you").
         {{"as", "soon", "as"}, {"once"}},
         {{"back", "up"}, {"move", "back"}},
+        // Going said as a way made: "make your way 8.5 metres to the left".
+        {{"make", "your", "way"}, {"move"}},
+        {{"make", "its", "way"}, {"move"}},
+        // An angle said as a participle is the angle of the motion: "go 3 m forward, angled 45
+        // deg to your left".
+        {{"angled"}, {"at"}},
         {{"back", "it", "up"}, {"move", "back"}},
         {{"back", "straight", "up"}, {"move", "back"}},
         {{"back", "away"}, {"move", "back"}},

@@ -208,7 +208,10 @@ Words lex(const std::string& s) {
                (i + 2 >= s.size() || !isDigit(s[i + 2]) || i + 3 >= s.size() || !isDigit(s[i + 3]))) {
       token.push_back('.');  // a decimal comma, "2,5 m" as much of Europe writes 2.5 (read "2 , 5")
     } else if (c == '.' && (next == '.' || prev == '.')) {
-      flush();  // "..." is hesitation, not the end of a sentence
+      // "..." is a pause, not the end of a sentence: a comma ("What do I want here... okay,
+      // there's the drill press" set the thinking aloud apart from the place).
+      flush();
+      if (next != '.' && (out.empty() || out.back() != ",")) out.emplace_back(",");
     } else if (c == '.' || c == '!' || c == '?' || c == ';' || c == '|' || ((c == '-' || c == '=') && next == '>') ||
                (c == '/' && prev == ' ' && next == ' ')) {
       // Typed steps are sentences too: "forward 2 m -> turn left", "forward 2 m / turn right".

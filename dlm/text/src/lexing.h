@@ -6,7 +6,7 @@
 // curly quotes, dashes) and drops the rest, and bytes that are not UTF-8; splits into words,
 // keeping numbers whole ("2.5", "-3", "1/2", "1,000" -> "1000", the decimal comma "2,5" -> "2.5":
 // one or two digits after a comma between digits) and splitting glued units
-// ("5m" -> "5" "m", "5in" -> "5" "inch", "2nd" -> "2"); a sentence end becomes kBoundary and a
+// ("5m" -> "5" "m", "5in" -> "5" "inch", "2nd" -> "2"); "..." is a pause, a ","; a sentence end becomes kBoundary and a
 // ',' or ':' stays a word ","; contractions are expanded ("don't" -> "do not", "robot's" ->
 // "robot"; a "'s" before a word of place or a number is "is": "grandma's at the table"). Steps numbered 1, 2, 3 ... in
 // order from the start ("1) forward 3 m 2) turn right", "Step one, turn left. Step two, ..."; at least two) are

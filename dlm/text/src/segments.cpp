@@ -12,6 +12,8 @@
 namespace s2t::dlm::text::detail {
 namespace {
 
+Words clauseAt(const Words& w, std::size_t i);
+
 // "forward 1, left 1", "forward 3 m and left 2 m": after a comma or "and", a direction with its
 // own number in a segment that already has a direction and a number starts the next motion.
 bool startsNewDirection(const Words& segment, const Words& w, std::size_t next) {
@@ -55,6 +57,15 @@ bool startsTurnNoun(const Words& w, std::size_t next) {
   return next + 2 < w.size() && w[next + 1] == "a" && (w[next + 2] == "left" || w[next + 2] == "right");
 }
 
+// "rotate anticlockwise five meters forward": with no mark at all, a distance and its way after
+// a turn that has its side and no amount is the next motion (as startsMotionAfterTurn's after a
+// comma; a distance alone is the going that way).
+bool startsUnmarkedMotionAfterTurn(const Words& segment, const Words& w, std::size_t next) {
+  if (std::find(segment.begin(), segment.end(), Standardizer::kNumberToken) != segment.end()) return false;
+  if (next + 2 >= w.size() || w[next] != Standardizer::kNumberToken || w[next + 1] != "m") return false;
+  return startsMotionAfterTurn(segment, w, next);
+}
+
 // "after you turn left", "once you've backed up", "as soon as you", "before you": a clause of
 // time whose part runs after (before, for "before") the part it is said with. Returns the
 // number of its lead words, 0 when none starts at `i`.
@@ -87,8 +98,18 @@ bool startsUnmarkedVerb(const Words& segment, const Words& w, std::size_t next) 
                      isOneOf(before, {"m", "deg", "around", "little", "bit", "slightly", "further", "more"});
   // The part says its way: "travel 2 m bearing 60 degrees right" (the mapper's "bearing" -> "turn")
   // is one angled motion, and no way is said before it.
+  // A going with its distance and no way ("advance five feet go right five yards") is complete
+  // too, before a verb of going; before a turn it may be the mapper's "bearing" above.
+  // ... when the next says its own distance ("advance five meters go to the left" is the
+  // recogniser's "over to the left"), and not before an angle ("travel two meters bearing sixty
+  // degrees right", the mapper's "bearing" read "move" when the number is in words).
+  const Words rest = clauseAt(w, next);
+  const bool distance_only = std::none_of(segment.begin(), segment.end(), isDirection) && segment.size() >= 3 &&
+                             segment[segment.size() - 2] == Standardizer::kNumberToken && segment.back() == "m" &&
+                             w[next] != "turn" && std::find(rest.begin(), rest.end(), "m") != rest.end() &&
+                             std::find(rest.begin(), rest.end(), "deg") == rest.end();
   if (!ended || std::none_of(segment.begin(), segment.end(), isMotionVerb) ||
-      std::none_of(segment.begin(), segment.end(), isDirection) || temporalLead(segment, 0) > 0)
+      (std::none_of(segment.begin(), segment.end(), isDirection) && !distance_only) || temporalLead(segment, 0) > 0)
     return false;
   // A way said without how far, then a second verb of going, says that way again ("go straight
   // proceed for 1.5 m", "drive back-right advance 11.5 m"); a turn or a hold after it, or any verb
@@ -246,10 +267,15 @@ void dropUrging(std::vector<Part>& parts) {
 // turn) and is no order (it does not start with a verb of motion or of holding; "keep facing
 // me" is one) is a remark on a part that does say where; the mapper's guesses for its words
 // ("gather" -> "move", "is waiting" -> "is wait") are no motion.
+// "keep it quiet near surgery": a keeping of anything but a way or a going, an order of no motion.
+bool keepsAThing(const Words& part) {
+  return part.size() > 1 && part.front() == "keep" && !isMotionWord(part[1]);
+}
+
 bool remarks(const Words& part) {
   // "keep facing me": the heading a part keeps, which every way ahead or back keeps.
   const bool keeps_facing = matchesAt(part, 0, {"keep", "face"}) || matchesAt(part, 0, {"stay", "face"});
-  if (part.empty() || (isMotionVerb(part.front()) && !keeps_facing)) return false;
+  if (part.empty() || (isMotionVerb(part.front()) && !keeps_facing && !keepsAThing(part))) return false;
   // ", after that, ...", ", then come here": a clause that a marker of order or time opens is a part.
   const bool marked = std::any_of(sequenceMarkers().begin(), sequenceMarkers().end(),
                                   [&](const Words& m) { return matchesAt(part, 0, m); });
@@ -266,6 +292,48 @@ bool saysWhere(const Words& part) {
                      [](const std::string& w) { return w == Standardizer::kNumberToken || isDirection(w); });
 }
 
+bool glue(const std::string& w) {
+  return isOneOf(w, {"to", "your", "the", "on", "at", "in", "of", "a", "over", "right", "off", "away", "just", "and"});
+}
+
+// "we are rocking turn forty degrees clockwise", "it is loud in here", "the deck is slippery
+// turn to your right", "... 110 degrees to the right we're near the cinema entrance": a
+// statement said without a mark that says nothing of where (no number, no way) is a remark, as
+// it is after a comma. It runs from its subject (a pronoun or a thing, "the" before it or not)
+// and its "is|are" to the next verb of motion or the sentence's end, or to a way that follows a
+// word of its own ("we are near the entrance forward 3 m"; "the door is near the window on your
+// left" says where the door is). Returns its length; 0 when none starts at `i`.
+std::size_t statementRemarkAt(const Words& w, std::size_t i) {
+  std::size_t be = i + 1;
+  if (i < w.size() && w[i] == "the") ++be;
+  // A thing said without its article ("patients are waiting") is a subject too; the speaker,
+  // the listener and "there is" say where someone or something is.
+  const auto thing = [&](std::size_t k) {
+    return k < w.size() && !isMotionWord(w[k]) && !isUnitWord(w[k]) && w[k] != Standardizer::kNumberToken &&
+           !isOneOf(w[k], {"i", "you", "there", "here", "what", "where", "that", "this", "which", "who", ","}) &&
+           w[k] != kBoundary;
+  };
+  const bool subject = i < w.size() && (w[i] == "the" ? thing(i + 1) : thing(i));
+  if (!subject || be >= w.size() || !isOneOf(w[be], {"is", "are"})) return 0;
+  // Its own participle first ("we are rocking", read "we are move").
+  std::size_t j = be + 1 < w.size() && isMotionVerb(w[be + 1]) && w[be + 1] != "turn" ? be + 2 : be + 1;
+  // A comma does not end it: "Grandma's at the table, 2 m to your right" says where after one.
+  for (; j < w.size() && w[j] != kBoundary && !isMotionVerb(w[j]); ++j) {
+    if (w[j] == Standardizer::kNumberToken || isUnitWord(w[j]) || isOneOf(w[j], {"little", "bit", "few", "couple"}))
+      return 0;
+    if (isDirection(w[j])) {
+      // A way right after "is", after glue or after a word of standing says where; one after a
+      // noun phrase of the statement's own ("near the entrance forward") starts the motion.
+      const bool own_phrase =
+          std::any_of(w.begin() + static_cast<std::ptrdiff_t>(be + 1), w.begin() + static_cast<std::ptrdiff_t>(j),
+                      [](const std::string& x) { return x == "the" || x == "a"; });
+      if (j == be + 1 || glue(w[j - 1]) || !own_phrase) return 0;
+      break;
+    }
+  }
+  return j - i;
+}
+
 // The words from `i` to the next comma or sentence end.
 Words clauseAt(const Words& w, std::size_t i) {
   Words clause;
@@ -277,7 +345,9 @@ void dropRemarks(std::vector<Part>& parts) {
   if (std::none_of(parts.begin(), parts.end(), [](const Part& p) { return saysWhere(p.words); })) return;
   for (std::size_t i = parts.size(); i-- > 0;) {
     const bool apart = i > 0 ? parts[i].apart : parts.size() > 1 && parts[1].apart;
-    if (apart && remarks(parts[i].words)) parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
+    // A keeping is an order of its own, said apart or run on ("75 degrees lol keep it quiet").
+    if ((apart || keepsAThing(parts[i].words)) && remarks(parts[i].words))
+      parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(i));
   }
 }
 
@@ -352,11 +422,24 @@ std::vector<Part> cutParts(const Words& w) {
         break;
       }
     }
-    const bool before_verb = i + 1 < w.size() && (isMotionVerb(w[i + 1]) || startsTurnNoun(w, i + 1));
+    // "turn to right side, and you move forward 5 meter": the listener named before the verb.
+    const bool you_verb = i + 2 < w.size() && w[i + 1] == "you" && isMotionVerb(w[i + 2]);
+    const bool before_verb = i + 1 < w.size() && (isMotionVerb(w[i + 1]) || startsTurnNoun(w, i + 1) || you_verb);
     // ", you're in the way", ", we are lost": after a comma, another subject starts a clause of
     // its own (dropped as talk when it says nothing of motion).
-    const bool before_subject = i + 1 < w.size() && isOneOf(w[i + 1], {"you", "we", "she", "he", "they"});
+    const bool before_subject = i + 1 < w.size() && (isOneOf(w[i + 1], {"you", "we", "she", "he", "they"}) ||
+                                                     matchesAt(w, i + 1, {"there", "is"}));
     if (skip == 0 && w[i] == "," && before_subject && !parts.back().words.empty()) skip = 1;
+    // A statement with no mark that says nothing of where is dropped where it stands; what
+    // follows it starts apart (a stray verb after it urges).
+    if (const std::size_t n = statementRemarkAt(w, i); n > 0 && saysWhere(w)) {
+      // "head to it now it is loud" (the two "it"s said as one): the pointing keeps its "it".
+      if (i > 0 && w[i - 1] == "to" && w[i] == "it") parts.back().words.push_back(w[i]);
+      if (!parts.back().words.empty()) parts.emplace_back();
+      parts.back().apart = true;
+      i += n;
+      continue;
+    }
     // A remark after a part that says where is said to the end of its clause and dropped there
     // (its "next" or "and" before a word the mapper made a verb starts nothing).
     if (skip == 0 && w[i] == "," && saysWhere(parts.back().words) && remarks(clauseAt(w, i + 1))) {
@@ -366,7 +449,8 @@ std::vector<Part> cutParts(const Words& w) {
     if (skip == 0 && isOneOf(w[i], {"and", ",", "next"}) && before_verb) skip = 1;
     const bool clause = (temporalLead(w, i) > 0 && !parts.back().words.empty()) ||
                         (endsTemporalClause(parts.back().words, w[i]) && !startsTurnNoun(w, i));
-    const bool unmarked = startsUnmarkedVerb(parts.back().words, w, i) && !startsTurnNoun(w, i);
+    const bool unmarked = (startsUnmarkedVerb(parts.back().words, w, i) && !startsTurnNoun(w, i)) ||
+                          startsUnmarkedMotionAfterTurn(parts.back().words, w, i);
     if (skip == 0 && (clause || unmarked || (startsCaution(w, i) && !parts.back().words.empty()))) parts.emplace_back();
     if (skip == 0 && (w[i] == "," || w[i] == "and") &&
         (startsNewDirection(parts.back().words, w, i + 1) || startsMotionAfterTurn(parts.back().words, w, i + 1)))
@@ -404,8 +488,12 @@ std::vector<Words> splitSegments(const Words& w) {
     // "you go front 2 meter", "you turn left": the listener named before the verb.
     if (s.size() > 1 && s.front() == "you" && isMotionVerb(s[1])) s.erase(s.begin());
     // "then nip forward two metres" (WordNet's "nip" is a bit): an amount's noun with no article
-    // before a way is a verb of going, as no clause starts with an amount.
+    // before a way is a verb of going, as no clause starts with an amount; "angle a bit to the
+    // left" opens with the verb of turning its noun names, "angle forward-left 3 yards" with a
+    // going (it has a distance).
     if (s.size() > 1 && s.front() == "bit" && isDirection(s[1])) s.front() = "move";
+    if (s.size() > 1 && s.front() == "angle")
+      s.front() = std::find(s.begin(), s.end(), "m") != s.end() ? "move" : "turn";
     while (!s.empty() && s.front() == "and") s.erase(s.begin());
     while (!s.empty() && s.back() == "and") s.pop_back();
     if (!s.empty()) cleaned.push_back(std::move(s));

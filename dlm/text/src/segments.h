@@ -13,7 +13,15 @@
 // order it says and strips of its lead words ("once you're done backing up"; dropping one that
 // only says when: "when you're ready"; one that only points at the place ends there, comma or not:
 // "when you get there turn left"), and after a comma before another subject (", you're in the
-// way"). A part said in a sentence of its own that is only an amount completes the part before it
+// way"), and before "you" and a verb ("..., and you move forward 5 m"); with no mark, after a
+// going with its distance and no way before a going with its own distance ("advance five feet go
+// right five yards"; not before an angle: the mapper's "bearing"), and after a turn with its side
+// before a distance and its way ("rotate anticlockwise five meters forward"). A statement said
+// with no mark that says nothing of where ("we are rocking", "it is loud in here", "the deck is
+// slippery") is dropped where it stands, up to the next verb of motion or the sentence's end, or
+// to a way after a noun phrase of its own ("we are near the entrance forward 3 m"), when the
+// command says where elsewhere; a keeping of a thing ("keep it quiet") is a remark, run on or not.
+// A part said in a sentence of its own that is only an amount completes the part before it
 // ("Go left? Like, four meters."), past a part that only names a thing and past a pointing at the
 // place stated just before ("BEHIND YOU! THE LADDER! FIVE METRES!", "I'm on your left! Come to me!
 // Three metres!"); of a turn only an angle or a bare number ("TURN LEFT! ONE THIRTY-FIVE!"). A

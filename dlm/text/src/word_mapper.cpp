@@ -31,6 +31,9 @@ bool isDeterminer(const std::string& w) {
 // The word at `i` opens a noun phrase: it follows a determiner, and not the "that" of the
 // sequence marker "after that" ("after that swivel right" was read "then object right").
 bool inNounPhrase(const Words& words, std::size_t i) {
+  // "the sterilisation cart is dead ahead": a word right before "is|are" after a determiner and
+  // one more word heads the subject, a noun ("cart" was read as a going).
+  if (i >= 2 && i + 1 < words.size() && isOneOf(words[i + 1], {"is", "are"}) && isDeterminer(words[i - 2])) return true;
   if (i == 0 || !isDeterminer(words[i - 1])) return false;
   return !(words[i - 1] == "that" && i >= 2 && words[i - 2] == "after");
 }

@@ -167,6 +167,14 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
   same("not left but right 2 m", "right 2 m");
   same("go right, not left, 2 m", "go right 2 m");
   same("do not go left, go right 2 m", "do not go left, go right 2 m");  // a caution
+  // "the other way" after a mark is the other side; "hang on", "forget that" are marks; "not your left".
+  same("go left 2 m, no, the other way", "go right 2 m");
+  same("uh move two feet to the left no the other way right uh thanks", "move two feet to the right");
+  same("turn right, the other way is blocked", "turn right");
+  same("Unit, 8 ft to the right, hang on, left, not right.", "8 ft to the left");
+  same("Drive four and a half meters straight on, no wait, forget that, turn around instead!", "turn around");
+  same("i am on your left two feet from you come here oops to your right not your left",
+       "i am on your right two feet from you come here");
 }
 
 TEST(Standardizer, FractionsAndRightAnglesOfATurn) {
@@ -224,6 +232,15 @@ TEST(Standardizer, ALengthInTwoUnitsIsTheirSum) {
 
 TEST(Standardizer, HedgesEmphasisAndLeadsSayNothingOfTheMotion) {
   const auto text = [](const char* said) { return standardizer().standardize(said).text; };
+  EXPECT_EQ(text("Could you please make your way eight point five metres to the left?"), "move <num> m to the left");
+  EXPECT_EQ(text("Go 3 meters forward, angled 45 deg to your left."), "move <num> m diagonally forward left");
+  EXPECT_EQ(text("If it's no trouble, could you angle a bit to the left"), text("turn a bit to the left"));
+  EXPECT_EQ(text("Angle forward-left about 3 yards."), "move diagonally forward left <num> m");
+  EXPECT_EQ(text("rotate left 160 degrees on the spot"), text("rotate left 160 degrees"));
+  EXPECT_EQ(text("Sorry, in a rush: straight 10 yd."), "straight <num> m");
+  EXPECT_EQ(text("What do I want here... okay, there's the desk 2.75 meters to the right of you, go to it, I think."),
+            text("there is the desk 2.75 meters to the right of you, go to it"));
+  EXPECT_EQ(text("the sterilisation cart is dead ahead 4 m away"), "the object is ahead <num> m away");  // no going
   EXPECT_EQ(text("go forward 8 metres or so"), "move forward <num> m");
   EXPECT_EQ(text("Reverse all the way back, seven metres"), "move back <num> m");
   EXPECT_EQ(text("turn all the way around"), "turn all the way around");  // the trained half turn

@@ -353,5 +353,41 @@ TEST(Standardizer, APartSaidWithHowManyTimesIsDoneSoManyTimes) {
   EXPECT_EQ(parts("turn left, then go forward twice"), (V{"turn left", "move forward", "move forward"}));
 }
 
+TEST(Standardizer, AStatementSaidWithoutAMarkThatSaysNothingOfWhereIsARemark) {
+  using V = std::vector<std::string>;
+  const auto parts = [](const char* said) { return standardizer().standardize(said).segments; };
+  // A recogniser writes no comma: the statement runs to the next verb or the sentence's end.
+  EXPECT_EQ(parts("yo rotate 110 degrees to the right asap we're near the cinema entrance"),
+            (V{"turn <num> deg right"}));  // went to -95 deg
+  EXPECT_EQ(parts("hold steady we are rocking turn forty degrees clockwise"), (V{"hold", "turn <num> deg clockwise"}));
+  EXPECT_EQ(parts("the deck is slippery turn to your right uh drive forward one meter"),
+            (V{"turn right", "move forward <num> m"}));
+  EXPECT_EQ(parts("we are near the cinema entrance um forward three quarters of a meter uh then back twelve feet"),
+            (V{"forward <num> m", "back <num> m"}));
+  EXPECT_EQ(parts("the door is on your left 5 m away head to it now it is loud in here"),
+            (V{"the door is on your left <num> m away move to it"}));
+  EXPECT_EQ(parts("rotate clockwise by 75 degrees lol keep it quiet near surgery"), (V{"turn clockwise <num> deg"}));
+  // A statement that says where stays: a way after "is", after glue or a word of standing, a number.
+  EXPECT_EQ(parts("the door is near the window on your left"), (V{"the door is on your left"}));
+  EXPECT_EQ(parts("Grandma's at the table, two metres to your right.").size(), 1u);
+  EXPECT_EQ(parts("my friend is standing behind you 3 m").size(), 1u);
+  EXPECT_EQ(parts("i am behind you it is 3 m").size(), 1u);
+  // Alone it is what it is.
+  EXPECT_FALSE(standardizer().standardize("it is loud in here").ok());
+}
+
+TEST(Standardizer, RunOnPartsAfterADistanceOrATurnAndTheListenerBeforeTheVerb) {
+  using V = std::vector<std::string>;
+  const auto parts = [](const char* said) { return standardizer().standardize(said).segments; };
+  EXPECT_EQ(parts("so um advance five feet uh go right five yards"), (V{"move <num> m", "move right <num> m"}));
+  EXPECT_EQ(parts("rotate anticlockwise uh five meters forward"), (V{"turn left", "<num> m forward"}));
+  EXPECT_EQ(parts("Turn to right side, and you move forward 5 meter."), (V{"turn right", "move forward <num> m"}));
+  // A second going with no distance of its own, or an angle, is the recogniser's "over" or the
+  // mapper's "bearing": one motion.
+  EXPECT_EQ(parts("advanced five meters go to the left").size(), 1u);
+  EXPECT_EQ(parts("Travel two meters bearing sixty degrees right.").size(), 1u);
+  EXPECT_EQ(parts("turn left 3 m").size(), 1u);
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text
