@@ -18,6 +18,7 @@ add_library(s2t_dlm_text
   src/number_slots.cpp
   src/segments.cpp
   src/direction_phrases.cpp
+  src/place_statements.cpp
   src/output.cpp
   src/standardizer.cpp
   src/tokenizer.cpp)

@@ -32,8 +32,8 @@
 //     where going that way ends;
 //   - a small move with no direction and no number goes forward ("move a little" -> "move
 //     forward a little", "move slightly" likewise); a small amount said twice is said once;
-//   - a statement of place names its goal in two words, as trained: "the person waiting for
-//     you is ..." -> "the person is ...", "your target is" -> "the target is" (not where the
+//   - (src/place_statements.h) a statement of place names its goal in two words, as trained:
+//     "the person waiting for you is ..." -> "the person is ...", "your target is" -> "the target is" (not where the
 //     subject holds a number or a direction); "where ... is" names "the spot"; in a statement
 //     of place the rear is "behind you" ("the door is 3 m back", "... behind", "... to the
 //     back", "I'm 2 m back from you"), said once; its subject has a determiner ("toilet is"

@@ -1,0 +1,215 @@
+#include "dlm/text/src/place_statements.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "dlm/text/src/lexicon.h"
+#include "dlm/text/src/number_slots.h"
+#include "dlm/text/src/way_words.h"
+
+namespace s2t::dlm::text::detail {
+namespace {
+
+// "the person waiting for you is 2 m to your right", "your target is 6 m ahead": what a
+// statement of place names is the goal wherever it is (COMMANDS.md: go to that place), and the
+// words describing it say nothing of where. Its subject is said as the trained ones are, a
+// determiner and a noun ("the person is ..."; "where I want you is ..." names a spot); a
+// subject with a number or a direction in it keeps its words ("the door on the left").
+void subjectOfAPlace(Words& s) {
+  // "Toilet is at your left": the determiner people leave out.
+  if (s.size() > 2 && isOneOf(s[1], {"is", "are"}) && !isMotionWord(s[0]) && !isNumber(s[0]) && !isUnitWord(s[0]) &&
+      !isOneOf(s[0], {"i",     "you",  "we",  "he",    "she", "they", "there", "it", "that", "this", "here",
+                      "where", "what", "who", "which", "a",   "an",   "the",   "my", "your", "our"}))
+    s.insert(s.begin(), "the");
+  // "our group is waiting ..." with its noun unknown (read "your is ..."): the goal, unnamed.
+  if (s.size() > 2 && isOneOf(s[0], {"the", "my", "your", "our"}) && isOneOf(s[1], {"is", "are"}))
+    s.insert(s.begin() + 1, "target");
+  const auto is = std::find_if(s.begin(), s.end(), [](const std::string& w) { return w == "is" || w == "are"; });
+  if (is == s.end() || is - s.begin() < 2) return;
+  if (!isOneOf(s[0], {"the", "a", "an", "my", "your", "our", "this", "that", "where"})) return;
+  // "the back door is 7 m ahead": a direction before the thing's own noun names the thing (read
+  // as a motion, the robot went 6 m back); one after it ("the door on the left") says which.
+  if (is - s.begin() >= 3 && isDirection(s[1]) && !isDirection(s[2]) && !isNumber(s[2]) && !isUnitWord(s[2]) &&
+      s[2] != "of")
+    s.erase(s.begin() + 1);
+  const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) { return w == "is" || w == "are"; });
+  for (auto w = s.begin() + 1; w != be; ++w)
+    if (isNumber(*w) || isDirection(*w) || isUnitWord(*w)) return;
+  const auto is_at = be;
+  const std::string determiner = s[0] == "my" ? "my" : "the", noun = s[0] == "where" ? "spot" : s[1];
+  s.erase(s.begin(), is_at);
+  // "the chairs are on your right, 3 m": things are said as one thing is, as trained ("the
+  // object are ..." went 0.75 m of 3).
+  s.front() = "is";
+  s.insert(s.begin(), {determiner, noun});
+}
+
+// "I'm parked behind you" (read "i am move behind you"), "our group is waiting 8 m behind you",
+// "grandma's at the table, 2 m to your right" (read "... is at the object <num> m ..."): in a
+// statement of place, a verb the mapper read between "am|is|are" and the place says how the
+// goal stands there, and a thing it stands at, before the place said by a direction or a
+// distance, only names it: neither says where.
+void placeAfterBe(Words& s) {
+  const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
+    return isOneOf(w, {"am", "is", "are"});
+  });
+  if (be == s.end() || be == s.begin()) return;
+  auto after = be + 1;
+  while (after != s.end() && isOneOf(*after, {"move", "stay", "wait", "waiting", "hold", "keep", "come"}))
+    after = s.erase(after);
+  const bool named = after != s.end() && isOneOf(*after, {"at", "by", "near"}) && after + 2 < s.end() &&
+                     isOneOf(*(after + 1), {"the", "a", "my", "your", "our"}) && !isMotionWord(*(after + 2));
+  const bool placed_after =
+      named && std::any_of(after + 3, s.end(), [](const std::string& w) { return isNumber(w) || isDirection(w); });
+  if (placed_after) s.erase(after, after + 3);
+  // "Toilet is at your left, 5 meter": a side of the listener is "on" it, as trained.
+  for (std::size_t i = 0; i + 2 < s.size(); ++i)
+    if (s[i] == "at" && s[i + 1] == "your" && isSide(s[i + 2])) s[i] = "on";
+}
+
+// "the station is 3 meters back", "the door is 3 m behind", "I'm 2 m back", "the cart is 4 m to
+// the back": in a statement of place the rear is behind the listener, said as trained ("behind
+// you"); read as a motion, "back" reversed the robot to the place facing away from it
+// (COMMANDS.md: turn around and go). Said twice, it is said once.
+void rearOfAPlace(Words& s) {
+  const bool place = matchesAt(s, 0, {"i", "am"}) || matchesAt(s, 0, {"there", "is"}) ||
+                     matchesAt(s, 0, {"it", "is"}) ||
+                     (s.size() > 2 && isOneOf(s[0], {"the", "my"}) && isOneOf(s[2], {"is", "are"}));
+  if (!place) return;
+  for (std::size_t i = 2; i < s.size(); ++i) {
+    const bool listener = i + 1 < s.size() && isOneOf(s[i + 1], {"you", "me"});
+    if (s[i] == "behind" && !listener) {
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(i + 1), "you");
+    } else if (s[i] == "back" && !listener) {
+      std::size_t first = i, last = i + 1;
+      if (first >= 2 && s[first - 1] == "the" && s[first - 2] == "to") first -= 2;  // "to the back"
+      if (first >= 3 && s[first - 1] == "move") --first;                            // "back from you", read "back away"
+      if (matchesAt(s, last, {"from", "you"}) || matchesAt(s, last, {"of", "you"})) last += 2;
+      if (last < s.size() && s[last] == "there") ++last;
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(first), s.begin() + static_cast<std::ptrdiff_t>(last));
+      // "I'm behind you, 2.5 m back": the rear said twice is said once.
+      if (std::find(s.begin(), s.end(), "behind") != s.end()) {
+        i = first - 1;
+        continue;
+      }
+      s.insert(s.begin() + static_cast<std::ptrdiff_t>(first), {"behind", "you"});
+      i = first + 1;
+    }
+  }
+}
+
+// The offsets of a place said by two, each a number and a way in a clause of its own (either
+// order: "two meters ahead", "up ahead of you four metres"): ahead (+) or behind (-), and to
+// which side how far. Nothing when the words after "am|is|are" say anything else.
+struct TwoOffsets {
+  double along = 0, aside = 0;
+  std::string side;
+};
+
+std::optional<TwoOffsets> twoOffsetsAfter(const Words& s, std::size_t from, const std::vector<NumericSlot>& slots) {
+  TwoOffsets o;
+  std::size_t k = 0;
+  for (std::size_t i = from; i <= s.size();) {
+    std::size_t end = i;
+    while (end < s.size() && s[end] != "and" && s[end] != ",") ++end;
+    const Words clause(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(end));
+    i = end + 1;
+    if (clause.empty()) continue;
+    const auto numbers = std::count_if(clause.begin(), clause.end(), isNumber);
+    const auto ways = std::count_if(clause.begin(), clause.end(), isDirection);
+    if (numbers != 1 || ways != 1 || k >= slots.size()) return std::nullopt;
+    const NumericSlot& slot = slots[k++];
+    if (!(slot.kind == QuantityKind::kDistance || slot.kind == QuantityKind::kCount) || !(slot.value > 0))
+      return std::nullopt;
+    const std::string& way = *std::find_if(clause.begin(), clause.end(), isDirection);
+    if ((isFront(way) || isRear(way)) && o.along == 0)
+      o.along = isFront(way) ? slot.value : -slot.value;
+    else if (isSide(way) && o.side.empty())
+      o.aside = slot.value, o.side = way;
+    else
+      return std::nullopt;
+  }
+  if (o.along == 0 || o.side.empty() || k != slots.size()) return std::nullopt;
+  return o;
+}
+
+// "my desk is two meters ahead and one to your left", "the bench is 3 m ahead and 2 m to your
+// right", "the tractor is two metres behind you and one metre to your right": a place said by
+// two offsets is where the translation at its bearing ends, facing the way travelled
+// (COMMANDS.md's implicit goal). Training says no goal by two offsets (the model went to a point
+// between them, a metre short), so it is said in trained words: ahead, as the angled translation
+// ("move <num> m at <num> deg to the left", two new slots); behind, past 90 degrees where no
+// trained translation goes, as the turn to face it and the drive there ("turn right <num> deg
+// then move forward <num> m": the same final pose), a sequence the caller splits at "then".
+// True when it said such a sequence.
+bool twoOffsetsOfAPlace(Words& s, std::vector<NumericSlot>& slots) {
+  const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
+    return isOneOf(w, {"am", "is", "are"});
+  });
+  if (be == s.end() || slots.size() != 2 ||
+      std::any_of(s.begin(), be, [](const std::string& w) { return isDirection(w) || isNumber(w); }))
+    return false;
+  const auto o = twoOffsetsAfter(s, static_cast<std::size_t>(be - s.begin()) + 1, slots);
+  if (!o) return false;
+  NumericSlot distance = slots[0], angle = slots[0];
+  distance.kind = QuantityKind::kDistance;
+  distance.value = distance.spoken = std::hypot(o->along, o->aside);
+  distance.spoken_unit = "m";
+  angle.kind = QuantityKind::kAngle;
+  angle.value = std::atan2(o->aside, o->along);
+  angle.spoken = angle.value * 45.0 / kDiagonal;
+  angle.spoken_unit = "deg";
+  const std::string num = Standardizer::kNumberToken;
+  if (o->along > 0) {
+    slots = {distance, angle};
+    s = {"move", num, "m", "at", num, "deg", "to", "the", o->side};
+    return false;
+  }
+  slots = {angle, distance};
+  s = {"turn", o->side, num, "deg", "then", "move", "forward", num, "m"};
+  return true;
+}
+
+// "I'm behind you and to your left, 4 m", "my cart is behind you on the right, six metres": a
+// place behind and to one side is the diagonal back to that side (COMMANDS.md: go to the place
+// and face the way travelled, which is that diagonal's pose). Training says goals ahead, to a
+// side, behind and ahead to a side only, and read as one the model went some 25 degrees wide;
+// said as the diagonal it is the motion it knows.
+void rearDiagonalOfAPlace(Words& s, const std::vector<NumericSlot>& slots) {
+  // A statement: its "am|is|are" with no direction or number before it ("go left 2 m, I am
+  // behind you" is a motion and a remark).
+  const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
+    return isOneOf(w, {"am", "is", "are"});
+  });
+  // Shouted without a subject, "BEHIND YOU ON THE RIGHT! TWO METRES!" says the place alone.
+  const bool subjectless = be == s.end() && s.front() == "behind";
+  if (!subjectless &&
+      (be == s.end() || std::any_of(s.begin(), be, [](const std::string& w) { return isDirection(w) || isNumber(w); })))
+    return;
+  if (slots.size() != 1 || slots[0].kind != QuantityKind::kDistance) return;
+  if (std::find(s.begin(), s.end(), "behind") == s.end() || std::any_of(s.begin(), s.end(), isFront)) return;
+  std::optional<std::string> side;
+  for (const auto& w : s) {
+    if (!isSide(w)) continue;
+    if (side && *side != w) return;
+    side = w;
+  }
+  if (!side) return;
+  s = {"move", "diagonally", "back", *side, Standardizer::kNumberToken, "m"};
+}
+
+}  // namespace
+
+bool readPlaceStatement(Words& s, std::vector<NumericSlot>& slots) {
+  subjectOfAPlace(s);
+  placeAfterBe(s);
+  rearOfAPlace(s);
+  if (twoOffsetsOfAPlace(s, slots)) return true;
+  rearDiagonalOfAPlace(s, slots);
+  return false;
+}
+
+}  // namespace s2t::dlm::text::detail
