@@ -679,7 +679,7 @@ void turnToFaceAPlace(std::vector<Words>& segments) {
       continue;
     // The thing's place said in the same part, after the facing ("... facing the desk, it's to
     // your right"); a side of the facing's own ("turn to face left") is the turn already.
-    const auto be = std::find_if(face, s.end(), [](const std::string& w) { return isOneOf(w, {"is", "are"}); });
+    const auto be = std::find_if(face, s.end(), [](const std::string& w) { return isOneOf(w, {"is", "are", "am"}); });
     if (!sideOf(Words(s.begin(), be), 0).empty()) continue;
     if (const std::string side = sideOf(s, static_cast<std::size_t>(be - s.begin())); be != s.end() && !side.empty()) {
       s = {"turn", side};

@@ -335,6 +335,7 @@ TEST(Standardizer, ATurnToFaceAThingOnASideIsTheTurnToThatSide) {
   const auto parts = [](const char* said) { return standardizer().standardize(said).segments; };
   EXPECT_EQ(parts("The hay bales are on your left, turn to face them."), (V{"turn left"}));
   EXPECT_EQ(parts("Turn so you're facing the reception desk, it's directly to your right."), (V{"turn right"}));
+  EXPECT_EQ(parts("reverse 2 m and then turn to face me, I'm on your right"), (V{"move back <num> m", "turn right"}));
   // With its own side, or with a distance to the place, it is not this reading.
   EXPECT_NE(parts("turn to face left, the door is on your right"), (V{"turn right"}));
   EXPECT_NE(parts("the door is 3 m on your right, turn to face it"), (V{"turn right"}));
