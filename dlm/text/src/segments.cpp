@@ -97,12 +97,10 @@ bool startsUnmarkedVerb(const Words& segment, const Words& w, std::size_t next) 
   const bool ended = isDirection(before) || isUnitWord(before) ||
                      isOneOf(before, {"m", "deg", "around", "little", "bit", "slightly", "further", "more"});
   // The part says its way: "travel 2 m bearing 60 degrees right" (the mapper's "bearing" -> "turn")
-  // is one angled motion, and no way is said before it.
-  // A going with its distance and no way ("advance five feet go right five yards") is complete
-  // too, before a verb of going; before a turn it may be the mapper's "bearing" above.
-  // ... when the next says its own distance ("advance five meters go to the left" is the
-  // recogniser's "over to the left"), and not before an angle ("travel two meters bearing sixty
-  // degrees right", the mapper's "bearing" read "move" when the number is in words).
+  // is one angled motion, and no way is said before it. A going with its distance and no way is
+  // complete too ("advance five feet go right five yards"), when the next going says a distance
+  // of its own ("advance five meters go to the left" is the recogniser's "over to the left") and
+  // no angle ("travel two meters bearing sixty degrees right": "bearing" read "move" there).
   const Words rest = clauseAt(w, next);
   const bool distance_only = std::none_of(segment.begin(), segment.end(), isDirection) && segment.size() >= 3 &&
                              segment[segment.size() - 2] == Standardizer::kNumberToken && segment.back() == "m" &&
@@ -235,7 +233,6 @@ void dropRestatedWays(std::vector<Part>& parts) {
 // going): a verb of going with nothing of where or how far urges or chats. Said apart, after a
 // comma or in a sentence of its own, beside a part that moves, it is no motion of its own
 // ("turn left and go" still goes: COMMANDS.md's 1 m forward).
-
 bool urges(const Words& segment) {
   if (pointsBack(segment)) return false;  // "go to it", read with the place it points at
   for (const auto& w : segment) {
@@ -261,17 +258,17 @@ void dropUrging(std::vector<Part>& parts) {
   }
 }
 
+// "keep it quiet near surgery": a keeping of anything but a way or a going, an order of no motion.
+bool keepsAThing(const Words& part) {
+  return part.size() > 1 && part.front() == "keep" && !isMotionWord(part[1]);
+}
+
 // "Go left 10 m, across the lane", "forward 7 m, everyone is waiting at the next painting",
 // "back 8 m, I need the aisle clear", "reverse 7 m so the group can gather here": a part said
 // apart that says nothing of where, how far or how much (no direction, number, unit, amount or
 // turn) and is no order (it does not start with a verb of motion or of holding; "keep facing
 // me" is one) is a remark on a part that does say where; the mapper's guesses for its words
 // ("gather" -> "move", "is waiting" -> "is wait") are no motion.
-// "keep it quiet near surgery": a keeping of anything but a way or a going, an order of no motion.
-bool keepsAThing(const Words& part) {
-  return part.size() > 1 && part.front() == "keep" && !isMotionWord(part[1]);
-}
-
 bool remarks(const Words& part) {
   // "keep facing me": the heading a part keeps, which every way ahead or back keeps.
   const bool keeps_facing = matchesAt(part, 0, {"keep", "face"}) || matchesAt(part, 0, {"stay", "face"});
