@@ -170,6 +170,10 @@ int main(int argc, char** argv) {
       std::cout << ": please say it again\n";
       return false;
     }
+    if (leg.status == planning::PlanStatus::kAskWhere) {
+      std::cout << ": where is that? Say how far and which way (\"the door is 3 m ahead of you\")\n";
+      return false;
+    }
     std::cout << std::fixed << std::setprecision(2) << ", planned in " << leg.planning_s << " s, drove "
               << geometry::pathLength(leg.executed) << " m in " << std::setprecision(1) << leg.driving_s << " s\n";
     if (leg.collision) {

@@ -45,6 +45,7 @@ int exitCodeOf(planning::PlanStatus s) {
     case planning::PlanStatus::kNotAMotion:
     case planning::PlanStatus::kNoSpeech:
     case planning::PlanStatus::kAskToRepeat:
+    case planning::PlanStatus::kAskWhere:
       return kExitNotAMotion;
     case planning::PlanStatus::kBadMap:
     case planning::PlanStatus::kBadModel:
@@ -154,14 +155,16 @@ int main(int argc, char** argv) {
       "building the map, once before the first plan; not part of total)}, warnings [text] (bytes that\n"
       "were not UTF-8, replaced by U+FFFD; a command cut at a limit), and error when not ok. Status: ok,\n"
       "goal adjusted, deadline cut (a verified path the deadline stopped before its projection\n"
-      "converged), not a motion, start in collision, no path, timed out, cancelled, bad map, bad model,\n"
+      "converged), not a motion, ask where (the command goes to a place it names but does not say how\n"
+      "far or which way it is: \"go to the kitchen\", \"come here\"; nothing moves), start in collision,\n"
+      "no path, timed out, cancelled, bad map, bad model,\n"
       "bad request (the error names the field: a distance over 12 m, a negative one, 'nan', a command\n"
       "over 1000 bytes, ...); with --audio also bad audio, no speech, ask to repeat (the transcript is\n"
       "less sure than --min-confidence). Limits: docs/RELIABILITY.md.\n\n"
       "Exit codes: 0 a path (ok or goal adjusted; with --batch: every line was answered and written),\n"
       "1 bad input (map, model, audio, start or batch file, a bad request, an answer that could not be\n"
-      "written; the message says which), 2 usage, 3 not a motion (or no speech, or ask to repeat),\n"
-      "4 no path (start in collision, no path, timed out, cancelled), 5 deadline cut."};
+      "written; the message says which), 2 usage, 3 not a motion (or ask where, no speech, ask to\n"
+      "repeat), 4 no path (start in collision, no path, timed out, cancelled), 5 deadline cut."};
   std::string command, map_path, scenario_path, start_text, png_path, json_out, batch_path;
   std::string model_path = s2t::dlm::model::kDefaultModelFile, kinematics = "holonomic", audio_path;
   speech::RecognizerConfig recognizer_config;

@@ -30,6 +30,9 @@ enum class PlanStatus {
   kBadAudio,          ///< the audio cannot be used (a program reports an audio file's speech::AudioError as this)
   kNoSpeech,          ///< a spoken query in which the recognizer found no words: nothing moves
   kAskToRepeat,       ///< a spoken query whose transcript is less sure than PlannerOptions::min_transcript_confidence
+  /// The command goes to a place it names but does not place ("go to the kitchen", "come here"):
+  /// the map has no names, so nothing moves and the error asks how far and which way.
+  kAskWhere,
   /// A verified collision-free path, but the deadline stopped the projection before it
   /// converged: not the answer the same query (and seed) gets with time to finish. Not ok().
   kDeadlineCut,
@@ -99,7 +102,7 @@ struct PlanResult {
 
 /// "ok", "goal adjusted", "not a motion", "start in collision", "no path",
 /// "timed out", "cancelled", "bad map", "bad model", "bad request", "bad audio", "no speech",
-/// "ask to repeat", "deadline cut".
+/// "ask to repeat", "ask where", "deadline cut".
 std::string toString(PlanStatus status);
 
 }  // namespace s2t::planning

@@ -138,7 +138,9 @@ struct MotionPart {
 /// The answer of sample().
 struct MotionSamples {
   /// kOutOfRange: a magnitude beyond the limits of command_limits.h (the message names it).
-  enum class Status { kOk, kNotAMotion, kEmpty, kOutOfRange };
+  /// kUnplacedGoal: a going to a place the words do not place ("go to the kitchen"); the message
+  /// asks where (text::StandardizeStatus::kUnplacedGoal). No samples, as for kNotAMotion.
+  enum class Status { kOk, kNotAMotion, kEmpty, kOutOfRange, kUnplacedGoal };
   Status status = Status::kEmpty;
   std::string message;       ///< why, when not kOk
   std::string standardized;  ///< the canonical text the model saw

@@ -20,6 +20,7 @@ add_library(s2t_dlm_text
   src/direction_phrases.cpp
   src/place_statements.cpp
   src/output.cpp
+  src/unplaced_goals.cpp
   src/standardizer.cpp
   src/tokenizer.cpp)
 target_link_libraries(s2t_dlm_text

@@ -26,7 +26,9 @@
 //   centimetres, feet, inches, yards, degrees, radians); splits sequences on "then", "and
 //   then", "after that", ... and on "and" or "," before a new motion verb.
 // - Status: kOk when a motion word (verb, direction) or a unit remains; kEmpty when nothing
-//   but filler/punctuation was said; kNotAMotion otherwise ("banana purple").
+//   but filler/punctuation was said; kNotAMotion otherwise ("banana purple"); kUnplacedGoal
+//   when a part goes to a place it names but says neither how far nor which way ("go to the
+//   kitchen", "come here": no map names it, and guessing 1 m ahead would be a silent wrong path).
 // - Canonical text: lower-case ASCII words separated by single spaces. Every number becomes the
 //   word kNumberToken ("<num>"), followed by its canonical unit word: "m" for distances, "deg"
 //   for angles, nothing for a bare count. Vague quantities ("a couple of", "a few", "a little",
@@ -62,6 +64,9 @@ enum class StandardizeStatus {
   kOk,          ///< at least one motion word remained
   kEmpty,       ///< nothing but whitespace, punctuation, symbols or filler
   kNotAMotion,  ///< words remained, but none with a motion meaning ("banana purple")
+  /// A going to a place the words name but do not place ("go to the kitchen", "come here"): the
+  /// robot cannot find it; the message asks where. Segments and text are filled as for kOk.
+  kUnplacedGoal,
 };
 
 /// How one input word became a vocabulary word (kept for inspection and tests). kMeaning is a

@@ -298,6 +298,8 @@ PlanResult Planner::plan(const PlanQuery& query) const {
     r.timings.total_ms = msSince(started);
     if (m.status == dlm::model::MotionSamples::Status::kOutOfRange)
       return failure(r, PlanStatus::kBadRequest, m.message);
+    if (m.status == dlm::model::MotionSamples::Status::kUnplacedGoal)
+      return failure(r, PlanStatus::kAskWhere, m.message);
     return failure(r, PlanStatus::kNotAMotion, m.message.empty() ? "the command has no motion meaning" : m.message);
   }
   std::vector<PlanPart> parts;
@@ -349,6 +351,8 @@ std::string toString(PlanStatus status) {
       return "no speech";
     case PlanStatus::kAskToRepeat:
       return "ask to repeat";
+    case PlanStatus::kAskWhere:
+      return "ask where";
     case PlanStatus::kDeadlineCut:
       return "deadline cut";
   }

@@ -62,7 +62,9 @@ void bindModel(py::module_& m) {
   py::enum_<MotionSamples::Status>(m, "MotionStatus", "What the DLM made of a command.")
       .value("OK", MotionSamples::Status::kOk)
       .value("NOT_A_MOTION", MotionSamples::Status::kNotAMotion)
-      .value("EMPTY", MotionSamples::Status::kEmpty);
+      .value("EMPTY", MotionSamples::Status::kEmpty)
+      .value("OUT_OF_RANGE", MotionSamples::Status::kOutOfRange)
+      .value("UNPLACED_GOAL", MotionSamples::Status::kUnplacedGoal);
 
   py::class_<MotionSamples>(m, "Motion",
                             "The DLM's answer for one command (robot frame at the command's pose, m and rad).")

@@ -51,6 +51,7 @@ void bindResult(py::module_& m) {
       .value("BAD_AUDIO", PlanStatus::kBadAudio)
       .value("NO_SPEECH", PlanStatus::kNoSpeech)
       .value("ASK_TO_REPEAT", PlanStatus::kAskToRepeat)
+      .value("ASK_WHERE", PlanStatus::kAskWhere)
       .value("DEADLINE_CUT", PlanStatus::kDeadlineCut)
       .def_property_readonly(
           "text", [](PlanStatus s) { return planning::toString(s); }, "as dlm-plan's JSON says it: 'goal adjusted'");

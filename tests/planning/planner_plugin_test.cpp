@@ -115,6 +115,11 @@ TEST(PlannerPlugin, TheShippedModelPlansTextEndToEnd) {
   EXPECT_FALSE(none.error.empty());
   query.command = "";
   EXPECT_EQ(planner.plan(query).status, PlanStatus::kNotAMotion);
+  query.command = "go to the kitchen";  // no map names it: asked where, nothing moves
+  const PlanResult where = planner.plan(query);
+  EXPECT_EQ(where.status, PlanStatus::kAskWhere);
+  EXPECT_TRUE(where.path.empty());
+  EXPECT_NE(where.error.find("where is that"), std::string::npos);
 }
 
 // Sampling split over two threads (PlannerOptions::sample_threads) plans the same path as one
@@ -528,6 +533,7 @@ TEST(PlannerPlugin, StatusNames) {
   EXPECT_EQ(toString(PlanStatus::kGoalAdjusted), "goal adjusted");
   EXPECT_EQ(toString(PlanStatus::kNotAMotion), "not a motion");
   EXPECT_EQ(toString(PlanStatus::kBadModel), "bad model");
+  EXPECT_EQ(toString(PlanStatus::kAskWhere), "ask where");
 }
 
 }  // namespace

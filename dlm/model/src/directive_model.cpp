@@ -114,6 +114,9 @@ PreparedCommand DirectiveModel::prepare(std::string_view command) const {
     case text::StandardizeStatus::kEmpty:
       out.status = MotionSamples::Status::kEmpty;
       break;
+    case text::StandardizeStatus::kUnplacedGoal:
+      out.status = MotionSamples::Status::kUnplacedGoal;
+      break;
   }
   if (s.truncated)
     out.warnings.push_back("command: cut at the standardizer's limit (" +

@@ -1,9 +1,11 @@
 #include "dlm/text/src/output.h"
 
+#include <algorithm>
 #include <string>
 
 #include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/number_slots.h"
+#include "dlm/text/src/unplaced_goals.h"
 
 namespace s2t::dlm::text::detail {
 namespace {
@@ -51,6 +53,12 @@ void finish(const std::vector<Words>& segments, const StandardizerOptions& optio
   } else {
     out.status = motion ? StandardizeStatus::kOk : StandardizeStatus::kNotAMotion;
     if (!motion) out.message = "not a motion: no motion word or distance/angle in the command";
+  }
+  if (out.status == StandardizeStatus::kOk && std::any_of(segments.begin(), segments.end(), namesAnUnplacedGoal)) {
+    out.status = StandardizeStatus::kUnplacedGoal;
+    out.message =
+        "where is that? The command names where to go but not how far or which way (say, for example, "
+        "\"the door is 3 m ahead of you\" or \"I'm 2 m to your left\")";
   }
   addWarnings(options, out);
 }

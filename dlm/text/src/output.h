@@ -3,7 +3,8 @@
 //
 // Contract: finish() writes out.segments and out.text (segments joined with " then "), sets
 // each slot's segment, the status (kOk when a motion word, a unit or a distance/angle slot
-// remains; kEmpty when nothing was said; kNotAMotion otherwise) and the message, with the
+// remains; kEmpty when nothing was said; kNotAMotion otherwise; kUnplacedGoal for a motion one
+// of whose parts names a place it does not place, unplaced_goals.h) and the message, with the
 // warnings (truncation, bad or non-ASCII bytes, unknown words dropped). `out.slots` must hold one
 // slot per kNumberToken of `segments`. Pure, thread-safe.
 

@@ -20,6 +20,8 @@ const char* toString(StandardizeStatus status) {
       return "empty";
     case StandardizeStatus::kNotAMotion:
       return "not a motion";
+    case StandardizeStatus::kUnplacedGoal:
+      return "unplaced goal";
   }
   return "unknown";
 }

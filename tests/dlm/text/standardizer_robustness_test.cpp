@@ -51,6 +51,29 @@ TEST(Standardizer, NonsenseIsNotAMotion) {
   EXPECT_STREQ(toString(StandardizeStatus::kNotAMotion), "not a motion");
 }
 
+// A place named with nothing of where it is cannot be found on a map of obstacles: asked, not guessed.
+TEST(Standardizer, AGoalNamedButNotPlacedAsksWhere) {
+  for (const char* said : {"go to the kitchen", "come here", "follow me", "go over there", "walk toward the door",
+                           "turn left and then go to the kitchen"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_EQ(r.status, StandardizeStatus::kUnplacedGoal) << said << " -> " << r.text;
+    EXPECT_NE(r.message.find("where is that"), std::string::npos) << said;
+    EXPECT_FALSE(r.ok()) << said;
+  }
+  // Read as ever, only answered otherwise.
+  EXPECT_EQ(standardizer().standardize("come here").text, "come here");
+  EXPECT_EQ(standardizer().standardize("go next to the door").text, "move next to the door");
+  EXPECT_EQ(standardizer().standardize("go towards the door").status, StandardizeStatus::kUnplacedGoal);
+  EXPECT_EQ(standardizer().standardize("go towards the door").text, "move toward the door");
+  for (const char* said : {"go to the door, it is 3 m ahead of you", "come to me, I'm 2 m behind you",
+                           "move to the left", "move", "go forward a bit", "come here, I'm on your right",
+                           "go to the kitchen, two metres to your left", "turn left to face the door"}) {
+    const auto r = standardizer().standardize(said);
+    EXPECT_EQ(r.status, StandardizeStatus::kOk) << said << " -> " << r.text;
+  }
+  EXPECT_STREQ(toString(StandardizeStatus::kUnplacedGoal), "unplaced goal");
+}
+
 TEST(Standardizer, TenThousandCharacterCommandIsCappedAndSaysSo) {
   std::string big;
   while (big.size() < 10000) big += "move forward two meters then turn left ";
