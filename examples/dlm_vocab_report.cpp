@@ -37,6 +37,8 @@ const char* methodName(Method m) {
       return "spelling";
     case Method::kMeaning:
       return "meaning";
+    case Method::kSound:
+      return "sound";
   }
   return "?";
 }

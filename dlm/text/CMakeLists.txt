@@ -12,6 +12,7 @@ add_library(s2t_dlm_text
   src/corrections.cpp
   src/vocabulary.cpp
   src/spelling.cpp
+  src/homophones.cpp
   src/wordnet_mapping.cpp
   src/meaning_reader.cpp
   src/word_mapper.cpp
@@ -33,4 +34,11 @@ if(WORDNET_LIBRARY AND WORDNET_INCLUDE_DIR)
   target_include_directories(s2t_dlm_text PRIVATE ${WORDNET_INCLUDE_DIR})
   target_link_libraries(s2t_dlm_text PRIVATE ${WORDNET_LIBRARY})
 endif()
+# The CMU pronouncing dictionary of Debian's pocketsphinx-en-us (homophones.h); speech/ reads the same file.
+pkg_get_variable(S2T_POCKETSPHINX_MODELDIR_FOR_TEXT pocketsphinx modeldir)
+if(NOT S2T_POCKETSPHINX_MODELDIR_FOR_TEXT)
+  set(S2T_POCKETSPHINX_MODELDIR_FOR_TEXT /usr/share/pocketsphinx/model)
+endif()
+target_compile_definitions(s2t_dlm_text
+  PRIVATE S2T_PRONUNCIATION_DICTIONARY="${S2T_POCKETSPHINX_MODELDIR_FOR_TEXT}/en-us/cmudict-en-us.dict")
 s2t_module(dlm_text dlm/text)

@@ -13,7 +13,9 @@
 //   turn), for a word said mostly as a noun or adjective its synonym that is a direction
 //   (rear -> back), WordNet verb/adverb synonyms and hypernyms (rotate -> turn, retreat -> "move back",
 //   onward -> forward; two-word WordNet verbs such as "stay put"), spelling correction against
-//   the vocabulary (forwrd -> forward; never for a common English word), the meaning reader
+//   the vocabulary (forwrd -> forward; never for a common English word), a word pronounced as
+//   a direction, unit or motion verb is (write -> right, feat -> feet; the CMU dictionary),
+//   the meaning reader
 //   (a word no table names, read by its WordNet senses, definitions and their relations:
 //   contraclockwise -> counterclockwise; only on clear evidence, because a wrong motion is
 //   worse than a dropped word), and finally WordNet noun classes by the noun's common senses
@@ -73,7 +75,8 @@ enum class StandardizeStatus {
 /// word no table lists, read by what WordNet says it means: it is the least certain method,
 /// so a caller can tell a learnt word from a guessed one.
 struct WordChange {
-  enum class Method { kCanonical, kLemma, kSynonym, kHypernym, kSpelling, kMeaning };
+  /// kSound: a word said as a vocabulary word sounds ("write" for right), by pronunciation.
+  enum class Method { kCanonical, kLemma, kSynonym, kHypernym, kSpelling, kMeaning, kSound };
   std::string from;
   std::string to;  ///< may be several words ("move back")
   Method method = Method::kCanonical;

@@ -61,10 +61,16 @@ std::size_t correctionMarkAt(const Words& w, std::size_t i) {
 }
 
 // The last number said in w[0, end): its first word and the word after it (its unit's, when
-// `with_unit` and one follows). Nothing when none.
+// `with_unit` and one follows). "a metre" is a number of its unit ("move back a metre, no, one
+// foot"). Nothing when none.
 std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words& w, std::size_t end, bool with_unit) {
   std::optional<std::pair<std::size_t, std::size_t>> last;
   for (std::size_t a = 0; a < end;) {
+    if (isOneOf(w[a], {"a", "an"}) && a + 1 < end && readUnit(w[a + 1])) {
+      last = std::make_pair(a, with_unit ? a + 2 : a + 1);
+      a += 2;
+      continue;
+    }
     const auto n = readNumber(w, a);
     if (!n || n->end > end) {
       ++a;
@@ -78,6 +84,13 @@ std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words&
   return last;
 }
 
+// A verb at w[r]: one of motion, or a word a way follows ("cut diagonally forward-left").
+bool saysAGoing(const Words& w, std::size_t r) {
+  const auto way = [](const std::string& x) { return isSaidDirection(x) || isOneOf(x, {"diagonally", "sideways"}); };
+  return isSaidVerb(w[r]) || (r + 1 < w.size() && way(w[r + 1]) && !way(w[r]) &&
+                              !readNumber(w, r) && !isOneOf(w[r], {"to", "the", "your", "and", ",", "then"}));
+}
+
 // Where the part holding w[c] starts: after the last comma, "then", "and" or sentence end before
 // it (not the "and" of a number: "four and a half meters").
 std::size_t partStart(const Words& w, std::size_t c) {
@@ -87,6 +100,41 @@ std::size_t partStart(const Words& w, std::size_t c) {
     if ((isOneOf(w[k], {",", "then", "and"}) && !of_a_number) || w[k] == kBoundary) return k + 1;
   }
   return 0;
+}
+
+// True when w[from, to) is one clause: no "then", "and" (but that of a number) or sentence end,
+// and no verb, only the words of a place ("300 cm, on your right-hand side").
+bool oneClause(const Words& w, std::size_t from, std::size_t to) {
+  for (std::size_t k = from; k < to; ++k)
+    if (isOneOf(w[k], {"then", "and"}) || w[k] == kBoundary || (k > from && isSaidVerb(w[k]))) return false;
+  return true;
+}
+
+// A verb that says its way ("reverse 12 inches, sorry, I mean forwards"): it is what a way of
+// ahead or back corrects.
+bool isVerbOfAWay(const std::string& x) {
+  return isOneOf(x, {"reverse", "backpedal", "retreat", "advance"});
+}
+
+// The last way of `way`'s kind (a side for a side, else any way) in the part before w[c], or,
+// when the part says none ("the tractor is 5 yards on your left; go to it, no, to your right"),
+// in the sentence before it.
+std::optional<std::size_t> lastWayBefore(const Words& w, std::size_t c, const std::string& way) {
+  std::size_t from = partStart(w, c - 1);
+  for (int tries = 0; tries < 2; ++tries) {
+    std::optional<std::size_t> old, any;
+    for (std::size_t k = from; k < c; ++k) {
+      if (!isSaidDirection(w[k]) && !(isVerbOfAWay(w[k]) && !isSideWord(way))) continue;
+      any = k;
+      if (isSaidDirection(w[k]) && isSideWord(w[k]) == isSideWord(way)) old = k;
+    }
+    if (old || any) return old ? old : any;
+    if (from < 2 || w[from - 1] != kBoundary) return std::nullopt;
+    c = from - 1;
+    from = c;
+    while (from > 0 && w[from - 1] != kBoundary) --from;
+  }
+  return std::nullopt;
 }
 
 // The correction at mark `i` (its `n` words) applied: what the person finally meant, or nothing
@@ -105,7 +153,7 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
   } else if (w[c - 1] == kBoundary) {
     // "Go left 2 m. Actually no, go forward 2 m.": a sentence that opens with a mark and a verb
     // says the sentence before it again.
-    if (c < 2 || !isSaidVerb(w[r]) || !isOneOf(w[i], {"no", "sorry", "actually", "i"})) return std::nullopt;
+    if (c < 2 || !saysAGoing(w, r) || !isOneOf(w[i], {"no", "sorry", "actually", "i"})) return std::nullopt;
     std::size_t start = c - 1;
     while (start > 0 && w[start - 1] != kBoundary) --start;
     Words out(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(start));
@@ -130,7 +178,7 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
   if (const auto said = readNumber(w, r)) {
     const bool own_unit = said->end < w.size() && readUnit(w[said->end]);
     const auto old = lastNumberBefore(w, c, own_unit);
-    if (!old || old->first < partStart(w, c - 1)) return std::nullopt;
+    if (!old || (old->first < partStart(w, c - 1) && !oneClause(w, old->first, c))) return std::nullopt;
     Words out = head(old->first);
     out.insert(out.end(), w.begin() + static_cast<std::ptrdiff_t>(r),
                w.begin() + static_cast<std::ptrdiff_t>(said->end + (own_unit ? 1 : 0)));
@@ -143,22 +191,17 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
     // A direction with a number of its own says the part again ("forward 2 m, no, right 3 m").
     for (std::size_t k = r + 1; k < w.size() && k <= r + 3 && w[k] != "," && w[k] != kBoundary; ++k)
       if (readNumber(w, k)) return restart();
-    std::optional<std::size_t> old, any;
-    for (std::size_t k = partStart(w, c - 1); k < c; ++k) {
-      if (!isSaidDirection(w[k])) continue;
-      any = k;
-      if (isSideWord(w[k]) == isSideWord(w[r])) old = k;
-    }
-    if (!old) old = any;
+    const std::optional<std::size_t> old = lastWayBefore(w, c, w[r]);
     if (!old) return std::nullopt;
     Words out = head(*old);
+    if (isVerbOfAWay(w[*old])) out.push_back("go");
     out.push_back(w[r]);
     for (std::size_t k = *old + 1; k < c; ++k) out.push_back(w[k]);
     const Words rest = tail(r + 1);
     out.insert(out.end(), rest.begin(), rest.end());
     return out;
   }
-  if (isSaidVerb(w[r])) return restart();
+  if (saysAGoing(w, r)) return restart();
   return std::nullopt;
 }
 

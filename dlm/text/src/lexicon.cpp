@@ -67,6 +67,11 @@ const std::vector<std::pair<std::string, std::string>>& canonicalTable() {
       {"backwards", "back"},  {"reverse", "move back"}, {"anticlockwise", "counterclockwise"},
       {"farther", "further"}, {"towards", "toward"},    {"uturn", "turn around"},
       {"degree", "degrees"},  {"cw", "clockwise"},      {"ccw", "counterclockwise"},
+      // British "round" is "around" ("trun round" is spelt right only after mapping); a swing
+      // of a robot is a turn (WordNet: a move in an arc); a backpedal goes back; a rotation is
+      // a turn said as a noun ("make rotation of 20 degrees to the left").
+      {"round", "around"},    {"swing", "turn"},        {"backpedal", "move back"},
+      {"rotation", "turn"},
   };
   return table;
 }
@@ -98,6 +103,7 @@ const std::vector<Rewrite>& fillerRewrites() {
         {{"if", "you", "can"}, {}},
         {{"if", "you", "could"}, {}},
         {{"could", "you"}, {}},
+        {{"i", "ask", "you"}, {}},  // "Robot, I ask you: ..." (a request translated word by word)
         {{"can", "you"}, {}},
         {{"would", "you"}, {}},
         {{"will", "you"}, {}},
@@ -206,7 +212,30 @@ void addSmallSteps(std::vector<Rewrite>& r) {
   for (const char* size : {"small", "little", "tiny", "baby", "short"}) {
     r.push_back({{"take", "a", size, "step"}, {"move", "a", "little"}});
     r.push_back({{"a", size, "step"}, {"a", "little"}});
+    // "make small move to front", "make a small move back": the small move said as a noun.
+    r.push_back({{"make", "a", size, "move"}, {"move", "a", "little"}});
+    r.push_back({{"make", size, "move"}, {"move", "a", "little"}});
+    r.push_back({{"a", size, "move"}, {"a", "little"}});
   }
+}
+
+// The way said as a direction a motion goes in: "move 2.4 m in left direction" (a speaker
+// translating word by word), "go 4 m in direction 30 degrees to the left" (the angle's way).
+void addWaysInADirection(std::vector<Rewrite>& r) {
+  for (const auto& [way, said] : std::vector<std::pair<const char*, Words>>{{"left", {"to", "the", "left"}},
+                                                                            {"right", {"to", "the", "right"}},
+                                                                            {"forward", {"forward"}},
+                                                                            {"backward", {"back"}},
+                                                                            {"back", {"back"}}}) {
+    r.push_back({{"in", "the", way, "direction"}, said});
+    r.push_back({{"in", way, "direction"}, said});
+    // "60 degrees right of your heading": that many degrees to that side.
+    if (said.size() == 3) r.push_back({{way, "of", "your", "heading"}, said});
+  }
+  r.push_back({{"in", "direction"}, {"at"}});
+  r.push_back({{"in", "the", "direction"}, {"at"}});
+  r.push_back({{"on", "a", "bearing", "of"}, {"at"}});
+  r.push_back({{"on", "a", "bearing"}, {"at"}});
 }
 
 const std::vector<Rewrite>& phraseRewrites() {
@@ -298,6 +327,14 @@ const std::vector<Rewrite>& phraseRewrites() {
         // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a
         // slight turn like "slightly left", "nudge forward" a small move.
         {{"nudge"}, {"slightly"}},
+        // A recogniser's "ahead" in two words ("roll a head six meters").
+        {{"a", "head"}, {"ahead"}},
+        // Keeping the heading while going is what a translation does already (COMMANDS.md):
+        // "back up 2.25 m without turning" read "turn" as a second part.
+        {{"without", "turning", "around"}, {}},
+        {{"without", "turning"}, {}},
+        {{"without", "rotating"}, {}},
+        {{"without", "spinning"}, {}},
         // "barely" says how much as "slightly" does ("turn left but just barely").
         {{"barely"}, {"slightly"}},
         // Where the person is: one wording for the goal phrases.
@@ -338,6 +375,7 @@ const std::vector<Rewrite>& phraseRewrites() {
     addHalfTurns(v);
     addDiagonals(v);
     addSmallSteps(v);
+    addWaysInADirection(v);
     addAnotherUnit(v);
     addSlightMoves(v);
     return v;

@@ -55,8 +55,8 @@ Words dropIntensifiers(const Words& words);
 Words readInchAsVerb(const Words& words);
 
 /// "small" said of how far, not of a thing ("you go forward, only small", "turn small to the
-/// left": at the end, or before a direction, "to", "and" or a comma): the small amount "a
-/// little". "a small step" is a phrase of the lexicon.
+/// left", "reverse a small increment" with its noun dropped: at the end, or before a direction,
+/// "to", "and" or a comma): the small amount "a little". "a small step" is a phrase of the lexicon.
 Words readSmallAsAmount(const Words& words);
 
 /// "a few feet", "a couple of inches": COMMANDS.md's vague counts (a few = 3, a couple = 2) of a

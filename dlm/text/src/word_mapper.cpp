@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "dlm/text/spoken_numbers.h"
+#include "dlm/text/src/homophones.h"
 #include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/meaning_reader.h"
 #include "dlm/text/src/spelling.h"
@@ -102,6 +103,9 @@ Mapping WordMapper::computeMapping(const std::string& w) const {
   if (spelling_correction_) {
     if (auto m = correctSpelling(w, vocabulary_, use_wordnet_)) return *m;
   }
+  // Sound after spelling and WordNet's motion senses, before meaning: "write" and "feat" are
+  // words of their own with no motion sense, what a recogniser writes for "right" and "feet".
+  if (auto m = soundAlike(w, vocabulary_)) return *m;
   // Meaning after spelling: "forwrd" is a typo of a known word, not a word to read.
   if (use_wordnet_) {
     if (read_meanings_) {

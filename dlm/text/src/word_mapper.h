@@ -3,8 +3,8 @@
 //
 // Contract: mapWords() maps each word, first match wins: a known word to its canonical form
 // ("go" -> "move"); a "-ward(s)" direction ("leftward" -> "left"); WordNet (lemmas, verb and
-// adverb synonyms/hypernyms, two-word verbs such as "stay put"); spelling correction; the
-// meaning reader (src/meaning_reader.h); WordNet noun classes. A word right after a determiner ("the exit", "my
+// adverb synonyms/hypernyms, two-word verbs such as "stay put"); spelling correction; a word that
+// sounds as a vocabulary word (src/homophones.h: "write" -> "right"); the meaning reader (src/meaning_reader.h); WordNet noun classes. A word right after a determiner ("the exit", "my
 // charging station") heads or modifies a noun: a motion verb found through WordNet's senses (synonym, hypernym,
 // meaning) is not taken there, only the word's noun class; nor is it for a word before "is|are" two
 // after a determiner ("the sterilisation cart is ...": the subject's noun).

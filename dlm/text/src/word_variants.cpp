@@ -12,8 +12,10 @@ std::map<std::string, std::vector<std::string>> wordsReadAs(const Standardizer& 
   for (const std::string& word : candidates) {
     const StandardizedCommand s = standardizer.standardize(word);
     for (const WordChange& c : s.changes) {
-      // Spelling corrections and lemmas say nothing of meaning ("fives" is not another "five").
-      if (c.from != word || c.method == WordChange::Method::kSpelling || c.method == WordChange::Method::kLemma)
+      // Spelling corrections, lemmas and words that only sound alike say nothing of meaning
+      // ("fives" is not another "five", "write" not another "right").
+      if (c.from != word || c.method == WordChange::Method::kSpelling || c.method == WordChange::Method::kLemma ||
+          c.method == WordChange::Method::kSound)
         continue;
       if (c.to.empty() || c.to == word || c.to.find(' ') != std::string::npos) continue;
       out[c.to].push_back(word);

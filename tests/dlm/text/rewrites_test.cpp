@@ -175,6 +175,36 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
   same("Drive four and a half meters straight on, no wait, forget that, turn around instead!", "turn around");
   same("i am on your left two feet from you come here oops to your right not your left",
        "i am on your right two feet from you come here");
+  // "a metre" is a number; a verb that says its way is the way corrected; a word a way follows
+  // is a verb ("cut diagonally"); the number of a place said over a comma; the side of the
+  // sentence before when the corrected part says none.
+  same("move backward a metre, no, sorry, one foot", "move backward one foot");
+  same("reverse twelve inches sorry i mean forwards", "go forward twelve inches");
+  same("Turn around. No wait, forget that, cut diagonally forward-left 2 m", "cut diagonally forward-left 2 m");
+  same("300 cm, on your right-hand side, I mean 250 centimetres", "250 centimetres, on your right-hand side");
+  same("The tractor is five yards on your left; go to it, no wait, make that to your right.",
+       "The tractor is five yards on your right; go to it.");
+  // A verb between: the number is not that of the place before ("3 m" stays).
+  EXPECT_EQ(standardizer().standardize("go 3 m, turn left, no, 4").slots.size(), 2u);
+}
+
+TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {
+  const auto same = [](const char* said, const char* meant) {
+    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
+  };
+  same("You move two point four metres in left direction.", "move 2.4 m to the left");
+  same("go four meters in direction thirty degrees to the left", "go 4 m at 30 degrees to the left");
+  same("proceed 2.5 feet on a bearing sixty degrees right of your heading",
+       "proceed 2.5 feet at 60 degrees to the right");
+  same("back up 2.25 m without turning", "back up 2.25 m");
+  same("Robot, I ask you: go left 2 m", "go left 2 m");
+  same("make rotation of twenty degrees to the left", "make a turn of 20 degrees to the left");
+  same("swing to the left", "turn to the left");
+  same("trun round", "turn around");
+  same("backpedal 40 cm", "move back 40 cm");
+  same("roll a head six meters", "roll ahead six meters");
+  same("Reverse a small increment.", "move back a little");
+  same("Make small move to front.", "move a little to front");
 }
 
 TEST(Standardizer, FractionsAndRightAnglesOfATurn) {

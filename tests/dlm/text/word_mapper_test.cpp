@@ -121,6 +121,26 @@ TEST(Standardizer, AnIngWordAfterTheClausesVerbAndNumberIsNoSecondVerb) {
             "move forward <num> m then turn right");
 }
 
+// A recogniser writes what it heard: a word pronounced as a direction, a unit or a motion verb
+// (Debian's CMU dictionary) is that word. "wright" and "strait" are in no rule or table.
+TEST(Standardizer, AWordThatSoundsAsAVocabularyWordIsThatWord) {
+  const auto same = [](const char* said, const char* meant) {
+    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
+  };
+  same("scoot write six yards", "scoot right six yards");
+  same("go wright two meters", "go right two meters");
+  same("i am eight feat behind you", "i am eight feet behind you");
+  same("go strait ahead 3 m", "go straight ahead 3 m");
+  const auto r = standardizer().standardize("move write");
+  ASSERT_FALSE(r.changes.empty());
+  EXPECT_EQ(r.changes.back().from, "write");
+  EXPECT_EQ(r.changes.back().to, "right");
+  EXPECT_EQ(r.changes.back().method, WordChange::Method::kSound);
+  // Numbers sound as ordinary words of a command ("to", "for"): no number is read by its sound.
+  EXPECT_EQ(standardizer().standardize("go forward for 2 m").slots.size(), 1u);
+  EXPECT_EQ(standardizer().standardize("move to the left").text, "move to the left");
+}
+
 TEST(Standardizer, AVerbAfterTheMarkerAfterThatIsAVerb) {
   // "that" of "after that" is no determiner: the verb after it keeps its motion sense.
   EXPECT_EQ(standardizer().standardize("swivel right by 150 deg after that swivel to your left").text,
