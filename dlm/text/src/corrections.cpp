@@ -87,8 +87,8 @@ std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words&
 // A verb at w[r]: one of motion, or a word a way follows ("cut diagonally forward-left").
 bool saysAGoing(const Words& w, std::size_t r) {
   const auto way = [](const std::string& x) { return isSaidDirection(x) || isOneOf(x, {"diagonally", "sideways"}); };
-  return isSaidVerb(w[r]) || (r + 1 < w.size() && way(w[r + 1]) && !way(w[r]) &&
-                              !readNumber(w, r) && !isOneOf(w[r], {"to", "the", "your", "and", ",", "then"}));
+  return isSaidVerb(w[r]) || (r + 1 < w.size() && way(w[r + 1]) && !way(w[r]) && !readNumber(w, r) &&
+                              !isOneOf(w[r], {"to", "the", "your", "and", ",", "then"}));
 }
 
 // Where the part holding w[c] starts: after the last comma, "then", "and" or sentence end before

@@ -6,8 +6,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "dlm/text/src/lexicon.h"
 #include "dlm/text/spoken_numbers.h"
+#include "dlm/text/src/lexicon.h"
 
 namespace s2t::dlm::text::detail {
 namespace {

@@ -61,16 +61,30 @@ const Words& otherKnownWords() {
 
 const std::vector<std::pair<std::string, std::string>>& canonicalTable() {
   static const std::vector<std::pair<std::string, std::string>> table = {
-      {"go", "move"},         {"drive", "move"},        {"head", "move"},
-      {"walk", "move"},       {"roll", "move"},         {"ride", "move"},
-      {"navigate", "move"},   {"forwards", "forward"},  {"backward", "back"},
-      {"backwards", "back"},  {"reverse", "move back"}, {"anticlockwise", "counterclockwise"},
-      {"farther", "further"}, {"towards", "toward"},    {"uturn", "turn around"},
-      {"degree", "degrees"},  {"cw", "clockwise"},      {"ccw", "counterclockwise"},
+      {"go", "move"},
+      {"drive", "move"},
+      {"head", "move"},
+      {"walk", "move"},
+      {"roll", "move"},
+      {"ride", "move"},
+      {"navigate", "move"},
+      {"forwards", "forward"},
+      {"backward", "back"},
+      {"backwards", "back"},
+      {"reverse", "move back"},
+      {"anticlockwise", "counterclockwise"},
+      {"farther", "further"},
+      {"towards", "toward"},
+      {"uturn", "turn around"},
+      {"degree", "degrees"},
+      {"cw", "clockwise"},
+      {"ccw", "counterclockwise"},
       // British "round" is "around" ("trun round" is spelt right only after mapping); a swing
       // of a robot is a turn (WordNet: a move in an arc); a backpedal goes back; a rotation is
       // a turn said as a noun ("make rotation of 20 degrees to the left").
-      {"round", "around"},    {"swing", "turn"},        {"backpedal", "move back"},
+      {"round", "around"},
+      {"swing", "turn"},
+      {"backpedal", "move back"},
       {"rotation", "turn"},
   };
   return table;

@@ -195,9 +195,8 @@ Words readInchAsVerb(const Words& w) {
 Words readSmallAsAmount(const Words& w) {
   Words out;
   for (std::size_t i = 0; i < w.size(); ++i) {
-    const bool amount =
-        w[i] == "small" &&
-        (i + 1 == w.size() || isDirection(w[i + 1]) || isOneOf(w[i + 1], {"to", "and", ","}) || w[i + 1] == kBoundary);
+    const bool amount = w[i] == "small" && (i + 1 == w.size() || isDirection(w[i + 1]) ||
+                                            isOneOf(w[i + 1], {"to", "and", ","}) || w[i + 1] == kBoundary);
     // "reverse a small increment" (its noun unknown, dropped): "a small" is "a little" too.
     if (amount && i > 0 && w[i - 1] == "a")
       out.push_back("little");

@@ -4,11 +4,11 @@
 // Contract: mapWords() maps each word, first match wins: a known word to its canonical form
 // ("go" -> "move"); a "-ward(s)" direction ("leftward" -> "left"); WordNet (lemmas, verb and
 // adverb synonyms/hypernyms, two-word verbs such as "stay put"); spelling correction; a word that
-// sounds as a vocabulary word (src/homophones.h: "write" -> "right"); the meaning reader (src/meaning_reader.h); WordNet noun classes. A word right after a determiner ("the exit", "my
-// charging station") heads or modifies a noun: a motion verb found through WordNet's senses (synonym, hypernym,
-// meaning) is not taken there, only the word's noun class; nor is it for a word before "is|are" two
-// after a determiner ("the sterilisation cart is ...": the subject's noun).
-// An -ing word that WordNet reads as a verb of motion, after a verb and a number of its own clause
+// sounds as a vocabulary word (src/homophones.h: "write" -> "right"); the meaning reader (src/meaning_reader.h);
+// WordNet noun classes. A word right after a determiner ("the exit", "my charging station") heads or modifies a noun: a
+// motion verb found through WordNet's senses (synonym, hypernym, meaning) is not taken there, only the word's noun
+// class; nor is it for a word before "is|are" two after a determiner ("the sterilisation cart is ...": the subject's
+// noun). An -ing word that WordNet reads as a verb of motion, after a verb and a number of its own clause
 // ("move 8 ft bearing 65 deg right"), is a participle, not the clause's verb: it has no mapping.
 // A two-word verb that WordNet reads as a hold ("go off" -> "stop") is not taken when its sentence
 // goes on to say a way, a side or a number ("go off to the left 2 m"): its words map one by one.
