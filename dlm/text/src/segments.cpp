@@ -8,6 +8,7 @@
 #include "dlm/text/src/direction_phrases.h"
 #include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/number_slots.h"
+#include "dlm/text/src/tail_remarks.h"
 
 namespace s2t::dlm::text::detail {
 namespace {
@@ -737,6 +738,7 @@ std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slot
   turnToFaceAPlace(segments);
   dropTalk(segments, slots);
   canonicalizeSegments(segments, slots);
+  dropTailRemarks(segments);
   return segments;
 }
 

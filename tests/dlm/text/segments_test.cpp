@@ -390,5 +390,22 @@ TEST(Standardizer, RunOnPartsAfterADistanceOrATurnAndTheListenerBeforeTheVerb) {
   EXPECT_EQ(parts("turn left 3 m").size(), 1u);
 }
 
+// What is said after the motion that says nothing of it is a remark (src/tail_remarks.h); the
+// tails of a place as training says them, and a place or thing named after the motion, are kept.
+TEST(Standardizer, ATailAfterThePartsMotionThatSaysNothingOfItIsARemark) {
+  const auto same = [](const char* said, const char* meant) {
+    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
+  };
+  same("travel thirty feet to the left you cannot miss it", "travel thirty feet to the left");
+  same("rotate right seventy degrees i need a nap", "rotate right seventy degrees");
+  same("scoot back seven meters where were we", "scoot back seven meters");
+  same("come to me you know", "come to me");
+  EXPECT_EQ(standardizer().standardize("I'm 3 m behind you").text, "i am <num> m behind you");
+  EXPECT_EQ(standardizer().standardize("the door is 2 m ahead of you").text, "the door is <num> m ahead of you");
+  EXPECT_EQ(standardizer().standardize("stay where you are").text, "stay where you are");
+  EXPECT_EQ(standardizer().standardize("go to the door").text, "move to the door");
+  EXPECT_EQ(standardizer().standardize("follow me").status, StandardizeStatus::kUnplacedGoal);
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text

@@ -1,0 +1,59 @@
+#include "dlm/text/src/tail_remarks.h"
+
+#include <cstddef>
+#include <string>
+
+#include "dlm/text/src/lexicon.h"
+#include "dlm/text/src/number_slots.h"
+#include "dlm/text/standardizer.h"
+
+namespace s2t::dlm::text::detail {
+namespace {
+
+// A word a part's motion is said with. "toward" is not one: it opens the place it points at.
+bool isOfTheMotion(const std::string& w) {
+  return (isMotionWord(w) && w != "toward") || w == Standardizer::kNumberToken || isUnitWord(w) ||
+         isOneOf(w, {"little", "bit", "slightly", "couple", "few", "further", "more"});
+}
+
+// The tails of a place that training says after `last` (its last word of motion), longest first.
+std::size_t trainedTailAt(const Words& s, std::size_t i, const std::string& last) {
+  const bool way = isOneOf(last, {"behind", "front", "ahead", "m"});
+  const bool verb = isMotionVerb(last);
+  for (const Words& tail :
+       {Words{"over", "to", "me"}, Words{"where", "you", "are"}, Words{"your", "position"}, Words{"over", "there"},
+        Words{"over", "here"}, Words{"to", "it"}, Words{"to", "me"}, Words{"there"}, Words{"here"}})
+    if (verb && matchesAt(s, i, tail)) return tail.size();
+  if (matchesAt(s, i, {"here"}) || matchesAt(s, i, {"there"})) return 1;  // "turn right here"
+  if (way && matchesAt(s, i, {"of", "you"})) return 2;
+  if (last == "behind" && matchesAt(s, i, {"you"})) return 1;
+  return 0;
+}
+
+// A tail that names a place or a thing: a preposition of place, a determiner, or after a verb
+// its object ("move the small box", "follow me": unplaced_goals.h reads them).
+bool namesAPlaceOrThing(const std::string& w, const std::string& last) {
+  return isOneOf(w, {"to",   "toward", "at",  "into", "by", "next", "near", "on",   "in",    "over",
+                     "from", "beside", "the", "a",    "an", "my",   "your", "this", "these", "those"}) ||
+         (isMotionVerb(last) && isOneOf(w, {"me", "us", "it", "them", "him", "her"}));
+}
+
+}  // namespace
+
+void dropTailRemarks(std::vector<Words>& segments) {
+  for (Words& s : segments) {
+    std::size_t last = s.size();
+    for (std::size_t i = s.size(); i-- > 0;)
+      if (isOfTheMotion(s[i])) {
+        last = i;
+        break;
+      }
+    if (last == s.size()) continue;
+    std::size_t keep = last + 1;
+    keep += trainedTailAt(s, keep, s[last]);
+    if (keep == last + 1 && keep < s.size() && namesAPlaceOrThing(s[keep], s[last])) continue;
+    s.resize(keep);
+  }
+}
+
+}  // namespace s2t::dlm::text::detail
