@@ -18,7 +18,7 @@ add_library(s2t_dlm_text
   src/word_mapper.cpp
   src/number_slots.cpp
   src/segments.cpp
-  src/tail_remarks.cpp
+  src/end_remarks.cpp
   src/direction_phrases.cpp
   src/place_statements.cpp
   src/output.cpp

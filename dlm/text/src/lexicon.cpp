@@ -163,6 +163,11 @@ const std::vector<Rewrite>& fillerRewrites() {
         {{"all", "the", "way"}, {}},
         {{"all", "the", "way", "around"}, {"all", "the", "way", "around"}},  // the trained half turn
         {{"at", "the", "same", "time"}, {}},
+        // Assent said as a hum: "Mm-hmm, totally" ("mm" alone after a number is millimetres).
+        {{"mm", "hmm"}, {}},
+        {{"mm", "hm"}, {}},
+        {{"mhm"}, {}},
+        {{"uh", "huh"}, {}},
     };
     for (const char* w :
          {"um",       "umm",       "uh",    "uhh",    "er",   "erm",   "hmm",     "ah",   "eh",  "oh",
@@ -338,9 +343,26 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"a", "fraction"}, {"a", "bit"}},  // "move a fraction forward" went 0.64 m
         {{"straight", "on"}, {"forward"}},
         {{"at", "your", "back"}, {"behind", "you"}},
+        {{"behind", "your", "back"}, {"behind", "you"}},
         // "nudge" says how much, not how (WordNet makes it a push, a move): "nudge left" is a
         // slight turn like "slightly left", "nudge forward" a small move.
         {{"nudge"}, {"slightly"}},
+        // The turn said as a thing made or taken: "and make the turn to the right" is a second
+        // part (a part starts at a verb of motion).
+        {{"make", "the", "turn"}, {"turn"}},
+        {{"make", "a", "turn"}, {"turn"}},
+        {{"take", "the", "turn"}, {"turn"}},
+        {{"take", "a", "turn"}, {"turn"}},
+        {{"do", "a", "turn"}, {"turn"}},
+        {{"pull", "a", "u", "turn"}, {"turn", "around"}},
+        // Coming to fetch the speaker is coming to them: "come find me, I'm 9 m behind you".
+        {{"come", "find", "me"}, {"come", "to", "me"}},
+        {{"come", "get", "me"}, {"come", "to", "me"}},
+        {{"come", "and", "find", "me"}, {"come", "to", "me"}},
+        {{"come", "and", "get", "me"}, {"come", "to", "me"}},
+        // No turn in place goes diagonally: "cut diagonally forward-right 3 m" (WordNet's "cut" is
+        // a sharp turn) is the going.
+        {{"turn", "diagonally"}, {"move", "diagonally"}},
         // A recogniser's "ahead" in two words ("roll a head six meters").
         {{"a", "head"}, {"ahead"}},
         // Keeping the heading while going is what a translation does already (COMMANDS.md):

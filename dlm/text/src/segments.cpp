@@ -8,7 +8,7 @@
 #include "dlm/text/src/direction_phrases.h"
 #include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/number_slots.h"
-#include "dlm/text/src/tail_remarks.h"
+#include "dlm/text/src/end_remarks.h"
 
 namespace s2t::dlm::text::detail {
 namespace {
@@ -738,7 +738,7 @@ std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slot
   turnToFaceAPlace(segments);
   dropTalk(segments, slots);
   canonicalizeSegments(segments, slots);
-  dropTailRemarks(segments);
+  dropEndRemarks(segments);
   return segments;
 }
 

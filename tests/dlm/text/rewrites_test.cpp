@@ -205,6 +205,11 @@ TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {
   same("roll a head six meters", "roll ahead six meters");
   same("Reverse a small increment.", "move back a little");
   same("Make small move to front.", "move a little to front");
+  same("Mm-hmm, totally. go left", "go left");  // a hum, not millimetres
+  same("go 4 m forward and make the turn to the left", "go 4 m forward, then turn left");
+  same("come find me, I'm 9 m behind your back", "come to me, I'm 9 m behind you");
+  same("pull a u-turn", "turn around");
+  same("cut diagonally forward to the right 3 m", "move diagonally forward to the right 3 m");
 }
 
 TEST(Standardizer, FractionsAndRightAnglesOfATurn) {

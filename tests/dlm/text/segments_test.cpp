@@ -390,7 +390,7 @@ TEST(Standardizer, RunOnPartsAfterADistanceOrATurnAndTheListenerBeforeTheVerb) {
   EXPECT_EQ(parts("turn left 3 m").size(), 1u);
 }
 
-// What is said after the motion that says nothing of it is a remark (src/tail_remarks.h); the
+// What is said after the motion that says nothing of it is a remark (src/end_remarks.h); the
 // tails of a place as training says them, and a place or thing named after the motion, are kept.
 TEST(Standardizer, ATailAfterThePartsMotionThatSaysNothingOfItIsARemark) {
   const auto same = [](const char* said, const char* meant) {
@@ -405,6 +405,14 @@ TEST(Standardizer, ATailAfterThePartsMotionThatSaysNothingOfItIsARemark) {
   EXPECT_EQ(standardizer().standardize("stay where you are").text, "stay where you are");
   EXPECT_EQ(standardizer().standardize("go to the door").text, "move to the door");
   EXPECT_EQ(standardizer().standardize("follow me").status, StandardizeStatus::kUnplacedGoal);
+  // Before the motion: things or people named with no statement or caution are a remark; a
+  // statement of place, a caution and the motion's own opening words stay.
+  same("mind the oil on the floor, back up 4.5 m", "back up 4.5 m");
+  same("ladies and gentlemen, turn 120 degrees to your right", "turn 120 degrees to your right");
+  same("look mummy go two point two meters", "go two point two meters");
+  EXPECT_EQ(standardizer().standardize("the door is 2 m to your left").text, "the door is <num> m to your left");
+  EXPECT_EQ(standardizer().standardize("there is a chair 2 m ahead").text, "there is a object <num> m ahead");
+  EXPECT_EQ(standardizer().standardize("do not move").text, "do not move");
 }
 
 }  // namespace

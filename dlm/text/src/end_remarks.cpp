@@ -1,5 +1,6 @@
-#include "dlm/text/src/tail_remarks.h"
+#include "dlm/text/src/end_remarks.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 
@@ -38,21 +39,42 @@ bool namesAPlaceOrThing(const std::string& w, const std::string& last) {
          (isMotionVerb(last) && isOneOf(w, {"me", "us", "it", "them", "him", "her"}));
 }
 
+// The words before the first word of motion at `first`, when they are a remark: how many.
+std::size_t leadRemark(const Words& s, std::size_t first) {
+  bool names = false;
+  for (std::size_t i = 0; i < first; ++i) {
+    if (isOneOf(s[i], {"is", "am", "are", "be", "there", "not", "do", "i", "you"})) return 0;
+    names = names || isOneOf(s[i], {"object", "person", "we", "they"});
+  }
+  if (!names) return 0;
+  // The words the motion's own words open with stay: "to the left", "on your right", "a little".
+  const auto preposition = [&](std::size_t k) { return isOneOf(s[k], {"to", "on", "in", "at"}); };
+  if (first >= 2 && isOneOf(s[first - 1], {"the", "your"}) && preposition(first - 2)) return first - 2;
+  if (first >= 1 && (preposition(first - 1) || (s[first - 1] == "a" && !isMotionVerb(s[first])))) return first - 1;
+  return first;
+}
+
+void dropTailRemark(Words& s) {
+  std::size_t last = s.size();
+  for (std::size_t i = s.size(); i-- > 0;)
+    if (isOfTheMotion(s[i])) {
+      last = i;
+      break;
+    }
+  if (last == s.size()) return;
+  std::size_t keep = last + 1;
+  keep += trainedTailAt(s, keep, s[last]);
+  if (keep == last + 1 && keep < s.size() && namesAPlaceOrThing(s[keep], s[last])) return;
+  s.resize(keep);
+}
+
 }  // namespace
 
-void dropTailRemarks(std::vector<Words>& segments) {
+void dropEndRemarks(std::vector<Words>& segments) {
   for (Words& s : segments) {
-    std::size_t last = s.size();
-    for (std::size_t i = s.size(); i-- > 0;)
-      if (isOfTheMotion(s[i])) {
-        last = i;
-        break;
-      }
-    if (last == s.size()) continue;
-    std::size_t keep = last + 1;
-    keep += trainedTailAt(s, keep, s[last]);
-    if (keep == last + 1 && keep < s.size() && namesAPlaceOrThing(s[keep], s[last])) continue;
-    s.resize(keep);
+    dropTailRemark(s);
+    const auto first = std::find_if(s.begin(), s.end(), isOfTheMotion);
+    if (first != s.end()) s.erase(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(leadRemark(s, first - s.begin())));
   }
 }
 
