@@ -6,9 +6,9 @@
 #include <utility>
 
 #include "dlm/text/src/direction_phrases.h"
+#include "dlm/text/src/end_remarks.h"
 #include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/number_slots.h"
-#include "dlm/text/src/end_remarks.h"
 
 namespace s2t::dlm::text::detail {
 namespace {
