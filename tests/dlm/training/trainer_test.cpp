@@ -72,7 +72,7 @@ TEST(Trainer, ACheckpointOfOtherDataIsRefusedWithAMessage) {
   const std::string checkpoint = testing::TempDir() + "tiny_other_data_checkpoint.pt";
   trainUntilInterrupted(config, checkpoint, 10);
   Dataset other = smallDataset();
-  other.utterances.front().text = "turn around once";  // one more word in the vocabulary
+  other.utterances.front().text = "turn around toward the station";  // one more word in the vocabulary
   Trainer mismatched(config, other);
   try {
     mismatched.run(checkpoint);
