@@ -10,6 +10,7 @@ add_library(s2t_dlm_text
   src/lexing.cpp
   src/rewrites.cpp
   src/corrections.cpp
+  src/speeds.cpp
   src/vocabulary.cpp
   src/spelling.cpp
   src/homophones.cpp

@@ -7,6 +7,7 @@
 
 #include "dlm/text/spoken_numbers.h"
 #include "dlm/text/src/corrections.h"
+#include "dlm/text/src/speeds.h"
 
 namespace s2t::dlm::text::detail {
 
@@ -239,7 +240,7 @@ Words joinEmptyClauses(const Words& w) {
 }  // namespace
 
 Words cleanUp(const Words& words) {
-  const Words said = readAfterAsThen(readReasons(readCorrections(readOpeningRight(words))));
+  const Words said = readAfterAsThen(readReasons(readCorrections(readSpeedsAndDurations(readOpeningRight(words)))));
   const Words rewritten = applyRewrites(joinEmptyClauses(applyRewrites(said, fillerRewrites())), phraseRewrites());
   return readSmallAsAmount(
       readInchAsVerb(readVagueCounts(dropIntensifiers(readTurnFractions(readHalfTurns(rewritten))))));

@@ -290,5 +290,23 @@ TEST(Standardizer, HedgesEmphasisAndLeadsSayNothingOfTheMotion) {
   EXPECT_EQ(text("Go off at an angle, forward and to your right, 2 metres."), "move diagonally forward right <num> m");
 }
 
+// How fast and for how long is no distance (src/speeds.h): together they make one; apart, each
+// is dropped and the part says no distance (COMMANDS.md's 1 m).
+TEST(Standardizer, ASpeedAndADurationMakeADistanceAndNeitherIsOneAlone) {
+  const auto r = standardizer().standardize("go forward at 2 m per second for 3 seconds");
+  EXPECT_EQ(r.text, "move forward <num> m");
+  ASSERT_EQ(r.slots.size(), 1u);
+  EXPECT_NEAR(r.slots[0].value, 6.0, 1e-9);
+  const auto turn = standardizer().standardize("turn left 30 degrees per second for 3 seconds");
+  ASSERT_EQ(turn.slots.size(), 1u);
+  EXPECT_NEAR(turn.slots[0].value, M_PI / 2, 1e-9);
+  const auto half = standardizer().standardize("for 4 seconds go back at half a meter a second");
+  ASSERT_EQ(half.slots.size(), 1u);
+  EXPECT_NEAR(half.slots[0].value, 2.0, 1e-9);
+  EXPECT_EQ(standardizer().standardize("go forward for 3 seconds").text, "move forward");
+  EXPECT_EQ(standardizer().standardize("go forward at 2 m per second").text, "move forward");
+  EXPECT_EQ(standardizer().standardize("wait 5 seconds then go forward 2 m").slots.size(), 1u);
+}
+
 }  // namespace
 }  // namespace s2t::dlm::text
