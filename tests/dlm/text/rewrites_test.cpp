@@ -134,9 +134,7 @@ TEST(Standardizer, SmallSaidOfHowFarIsTheSmallAmount) {
 }
 
 TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
-  const auto same = [](const char* said, const char* meant) {
-    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
-  };
+  const auto same = test_support::expectSameReading;
   same("go left, no, right, 2 m", "go right 2 m");         // a side for a side
   same("go forward 3 m, no wait, 4 m", "go forward 4 m");  // a number with its unit
   same("turn left thirty degrees uh i mean sixty", "turn left 60 degrees");
@@ -189,9 +187,7 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
 }
 
 TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {
-  const auto same = [](const char* said, const char* meant) {
-    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
-  };
+  const auto same = test_support::expectSameReading;
   same("You move two point four metres in left direction.", "move 2.4 m to the left");
   same("go four meters in direction thirty degrees to the left", "go 4 m at 30 degrees to the left");
   same("proceed 2.5 feet on a bearing sixty degrees right of your heading",
@@ -213,9 +209,7 @@ TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {
 }
 
 TEST(Standardizer, FractionsAndRightAnglesOfATurn) {
-  const auto same = [](const char* said, const char* meant) {
-    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
-  };
+  const auto same = test_support::expectSameReading;
   same("turn left a right angle", "turn left 90 degrees");
   same("make a right angle turn to the right", "turn 90 degrees to the right");
   same("turn an eighth of a turn left", "turn 45 degrees left");

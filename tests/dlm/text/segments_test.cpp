@@ -393,9 +393,7 @@ TEST(Standardizer, RunOnPartsAfterADistanceOrATurnAndTheListenerBeforeTheVerb) {
 // What is said after the motion that says nothing of it is a remark (src/end_remarks.h); the
 // tails of a place as training says them, and a place or thing named after the motion, are kept.
 TEST(Standardizer, ATailAfterThePartsMotionThatSaysNothingOfItIsARemark) {
-  const auto same = [](const char* said, const char* meant) {
-    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
-  };
+  const auto same = test_support::expectSameReading;
   same("travel thirty feet to the left you cannot miss it", "travel thirty feet to the left");
   same("rotate right seventy degrees i need a nap", "rotate right seventy degrees");
   same("scoot back seven meters where were we", "scoot back seven meters");

@@ -124,9 +124,7 @@ TEST(Standardizer, AnIngWordAfterTheClausesVerbAndNumberIsNoSecondVerb) {
 // A recogniser writes what it heard: a word pronounced as a direction, a unit or a motion verb
 // (Debian's CMU dictionary) is that word. "wright" and "strait" are in no rule or table.
 TEST(Standardizer, AWordThatSoundsAsAVocabularyWordIsThatWord) {
-  const auto same = [](const char* said, const char* meant) {
-    EXPECT_EQ(standardizer().standardize(said).text, standardizer().standardize(meant).text) << said;
-  };
+  const auto same = test_support::expectSameReading;
   same("scoot write six yards", "scoot right six yards");
   same("go wright two meters", "go right two meters");
   same("i am eight feat behind you", "i am eight feet behind you");
