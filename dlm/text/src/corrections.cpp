@@ -5,7 +5,9 @@
 #include <utility>
 
 #include "dlm/text/spoken_numbers.h"
+#include "dlm/text/src/homophones.h"
 #include "dlm/text/src/lexicon.h"
+#include "dlm/text/src/way_words.h"
 
 namespace s2t::dlm::text::detail {
 namespace {
@@ -71,6 +73,12 @@ std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words&
       a += 2;
       continue;
     }
+    // "back up by a few metres, er, correction: four metres": a vague count of its unit.
+    if (const auto vague = vagueCountAt(w, a); vague && a + vague->words < end && readUnit(w[a + vague->words])) {
+      last = std::make_pair(a, a + vague->words + (with_unit ? 1 : 0));
+      a += vague->words + 1;
+      continue;
+    }
     const auto n = readNumber(w, a);
     if (!n || n->end > end) {
       ++a;
@@ -82,6 +90,20 @@ std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words&
     a = n->end;
   }
   return last;
+}
+
+// Where the number said at `r` ends: a number's words, or one said with its unit's words ("half
+// a metre", "a few feet", "a foot"); nothing when none is said there.
+std::optional<std::size_t> numberEndAt(const Words& w, std::size_t r) {
+  if (const auto n = readNumber(w, r)) return n->end;
+  const auto before_unit = [&](std::size_t k) -> std::optional<std::size_t> {
+    if (k < w.size() && readUnit(w[k])) return k;
+    return std::nullopt;
+  };
+  if (matchesAt(w, r, {"half", "a"}) || matchesAt(w, r, {"half", "an"})) return before_unit(r + 2);
+  if (isOneOf(w[r], {"a", "an"})) return before_unit(r + 1);
+  if (const auto vague = vagueCountAt(w, r)) return before_unit(r + vague->words);
+  return std::nullopt;
 }
 
 // A verb at w[r]: one of motion, or a word a way follows ("cut diagonally forward-left").
@@ -116,6 +138,19 @@ bool isVerbOfAWay(const std::string& x) {
   return isOneOf(x, {"reverse", "backpedal", "retreat", "advance"});
 }
 
+// A way said, or a word a recogniser writes for a side ("turn 120 degrees to the write, sorry, I
+// mean left": the sound is read only when words are mapped, after this first reading).
+bool isSaidWay(const std::string& x) {
+  if (isSaidDirection(x)) return true;
+  const auto sound = soundAlikeTarget(x);
+  return sound && isSide(*sound);
+}
+bool isSideOrSoundsAsOne(const std::string& x) {
+  if (isSaidDirection(x)) return isSideWord(x);
+  const auto sound = soundAlikeTarget(x);
+  return sound && isSide(*sound);
+}
+
 // The last way of `way`'s kind (a side for a side, else any way) in the part before w[c], or,
 // when the part says none ("the tractor is 5 yards on your left; go to it, no, to your right"),
 // in the sentence before it.
@@ -124,9 +159,9 @@ std::optional<std::size_t> lastWayBefore(const Words& w, std::size_t c, const st
   for (int tries = 0; tries < 2; ++tries) {
     std::optional<std::size_t> old, any;
     for (std::size_t k = from; k < c; ++k) {
-      if (!isSaidDirection(w[k]) && !(isVerbOfAWay(w[k]) && !isSideWord(way))) continue;
+      if (!isSaidWay(w[k]) && !(isVerbOfAWay(w[k]) && !isSideWord(way))) continue;
       any = k;
-      if (isSaidDirection(w[k]) && isSideWord(w[k]) == isSideWord(way)) old = k;
+      if (isSaidWay(w[k]) && isSideOrSoundsAsOne(w[k]) == isSideWord(way)) old = k;
     }
     if (old || any) return old ? old : any;
     if (from < 2 || w[from - 1] != kBoundary) return std::nullopt;
@@ -165,7 +200,19 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
   const auto restart = [&]() -> std::optional<Words> {
     // Only a part that said something of the motion is said again ("alrighty, sorry, come back"
     // corrects nothing).
-    const std::size_t start = partStart(w, c - 1);
+    // A part of only a number goes with the verb and way of the one before it ("drive over to
+    // the left, five meters, no, sorry, go ahead just a little").
+    std::size_t start = partStart(w, c - 1);
+    const auto saysHow = [&](std::size_t from, std::size_t to) {
+      for (std::size_t k = from; k < to; ++k)
+        if (saysAGoing(w, k) || isSaidDirection(w[k])) return true;
+      return false;
+    };
+    while (start >= 2 && w[start - 1] == "," && !saysHow(start, c)) {
+      const std::size_t before = partStart(w, start - 1);
+      if (before >= start - 1) break;
+      start = before;
+    }
     const bool said = std::any_of(
         w.begin() + static_cast<std::ptrdiff_t>(start), w.begin() + static_cast<std::ptrdiff_t>(c),
         [&](const std::string& x) { return isSaidVerb(x) || isSaidDirection(x) || readDigits(x) || numberWord(x); });
@@ -175,22 +222,24 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
     out.insert(out.end(), rest.begin(), rest.end());
     return out;
   };
-  if (const auto said = readNumber(w, r)) {
-    const bool own_unit = said->end < w.size() && readUnit(w[said->end]);
+  if (const auto said_end = numberEndAt(w, r)) {
+    const bool own_unit = *said_end < w.size() && readUnit(w[*said_end]);
+    const std::size_t said_to = *said_end + (own_unit ? 1 : 0);
     const auto old = lastNumberBefore(w, c, own_unit);
     if (!old || (old->first < partStart(w, c - 1) && !oneClause(w, old->first, c))) return std::nullopt;
     Words out = head(old->first);
-    out.insert(out.end(), w.begin() + static_cast<std::ptrdiff_t>(r),
-               w.begin() + static_cast<std::ptrdiff_t>(said->end + (own_unit ? 1 : 0)));
+    out.insert(out.end(), w.begin() + static_cast<std::ptrdiff_t>(r), w.begin() + static_cast<std::ptrdiff_t>(said_to));
     for (std::size_t k = old->second; k < c; ++k) out.push_back(w[k]);  // "degrees" of "30 degrees, sorry, 60"
-    const Words rest = tail(said->end + (own_unit ? 1 : 0));
+    const Words rest = tail(said_to);
     out.insert(out.end(), rest.begin(), rest.end());
     return out;
   }
   if (isSaidDirection(w[r])) {
-    // A direction with a number of its own says the part again ("forward 2 m, no, right 3 m").
+    // A direction with a number or an amount of its own says the part again ("forward 2 m, no,
+    // right 3 m", "go right 2.5 m, oops, I meant back up a little"), as one said as a verb does.
+    if (matchesAt(w, r, {"back", "up"})) return restart();
     for (std::size_t k = r + 1; k < w.size() && k <= r + 3 && w[k] != "," && w[k] != kBoundary; ++k)
-      if (readNumber(w, k)) return restart();
+      if (readNumber(w, k) || isAmountWord(w[k])) return restart();
     const std::optional<std::size_t> old = lastWayBefore(w, c, w[r]);
     if (!old) return std::nullopt;
     Words out = head(*old);

@@ -228,11 +228,6 @@ void canonicalizeAngleWording(Words& s) {
     if (front < s.size() && isFront(s[front]))
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.begin() + static_cast<std::ptrdiff_t>(front + 1));
   }
-  // "go 3 m forward, angled 45 deg to your left": the way the angle is measured from.
-  for (std::size_t i = 0; i + 3 < s.size(); ++i) {
-    if (isFront(s[i]) && s[i + 1] == "at" && isNumber(s[i + 2]) && s[i + 3] == "deg")
-      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
-  }
   for (std::size_t i = 0; i + 2 < s.size(); ++i) {
     if (s[i] != "at") continue;
     const bool article = s[i + 1] == "a" || s[i + 1] == "an";
@@ -243,6 +238,12 @@ void canonicalizeAngleWording(Words& s) {
                s[i + 5] == "deg") {
       s.erase(s.begin() + static_cast<std::ptrdiff_t>(i + 1), s.begin() + static_cast<std::ptrdiff_t>(i + 4));
     }
+  }
+  // "go 3 m forward, angled 45 deg to your left", "go forward at an angle of 60
+  // deg to the left" (after the angle's wording is one): the way the angle is measured from.
+  for (std::size_t i = 0; i + 3 < s.size(); ++i) {
+    if (isFront(s[i]) && s[i + 1] == "at" && isNumber(s[i + 2]) && s[i + 3] == "deg")
+      s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
   }
 }
 
@@ -297,13 +298,7 @@ bool canonicalizeAngledTranslation(Words& s, std::vector<NumericSlot>& slots) {
     side = w;
   }
   if (side.empty()) return false;
-  if (std::abs(angle.value - kDiagonal) < 1e-6) {  // 45 degrees is the diagonal, as said at the front
-    s = {"move", Standardizer::kNumberToken, "m", "diagonally", "forward", side};
-    slots = {distance};
-    return true;
-  }
-  s = {"move", Standardizer::kNumberToken, "m", "at", Standardizer::kNumberToken, "deg", "to", "the", side};
-  slots = {distance, angle};
+  sayAngledTranslation(s, slots, distance, angle, side);
   return true;
 }
 
@@ -508,6 +503,24 @@ void dropMoreOfADistance(Words& s) {
     else
       ++i;
   }
+}
+
+bool sayAngledTranslation(Words& s, std::vector<NumericSlot>& slots, const NumericSlot& distance,
+                          const NumericSlot& angle, const std::string& side) {
+  const std::string num = Standardizer::kNumberToken;
+  if (std::abs(angle.value - kDiagonal) < 1e-6) {  // 45 degrees is the diagonal, as said at the front
+    s = {"move", num, "m", "diagonally", "forward", side};
+    slots = {distance};
+    return false;
+  }
+  if (angle.value <= kWidestTrainedBearing + 1e-9) {
+    s = {"move", num, "m", "at", num, "deg", "to", "the", side};
+    slots = {distance, angle};
+    return false;
+  }
+  s = {"turn", side, num, "deg", "then", "move", "forward", num, "m"};
+  slots = {angle, distance};
+  return true;
 }
 
 void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {

@@ -92,4 +92,18 @@ namespace s2t::dlm::text::detail {
 /// Rewrites one segment in place; `slots` are that segment's slots, in order, one per "<num>".
 void canonicalizeDirections(std::vector<std::string>& segment, std::vector<NumericSlot>& slots);
 
+/// The widest bearing (rad) of a trained angled translation: the generator draws them between
+/// 10 and 80 degrees of straight ahead (dlm/synthetic/src/dataset.cpp).
+constexpr double kWidestTrainedBearing = 80.0 * 3.14159265358979323846 / 180.0;
+
+/// The translation of `distance` at `angle` (rad, of straight ahead, 0 < angle <= 90 deg) to
+/// `side`, ending along it, said as the model reads it most precisely: at 45 degrees the
+/// diagonal, "move <num> m diagonally forward left|right"; up to the widest trained bearing
+/// "move <num> m at <num> deg to the left|right"; past it, where no trained translation goes
+/// (8 m at 84 deg ended 0.55 m off), the turn to face the goal and the drive there, "turn
+/// left|right <num> deg then move forward <num> m" (the same final pose). Replaces `segment` and
+/// its `slots`; true when it said that sequence (segments.h splits at "then").
+bool sayAngledTranslation(std::vector<std::string>& segment, std::vector<NumericSlot>& slots,
+                          const NumericSlot& distance, const NumericSlot& angle, const std::string& side);
+
 }  // namespace s2t::dlm::text::detail

@@ -6,15 +6,17 @@
 
 #include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/number_slots.h"
+#include "dlm/text/src/way_words.h"
 #include "dlm/text/standardizer.h"
 
 namespace s2t::dlm::text::detail {
 namespace {
 
-// A word a part's motion is said with. "toward" is not one: it opens the place it points at.
+// A word a part's motion is said with ("angle": "at a <num> deg angle", read before the
+// wordings are canonical). "toward" is not one: it opens the place it points at.
 bool isOfTheMotion(const std::string& w) {
-  return (isMotionWord(w) && w != "toward") || w == Standardizer::kNumberToken || isUnitWord(w) ||
-         isOneOf(w, {"little", "bit", "slightly", "couple", "few", "further", "more"});
+  return (isMotionWord(w) && w != "toward") || w == Standardizer::kNumberToken || isUnitWord(w) || isAmountWord(w) ||
+         w == "angle";
 }
 
 // The tails of a place that training says after `last` (its last word of motion), longest first.
@@ -54,7 +56,34 @@ std::size_t leadRemark(const Words& s, std::size_t first) {
   return first;
 }
 
+bool isBe(const std::string& w) {
+  return isOneOf(w, {"is", "am", "are", "was", "were"});
+}
+
+// "the fish are watching", "there is a good robot": a tail that says a form of "be" of its own
+// subject is a statement, not the motion's place ("to the door that is open" keeps its "to").
+bool isAStatement(const Words& s, std::size_t from) {
+  if (from >= s.size() ||
+      (s[from] != "there" && !isOneOf(s[from], {"the", "a", "an", "my", "your", "this", "these", "those"})))
+    return false;
+  return std::any_of(s.begin() + static_cast<std::ptrdiff_t>(from), s.end(), isBe);
+}
+
+// "turn right is that how it works", "go back 2 m, is that okay": a question asked after the
+// motion (a form of "be" or "do" before its subject), cut where it opens; how many words stay.
+std::size_t beforeAQuestion(const Words& s) {
+  bool motion = false;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    if (motion && isOneOf(s[i], {"is", "are", "was", "does", "did"}) &&
+        isOneOf(s[i + 1], {"that", "this", "it", "there", "everything"}))
+      return i;
+    motion = motion || isOfTheMotion(s[i]);
+  }
+  return s.size();
+}
+
 void dropTailRemark(Words& s) {
+  s.resize(beforeAQuestion(s));
   std::size_t last = s.size();
   for (std::size_t i = s.size(); i-- > 0;)
     if (isOfTheMotion(s[i])) {
@@ -63,6 +92,10 @@ void dropTailRemark(Words& s) {
     }
   if (last == s.size()) return;
   std::size_t keep = last + 1;
+  if (isAStatement(s, keep)) {
+    s.resize(keep);
+    return;
+  }
   keep += trainedTailAt(s, keep, s[last]);
   if (keep == last + 1 && keep < s.size() && namesAPlaceOrThing(s[keep], s[last])) return;
   s.resize(keep);

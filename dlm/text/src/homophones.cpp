@@ -54,11 +54,17 @@ std::unordered_map<std::string, std::string> readSoundAlikes() {
 
 }  // namespace
 
-std::optional<Mapping> soundAlike(const std::string& w, const Vocabulary& vocabulary) {
+std::optional<std::string> soundAlikeTarget(const std::string& w) {
   static const std::unordered_map<std::string, std::string> alikes = readSoundAlikes();
   const auto it = alikes.find(w);
   if (it == alikes.end()) return std::nullopt;
-  return vocabulary.knownWord(it->second, WordChange::Method::kSound, true);
+  return it->second;
+}
+
+std::optional<Mapping> soundAlike(const std::string& w, const Vocabulary& vocabulary) {
+  const auto target = soundAlikeTarget(w);
+  if (!target) return std::nullopt;
+  return vocabulary.knownWord(*target, WordChange::Method::kSound, true);
 }
 
 }  // namespace s2t::dlm::text::detail

@@ -21,4 +21,8 @@ namespace s2t::dlm::text::detail {
 
 std::optional<Mapping> soundAlike(const std::string& w, const Vocabulary& vocabulary);
 
+/// The target `w` sounds as, known or not ("write" -> "right"), for the readings that run
+/// before words are mapped (corrections.h); nothing when none.
+std::optional<std::string> soundAlikeTarget(const std::string& w);
+
 }  // namespace s2t::dlm::text::detail

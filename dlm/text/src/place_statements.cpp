@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "dlm/text/src/direction_phrases.h"
 #include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/number_slots.h"
 #include "dlm/text/src/way_words.h"
@@ -162,12 +163,8 @@ bool twoOffsetsOfAPlace(Words& s, std::vector<NumericSlot>& slots) {
   angle.value = std::atan2(o->aside, o->along);
   angle.spoken = angle.value * 45.0 / kDiagonal;
   angle.spoken_unit = "deg";
+  if (o->along > 0) return sayAngledTranslation(s, slots, distance, angle, o->side);
   const std::string num = Standardizer::kNumberToken;
-  if (o->along > 0) {
-    slots = {distance, angle};
-    s = {"move", num, "m", "at", num, "deg", "to", "the", o->side};
-    return false;
-  }
   slots = {angle, distance};
   s = {"turn", o->side, num, "deg", "then", "move", "forward", num, "m"};
   return true;

@@ -193,6 +193,35 @@ Words readInchAsVerb(const Words& w) {
   return out;
 }
 
+Words readNumberSounds(const Words& w) {
+  Words out = w;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const auto unit = readUnit(w[i + 1], false);
+    if (!unit || unitInfo(*unit).kind == QuantityKind::kCount) continue;
+    if (i > 0 && (readDigits(w[i - 1]) || numberWord(w[i - 1]) != nullptr)) continue;  // "five to ten metres"
+    if (w[i] == "ate") out[i] = "eight";
+    if (w[i] == "won") out[i] = "one";
+    if (w[i] == "to" || w[i] == "too") out[i] = "two";
+    if (w[i] == "for" || w[i] == "fore") out[i] = "four";
+  }
+  return out;
+}
+
+Words readModalRequests(const Words& w) {
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const bool request = w[i] == "you" && i + 2 < w.size() &&
+                         isOneOf(w[i + 1], {"can", "could", "may", "might", "should", "must", "will", "would"}) &&
+                         (isSaidVerb(w[i + 2]) || w[i + 2] == "back");
+    if (request) {
+      ++i;
+      continue;
+    }
+    out.push_back(w[i]);
+  }
+  return out;
+}
+
 Words readSmallAsAmount(const Words& w) {
   Words out;
   for (std::size_t i = 0; i < w.size(); ++i) {
@@ -240,8 +269,10 @@ Words joinEmptyClauses(const Words& w) {
 }  // namespace
 
 Words cleanUp(const Words& words) {
-  const Words said = readAfterAsThen(readReasons(readCorrections(readSpeedsAndDurations(readOpeningRight(words)))));
-  const Words rewritten = applyRewrites(joinEmptyClauses(applyRewrites(said, fillerRewrites())), phraseRewrites());
+  const Words said =
+      readAfterAsThen(readReasons(readCorrections(readSpeedsAndDurations(readNumberSounds(readOpeningRight(words))))));
+  const Words rewritten =
+      applyRewrites(readModalRequests(joinEmptyClauses(applyRewrites(said, fillerRewrites()))), phraseRewrites());
   return readSmallAsAmount(
       readInchAsVerb(readVagueCounts(dropIntensifiers(readTurnFractions(readHalfTurns(rewritten))))));
 }

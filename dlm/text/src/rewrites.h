@@ -54,6 +54,15 @@ Words dropIntensifiers(const Words& words);
 /// "move a little", the small move it means.
 Words readInchAsVerb(const Words& words);
 
+/// "about ate meters", "turn for degrees": a word a recogniser writes for the sound of a number
+/// ("ate", "won", "to", "too", "for", "fore") right before a unit of length or angle, with no
+/// number before it, is that number ("from five to ten metres" keeps its "to").
+Words readNumberSounds(const Words& words);
+
+/// "you can rotate right 75 degrees", "you must go back": "you" and a modal verb right before a
+/// verb of motion is a request's framing, as "can you" is.
+Words readModalRequests(const Words& words);
+
 /// "small" said of how far, not of a thing ("you go forward, only small", "turn small to the
 /// left", "reverse a small increment" with its noun dropped: at the end, or before a direction,
 /// "to", "and" or a comma): the small amount "a little". "a small step" is a phrase of the lexicon.

@@ -737,8 +737,8 @@ std::vector<Words> toSegments(const Words& words, std::vector<NumericSlot>& slot
   readFacingAround(segments);
   turnToFaceAPlace(segments);
   dropTalk(segments, slots);
+  dropEndRemarks(segments);  // before the wordings are canonical: "you are so cool" is no place statement
   canonicalizeSegments(segments, slots);
-  dropEndRemarks(segments);
   return segments;
 }
 

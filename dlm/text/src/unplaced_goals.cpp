@@ -6,6 +6,7 @@
 
 #include "dlm/text/src/lexicon.h"
 #include "dlm/text/src/number_slots.h"
+#include "dlm/text/src/way_words.h"
 #include "dlm/text/standardizer.h"
 
 namespace s2t::dlm::text::detail {
@@ -19,9 +20,8 @@ bool isGoing(const std::string& w) {
 // "toward" is in the direction list because "move toward me, 2 m" is trained; said alone it
 // points at the place, as "to" does.
 bool saysWhere(const std::string& w) {
-  return (isDirection(w) && w != "toward") || w == Standardizer::kNumberToken || isUnitWord(w) ||
-         isOneOf(w, {"little", "bit", "slightly", "couple", "few", "several", "tad", "tiny", "small", "some", "more",
-                     "further", "half", "quarter"});
+  return (isDirection(w) && w != "toward") || w == Standardizer::kNumberToken || isUnitWord(w) || isAmountWord(w) ||
+         isOneOf(w, {"half", "quarter"});
 }
 
 // "to the kitchen" (read "to the object"), "toward my desk": a place after "to", past its

@@ -30,4 +30,13 @@ inline bool isRear(const std::string& w) {
   return w == "back" || w == "behind";
 }
 
+/// A word of a vague amount or count ("a little", "a bit", "slightly", "a couple", "a few",
+/// "further"): it says how far as a number does. ("small" said of how far is "a little" by then:
+/// rewrites.h; one left is said of a thing, "the small box".)
+inline bool isAmountWord(const std::string& w) {
+  for (const char* a : {"little", "bit", "slightly", "tad", "couple", "few", "several", "further", "more"})
+    if (w == a) return true;
+  return false;
+}
+
 }  // namespace s2t::dlm::text::detail

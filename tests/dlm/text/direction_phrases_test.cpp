@@ -309,6 +309,26 @@ TEST(Standardizer, APlaceByTwoOffsetsIsTheTranslationAtItsBearing) {
   EXPECT_EQ(standardizer().standardize("go forward 2 m and left 1 m").segments.size(), 2u);
 }
 
+TEST(Standardizer, ATranslationWiderThanTheTrainedBearingsIsTheTurnToFaceItAndTheDrive) {
+  // Trained angled translations lie 10-80 deg off straight ahead; 8 m at 84 deg ended 0.55 m off.
+  const auto r = standardizer().standardize("I'm eight metres over to your right and 80 centimetres ahead");
+  EXPECT_EQ(r.segments, (std::vector<std::string>{"turn right <num> deg", "move forward <num> m"}));
+  ASSERT_EQ(r.slots.size(), 2u);
+  EXPECT_NEAR(r.slots[0].value, std::atan2(8.0, 0.8), 1e-9);
+  EXPECT_NEAR(r.slots[1].value, std::hypot(8.0, 0.8), 1e-9);
+  EXPECT_EQ(standardizer().standardize("move 5 m at 85 degrees to the left").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("move 5 m at 80 degrees to the left").text,
+            "move <num> m at <num> deg to the left");
+}
+
+TEST(Standardizer, AnAngleSaidBeforeItsDistanceIsTheAngledTranslation) {
+  const auto same = test_support::expectSameReading;
+  same("Head forward at an angle of sixty degrees to the left, a metre and a half",
+       "move 1.5 m at 60 degrees to the left");
+  same("go forward at an angle of twenty five degrees to the right, five feet",
+       "move 5 feet at 25 degrees to the right");
+}
+
 TEST(Standardizer, APlaceBehindByTwoOffsetsIsTheTurnToFaceItAndTheDrive) {
   // Past 90 deg no trained translation goes: the turn to face the place, then the drive there,
   // end in its pose (the model went 1 m wide).

@@ -182,8 +182,31 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
   same("300 cm, on your right-hand side, I mean 250 centimetres", "250 centimetres, on your right-hand side");
   same("The tractor is five yards on your left; go to it, no wait, make that to your right.",
        "The tractor is five yards on your right; go to it.");
+  // A vague count is a number a correction replaces, and "half a metre" one that replaces it; a
+  // part of only a number goes with the verb before it; a way with an amount of its own, or
+  // "back up", says the part again; a word a recogniser writes for a side is the side corrected.
+  same("back up by a few metres, er, correction: four metres instead", "back up by four metres instead");
+  same("drive at 25 degrees to your left for a few feet actually make that half a meter",
+       "drive at 25 degrees to your left for half a meter");
+  same("back up 3 metres, no, half a metre", "back up half a metre");
+  same("drive over to the left, five meters, no, sorry, go ahead just a little", "go ahead just a little");
+  same("go two and a half metres to the right, oops, I meant back up a little", "back up a little");
+  same("go forward 2 m, no, back a little", "back a little");
+  same("rotate a hundred and twenty degrees to the write sorry i mean left", "rotate 120 degrees to the left");
   // A verb between: the number is not that of the place before ("3 m" stays).
   EXPECT_EQ(standardizer().standardize("go 3 m, turn left, no, 4").slots.size(), 2u);
+}
+
+TEST(Standardizer, ANumberSaidAsItSoundsBeforeAUnitAndARequestWithAModal) {
+  const auto same = test_support::expectSameReading;
+  same("go forward about ate meters", "go forward about eight meters");
+  same("turn left for degrees", "turn left four degrees");
+  same("move back to feet", "move back two feet");
+  same("go from five to ten metres", "go from five to ten metres");  // a number before: a range's "to"
+  same("go for a walk", "go for a walk");
+  same("you can rotate right seventy five degrees", "rotate right seventy five degrees");
+  same("you should back up two metres", "back up two metres");
+  same("go as far as you can", "go as far as you can");
 }
 
 TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {

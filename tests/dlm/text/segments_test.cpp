@@ -411,6 +411,14 @@ TEST(Standardizer, ATailAfterThePartsMotionThatSaysNothingOfItIsARemark) {
   EXPECT_EQ(standardizer().standardize("the door is 2 m to your left").text, "the door is <num> m to your left");
   EXPECT_EQ(standardizer().standardize("there is a chair 2 m ahead").text, "there is a object <num> m ahead");
   EXPECT_EQ(standardizer().standardize("do not move").text, "do not move");
+  // A statement of its own subject after the motion, and a question, are remarks; "there" that
+  // opens a statement is the statement's.
+  same("roll for four metres the fish are watching", "roll for four metres");
+  same("turn left there is a good robot", "turn left");
+  same("rotate 120 degrees to the left is that how it works", "rotate 120 degrees to the left");
+  same("go back 2 m, is that okay", "go back 2 m");
+  EXPECT_EQ(standardizer().standardize("go to the door that is open").status, StandardizeStatus::kUnplacedGoal);
+  EXPECT_EQ(standardizer().standardize("turn right there").text, "turn right there");
 }
 
 }  // namespace
