@@ -12,6 +12,12 @@
 namespace s2t::dlm::text::detail {
 namespace {
 
+// A word that says how exactly a number is meant ("only", "just", "about").
+bool isHedge(const std::string& x) {
+  return isOneOf(x, {"only", "just", "exactly", "about", "roughly", "approximately", "like", "maybe", "nearly",
+                     "almost", "precisely"});
+}
+
 bool isHesitation(const std::string& x) {
   return isOneOf(x, {"uh", "um", "umm", "er", "erm", "uhm", "hmm", "ah", "oh"});
 }
@@ -42,6 +48,9 @@ std::size_t correctionMarkAt(const Words& w, std::size_t i) {
                               Words{"rather"},
                               Words{"correction"},
                               Words{"oops"},
+                              Words{"nope"},
+                              Words{"let", "me", "rephrase"},
+                              Words{"let", "me", "try", "again"},
                               Words{"hang", "on"},
                               Words{"forget", "that"},
                               Words{"never", "mind"},
@@ -106,11 +115,13 @@ std::optional<std::size_t> numberEndAt(const Words& w, std::size_t r) {
   return std::nullopt;
 }
 
-// A verb at w[r]: one of motion, or a word a way follows ("cut diagonally forward-left").
+// A verb at w[r]: one of motion, or a word a way or a number follows ("cut diagonally
+// forward-left", "swivel 45 degrees").
 bool saysAGoing(const Words& w, std::size_t r) {
   const auto way = [](const std::string& x) { return isSaidDirection(x) || isOneOf(x, {"diagonally", "sideways"}); };
-  return isSaidVerb(w[r]) || (r + 1 < w.size() && way(w[r + 1]) && !way(w[r]) && !readNumber(w, r) &&
-                              !isOneOf(w[r], {"to", "the", "your", "and", ",", "then"}));
+  const bool said_after = r + 1 < w.size() && (way(w[r + 1]) || readNumber(w, r + 1));
+  return isSaidVerb(w[r]) || (said_after && !way(w[r]) && !readNumber(w, r) && !numberEndAt(w, r) && !isHedge(w[r]) &&
+                              !isOneOf(w[r], {"to", "the", "your", "and", ",", "then", "by", "for", "around"}));
 }
 
 // Where the part holding w[c] starts: after the last comma, "then", "and" or sentence end before
@@ -180,6 +191,10 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
   if (c == 0 || i + n >= w.size()) return std::nullopt;
   // "move 3 m to the left, or rather to the right": the way said with its preposition.
   std::size_t r = i + n;  // the replacement
+  // "actually no, you go right 2.5 m": the listener named before the verb; "no, only 120
+  // degrees": a hedge before the number.
+  if (r + 1 < w.size() && w[r] == "you" && isSaidVerb(w[r + 1])) ++r;
+  while (r + 1 < w.size() && isHedge(w[r])) ++r;
   while (r + 1 < w.size() && isOneOf(w[r], {"to", "the", "your"}) && !isSaidDirection(w[r]) &&
          (isSaidDirection(w[r + 1]) || isOneOf(w[r + 1], {"the", "your"})))
     ++r;

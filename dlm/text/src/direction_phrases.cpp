@@ -518,9 +518,15 @@ bool sayAngledTranslation(Words& s, std::vector<NumericSlot>& slots, const Numer
     slots = {distance, angle};
     return false;
   }
+  sayTurnAndDrive(s, slots, distance, angle, side);
+  return true;
+}
+
+void sayTurnAndDrive(Words& s, std::vector<NumericSlot>& slots, const NumericSlot& distance, const NumericSlot& angle,
+                     const std::string& side) {
+  const std::string num = Standardizer::kNumberToken;
   s = {"turn", side, num, "deg", "then", "move", "forward", num, "m"};
   slots = {angle, distance};
-  return true;
 }
 
 void canonicalizeDirections(Words& s, std::vector<NumericSlot>& slots) {

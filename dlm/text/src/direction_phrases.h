@@ -106,4 +106,11 @@ constexpr double kWidestTrainedBearing = 80.0 * 3.14159265358979323846 / 180.0;
 bool sayAngledTranslation(std::vector<std::string>& segment, std::vector<NumericSlot>& slots,
                           const NumericSlot& distance, const NumericSlot& angle, const std::string& side);
 
+/// The turn to face a goal `distance` away at `angle` (rad, 0 < angle <= 180 deg) to `side` and
+/// the drive there: "turn left|right <num> deg then move forward <num> m", slots {angle,
+/// distance}; the final pose of the goal COMMANDS.md names, in the two wordings the model ends
+/// most precisely (within 5 cm on a 2-11 m x 15-90 deg grid).
+void sayTurnAndDrive(std::vector<std::string>& segment, std::vector<NumericSlot>& slots, const NumericSlot& distance,
+                     const NumericSlot& angle, const std::string& side);
+
 }  // namespace s2t::dlm::text::detail

@@ -21,7 +21,7 @@ bool isOfTheMotion(const std::string& w) {
 
 // The tails of a place that training says after `last` (its last word of motion), longest first.
 std::size_t trainedTailAt(const Words& s, std::size_t i, const std::string& last) {
-  const bool way = isOneOf(last, {"behind", "front", "ahead", "m"});
+  const bool way = isOneOf(last, {"behind", "front", "ahead", "m", "left", "right"});  // "to the left of you"
   const bool verb = isMotionVerb(last);
   for (const Words& tail :
        {Words{"over", "to", "me"}, Words{"where", "you", "are"}, Words{"your", "position"}, Words{"over", "there"},
@@ -33,16 +33,38 @@ std::size_t trainedTailAt(const Words& s, std::size_t i, const std::string& last
   return 0;
 }
 
-// A tail that names a place or a thing: a preposition of place, a determiner, or after a verb
-// its object ("move the small box", "follow me": unplaced_goals.h reads them).
+// A tail that names a place or a thing: a preposition of place, or after a verb its object
+// ("move the small box", "follow me": unplaced_goals.h reads them). After a way or a number
+// a thing named with no preposition is no place of the motion ("shift 0.2 m to the right, my
+// sister won't believe this").
 bool namesAPlaceOrThing(const std::string& w, const std::string& last) {
-  return isOneOf(w, {"to",   "toward", "at",  "into", "by", "next", "near", "on",   "in",    "over",
-                     "from", "beside", "the", "a",    "an", "my",   "your", "this", "these", "those"}) ||
-         (isMotionVerb(last) && isOneOf(w, {"me", "us", "it", "them", "him", "her"}));
+  if (isOneOf(w, {"to", "toward", "at", "into", "by", "next", "near", "on", "in", "over", "from", "beside"}))
+    return true;
+  if (!isMotionVerb(last)) return false;
+  return isOneOf(w, {"the", "a", "an", "my", "your", "this", "these", "those", "me", "us", "it", "them", "him", "her"});
 }
 
 // The words before the first word of motion at `first`, when they are a remark: how many.
+// Before a verb that opens the motion ("i hope i am doing this properly, move back 3 m", "my
+// brother was telling me all about these robots, anyway, go straight 11 m") every lead is one
+// but a caution ("do not move"); before a way or a number the lead may be the subject of a
+// statement of place ("i am <num> m behind you"), and is a remark only when it names things or
+// people with no statement.
 std::size_t leadRemark(const Words& s, std::size_t first) {
+  // A verb after "am|is|are" is the statement's own ("i am parked behind you"); after a
+  // determiner the word is a noun of the motion ("take a step forward").
+  // A word of motion before "is|are" is the subject's noun: the lead is the subject's ("the bus
+  // stop is twelve meters in front of you").
+  if (first + 1 < s.size() && isOneOf(s[first + 1], {"is", "are"})) return 0;
+  const bool verb = isMotionVerb(s[first]) &&
+                    !(first > 0 && isOneOf(s[first - 1], {"am", "is", "are", "was", "were", "be", "a", "an", "the"}));
+  if (verb) {
+    const bool caution =
+        std::any_of(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(first), [](const std::string& w) {
+          return isOneOf(w, {"not", "never", "no"});
+        });
+    return caution ? 0 : first;
+  }
   bool names = false;
   for (std::size_t i = 0; i < first; ++i) {
     if (isOneOf(s[i], {"is", "am", "are", "be", "there", "not", "do", "i", "you"})) return 0;
@@ -98,15 +120,33 @@ void dropTailRemark(Words& s) {
   }
   keep += trainedTailAt(s, keep, s[last]);
   if (keep == last + 1 && keep < s.size() && namesAPlaceOrThing(s[keep], s[last])) return;
+  // "advance ahead a small increment": the amount said with a noun of its own.
+  if (matchesAt(s, keep, {"a", "small"}) || matchesAt(s, keep, {"a", "tiny"})) return;
   s.resize(keep);
 }
 
 }  // namespace
 
+// "try to be quiet for the puppies, go 0.4 m to the left" ("try" read "move"), "guten tag
+// robot, turn round" ("tag" read "move"): a verb that opens the part and says nothing before the
+// next verb (no way, number or amount between) is no motion of its own; a hold always is one
+// ("freeze, you got this").
+std::size_t firstWordOfMotion(const Words& s) {
+  std::size_t first = 0;
+  while (first < s.size() && !isOfTheMotion(s[first])) ++first;
+  while (first < s.size() && isMotionVerb(s[first]) && !isOneOf(s[first], {"stop", "stay", "wait", "hold"})) {
+    std::size_t next = first + 1;
+    while (next < s.size() && !isOfTheMotion(s[next])) ++next;
+    if (next == s.size() || !isMotionVerb(s[next])) break;
+    first = next;
+  }
+  return first;
+}
+
 void dropEndRemarks(std::vector<Words>& segments) {
   for (Words& s : segments) {
     dropTailRemark(s);
-    const auto first = std::find_if(s.begin(), s.end(), isOfTheMotion);
+    const auto first = s.begin() + static_cast<std::ptrdiff_t>(firstWordOfMotion(s));
     if (first != s.end()) s.erase(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(leadRemark(s, first - s.begin())));
   }
 }

@@ -173,7 +173,7 @@ const std::vector<Rewrite>& fillerRewrites() {
          {"um",       "umm",       "uh",    "uhh",    "er",   "erm",   "hmm",     "ah",   "eh",  "oh",
           "please",   "pls",       "plz",   "kindly", "okay", "ok",    "alright", "hey",  "hi",  "hello",
           "robot",    "thanks",    "so",    "well",   "just", "only",  "now",     "yeah", "yes", "sure",
-          "actually", "basically", "buddy", "like",   "good", "great", "sorry"}) {
+          "actually", "basically", "buddy", "like",   "good", "great", "sorry",   "aight"}) {
       v.push_back({{w}, {}});
     }
     return v;
@@ -235,6 +235,13 @@ void addSmallSteps(std::vector<Rewrite>& r) {
     r.push_back({{"make", "a", size, "move"}, {"move", "a", "little"}});
     r.push_back({{"make", size, "move"}, {"move", "a", "little"}});
     r.push_back({{"a", size, "move"}, {"a", "little"}});
+  }
+  // "make a small turn to the right", "small turn to right": the slight turn said as a noun (it
+  // turned the quarter turn).
+  for (const char* size : {"small", "tiny", "slight"}) {  // "forward a little turn left" is two parts
+    for (const char* verb : {"make", "take", "do"}) r.push_back({{verb, "a", size, "turn"}, {"turn", "a", "little"}});
+    r.push_back({{"a", size, "turn"}, {"turn", "a", "little"}});
+    r.push_back({{size, "turn"}, {"turn", "a", "little"}});
   }
 }
 
@@ -394,6 +401,20 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"fwds"}, {"forward"}},
         {{"diag"}, {"diagonally"}},
         {{"im"}, {"i", "am"}},
+        // Contractions as a recogniser writes them, with no apostrophe ("its a couple of meters
+        // behind you", "dont go left"); "were", "well", "id" and "ill" are words of their own, and
+        // "theyre" is read by its spelling ("there": "they" would be read "them").
+        {{"its"}, {"it", "is"}},
+        {{"thats"}, {"that", "is"}},
+        {{"theres"}, {"there", "is"}},
+        {{"youre"}, {"you", "are"}},
+        {{"youll"}, {"you", "will"}},
+        {{"dont"}, {"do", "not"}},
+        {{"doesnt"}, {"does", "not"}},
+        {{"cant"}, {"can", "not"}},
+        {{"wont"}, {"will", "not"}},
+        {{"isnt"}, {"is", "not"}},
+        {{"arent"}, {"are", "not"}},
         {{"cw"}, {"clockwise"}},
         {{"ccw"}, {"counterclockwise"}},
         {{"turn", "l"}, {"turn", "left"}},

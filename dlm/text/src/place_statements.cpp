@@ -110,6 +110,20 @@ struct TwoOffsets {
   std::string side;
 };
 
+// The metres of a vague count of metres in `clause` ("a couple of m"), COMMANDS.md's count.
+std::optional<double> vagueMetres(const Words& clause) {
+  for (std::size_t i = 0; i < clause.size(); ++i) {
+    const auto vague = vagueCountAt(clause, i);
+    if (vague && i + vague->words < clause.size() && clause[i + vague->words] == "m") return vague->count;
+  }
+  return std::nullopt;
+}
+
+// A way of a clause of place: "straight" before "ahead" only says it is straight ahead.
+bool isWayOfAPlace(const Words& clause, std::size_t i) {
+  return isDirection(clause[i]) && !(clause[i] == "straight" && i + 1 < clause.size() && isFront(clause[i + 1]));
+}
+
 std::optional<TwoOffsets> twoOffsetsAfter(const Words& s, std::size_t from, const std::vector<NumericSlot>& slots) {
   TwoOffsets o;
   std::size_t k = 0;
@@ -120,16 +134,26 @@ std::optional<TwoOffsets> twoOffsetsAfter(const Words& s, std::size_t from, cons
     i = end + 1;
     if (clause.empty()) continue;
     const auto numbers = std::count_if(clause.begin(), clause.end(), isNumber);
-    const auto ways = std::count_if(clause.begin(), clause.end(), isDirection);
-    if (numbers != 1 || ways != 1 || k >= slots.size()) return std::nullopt;
-    const NumericSlot& slot = slots[k++];
-    if (!(slot.kind == QuantityKind::kDistance || slot.kind == QuantityKind::kCount) || !(slot.value > 0))
-      return std::nullopt;
-    const std::string& way = *std::find_if(clause.begin(), clause.end(), isDirection);
+    std::optional<std::size_t> way_at;
+    for (std::size_t w = 0; w < clause.size(); ++w) {
+      if (!isWayOfAPlace(clause, w)) continue;
+      if (way_at) return std::nullopt;
+      way_at = w;
+    }
+    const auto vague = numbers == 0 ? vagueMetres(clause) : std::nullopt;
+    if (!way_at || (numbers != 1 && !vague) || numbers > 1 || (numbers == 1 && k >= slots.size())) return std::nullopt;
+    double value = vague.value_or(0);
+    if (numbers == 1) {
+      const NumericSlot& slot = slots[k++];
+      if (!(slot.kind == QuantityKind::kDistance || slot.kind == QuantityKind::kCount)) return std::nullopt;
+      value = slot.value;
+    }
+    if (!(value > 0)) return std::nullopt;
+    const std::string& way = clause[*way_at];
     if ((isFront(way) || isRear(way)) && o.along == 0)
-      o.along = isFront(way) ? slot.value : -slot.value;
+      o.along = isFront(way) ? value : -value;
     else if (isSide(way) && o.side.empty())
-      o.aside = slot.value, o.side = way;
+      o.aside = value, o.side = way;
     else
       return std::nullopt;
   }
@@ -141,16 +165,18 @@ std::optional<TwoOffsets> twoOffsetsAfter(const Words& s, std::size_t from, cons
 // right", "the tractor is two metres behind you and one metre to your right": a place said by
 // two offsets is where the translation at its bearing ends, facing the way travelled
 // (COMMANDS.md's implicit goal). Training says no goal by two offsets (the model went to a point
-// between them, a metre short), so it is said in trained words: ahead, as the angled translation
-// ("move <num> m at <num> deg to the left", two new slots); behind, past 90 degrees where no
-// trained translation goes, as the turn to face it and the drive there ("turn right <num> deg
-// then move forward <num> m": the same final pose), a sequence the caller splits at "then".
-// True when it said such a sequence.
+// between them, a metre short), so it is said in trained words: the turn to face it and the
+// drive there ("turn right <num> deg then move forward <num> m": the same final pose, within 5
+// cm where the angled translation "move <num> m at <num> deg" ended up to 0.55 m off), a
+// sequence the caller splits at "then"; at 45 degrees the diagonal. True when it said the
+// sequence.
 bool twoOffsetsOfAPlace(Words& s, std::vector<NumericSlot>& slots) {
   const auto be = std::find_if(s.begin(), s.end(), [](const std::string& w) {
     return isOneOf(w, {"am", "is", "are"});
   });
-  if (be == s.end() || slots.size() != 2 ||
+  // Each offset a number or a vague count of metres ("a couple of meters to your right"); the
+  // slots written take the first one's place.
+  if (be == s.end() || slots.empty() || slots.size() > 2 ||
       std::any_of(s.begin(), be, [](const std::string& w) { return isDirection(w) || isNumber(w); }))
     return false;
   const auto o = twoOffsetsAfter(s, static_cast<std::size_t>(be - s.begin()) + 1, slots);
@@ -163,10 +189,8 @@ bool twoOffsetsOfAPlace(Words& s, std::vector<NumericSlot>& slots) {
   angle.value = std::atan2(o->aside, o->along);
   angle.spoken = angle.value * 45.0 / kDiagonal;
   angle.spoken_unit = "deg";
-  if (o->along > 0) return sayAngledTranslation(s, slots, distance, angle, o->side);
-  const std::string num = Standardizer::kNumberToken;
-  slots = {angle, distance};
-  s = {"turn", o->side, num, "deg", "then", "move", "forward", num, "m"};
+  if (std::abs(angle.value - kDiagonal) < 1e-6) return sayAngledTranslation(s, slots, distance, angle, o->side);
+  sayTurnAndDrive(s, slots, distance, angle, o->side);
   return true;
 }
 

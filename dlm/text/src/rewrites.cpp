@@ -207,6 +207,32 @@ Words readNumberSounds(const Words& w) {
   return out;
 }
 
+Words joinSplitWays(const Words& w) {
+  const auto way = [](const std::string& x) { return (isSaidDirection(x) || isDirection(x)) && x != "away"; };
+  const auto joinedAt = [&](std::size_t i) -> std::size_t {
+    for (std::size_t n = 3; n >= 2; --n) {
+      if (i + n > w.size() || way(w[i + n - 1])) continue;  // "a round", not "a left"
+      std::string whole;
+      for (std::size_t k = i; k < i + n; ++k) whole += w[k];
+      if (way(whole)) return n;
+    }
+    return 0;
+  };
+  Words out;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    const std::size_t n = joinedAt(i);
+    if (n == 0) {
+      out.push_back(w[i]);
+      continue;
+    }
+    std::string whole;
+    for (std::size_t k = i; k < i + n; ++k) whole += w[k];
+    out.push_back(whole);
+    i += n - 1;
+  }
+  return out;
+}
+
 Words readModalRequests(const Words& w) {
   Words out;
   for (std::size_t i = 0; i < w.size(); ++i) {
@@ -269,8 +295,8 @@ Words joinEmptyClauses(const Words& w) {
 }  // namespace
 
 Words cleanUp(const Words& words) {
-  const Words said =
-      readAfterAsThen(readReasons(readCorrections(readSpeedsAndDurations(readNumberSounds(readOpeningRight(words))))));
+  const Words said = readAfterAsThen(
+      readReasons(readCorrections(readSpeedsAndDurations(readNumberSounds(readOpeningRight(joinSplitWays(words)))))));
   const Words rewritten =
       applyRewrites(readModalRequests(joinEmptyClauses(applyRewrites(said, fillerRewrites()))), phraseRewrites());
   return readSmallAsAmount(

@@ -59,6 +59,11 @@ Words readInchAsVerb(const Words& words);
 /// number before it, is that number ("from five to ten metres" keeps its "to").
 Words readNumberSounds(const Words& words);
 
+/// "turn a round", "anti clock wise", "side ways", "be hind": a way a recogniser wrote as two or
+/// three words, said whole (never "a way": "find a way" is no "away"; never when the last word
+/// is a way of its own, "back left").
+Words joinSplitWays(const Words& words);
+
 /// "you can rotate right 75 degrees", "you must go back": "you" and a modal verb right before a
 /// verb of motion is a request's framing, as "can you" is.
 Words readModalRequests(const Words& words);

@@ -246,7 +246,9 @@ bool urges(const Words& segment) {
 
 void dropCautions(std::vector<Part>& parts) {
   const auto caution = [](const Part& p) { return cautions(p.words); };
-  if (std::all_of(parts.begin(), parts.end(), caution)) return;
+  // Only beside a part that moves: "no no, don't move, stay there" is the hold.
+  if (std::none_of(parts.begin(), parts.end(), [&](const Part& p) { return !caution(p) && hasMotionMeaning(p.words); }))
+    return;
   parts.erase(std::remove_if(parts.begin(), parts.end(), caution), parts.end());
 }
 

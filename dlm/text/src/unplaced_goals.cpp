@@ -36,6 +36,7 @@ bool placeAfter(const Words& s, std::size_t to) {
 
 bool namesAnUnplacedGoal(const Words& s) {
   if (std::none_of(s.begin(), s.end(), isGoing) || std::any_of(s.begin(), s.end(), saysWhere)) return false;
+  if (std::find(s.begin(), s.end(), "not") != s.end()) return false;  // "do not move, stay there": a hold
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == "here" || s[i] == "there") return true;
     if (s[i] == "me" && i > 0 && isGoing(s[i - 1])) return true;

@@ -290,23 +290,30 @@ TEST(Standardizer, APlaceBehindAndToASideIsTheRearDiagonal) {
   EXPECT_NE(standardizer().standardize("go left 2 m, I am behind you").text, "move diagonally back left <num> m");
 }
 
-TEST(Standardizer, APlaceByTwoOffsetsIsTheTranslationAtItsBearing) {
-  // "2 m ahead and 1 to your left": 2.24 m at 26.6 deg to the left (the model went to 0.1 m).
+TEST(Standardizer, APlaceByTwoOffsetsIsTheTurnToFaceItAndTheDriveAhead) {
+  // "2 m ahead and 1 to your left": 2.24 m at 26.6 deg to the left (the model went to 0.1 m as
+  // said, up to 0.55 m off as the angled translation; the turn and the drive end within 5 cm).
   const auto r = standardizer().standardize("my desk is two meters ahead and one to your left");
-  EXPECT_EQ(r.text, "move <num> m at <num> deg to the left");
+  EXPECT_EQ(r.segments, (std::vector<std::string>{"turn left <num> deg", "move forward <num> m"}));
   ASSERT_EQ(r.slots.size(), 2u);
-  EXPECT_NEAR(r.slots[0].value, std::hypot(2.0, 1.0), 1e-9);
-  EXPECT_NEAR(r.slots[1].value, std::atan2(1.0, 2.0), 1e-9);
-  EXPECT_EQ(standardizer().standardize("I'm 1 m to your right and 4 m ahead").text,
-            "move <num> m at <num> deg to the right");
+  EXPECT_NEAR(r.slots[0].value, std::atan2(1.0, 2.0), 1e-9);
+  EXPECT_NEAR(r.slots[1].value, std::hypot(2.0, 1.0), 1e-9);
+  EXPECT_EQ(standardizer().standardize("I'm 1 m to your right and 4 m ahead").segments.front(), "turn right <num> deg");
   EXPECT_EQ(standardizer().standardize("the door is 2 m ahead and 2 m to your left").text,
             "move <num> m diagonally forward left");
   // One offset, or a rear, or a motion said first: not this reading.
   EXPECT_EQ(standardizer().standardize("the door is 2 m ahead").text, "the door is <num> m ahead");
   EXPECT_EQ(standardizer().standardize("I'm up ahead of you four metres, and one metre over to your left.").text,
-            "move <num> m at <num> deg to the left");  // each way before or after its number
-  EXPECT_EQ(standardizer().standardize("the door is 2 m ahead").text, "the door is <num> m ahead");
+            "turn left <num> deg then move forward <num> m");  // each way before or after its number
   EXPECT_EQ(standardizer().standardize("go forward 2 m and left 1 m").segments.size(), 2u);
+  // An offset said as a vague count of metres, "straight ahead", "off to your right".
+  const auto vague = standardizer().standardize("I'm a couple of meters to your right and one yard behind you");
+  ASSERT_EQ(vague.slots.size(), 2u);
+  EXPECT_NEAR(vague.slots[0].value, std::atan2(2.0, -0.9144), 1e-9);
+  EXPECT_NEAR(vague.slots[1].value, std::hypot(2.0, 0.9144), 1e-9);
+  EXPECT_EQ(
+      standardizer().standardize("The rack is three metres off to your right and three meters straight ahead").text,
+      "move <num> m diagonally forward right");
 }
 
 TEST(Standardizer, ATranslationWiderThanTheTrainedBearingsIsTheTurnToFaceItAndTheDrive) {

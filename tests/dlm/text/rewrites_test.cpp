@@ -193,6 +193,10 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
   same("go two and a half metres to the right, oops, I meant back up a little", "back up a little");
   same("go forward 2 m, no, back a little", "back a little");
   same("rotate a hundred and twenty degrees to the write sorry i mean left", "rotate 120 degrees to the left");
+  same("Okay, turn right. No, let me rephrase: rotate left.", "rotate left");
+  same("Edge forward slightly, nope, move 300 centimetres ahead", "move 300 centimetres ahead");
+  same("Turn right. Actually no, you go right two point five metres.", "go right 2.5 metres");
+  same("Turn a little to your left, actually, swivel 45 degrees to the left", "swivel 45 degrees to the left");
   // A verb between: the number is not that of the place before ("3 m" stays).
   EXPECT_EQ(standardizer().standardize("go 3 m, turn left, no, 4").slots.size(), 2u);
 }
@@ -207,6 +211,15 @@ TEST(Standardizer, ANumberSaidAsItSoundsBeforeAUnitAndARequestWithAModal) {
   same("you can rotate right seventy five degrees", "rotate right seventy five degrees");
   same("you should back up two metres", "back up two metres");
   same("go as far as you can", "go as far as you can");
+  // A way written as two or three words; a slight turn said as a noun; contractions written
+  // without their apostrophe.
+  same("turn a round", "turn around");
+  same("turn eighty degrees anti clock wise", "turn eighty degrees anticlockwise");
+  same("move side ways to the left", "move sideways to the left");
+  same("make a small turn to the right", "turn a little to the right");
+  same("small turn to right", "turn a little to the right");
+  same("dont go left", "do not go left");
+  same("find a way forward", "find a way forward");
 }
 
 TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {

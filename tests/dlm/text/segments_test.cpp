@@ -419,6 +419,19 @@ TEST(Standardizer, ATailAfterThePartsMotionThatSaysNothingOfItIsARemark) {
   same("go back 2 m, is that okay", "go back 2 m");
   EXPECT_EQ(standardizer().standardize("go to the door that is open").status, StandardizeStatus::kUnplacedGoal);
   EXPECT_EQ(standardizer().standardize("turn right there").text, "turn right there");
+  // Before a verb that opens the motion every lead is a remark but a caution or a statement's
+  // own verb; a verb that says nothing before the next one is none; after a way or a number a
+  // thing named with no preposition is a remark.
+  same("so my brother was telling me all about these robots, anyway, go straight for thirty six feet",
+       "go straight for thirty six feet");
+  same("okay um i hope im doing this properly uh move back three and a half meters",
+       "move back three and a half meters");
+  same("try to be quiet for the puppies, go zero point four meters to the left", "go 0.4 meters to the left");
+  same("shift point two metres to the right my sister wont believe this", "shift 0.2 metres to the right");
+  EXPECT_EQ(standardizer().standardize("no no dont move stay there").text, "do not move stay there");
+  EXPECT_EQ(standardizer().standardize("take a step forward").text, "take a step forward");
+  EXPECT_EQ(standardizer().standardize("I'm parked behind you and to your left, about 4 metres").text,
+            "move diagonally back left <num> m");
 }
 
 }  // namespace
