@@ -21,8 +21,15 @@ namespace s2t::dlm::text::detail {
 /// pause before another mark ("wait, make that three"). A way said with "not" beside another of
 /// its kind is not meant ("not left, right", "not left but right", "go right, not left", "to
 /// your right not your left"); after a mark "the other way" is the other side ("go left 2 m, no,
-/// the other way"); "hang on", "forget that", "never mind" are marks. A mark with nothing before
-/// it, or before anything else, is left to the filler.
+/// the other way"); "hang on", "forget that", "never mind", "nope", "let me rephrase" are marks.
+/// A number may be a vague count or "half a" of its unit ("back up a few metres, correction: four
+/// metres", "no, half a metre"), after a hedge ("no, only 120 degrees"); a part of only a number
+/// goes with the verb and way before it ("drive over to the left, five meters, no, sorry, go
+/// ahead just a little" -> "go ahead just a little"); a way with an amount of its own, or "back
+/// up", says the part again ("go right 2.5 m, oops, I meant back up a little"); a word a number
+/// follows is a verb ("actually, swivel 45 degrees"), after "you" too; a word a recogniser writes
+/// for a side ("write", homophones.h) is the side it corrects. A mark with nothing before it, or
+/// before anything else, is left to the filler.
 Words readCorrections(const Words& words);
 
 }  // namespace s2t::dlm::text::detail

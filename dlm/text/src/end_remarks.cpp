@@ -51,11 +51,11 @@ bool namesAPlaceOrThing(const std::string& w, const std::string& last) {
 // statement of place ("i am <num> m behind you"), and is a remark only when it names things or
 // people with no statement.
 std::size_t leadRemark(const Words& s, std::size_t first) {
-  // A verb after "am|is|are" is the statement's own ("i am parked behind you"); after a
-  // determiner the word is a noun of the motion ("take a step forward").
   // A word of motion before "is|are" is the subject's noun: the lead is the subject's ("the bus
   // stop is twelve meters in front of you").
   if (first + 1 < s.size() && isOneOf(s[first + 1], {"is", "are"})) return 0;
+  // A verb after "am|is|are" is the statement's own ("i am parked behind you"); after a
+  // determiner the word is a noun of the motion ("take a step forward").
   const bool verb = isMotionVerb(s[first]) &&
                     !(first > 0 && isOneOf(s[first - 1], {"am", "is", "are", "was", "were", "be", "a", "an", "the"}));
   if (verb) {
