@@ -513,7 +513,7 @@ bool sayAngledTranslation(Words& s, std::vector<NumericSlot>& slots, const Numer
     slots = {distance};
     return false;
   }
-  if (angle.value <= kWidestTrainedBearing + 1e-9) {
+  if (angle.value <= kWidestTrainedBearing + 1e-9 && distance.value < kFarthestPreciseAngledTranslation) {
     s = {"move", num, "m", "at", num, "deg", "to", "the", side};
     slots = {distance, angle};
     return false;

@@ -55,7 +55,7 @@ TEST(Standardizer, DiagonalsHaveOneWording) {
   EXPECT_EQ(standardizer().standardize("move 2 m at 30 degrees to the left").text,
             "move <num> m at <num> deg to the left");
   // An angle said is the motion's: the forward diagonal only names the side.
-  EXPECT_EQ(standardizer().standardize("head forward and to the right at forty degrees for 9 metres").text,
+  EXPECT_EQ(standardizer().standardize("head forward and to the right at forty degrees for 5 metres").text,
             "move <num> m at <num> deg to the right");
   EXPECT_EQ(standardizer().standardize("go 2 meters at a 60 degree angle to your right").text,
             "move <num> m at <num> deg to the right");
@@ -316,7 +316,7 @@ TEST(Standardizer, APlaceByTwoOffsetsIsTheTurnToFaceItAndTheDriveAhead) {
       "move <num> m diagonally forward right");
 }
 
-TEST(Standardizer, ATranslationWiderThanTheTrainedBearingsIsTheTurnToFaceItAndTheDrive) {
+TEST(Standardizer, ATranslationWiderOrFartherThanThePreciseOnesIsTheTurnToFaceItAndTheDrive) {
   // Trained angled translations lie 10-80 deg off straight ahead; 8 m at 84 deg ended 0.55 m off.
   const auto r = standardizer().standardize("I'm eight metres over to your right and 80 centimetres ahead");
   EXPECT_EQ(r.segments, (std::vector<std::string>{"turn right <num> deg", "move forward <num> m"}));
@@ -326,6 +326,12 @@ TEST(Standardizer, ATranslationWiderThanTheTrainedBearingsIsTheTurnToFaceItAndTh
   EXPECT_EQ(standardizer().standardize("move 5 m at 85 degrees to the left").segments.size(), 2u);
   EXPECT_EQ(standardizer().standardize("move 5 m at 80 degrees to the left").text,
             "move <num> m at <num> deg to the left");
+  // From 6 m the angled translation spreads (0.2 m at 8-11 m): the turn and the drive.
+  const auto far = standardizer().standardize("head forward and to the right at forty degrees for 9 metres");
+  EXPECT_EQ(far.segments, (std::vector<std::string>{"turn right <num> deg", "move forward <num> m"}));
+  ASSERT_EQ(far.slots.size(), 2u);
+  EXPECT_NEAR(far.slots[0].value, 40.0 * M_PI / 180.0, 1e-9);
+  EXPECT_NEAR(far.slots[1].value, 9.0, 1e-9);
 }
 
 TEST(Standardizer, AnAngleSaidBeforeItsDistanceIsTheAngledTranslation) {
