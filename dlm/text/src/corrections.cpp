@@ -115,13 +115,24 @@ std::optional<std::size_t> numberEndAt(const Words& w, std::size_t r) {
   return std::nullopt;
 }
 
+// A mark that, opening a sentence, corrects the sentence before ("No, forward.", "Correction:
+// retreat 0.8 m.", "Wait, no. Make a turn to the right.").
+bool opensASentence(const std::string& mark) {
+  return isOneOf(mark, {"no", "sorry", "actually", "i", "wait", "correction", "oops", "nope", "scratch", "forget",
+                        "let", "hang", "cancel"});
+}
+
 // A verb at w[r]: one of motion, or a word a way or a number follows ("cut diagonally
 // forward-left", "swivel 45 degrees").
 bool saysAGoing(const Words& w, std::size_t r) {
   const auto way = [](const std::string& x) { return isSaidDirection(x) || isOneOf(x, {"diagonally", "sideways"}); };
   const bool said_after = r + 1 < w.size() && (way(w[r + 1]) || readNumber(w, r + 1));
-  return isSaidVerb(w[r]) || (said_after && !way(w[r]) && !readNumber(w, r) && !numberEndAt(w, r) && !isHedge(w[r]) &&
-                              !isOneOf(w[r], {"to", "the", "your", "and", ",", "then", "by", "for", "around"}));
+  // "make a left turn", "take yourself four feet to the left": a verb of doing with its object.
+  const bool doing = r + 1 < w.size() && isOneOf(w[r], {"make", "take", "do", "hang", "pull"}) &&
+                     isOneOf(w[r + 1], {"a", "an", "turn", "yourself"});
+  return isSaidVerb(w[r]) || doing || (r + 1 < w.size() && w[r + 1] == "yourself") ||
+         (said_after && !way(w[r]) && !readNumber(w, r) && !numberEndAt(w, r) && !isHedge(w[r]) &&
+          !isOneOf(w[r], {"to", "the", "your", "and", ",", "then", "by", "for", "around"}));
 }
 
 // Where the part holding w[c] starts: after the last comma, "then", "and" or sentence end before
@@ -193,17 +204,19 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
   std::size_t r = i + n;  // the replacement
   // "actually no, you go right 2.5 m": the listener named before the verb; "no, only 120
   // degrees": a hedge before the number.
+  if (r + 1 < w.size() && w[r] == kBoundary)
+    ++r;  // "Turn 110 degrees left. Wait, no. Make a turn of 110 to the right."
   if (r + 1 < w.size() && w[r] == "you" && isSaidVerb(w[r + 1])) ++r;
   while (r + 1 < w.size() && isHedge(w[r])) ++r;
   while (r + 1 < w.size() && isOneOf(w[r], {"to", "the", "your"}) && !isSaidDirection(w[r]) &&
          (isSaidDirection(w[r + 1]) || isOneOf(w[r + 1], {"the", "your"})))
     ++r;
-  if (w[c - 1] == kBoundary && c >= 2 && isSaidDirection(w[r]) && isOneOf(w[i], {"no", "sorry", "actually", "i"})) {
+  if (w[c - 1] == kBoundary && c >= 2 && isSaidDirection(w[r]) && opensASentence(w[i])) {
     --c;  // "Go back 2 m. No, forward.": the way of the sentence before, said again
   } else if (w[c - 1] == kBoundary) {
     // "Go left 2 m. Actually no, go forward 2 m.": a sentence that opens with a mark and a verb
     // says the sentence before it again.
-    if (c < 2 || !saysAGoing(w, r) || !isOneOf(w[i], {"no", "sorry", "actually", "i"})) return std::nullopt;
+    if (c < 2 || !saysAGoing(w, r) || !opensASentence(w[i])) return std::nullopt;
     std::size_t start = c - 1;
     while (start > 0 && w[start - 1] != kBoundary) --start;
     Words out(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(start));

@@ -141,10 +141,22 @@ bool canonicalizeTurnNoun(Words& s) {
 // "make a turn to the left", "make turn to left", "then a left turn", "followed by a u-turn"
 // (read "a turn around"): a turn said as a noun, with or without a verb of doing, is the turn
 // ("a left turn" turned 18 deg, "make a turn to the left" 16).
+// "make a 90 deg turn to the left", "do a 170 deg turn left" (it turned 154): so is one whose
+// angle is said before the noun, "turn <num> deg <side>".
 void turnOfATurnNoun(Words& s) {
   std::size_t i = isOneOf(s[0], {"make", "take", "do"}) ? 1 : 0;
   if (i < s.size() && s[i] == "a") ++i;
   if (i == 0 || i + 1 >= s.size()) return;
+  if (i + 2 < s.size() && isNumber(s[i]) && s[i + 1] == "deg" && s[i + 2] == "turn") {
+    std::size_t k = i + 3;  // the side, past "to the|your"
+    if (k < s.size() && s[k] == "to") ++k;
+    if (k < s.size() && isOneOf(s[k], {"the", "your"})) ++k;
+    if (k >= s.size() || !isSide(s[k])) return;
+    Words said = {"turn", s[k], s[i], "deg"};
+    said.insert(said.end(), s.begin() + static_cast<std::ptrdiff_t>(k + 1), s.end());
+    s = std::move(said);
+    return;
+  }
   if (s[i] == "turn") {
     s.erase(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(i));
   } else if (i + 1 < s.size() && isSide(s[i]) && s[i + 1] == "turn") {

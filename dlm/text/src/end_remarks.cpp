@@ -59,10 +59,10 @@ std::size_t leadRemark(const Words& s, std::size_t first) {
   const bool verb = isMotionVerb(s[first]) &&
                     !(first > 0 && isOneOf(s[first - 1], {"am", "is", "are", "was", "were", "be", "a", "an", "the"}));
   if (verb) {
-    const bool caution =
-        std::any_of(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(first), [](const std::string& w) {
-          return isOneOf(w, {"not", "never", "no"});
-        });
+    bool caution = false;  // "do not", "not to", "never", "no" ("isnt this clever" is no caution)
+    for (std::size_t i = 0; i < first; ++i)
+      caution =
+          caution || matchesAt(s, i, {"do", "not"}) || matchesAt(s, i, {"not", "to"}) || isOneOf(s[i], {"never", "no"});
     return caution ? 0 : first;
   }
   bool names = false;

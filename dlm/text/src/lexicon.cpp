@@ -118,6 +118,9 @@ const std::vector<Rewrite>& fillerRewrites() {
         {{"if", "you", "could"}, {}},
         {{"could", "you"}, {}},
         {{"i", "ask", "you"}, {}},  // "Robot, I ask you: ..." (a request translated word by word)
+        // Said to a caller beside the robot: "can you hear me, not you, the robot: ...".
+        {{"can", "you", "hear", "me"}, {}},
+        {{"not", "you", "the", "robot"}, {}},
         {{"can", "you"}, {}},
         {{"would", "you"}, {}},
         {{"will", "you"}, {}},
@@ -137,7 +140,8 @@ const std::vector<Rewrite>& fillerRewrites() {
         {{"if", "you", "would"}, {}},
         {{"if", "you", "do", "not", "mind"}, {}},
         {{"if", "possible"}, {}},
-        {{"yourself"}, {}},  // "turn yourself round", "move yourself back"
+        {{"yourself"}, {}},                // "turn yourself round", "move yourself back"
+        {{"take", "yourself"}, {"move"}},  // "take yourself four feet to the left"
         // A reason or a time said beside the command is a sentence of its own ("back up 2 m,
         // because I'm trying to get past", "go right 7 m while I finish this call").
         {{"because"}, {kBoundary}},
@@ -376,6 +380,32 @@ const std::vector<Rewrite>& phraseRewrites() {
         // "back up 2.25 m without turning" read "turn" as a second part.
         {{"without", "turning", "around"}, {}},
         {{"without", "turning"}, {}},
+        {{"without", "changing", "your", "heading"}, {}},
+        {{"without", "changing", "your", "direction"}, {}},
+        {{"without", "changing", "your", "orientation"}, {}},
+        {{"without", "changing", "heading"}, {}},
+        {{"without", "changing", "direction"}, {}},
+        // The way the robot faces is ahead ("go a few feet in the direction you're facing").
+        {{"in", "the", "direction", "you", "are", "facing"}, {"forward"}},
+        {{"in", "the", "direction", "youre", "facing"}, {"forward"}},
+        // The end of a part said as its own clause: "once you've done that", "when you're done".
+        {{"once", "you", "have", "done", "that"}, {"then"}},
+        {{"once", "youve", "done", "that"}, {"then"}},
+        {{"when", "you", "are", "done"}, {"then"}},
+        {{"when", "youre", "done"}, {"then"}},
+        // "proceed 4 meters from there": from where the last part ended, as every part runs.
+        {{"from", "there"}, {}},
+        {{"from", "here"}, {}},
+        {{"backup"}, {"back", "up"}},
+        {{"the", "way", "you", "are", "facing"}, {"forward"}},
+        // A hold said as keeping still ("stand still", "hold still").
+        {{"stand", "still"}, {"stop"}},
+        {{"hold", "still"}, {"stop"}},
+        {{"keep", "still"}, {"stop"}},
+        {{"stay", "still"}, {"stop"}},
+        // A dozen of a unit is twelve ("make your way a dozen yards right").
+        {{"half", "a", "dozen"}, {"6"}},
+        {{"a", "dozen"}, {"12"}},
         {{"without", "rotating"}, {}},
         {{"without", "spinning"}, {}},
         // "barely" says how much as "slightly" does ("turn left but just barely").
@@ -405,9 +435,11 @@ const std::vector<Rewrite>& phraseRewrites() {
         // behind you", "dont go left"); "were", "well", "id" and "ill" are words of their own, and
         // "theyre" is read by its spelling ("there": "they" would be read "them").
         {{"its"}, {"it", "is"}},
+        {{"ive"}, {"i", "have"}},
+        {{"youve"}, {"you", "have"}},
+        {{"youre"}, {"you", "are"}},
         {{"thats"}, {"that", "is"}},
         {{"theres"}, {"there", "is"}},
-        {{"youre"}, {"you", "are"}},
         {{"youll"}, {"you", "will"}},
         {{"dont"}, {"do", "not"}},
         {{"doesnt"}, {"does", "not"}},

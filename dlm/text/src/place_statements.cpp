@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "dlm/text/src/direction_phrases.h"
 #include "dlm/text/src/lexicon.h"
@@ -102,62 +103,84 @@ void rearOfAPlace(Words& s) {
   }
 }
 
-// The offsets of a place said by two, each a number and a way in a clause of its own (either
-// order: "two meters ahead", "up ahead of you four metres"): ahead (+) or behind (-), and to
-// which side how far. Nothing when the words after "am|is|are" say anything else.
+// The offsets of a place said by two, each a number (or a vague count of metres) and the way
+// said after it before the next number, or else the last one before it ("two meters ahead and
+// one to your left", "up ahead of you four metres, and one metre over to your left", "behind
+// you on the left: 0.5 m back, 1.5 m to the left", "0.8 m ahead of you, 1.2 m to your left"):
+// ahead (+) or behind (-), and to which side how far. Nothing when the words after "am|is|are"
+// say another number or a way that disagrees.
 struct TwoOffsets {
   double along = 0, aside = 0;
   std::string side;
 };
 
-// The metres of a vague count of metres in `clause` ("a couple of m"), COMMANDS.md's count.
-std::optional<double> vagueMetres(const Words& clause) {
-  for (std::size_t i = 0; i < clause.size(); ++i) {
-    const auto vague = vagueCountAt(clause, i);
-    if (vague && i + vague->words < clause.size() && clause[i + vague->words] == "m") return vague->count;
-  }
-  return std::nullopt;
+// The metres of a vague count of metres at `i` ("a couple of m", COMMANDS.md's count) and the
+// word after it.
+std::optional<std::pair<double, std::size_t>> vagueMetresAt(const Words& s, std::size_t i) {
+  const auto vague = vagueCountAt(s, i);
+  if (!vague || i + vague->words >= s.size() || s[i + vague->words] != "m") return std::nullopt;
+  return std::make_pair(static_cast<double>(vague->count), i + vague->words + 1);
 }
 
 // A way of a clause of place: "straight" before "ahead" only says it is straight ahead.
-bool isWayOfAPlace(const Words& clause, std::size_t i) {
-  return isDirection(clause[i]) && !(clause[i] == "straight" && i + 1 < clause.size() && isFront(clause[i + 1]));
+bool isWayOfAPlace(const Words& s, std::size_t i) {
+  return isDirection(s[i]) && !(s[i] == "straight" && i + 1 < s.size() && isFront(s[i + 1]));
 }
 
+struct Offset {
+  std::size_t first = 0, end = 0;  ///< its words
+  double value = 0;
+};
+
 std::optional<TwoOffsets> twoOffsetsAfter(const Words& s, std::size_t from, const std::vector<NumericSlot>& slots) {
-  TwoOffsets o;
+  std::vector<Offset> said;
   std::size_t k = 0;
-  for (std::size_t i = from; i <= s.size();) {
-    std::size_t end = i;
-    while (end < s.size() && s[end] != "and" && s[end] != ",") ++end;
-    const Words clause(s.begin() + static_cast<std::ptrdiff_t>(i), s.begin() + static_cast<std::ptrdiff_t>(end));
-    i = end + 1;
-    if (clause.empty()) continue;
-    const auto numbers = std::count_if(clause.begin(), clause.end(), isNumber);
-    std::optional<std::size_t> way_at;
-    for (std::size_t w = 0; w < clause.size(); ++w) {
-      if (!isWayOfAPlace(clause, w)) continue;
-      if (way_at) return std::nullopt;
-      way_at = w;
-    }
-    const auto vague = numbers == 0 ? vagueMetres(clause) : std::nullopt;
-    if (!way_at || (numbers != 1 && !vague) || numbers > 1 || (numbers == 1 && k >= slots.size())) return std::nullopt;
-    double value = vague.value_or(0);
-    if (numbers == 1) {
+  for (std::size_t i = from; i < s.size();) {
+    if (isNumber(s[i])) {
+      if (k >= slots.size()) return std::nullopt;
       const NumericSlot& slot = slots[k++];
       if (!(slot.kind == QuantityKind::kDistance || slot.kind == QuantityKind::kCount)) return std::nullopt;
-      value = slot.value;
+      said.push_back({i, i + 1, slot.value});
+      ++i;
+    } else if (const auto vague = vagueMetresAt(s, i)) {
+      said.push_back({i, vague->second, vague->first});
+      i = vague->second;
+    } else {
+      ++i;
     }
-    if (!(value > 0)) return std::nullopt;
-    const std::string& way = clause[*way_at];
-    if ((isFront(way) || isRear(way)) && o.along == 0)
-      o.along = isFront(way) ? value : -value;
-    else if (isSide(way) && o.side.empty())
-      o.aside = value, o.side = way;
+  }
+  if (said.size() != 2 || k != slots.size()) return std::nullopt;
+  // The way said after each number; else the last one before it of the axis the other's is not
+  // ("behind you on the left: 0.5 m, 1.5 m to the left": behind).
+  std::optional<std::size_t> ways[2];
+  for (std::size_t q = 0; q < 2; ++q)
+    for (std::size_t i = said[q].end; i < (q == 0 ? said[1].first : s.size()) && !ways[q]; ++i)
+      if (isWayOfAPlace(s, i)) ways[q] = i;
+  const auto sideways = [&](std::size_t i) { return isSide(s[i]); };
+  for (std::size_t q = 0; q < 2; ++q) {
+    const std::optional<std::size_t>& other = ways[1 - q];
+    for (std::size_t i = said[q].first; !ways[q] && i-- > (q == 0 ? from : said[0].end);)
+      if (isWayOfAPlace(s, i) && (!other || sideways(i) != sideways(*other))) ways[q] = i;
+  }
+  TwoOffsets o;
+  for (std::size_t q = 0; q < 2; ++q) {
+    const std::optional<std::size_t>& way = ways[q];
+    if (!way || !(said[q].value > 0)) return std::nullopt;
+    const std::string& w = s[*way];
+    if ((isFront(w) || isRear(w)) && o.along == 0)
+      o.along = isFront(w) ? said[q].value : -said[q].value;
+    else if (isSide(w) && o.side.empty())
+      o.aside = said[q].value, o.side = w;
     else
       return std::nullopt;
   }
-  if (o.along == 0 || o.side.empty() || k != slots.size()) return std::nullopt;
+  if (o.along == 0 || o.side.empty()) return std::nullopt;
+  // Every other way said agrees ("behind you on the left: 0.5 m back").
+  for (std::size_t i = from; i < s.size(); ++i) {
+    if (!isWayOfAPlace(s, i)) continue;
+    const bool agrees = isSide(s[i]) ? s[i] == o.side : isFront(s[i]) ? o.along > 0 : isRear(s[i]) && o.along < 0;
+    if (!agrees) return std::nullopt;
+  }
   return o;
 }
 

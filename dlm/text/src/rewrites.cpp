@@ -203,6 +203,7 @@ Words readNumberSounds(const Words& w) {
     if (w[i] == "won") out[i] = "one";
     if (w[i] == "to" || w[i] == "too") out[i] = "two";
     if (w[i] == "for" || w[i] == "fore") out[i] = "four";
+    if (w[i] == "free") out[i] = "three";
   }
   return out;
 }

@@ -55,7 +55,7 @@ Words dropIntensifiers(const Words& words);
 Words readInchAsVerb(const Words& words);
 
 /// "about ate meters", "turn for degrees": a word a recogniser writes for the sound of a number
-/// ("ate", "won", "to", "too", "for", "fore") right before a unit of length or angle, with no
+/// ("ate", "won", "to", "too", "for", "fore", "free") right before a unit of length or angle, with no
 /// number before it, is that number ("from five to ten metres" keeps its "to").
 Words readNumberSounds(const Words& words);
 

@@ -314,6 +314,19 @@ TEST(Standardizer, APlaceByTwoOffsetsIsTheTurnToFaceItAndTheDriveAhead) {
   EXPECT_EQ(
       standardizer().standardize("The rack is three metres off to your right and three meters straight ahead").text,
       "move <num> m diagonally forward right");
+  // Two offsets with no "and" between, and a way said before them that restates one.
+  for (const char* said : {"I'm sitting 0.8m ahead of you, 1.2 meters to your left",
+                           "im sitting zero point eight meters ahead of you one point two meters to your left"}) {
+    const auto r = standardizer().standardize(said);
+    ASSERT_EQ(r.slots.size(), 2u) << said;
+    EXPECT_NEAR(r.slots[0].value, std::atan2(1.2, 0.8), 1e-9) << said;
+  }
+  const auto restated =
+      standardizer().standardize("I'm behind you on the left: 0.5 m back, 1 and a half meters to the left");
+  ASSERT_EQ(restated.slots.size(), 2u);
+  EXPECT_NEAR(restated.slots[0].value, std::atan2(1.5, -0.5), 1e-9);
+  EXPECT_EQ(standardizer().standardize("I'm behind you: 2 m ahead, 1 m to your left").segments.size(),
+            1u);  // disagrees
 }
 
 TEST(Standardizer, ATranslationWiderOrFartherThanThePreciseOnesIsTheTurnToFaceItAndTheDrive) {
@@ -332,6 +345,12 @@ TEST(Standardizer, ATranslationWiderOrFartherThanThePreciseOnesIsTheTurnToFaceIt
   ASSERT_EQ(far.slots.size(), 2u);
   EXPECT_NEAR(far.slots[0].value, 40.0 * M_PI / 180.0, 1e-9);
   EXPECT_NEAR(far.slots[1].value, 9.0, 1e-9);
+}
+
+TEST(Standardizer, ATurnSaidAsANounWithItsAngleIsTheTurn) {
+  const auto same = test_support::expectSameReading;
+  same("make a 90 degree turn to the left", "turn left 90 degrees");  // it turned 82
+  same("Do a 170-degree turn left", "turn left 170 degrees");         // 154
 }
 
 TEST(Standardizer, AnAngleSaidBeforeItsDistanceIsTheAngledTranslation) {

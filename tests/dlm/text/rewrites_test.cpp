@@ -197,6 +197,12 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
   same("Edge forward slightly, nope, move 300 centimetres ahead", "move 300 centimetres ahead");
   same("Turn right. Actually no, you go right two point five metres.", "go right 2.5 metres");
   same("Turn a little to your left, actually, swivel 45 degrees to the left", "swivel 45 degrees to the left");
+  // A mark said as a sentence of its own corrects the sentence before with the next one.
+  same("Turn 110 degrees to the left. Wait, no. Make a turn of 110 degrees to the right.",
+       "make a turn of 110 degrees to the right");
+  same("scoot 2 m backwards. Correction: retreat point eight metres.", "retreat 0.8 metres");
+  same("Swivel right, no, forget that, make a left turn.", "make a left turn");
+  same("right four feet i mean take yourself four feet to the left", "move four feet to the left");
   // A verb between: the number is not that of the place before ("3 m" stays).
   EXPECT_EQ(standardizer().standardize("go 3 m, turn left, no, 4").slots.size(), 2u);
 }
@@ -220,6 +226,14 @@ TEST(Standardizer, ANumberSaidAsItSoundsBeforeAUnitAndARequestWithAModal) {
   same("small turn to right", "turn a little to the right");
   same("dont go left", "do not go left");
   same("find a way forward", "find a way forward");
+  same("reverse for four point five meters without changing your heading", "reverse for 4.5 meters");
+  same("go a few feet in the direction you're facing", "go a few feet forward");
+  same("Now, dear, my grandson installed you, so listen carefully. Stand still.", "stop");
+  same("make your way a dozen yards right", "make your way 12 yards right");
+  same("travel left by free yard", "travel left by three yard");
+  same("go two yards to your left once youve done that pivot to the right",
+       "go two yards to your left then pivot to the right");
+  same("can you hear me not you the robot robot make a left turn", "make a left turn");
 }
 
 TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {
