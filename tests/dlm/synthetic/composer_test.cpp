@@ -94,6 +94,26 @@ std::vector<double> saidDistances(const Step& s) {
   return {};
 }
 
+// A diagonal at a bearing other than 45 deg that the standardizer says as the turn to face the
+// goal and the drive there (dlm/text/src/direction_phrases.h: from 6 m, or past the widest
+// trained bearing of 80 deg): two segments, the distance in the second.
+bool saidAsTurnAndDrive(const Step& s) {
+  const double bearing = std::abs(s.angle);
+  if (s.action != Action::Diagonal || s.magnitude != Magnitude::Stated || bearing > M_PI / 2 + 1e-9) return false;
+  if (std::abs(bearing - M_PI / 4) < 1e-6) return false;
+  return s.distance >= 6.0 || bearing > 80.0 * M_PI / 180.0 + 1e-9;
+}
+
+// The distances each segment of the reading should carry, segment by segment.
+std::vector<std::vector<double>> saidDistancesBySegment(const Directive& d) {
+  std::vector<std::vector<double>> out;
+  for (const Step& s : d.steps) {
+    if (saidAsTurnAndDrive(s)) out.push_back({});
+    out.push_back(saidDistances(s));
+  }
+  return out;
+}
+
 struct Sample {
   Directive directive;
   std::string said;
@@ -126,15 +146,16 @@ TEST(Composer, TheStandardizerReadsWhatItSays) {
   for (const auto& s : samples) {
     const auto out = standardizer.standardize(s.said);
     const bool is_ok = out.ok();
-    const bool seg = out.segments.size() == s.directive.steps.size();
+    const auto wanted = saidDistancesBySegment(s.directive);
+    const bool seg = out.segments.size() == wanted.size();
     bool dist = seg;
     if (seg) {
-      std::vector<std::vector<double>> got(s.directive.steps.size());
+      std::vector<std::vector<double>> got(wanted.size());
       for (const auto& slot : out.slots)
         if (slot.kind == text::QuantityKind::kDistance && slot.segment < got.size())
           got[slot.segment].push_back(slot.value);
       for (std::size_t i = 0; i < got.size() && dist; ++i) {
-        const auto want = saidDistances(s.directive.steps[i]);
+        const auto& want = wanted[i];
         dist = got[i].size() == want.size();
         for (std::size_t k = 0; dist && k < want.size(); ++k) dist = std::abs(got[i][k] - want[k]) < 1e-6;
       }
