@@ -71,36 +71,6 @@ std::size_t correctionMarkAt(const Words& w, std::size_t i) {
   return j - i;
 }
 
-// The last number said in w[0, end): its first word and the word after it (its unit's, when
-// `with_unit` and one follows). "a metre" is a number of its unit ("move back a metre, no, one
-// foot"). Nothing when none.
-std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words& w, std::size_t end, bool with_unit) {
-  std::optional<std::pair<std::size_t, std::size_t>> last;
-  for (std::size_t a = 0; a < end;) {
-    if (isOneOf(w[a], {"a", "an"}) && a + 1 < end && readUnit(w[a + 1])) {
-      last = std::make_pair(a, with_unit ? a + 2 : a + 1);
-      a += 2;
-      continue;
-    }
-    // "back up by a few metres, er, correction: four metres": a vague count of its unit.
-    if (const auto vague = vagueCountAt(w, a); vague && a + vague->words < end && readUnit(w[a + vague->words])) {
-      last = std::make_pair(a, a + vague->words + (with_unit ? 1 : 0));
-      a += vague->words + 1;
-      continue;
-    }
-    const auto n = readNumber(w, a);
-    if (!n || n->end > end) {
-      ++a;
-      continue;
-    }
-    std::size_t b = n->end;
-    if (with_unit && b < end && readUnit(w[b])) ++b;
-    last = std::make_pair(a, b);
-    a = n->end;
-  }
-  return last;
-}
-
 // Where the number said at `r` ends: a number's words, or one said with its unit's words ("half
 // a metre", "a few feet", "a foot"); nothing when none is said there.
 std::optional<std::size_t> numberEndAt(const Words& w, std::size_t r) {
@@ -110,9 +80,28 @@ std::optional<std::size_t> numberEndAt(const Words& w, std::size_t r) {
     return std::nullopt;
   };
   if (matchesAt(w, r, {"half", "a"}) || matchesAt(w, r, {"half", "an"})) return before_unit(r + 2);
-  if (isOneOf(w[r], {"a", "an"})) return before_unit(r + 1);
   if (const auto vague = vagueCountAt(w, r)) return before_unit(r + vague->words);
+  if (isOneOf(w[r], {"a", "an"})) return before_unit(r + 1);
   return std::nullopt;
+}
+
+// The last number said in w[0, end): its first word and the word after it (its unit's, when
+// `with_unit` and one follows). "a metre" is a number of its unit ("move back a metre, no, one
+// foot"). Nothing when none.
+std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words& w, std::size_t end, bool with_unit) {
+  std::optional<std::pair<std::size_t, std::size_t>> last;
+  for (std::size_t a = 0; a < end;) {
+    const auto n = numberEndAt(w, a);  // "a metre", "a few metres", "half a metre" too
+    if (!n || *n > end) {
+      ++a;
+      continue;
+    }
+    std::size_t b = *n;
+    if (with_unit && b < end && readUnit(w[b])) ++b;
+    last = std::make_pair(a, b);
+    a = std::max(*n, a + 1);
+  }
+  return last;
 }
 
 // A mark that, opening a sentence, corrects the sentence before ("No, forward.", "Correction:
@@ -160,17 +149,17 @@ bool isVerbOfAWay(const std::string& x) {
   return isOneOf(x, {"reverse", "backpedal", "retreat", "advance"});
 }
 
-// A way said, or a word a recogniser writes for a side ("turn 120 degrees to the write, sorry, I
-// mean left": the sound is read only when words are mapped, after this first reading).
-bool isSaidWay(const std::string& x) {
-  if (isSaidDirection(x)) return true;
+// A word a recogniser writes for a side ("turn 120 degrees to the write, sorry, I mean left":
+// the sound is read only when words are mapped, after this first reading).
+bool soundsAsASide(const std::string& x) {
   const auto sound = soundAlikeTarget(x);
   return sound && isSide(*sound);
 }
+bool isSaidWay(const std::string& x) {
+  return isSaidDirection(x) || soundsAsASide(x);
+}
 bool isSideOrSoundsAsOne(const std::string& x) {
-  if (isSaidDirection(x)) return isSideWord(x);
-  const auto sound = soundAlikeTarget(x);
-  return sound && isSide(*sound);
+  return isSaidDirection(x) ? isSideWord(x) : soundsAsASide(x);
 }
 
 // The last way of `way`'s kind (a side for a side, else any way) in the part before w[c], or,
@@ -202,10 +191,10 @@ std::optional<Words> applyCorrection(const Words& w, std::size_t i, std::size_t 
   if (c == 0 || i + n >= w.size()) return std::nullopt;
   // "move 3 m to the left, or rather to the right": the way said with its preposition.
   std::size_t r = i + n;  // the replacement
-  // "actually no, you go right 2.5 m": the listener named before the verb; "no, only 120
-  // degrees": a hedge before the number.
-  if (r + 1 < w.size() && w[r] == kBoundary)
-    ++r;  // "Turn 110 degrees left. Wait, no. Make a turn of 110 to the right."
+  // A mark said as a sentence of its own: the next one corrects ("Turn 110 degrees left. Wait,
+  // no. Make a turn of 110 to the right."); "actually no, you go right 2.5 m": the listener named
+  // before the verb; "no, only 120 degrees": a hedge before the number.
+  if (r + 1 < w.size() && w[r] == kBoundary) ++r;
   if (r + 1 < w.size() && w[r] == "you" && isSaidVerb(w[r + 1])) ++r;
   while (r + 1 < w.size() && isHedge(w[r])) ++r;
   while (r + 1 < w.size() && isOneOf(w[r], {"to", "the", "your"}) && !isSaidDirection(w[r]) &&

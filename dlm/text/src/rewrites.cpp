@@ -210,26 +210,17 @@ Words readNumberSounds(const Words& w) {
 
 Words joinSplitWays(const Words& w) {
   const auto way = [](const std::string& x) { return (isSaidDirection(x) || isDirection(x)) && x != "away"; };
-  const auto joinedAt = [&](std::size_t i) -> std::size_t {
-    for (std::size_t n = 3; n >= 2; --n) {
-      if (i + n > w.size() || way(w[i + n - 1])) continue;  // "a round", not "a left"
-      std::string whole;
-      for (std::size_t k = i; k < i + n; ++k) whole += w[k];
-      if (way(whole)) return n;
-    }
-    return 0;
+  const auto joined = [&](std::size_t i, std::size_t n) {
+    std::string whole;
+    for (std::size_t k = i; k < i + n; ++k) whole += w[k];
+    return whole;
   };
   Words out;
   for (std::size_t i = 0; i < w.size(); ++i) {
-    const std::size_t n = joinedAt(i);
-    if (n == 0) {
-      out.push_back(w[i]);
-      continue;
-    }
-    std::string whole;
-    for (std::size_t k = i; k < i + n; ++k) whole += w[k];
-    out.push_back(whole);
-    i += n - 1;
+    std::size_t n = 3;  // three words, then two ("anti clock wise", "a round"; not "a left")
+    while (n >= 2 && (i + n > w.size() || way(w[i + n - 1]) || !way(joined(i, n)))) --n;
+    out.push_back(n >= 2 ? joined(i, n) : w[i]);
+    if (n >= 2) i += n - 1;
   }
   return out;
 }
