@@ -85,7 +85,9 @@ TEST(Standardizer, TenThousandCharacterCommandIsCappedAndSaysSo) {
   EXPECT_TRUE(r.truncated);
   EXPECT_NE(r.message.find("truncated"), std::string::npos);
   EXPECT_LE(r.slots.size(), standardizer().options().max_words);
-  EXPECT_LT(ms, 50.0);
+  // The cap bounds the work: a guard against readings that grow past it, loose enough for the
+  // sanitizer build on a busy machine (speed is benchmarks/bench_dlm.cpp's to measure).
+  EXPECT_LT(ms, 1000.0);
 
   const auto blob = standardizer().standardize(std::string(10000, 'x'));
   EXPECT_EQ(blob.status, StandardizeStatus::kNotAMotion);

@@ -504,7 +504,10 @@ TEST(Standardizer, IsFastOnceWarm) {
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
                     (rounds * phrasings().size());
   EXPECT_GT(chars, 0u);
-  EXPECT_LT(us, 1000.0) << "mean " << us << " us per command";
+  // A guard against work per call that should be once per process (reading the pronouncing
+  // dictionary takes some 300 ms), loose enough for the sanitizer build on a busy machine; the
+  // speed itself is measured side by side in benchmarks/bench_dlm.cpp.
+  EXPECT_LT(us, 10000.0) << "mean " << us << " us per command";
   RecordProperty("mean_us_per_command", std::to_string(us));
 }
 
