@@ -74,8 +74,8 @@ bool isPlainDecimal(const std::string& word);
 /// quarter" tails. Nothing when no number starts at i.
 std::optional<ReadNumber> readNumber(const std::vector<std::string>& words, std::size_t i);
 
-/// "and a half" (+0.5) or "and a quarter" (+0.25) at words[i], added to `value`; returns the
-/// index after it, or i when there is none.
+/// "and a half" (+0.5), "and a quarter" (+0.25) or "and three quarters" (+0.75) at words[i], added to `value`; returns
+/// the index after it, or i when there is none.
 std::size_t readFractionTail(const std::vector<std::string>& words, std::size_t i, double& value);
 
 /// A quantity said without a number before a unit word (informal spellings included): "a

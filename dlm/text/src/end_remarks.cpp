@@ -82,13 +82,20 @@ bool isBe(const std::string& w) {
   return isOneOf(w, {"is", "am", "are", "was", "were"});
 }
 
-// "the fish are watching", "there is a good robot": a tail that says a form of "be" of its own
-// subject is a statement, not the motion's place ("to the door that is open" keeps its "to").
+// A verb a statement's subject says ("be", "have" or a modal): "my late husband would have loved
+// you".
+bool isAStatementsVerb(const std::string& w) {
+  return isBe(w) || isOneOf(w, {"has", "have", "had", "will", "would", "can", "could", "should", "might", "must"});
+}
+
+// "the fish are watching", "there is a good robot", "my late husband would have loved you": a
+// tail that says a verb of its own subject is a statement, not the motion's place ("to the door
+// that is open" keeps its "to").
 bool isAStatement(const Words& s, std::size_t from) {
   if (from >= s.size() ||
       (s[from] != "there" && !isOneOf(s[from], {"the", "a", "an", "my", "your", "this", "these", "those"})))
     return false;
-  return std::any_of(s.begin() + static_cast<std::ptrdiff_t>(from), s.end(), isBe);
+  return std::any_of(s.begin() + static_cast<std::ptrdiff_t>(from), s.end(), isAStatementsVerb);
 }
 
 // "turn right is that how it works", "go back 2 m, is that okay": a question asked after the

@@ -31,34 +31,61 @@ std::unordered_set<std::string> targets() {
   return t;
 }
 
-// word -> the target it sounds as (the first in the dictionary's order when several would).
-std::unordered_map<std::string, std::string> readSoundAlikes() {
-  std::unordered_map<std::string, std::string> out;
+// The dictionary read once: each target's sounds, and each other word's.
+struct SoundTable {
+  std::unordered_map<std::string, std::string> target_of_sound;
+  std::unordered_map<std::string, std::string> alikes;  // word -> the target it sounds as
+  std::unordered_multimap<std::string, std::string> sounds_of_word;
+};
+
+SoundTable readSoundTable() {
+  SoundTable table;
   std::ifstream file(S2T_PRONUNCIATION_DICTIONARY);
-  if (!file) return out;
+  if (!file) return table;
   const std::unordered_set<std::string> wanted = targets();
   std::vector<std::pair<std::string, std::string>> entries;
-  std::unordered_map<std::string, std::string> target_of_sound;
   std::string line, word, sound;
   while (std::getline(file, line)) {
     if (!readEntry(line, word, sound)) continue;
-    if (wanted.count(word)) target_of_sound.emplace(sound, word);
+    if (wanted.count(word)) table.target_of_sound.emplace(sound, word);
     entries.emplace_back(word, sound);
   }
+  // The first target in the dictionary's order wins when several would.
   for (const auto& [w, s] : entries) {
-    if (wanted.count(w) || w.find_first_not_of("abcdefghijklmnopqrstuvwxyz") != std::string::npos) continue;
-    if (const auto t = target_of_sound.find(s); t != target_of_sound.end()) out.emplace(w, t->second);
+    if (w.find_first_not_of("abcdefghijklmnopqrstuvwxyz") != std::string::npos) continue;
+    table.sounds_of_word.emplace(w, s);
+    if (wanted.count(w)) continue;
+    if (const auto t = table.target_of_sound.find(s); t != table.target_of_sound.end())
+      table.alikes.emplace(w, t->second);
   }
-  return out;
+  return table;
+}
+
+const SoundTable& soundTable() {
+  static const SoundTable table = readSoundTable();
+  return table;
 }
 
 }  // namespace
 
 std::optional<std::string> soundAlikeTarget(const std::string& w) {
-  static const std::unordered_map<std::string, std::string> alikes = readSoundAlikes();
+  const auto& alikes = soundTable().alikes;
   const auto it = alikes.find(w);
   if (it == alikes.end()) return std::nullopt;
   return it->second;
+}
+
+std::optional<std::string> soundAlikeOfPair(const std::string& first, const std::string& second) {
+  const SoundTable& table = soundTable();
+  const auto [a_begin, a_end] = table.sounds_of_word.equal_range(first);
+  const auto [b_begin, b_end] = table.sounds_of_word.equal_range(second);
+  for (auto a = a_begin; a != a_end; ++a) {
+    for (auto b = b_begin; b != b_end; ++b) {
+      if (const auto t = table.target_of_sound.find(a->second + " " + b->second); t != table.target_of_sound.end())
+        return t->second;
+    }
+  }
+  return std::nullopt;
 }
 
 std::optional<Mapping> soundAlike(const std::string& w, const Vocabulary& vocabulary) {

@@ -25,4 +25,8 @@ std::optional<Mapping> soundAlike(const std::string& w, const Vocabulary& vocabu
 /// before words are mapped (corrections.h); nothing when none.
 std::optional<std::string> soundAlikeTarget(const std::string& w);
 
+/// The target two words sound as when said together ("for word" -> "forward", "back words" ->
+/// "backwards"), as a recogniser splits one word it heard; nothing when none.
+std::optional<std::string> soundAlikeOfPair(const std::string& first, const std::string& second);
+
 }  // namespace s2t::dlm::text::detail

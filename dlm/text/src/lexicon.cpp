@@ -386,6 +386,8 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"without", "changing", "heading"}, {}},
         {{"without", "changing", "direction"}, {}},
         // The way the robot faces is ahead ("go a few feet in the direction you're facing").
+        {{"towards", "the", "front"}, {"forward"}},
+        {{"toward", "the", "front"}, {"forward"}},
         {{"in", "the", "direction", "you", "are", "facing"}, {"forward"}},
         {{"in", "the", "direction", "youre", "facing"}, {"forward"}},
         // The end of a part said as its own clause: "once you've done that", "when you're done".

@@ -7,7 +7,9 @@
 
 #include "dlm/text/spoken_numbers.h"
 #include "dlm/text/src/corrections.h"
+#include "dlm/text/src/homophones.h"
 #include "dlm/text/src/speeds.h"
+#include "dlm/text/src/spelling.h"
 
 namespace s2t::dlm::text::detail {
 
@@ -208,6 +210,31 @@ Words readNumberSounds(const Words& w) {
   return out;
 }
 
+Words readMisheardUnits(const Words& w) {
+  Words out = w;
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const bool counted = readDigits(w[i - 1]) || numberWord(w[i - 1]) != nullptr;
+    if (!counted || w[i].size() < 5 || readUnit(w[i]) || numberWord(w[i]) != nullptr) continue;
+    for (const auto& u : unitSpellings()) {
+      if (u.informal || u.word.size() < 5 || editDistance(w[i], u.word, 1) != 1) continue;
+      out[i] = u.word;
+      break;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// Two edits or fewer from a way of five letters or more ("forword", "backwords"): only such a
+// pair is looked up by its sound (the dictionary is read at the first look-up).
+bool spelledNearAWay(const std::string& joined) {
+  return std::any_of(directionList().begin(), directionList().end(),
+                     [&](const std::string& d) { return d.size() >= 5 && editDistance(joined, d, 2) <= 2; });
+}
+
+}  // namespace
+
 Words joinSplitWays(const Words& w) {
   const auto way = [](const std::string& x) { return (isSaidDirection(x) || isDirection(x)) && x != "away"; };
   const auto joined = [&](std::size_t i, std::size_t n) {
@@ -219,8 +246,19 @@ Words joinSplitWays(const Words& w) {
   for (std::size_t i = 0; i < w.size(); ++i) {
     std::size_t n = 3;  // three words, then two ("anti clock wise", "a round"; not "a left")
     while (n >= 2 && (i + n > w.size() || way(w[i + n - 1]) || !way(joined(i, n)))) --n;
-    out.push_back(n >= 2 ? joined(i, n) : w[i]);
-    if (n >= 2) i += n - 1;
+    if (n >= 2) {
+      out.push_back(joined(i, n));
+      i += n - 1;
+    } else if (const auto heard =
+                   i + 1 < w.size() && !way(w[i]) && !way(w[i + 1]) && !isFiller(w[i]) && spelledNearAWay(joined(i, 2))
+                       ? soundAlikeOfPair(w[i], w[i + 1])
+                       : std::nullopt;
+               heard && way(*heard)) {
+      out.push_back(*heard);
+      ++i;
+    } else {
+      out.push_back(w[i]);
+    }
   }
   return out;
 }
@@ -287,8 +325,8 @@ Words joinEmptyClauses(const Words& w) {
 }  // namespace
 
 Words cleanUp(const Words& words) {
-  const Words said = readAfterAsThen(
-      readReasons(readCorrections(readSpeedsAndDurations(readNumberSounds(readOpeningRight(joinSplitWays(words)))))));
+  const Words said = readAfterAsThen(readReasons(readCorrections(
+      readSpeedsAndDurations(readNumberSounds(readMisheardUnits(readOpeningRight(joinSplitWays(words))))))));
   const Words rewritten =
       applyRewrites(readModalRequests(joinEmptyClauses(applyRewrites(said, fillerRewrites()))), phraseRewrites());
   return readSmallAsAmount(

@@ -59,9 +59,16 @@ Words readInchAsVerb(const Words& words);
 /// number before it, is that number ("from five to ten metres" keeps its "to").
 Words readNumberSounds(const Words& words);
 
+/// "seventy five decrees": a word of five letters or more one edit from a unit's formal spelling,
+/// right after a number, is that unit (a recogniser's near miss, and a word WordNet knows, which
+/// spelling correction leaves alone).
+Words readMisheardUnits(const Words& words);
+
 /// "turn a round", "anti clock wise", "side ways", "be hind": a way a recogniser wrote as two or
 /// three words, said whole (never "a way": "find a way" is no "away"; never when the last word
-/// is a way of its own, "back left").
+/// is a way of its own, "back left"). Two words that sound as a way said together are that way
+/// ("for word", "back words": homophones.h), when neither is a way of its own and the first is
+/// no hesitation ("uh head" is the verb, not "ahead").
 Words joinSplitWays(const Words& words);
 
 /// "you can rotate right 75 degrees", "you must go back": "you" and a modal verb right before a

@@ -107,15 +107,21 @@ bool startsUnmarkedVerb(const Words& segment, const Words& w, std::size_t next) 
                              segment[segment.size() - 2] == Standardizer::kNumberToken && segment.back() == "m" &&
                              w[next] != "turn" && std::find(rest.begin(), rest.end(), "m") != rest.end() &&
                              std::find(rest.begin(), rest.end(), "deg") == rest.end();
-  if (!ended || std::none_of(segment.begin(), segment.end(), isMotionVerb) ||
-      (std::none_of(segment.begin(), segment.end(), isDirection) && !distance_only) || temporalLead(segment, 0) > 0)
-    return false;
   // A way said without how far, then a second verb of going, says that way again ("go straight
   // proceed for 1.5 m", "drive back-right advance 11.5 m"); a turn or a hold after it, or any verb
   // after a part with its amount or after a turn, is the next part.
   const bool amount = std::any_of(segment.begin(), segment.end(), [](const std::string& x) {
     return isOneOf(x, {Standardizer::kNumberToken, "little", "bit", "slightly", "few", "couple"});
   });
+  // "a little bit back shift leftwards": a small amount and its way are a part with no verb.
+  const bool small_way =
+      isDirection(segment.back()) && std::all_of(segment.begin(), segment.end() - 1, [](const std::string& x) {
+        return isOneOf(x, {"a", "little", "bit", "slightly", "more"});
+      });
+  const bool verb = std::any_of(segment.begin(), segment.end(), isMotionVerb) || small_way;
+  if (!ended || !verb || (std::none_of(segment.begin(), segment.end(), isDirection) && !distance_only) ||
+      temporalLead(segment, 0) > 0)
+    return false;
   // A verb with nothing after it in its clause is no part ("... 150 degrees okay turn": a
   // recogniser's "erm"), and a turn after a way said without how far needs its own side ("wheel
   // left turn forty five degrees" is the recogniser's "through", "proceed right turn 5.5 m" its
@@ -451,8 +457,14 @@ std::vector<Part> cutParts(const Words& w) {
                         (endsTemporalClause(parts.back().words, w[i]) && !startsTurnNoun(w, i));
     const bool unmarked = (startsUnmarkedVerb(parts.back().words, w, i) && !startsTurnNoun(w, i)) ||
                           startsUnmarkedMotionAfterTurn(parts.back().words, w, i);
-    if (skip == 0 && (clause || unmarked || (startsCaution(w, i) && !parts.back().words.empty()))) parts.emplace_back();
-    if (skip == 0 && (w[i] == "," || w[i] == "and") &&
+    // "dont knock the pots reverse straight back": a caution said to its object ends at the next
+    // verb of motion (a recogniser writes no comma).
+    const Words& part = parts.back().words;
+    const bool after_caution =
+        cautions(part) && part.size() >= 4 && isMotionVerb(w[i]) && !isMotionVerb(part.back()) && part.back() != "to";
+    if (skip == 0 && (clause || unmarked || after_caution || (startsCaution(w, i) && !part.empty())))
+      parts.emplace_back();
+    if (skip == 0 && isOneOf(w[i], {",", "and", "next"}) &&
         (startsNewDirection(parts.back().words, w, i + 1) || startsMotionAfterTurn(parts.back().words, w, i + 1)))
       skip = 1;
     if (skip > 0) {

@@ -259,6 +259,10 @@ std::size_t readFractionTail(const Words& w, std::size_t i, double& value) {
     value += 0.25;
     return i + 3;
   }
+  if (matchesAt(w, i, {"and", "three", "quarters"}) || matchesAt(w, i, {"and", "three", "quarter"})) {
+    value += 0.75;
+    return i + 3;
+  }
   return i;
 }
 

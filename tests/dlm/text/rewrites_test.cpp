@@ -234,6 +234,16 @@ TEST(Standardizer, ANumberSaidAsItSoundsBeforeAUnitAndARequestWithAModal) {
   same("go two yards to your left once youve done that pivot to the right",
        "go two yards to your left then pivot to the right");
   same("can you hear me not you the robot robot make a left turn", "make a left turn");
+  // Two words that sound as a way together; a hesitation before a verb is no part of one.
+  same("a little more for word", "a little more forward");
+  same("move for word two meters", "move forward two meters");
+  same("uh head four feet to the left", "head four feet to the left");
+  same("take a step forward", "take a step forward");
+  // A recogniser's near miss of a unit after a number, and three quarters after a whole.
+  same("seventy five decrees to the left turning on the spot", "seventy five degrees to the left turning on the spot");
+  same("drive one and three quarters metres to your left", "drive 1.75 metres to your left");
+  same("roll one and three quarters meters in reverse", "roll 1.75 meters in reverse");
+  same("Mvoe 5.5 meters towards the front.", "move 5.5 meters forward");
 }
 
 TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {

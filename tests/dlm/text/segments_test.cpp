@@ -432,6 +432,17 @@ TEST(Standardizer, ATailAfterThePartsMotionThatSaysNothingOfItIsARemark) {
   EXPECT_EQ(standardizer().standardize("take a step forward").text, "take a step forward");
   EXPECT_EQ(standardizer().standardize("I'm parked behind you and to your left, about 4 metres").text,
             "move diagonally back left <num> m");
+  // A statement said with a modal verb of its own subject; a caution said to its object ends at
+  // the next verb (no comma from a recogniser); "next" before a way is the sequence's.
+  same("make a right turn my late husband would have loved you", "make a right turn");
+  same("dont knock the pots reverse straight back seven and a half metres", "reverse straight back 7.5 metres");
+  EXPECT_EQ(standardizer().standardize("veer slightly right next go left half a meter").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("veer slightly right next role left half a meter").segments.size(), 2u);
+  EXPECT_EQ(standardizer().standardize("go next to the table").status, StandardizeStatus::kUnplacedGoal);
+  // A small amount and its way with no verb are a part; a place stated with its distance is not.
+  EXPECT_EQ(standardizer().standardize("a little bit back shift leftwards one point two metres").segments.size(), 2u);
+  EXPECT_EQ(
+      standardizer().standardize("i am on your left three quarters of a meter away come over now").segments.size(), 1u);
 }
 
 }  // namespace
