@@ -52,9 +52,19 @@ std::size_t correctionMarkAt(const Words& w, std::size_t i) {
                               Words{"let", "me", "rephrase"},
                               Words{"let", "me", "try", "again"},
                               Words{"hang", "on"},
+                              Words{"hold", "on"},
                               Words{"forget", "that"},
                               Words{"never", "mind"},
                               Words{"cancel", "that"},
+                              Words{"i", "have", "changed", "my", "mind"},
+                              Words{"i", "changed", "my", "mind"},
+                              Words{"change", "of", "plan"},
+                              Words{"better", "idea"},
+                              Words{"on", "reflection"},
+                              Words{"on", "second", "thought"},
+                              Words{"on", "second", "thoughts"},
+                              Words{"silly", "me"},
+                              Words{"but", "actually"},
                               Words{","},
                               Words{"uh"},
                               Words{"um"},
@@ -108,7 +118,7 @@ std::optional<std::pair<std::size_t, std::size_t>> lastNumberBefore(const Words&
 // retreat 0.8 m.", "Wait, no. Make a turn to the right.").
 bool opensASentence(const std::string& mark) {
   return isOneOf(mark, {"no", "sorry", "actually", "i", "wait", "correction", "oops", "nope", "scratch", "forget",
-                        "let", "hang", "cancel"});
+                        "let", "hang", "hold", "cancel", "change", "better", "on", "silly"});
 }
 
 // A verb at w[r]: one of motion, or a word a way or a number follows ("cut diagonally

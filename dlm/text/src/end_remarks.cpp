@@ -98,7 +98,7 @@ bool isAStatement(const Words& s, std::size_t from) {
   return std::any_of(s.begin() + static_cast<std::ptrdiff_t>(from), s.end(), isAStatementsVerb);
 }
 
-// "turn right is that how it works", "go back 2 m, is that okay": a question asked after the
+// "turn right is that how it works", "go back 2 m, is that okay", "can we play later": a question asked after the
 // motion (a form of "be" or "do" before its subject), cut where it opens; how many words stay.
 std::size_t beforeAQuestion(const Words& s) {
   bool motion = false;
@@ -106,6 +106,8 @@ std::size_t beforeAQuestion(const Words& s) {
     if (motion && isOneOf(s[i], {"is", "are", "was", "does", "did"}) &&
         isOneOf(s[i + 1], {"that", "this", "it", "there", "everything"}))
       return i;
+    // "turn a little bit left can we play hide and seek later": a question of the speaker's own.
+    if (motion && isOneOf(s[i], {"can", "could", "shall", "will"}) && isOneOf(s[i + 1], {"we", "i"})) return i;
     motion = motion || isOfTheMotion(s[i]);
   }
   return s.size();

@@ -22,30 +22,30 @@ const std::unordered_set<std::string>& directionWords() {
 // that it is never "corrected" into something else).
 const Words& otherKnownWords() {
   static const Words w = [] {
-    Words v = {
-        // implicit goals and function words
-        "i", "am", "me", "my", "you", "your", "we", "us", "is", "are", "be", "the", "a", "an", "to", "of", "on", "in",
-        "at", "from", "over", "here", "there", "it", "them", "this", "that", "standing", "stand", "sit", "sitting",
-        "waiting", "object", "dock", "door", "wall", "position", "place", "spot", "side", "way", "where", "near",
-        "next", "beside", "by", "with", "for", "location", "target", "goal", "charger", "station", "person", "me", "up",
-        "down", "all", "again", "once", "twice", "times", "full", "circle", "angle", "what", "where", "and", "or",
-        // vague quantities
-        "little", "bit", "slightly", "couple", "few", "several", "tad", "tiny", "small", "some", "more", "further",
-        "much", "lot", "quite", "very", "less", "same", "half", "quarter", "about", "around", "approximately",
-        "roughly",
-        // negation and sequences
-        "do", "not", "no", "don't", "then", "after", "afterwards", "afterward", "finally", "first", "followed", "which",
-        "make", "take", "before", "when", "have"};
+    Words v = {// implicit goals and function words
+               "i", "am", "me", "my", "you", "your", "we", "us", "is", "are", "be", "the", "a", "an", "to", "of", "on",
+               "in", "at", "from", "over", "here", "there", "it", "them", "this", "that", "these", "those", "standing",
+               "stand", "sit", "sitting", "waiting", "object", "dock", "door", "wall", "position", "place", "spot",
+               "side", "way", "where", "near", "next", "beside", "by", "with", "for", "location", "target", "goal",
+               "charger", "station", "person", "me", "up", "down", "all", "again", "once", "twice", "times", "full",
+               "circle", "angle", "what", "where", "and", "or",
+               // vague quantities
+               "little", "bit", "slightly", "couple", "few", "several", "tad", "tiny", "small", "some", "more",
+               "further", "much", "lot", "quite", "very", "less", "same", "half", "quarter", "about", "around",
+               "approximately", "roughly",
+               // negation and sequences
+               "do", "not", "no", "don't", "then", "after", "afterwards", "afterward", "finally", "first", "followed",
+               "which", "make", "take", "before", "when", "have"};
     // number words
     v.insert(v.end(), numberWordList().begin(), numberWordList().end());
     v.push_back("point");
     // filler (known so it is recognised, then removed)
     for (const char* f :
-         {"um",     "umm",    "uh",    "uhh",    "er",    "erm",  "hmm",     "ah",    "eh",       "oh",
-          "please", "pls",    "plz",   "kindly", "okay",  "ok",   "alright", "hey",   "hi",       "hello",
-          "robot",  "thanks", "thank", "could",  "would", "can",  "will",    "want",  "like",     "need",
-          "so",     "well",   "just",  "only",   "now",   "yeah", "yes",     "sure",  "actually", "basically",
-          "buddy",  "let",    "if",    "when",   "ready", "mind", "good",    "great", "sorry",    "excuse"}) {
+         {"um",    "umm",   "uh",     "uhh",   "er",    "erm",      "hmm",       "ah",    "eh",    "oh",    "please",
+          "pls",   "plz",   "kindly", "okay",  "ok",    "alright",  "hey",       "hi",    "hello", "robot", "thanks",
+          "thank", "could", "would",  "can",   "will",  "want",     "like",      "need",  "so",    "well",  "just",
+          "only",  "now",   "yeah",   "yes",   "sure",  "actually", "basically", "buddy", "let",   "if",    "when",
+          "ready", "mind",  "good",   "great", "sorry", "excuse",   "should",    "must",  "shall", "might"}) {
       v.push_back(f);
     }
     return v;
@@ -157,6 +157,28 @@ const std::vector<Rewrite>& fillerRewrites() {
         {{"i", "think"}, {}},
         {{"in", "a", "rush"}, {}},
         {{"in", "a", "hurry"}, {}},
+        // "try and back off a smidge": the attempt asked for is the motion.
+        {{"try", "and"}, {}},
+        // Urging and praise say nothing of the motion ("hurry" is WordNet's going, "work" its
+        // "go": "oh, and nice work yesterday" went 0.75 m).
+        {{"hurry", "up"}, {}},
+        {{"chop", "chop"}, {}},
+        {{"nice", "work"}, {}},
+        {{"good", "work"}, {}},
+        {{"great", "work"}, {}},
+        {{"nice", "job"}, {}},
+        {{"good", "job"}, {}},
+        {{"great", "job"}, {}},
+        {{"well", "done"}, {}},
+        // A remark that opens a sentence of its own ("before i forget, your battery light is
+        // on"; "by the way your wheels squeak"): not the order of a part ("before").
+        {{"before", "i", "forget"}, {kBoundary}},
+        {{"by", "the", "way"}, {kBoundary}},
+        {{"acknowledge", "and", "execute"}, {}},
+        {{"i", "do", "apologise"}, {}},
+        {{"i", "do", "apologize"}, {}},
+        {{"for", "the", "bother"}, {}},
+        {{"sorry", "to", "bother", "you"}, {}},
         {{"or", "so"}, {}},
         {{"or", "thereabouts"}, {}},
         {{"or", "something"}, {}},
@@ -308,8 +330,9 @@ const std::vector<Rewrite>& phraseRewrites() {
         // A corner named by its sides is that diagonal ("toward the back left corner").
         {{"left", "corner"}, {"left"}},
         {{"right", "corner"}, {"right"}},
-        // A place found is a place that is: "you'll find the cooler 9 m to your right".
-        {{"you", "will", "find"}, {"there", "is"}},
+        // A place found is a place that is: "you'll find the cooler 9 m to your right", said as a
+        // sentence of its own ("... these things are everywhere now anyway you'll find ...").
+        {{"you", "will", "find"}, {kBoundary, "there", "is"}},
         // Where the speaker is, said from them: "over here" adds nothing, "from you" is "away".
         {{"i", "am", "over", "here"}, {"i", "am"}},
         {{"from", "you"}, {"away"}},
@@ -389,12 +412,9 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"towards", "the", "front"}, {"forward"}},
         {{"toward", "the", "front"}, {"forward"}},
         {{"in", "the", "direction", "you", "are", "facing"}, {"forward"}},
-        {{"in", "the", "direction", "youre", "facing"}, {"forward"}},
         // The end of a part said as its own clause: "once you've done that", "when you're done".
         {{"once", "you", "have", "done", "that"}, {"then"}},
-        {{"once", "youve", "done", "that"}, {"then"}},
         {{"when", "you", "are", "done"}, {"then"}},
-        {{"when", "youre", "done"}, {"then"}},
         // "proceed 4 meters from there": from where the last part ended, as every part runs.
         {{"from", "there"}, {}},
         {{"from", "here"}, {}},
@@ -414,8 +434,11 @@ const std::vector<Rewrite>& phraseRewrites() {
         {{"barely"}, {"slightly"}},
         // Where the person is: one wording for the goal phrases.
         {{"my", "position", "is"}, {"i", "am"}},
-        {{"you", "will", "find", "me"}, {"i", "am"}},
-        {{"you", "can", "find", "me"}, {"i", "am"}},
+        {{"you", "will", "find", "me"}, {kBoundary, "i", "am"}},
+        {{"you", "can", "find", "me"}, {kBoundary, "i", "am"}},
+        {{"meet", "me"}, {"i", "am"}},
+        {{"is", "located"}, {"is"}},
+        {{"are", "located"}, {"are"}},
         {{"object", "sit"}, {"object", "is"}},
         // Typed as people chat: "scoot forward a lil", "on ur right" (your), "ur in the way"
         // (you are).
@@ -430,25 +453,18 @@ const std::vector<Rewrite>& phraseRewrites() {
         // Typed short: "fwd 2m", "diag right", "im behind u", "turn l", "rotate cw 90" (a lone "u"
         // stays unknown: the recogniser says it for the "u" of "u-turn" before a misheard word).
         {{"fwd"}, {"forward"}},
+        // Zero said the British way ("nought point six metres").
+        {{"nought"}, {"zero"}},
+        {{"naught"}, {"zero"}},
+        // "can u turn left": a chatted "you" before a turn to a side is no u-turn; a
+        // recogniser's u-turn ("do a u tern").
+        {{"u", "turn", "left"}, {"you", "turn", "left"}},
+        {{"u", "turn", "right"}, {"you", "turn", "right"}},
+        {{"u", "tern"}, {"turn", "around"}},
+        // "in reverse" after its "reverse" was mapped ("ten meters in revrse").
+        {{"in", "move", "back"}, {"back"}},
         {{"fwds"}, {"forward"}},
         {{"diag"}, {"diagonally"}},
-        {{"im"}, {"i", "am"}},
-        // Contractions as a recogniser writes them, with no apostrophe ("its a couple of meters
-        // behind you", "dont go left"); "were", "well", "id" and "ill" are words of their own, and
-        // "theyre" is read by its spelling ("there": "they" would be read "them").
-        {{"its"}, {"it", "is"}},
-        {{"ive"}, {"i", "have"}},
-        {{"youve"}, {"you", "have"}},
-        {{"youre"}, {"you", "are"}},
-        {{"thats"}, {"that", "is"}},
-        {{"theres"}, {"there", "is"}},
-        {{"youll"}, {"you", "will"}},
-        {{"dont"}, {"do", "not"}},
-        {{"doesnt"}, {"does", "not"}},
-        {{"cant"}, {"can", "not"}},
-        {{"wont"}, {"will", "not"}},
-        {{"isnt"}, {"is", "not"}},
-        {{"arent"}, {"are", "not"}},
         {{"cw"}, {"clockwise"}},
         {{"ccw"}, {"counterclockwise"}},
         {{"turn", "l"}, {"turn", "left"}},

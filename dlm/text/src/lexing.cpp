@@ -277,7 +277,20 @@ void expandContraction(const std::string& w, Words& out) {
       {"don't", {"do", "not"}},     {"can't", {"can", "not"}}, {"won't", {"will", "not"}}, {"let's", {"let", "us"}},
       {"i'm", {"i", "am"}},         {"it's", {"it", "is"}},    {"that's", {"that", "is"}}, {"what's", {"what", "is"}},
       {"there's", {"there", "is"}}, {"here's", {"here", "is"}}};
+  // As a recogniser writes them, with no apostrophe ("its a couple of meters behind you", "dont
+  // go left", "youll find me ..."): read here, before any phrase, so that a phrase of the full
+  // form matches ("you will find me"). "were", "well", "id" and "ill" are words of their own,
+  // and "theyre" is read by its spelling ("there": "they" would be read "them").
+  static const std::unordered_map<std::string, Words> unmarked = {
+      {"im", {"i", "am"}},       {"its", {"it", "is"}},       {"ive", {"i", "have"}},      {"youve", {"you", "have"}},
+      {"youre", {"you", "are"}}, {"thats", {"that", "is"}},   {"theres", {"there", "is"}}, {"youll", {"you", "will"}},
+      {"dont", {"do", "not"}},   {"doesnt", {"does", "not"}}, {"cant", {"can", "not"}},    {"wont", {"will", "not"}},
+      {"isnt", {"is", "not"}},   {"arent", {"are", "not"}}};
   if (w.find('\'') == std::string::npos) {
+    if (auto it = unmarked.find(w); it != unmarked.end()) {
+      out.insert(out.end(), it->second.begin(), it->second.end());
+      return;
+    }
     out.push_back(w);
     return;
   }

@@ -124,7 +124,7 @@ std::optional<std::pair<double, std::size_t>> vagueMetresAt(const Words& s, std:
 
 // A way of a clause of place: "straight" before "ahead" only says it is straight ahead.
 bool isWayOfAPlace(const Words& s, std::size_t i) {
-  return isDirection(s[i]) && !(s[i] == "straight" && i + 1 < s.size() && isFront(s[i + 1]));
+  return isDirection(s[i]) && s[i] != "away" && !(s[i] == "straight" && i + 1 < s.size() && isFront(s[i + 1]));
 }
 
 struct Offset {
@@ -151,10 +151,17 @@ std::optional<TwoOffsets> twoOffsetsAfter(const Words& s, std::size_t from, cons
   }
   if (said.size() != 2 || k != slots.size()) return std::nullopt;
   // The way said after each number; else the last one before it of the axis the other's is not
-  // ("behind you on the left: 0.5 m, 1.5 m to the left": behind).
+  // ("behind you on the left: 0.5 m, 1.5 m to the left": behind). A number said "by" a way or
+  // "away" from it is that way's, said before it ("in front of you by 0.8 m", "on your right,
+  // 0.3 m away").
+  const auto saidOfTheWayBefore = [&](const Offset& o) {
+    return (o.first > 0 && s[o.first - 1] == "by") || matchesAt(s, o.end, {"m", "away"}) ||
+           matchesAt(s, o.end, {"away"});
+  };
   std::optional<std::size_t> ways[2];
   for (std::size_t q = 0; q < 2; ++q)
-    for (std::size_t i = said[q].end; i < (q == 0 ? said[1].first : s.size()) && !ways[q]; ++i)
+    for (std::size_t i = said[q].end;
+         i < (q == 0 ? said[1].first : s.size()) && !ways[q] && !saidOfTheWayBefore(said[q]); ++i)
       if (isWayOfAPlace(s, i)) ways[q] = i;
   const auto sideways = [&](std::size_t i) { return isSide(s[i]); };
   for (std::size_t q = 0; q < 2; ++q) {

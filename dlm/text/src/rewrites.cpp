@@ -263,12 +263,24 @@ Words joinSplitWays(const Words& w) {
   return out;
 }
 
+Words readDoneDistances(const Words& w) {
+  Words out = w;
+  for (std::size_t i = 0; i + 2 < w.size(); ++i) {
+    if (!isOneOf(w[i], {"do", "cover"})) continue;
+    const auto n = readNumber(w, i + 1);
+    const auto unit = n && n->end < w.size() ? readUnit(w[n->end]) : std::nullopt;
+    if (!unit || unitInfo(*unit).kind == QuantityKind::kCount) continue;
+    out[i] = unitInfo(*unit).kind == QuantityKind::kAngle ? "turn" : "move";
+  }
+  return out;
+}
+
 Words readModalRequests(const Words& w) {
   Words out;
   for (std::size_t i = 0; i < w.size(); ++i) {
     const bool request = w[i] == "you" && i + 2 < w.size() &&
                          isOneOf(w[i + 1], {"can", "could", "may", "might", "should", "must", "will", "would"}) &&
-                         (isSaidVerb(w[i + 2]) || w[i + 2] == "back");
+                         (isSaidVerb(w[i + 2]) || isOneOf(w[i + 2], {"back", "give", "make", "take", "do", "a", "an"}));
     if (request) {
       ++i;
       continue;
@@ -329,8 +341,8 @@ Words cleanUp(const Words& words) {
       readSpeedsAndDurations(readNumberSounds(readMisheardUnits(readOpeningRight(joinSplitWays(words))))))));
   const Words rewritten =
       applyRewrites(readModalRequests(joinEmptyClauses(applyRewrites(said, fillerRewrites()))), phraseRewrites());
-  return readSmallAsAmount(
-      readInchAsVerb(readVagueCounts(dropIntensifiers(readTurnFractions(readHalfTurns(rewritten))))));
+  return readSmallAsAmount(readInchAsVerb(
+      readVagueCounts(dropIntensifiers(readTurnFractions(readHalfTurns(readDoneDistances(rewritten)))))));
 }
 
 Words collapseRepeats(const Words& w) {

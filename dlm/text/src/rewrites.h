@@ -64,6 +64,10 @@ Words readNumberSounds(const Words& words);
 /// spelling correction leaves alone).
 Words readMisheardUnits(const Words& words);
 
+/// "finally, do five metres", "cover nought point six metres", "do ninety degrees left": a verb
+/// of doing or covering with a length after it is the going, with an angle the turn.
+Words readDoneDistances(const Words& words);
+
 /// "turn a round", "anti clock wise", "side ways", "be hind": a way a recogniser wrote as two or
 /// three words, said whole (never "a way": "find a way" is no "away"; never when the last word
 /// is a way of its own, "back left"). Two words that sound as a way said together are that way
@@ -71,8 +75,9 @@ Words readMisheardUnits(const Words& words);
 /// no hesitation ("uh head" is the verb, not "ahead").
 Words joinSplitWays(const Words& words);
 
-/// "you can rotate right 75 degrees", "you must go back": "you" and a modal verb right before a
-/// verb of motion is a request's framing, as "can you" is.
+/// "you can rotate right 75 degrees", "you must go back", "you should give me a 30 degree turn"
+/// ("give me" is dropped before): "you" and a modal verb right before a verb of motion, of doing
+/// or giving, or the turn said as a noun, is a request's framing, as "can you" is.
 Words readModalRequests(const Words& words);
 
 /// "small" said of how far, not of a thing ("you go forward, only small", "turn small to the

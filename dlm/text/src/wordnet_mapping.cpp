@@ -121,6 +121,12 @@ std::optional<Mapping> directionByNounOrAdjective(const std::string& w, const Vo
   const auto rel = wn.relate(
       w, [&](const std::string& s) { return spatial.count(vocabulary.canonicalOf(s)) > 0; }, o);
   if (!rel) return std::nullopt;
+  // The sense shared must be one of the direction's own first four too: "ripe" shares right's
+  // thirteenth of fourteen ("the time is ripe"), "rear" back's second and third.
+  const auto own = wn.senses(w, rel->pos, o.max_senses);
+  const auto theirs = wn.senses(rel->known, rel->pos, 4);
+  const auto shared = [&](const WordSense& t) { return t.id == own[rel->sense].id; };
+  if (rel->sense >= own.size() || std::none_of(theirs.begin(), theirs.end(), shared)) return std::nullopt;
   return vocabulary.knownWord(rel->known, WordChange::Method::kSynonym, true);
 }
 

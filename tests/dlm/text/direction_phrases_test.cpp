@@ -327,6 +327,24 @@ TEST(Standardizer, APlaceByTwoOffsetsIsTheTurnToFaceItAndTheDriveAhead) {
   EXPECT_NEAR(restated.slots[0].value, std::atan2(1.5, -0.5), 1e-9);
   EXPECT_EQ(standardizer().standardize("I'm behind you: 2 m ahead, 1 m to your left").segments.size(),
             1u);  // disagrees
+  // A number said "by" its way or "away" from it is the way's said before it; "meet me" and a
+  // place found in a sentence after talk.
+  const auto by = standardizer().standardize("I'm in front of you by 0.8 meters and to your right by four meters.");
+  ASSERT_EQ(by.slots.size(), 2u);
+  EXPECT_NEAR(by.slots[0].value, std::atan2(4.0, 0.8), 1e-9);
+  const auto away =
+      standardizer().standardize("the wax pot is 3.5 meters ahead of you and on your left, 1/2 meters away");
+  ASSERT_EQ(away.slots.size(), 2u);
+  EXPECT_NEAR(away.slots[0].value, std::atan2(0.5, 3.5), 1e-9);
+  const auto meet =
+      standardizer().standardize("Meet me roughly 150 centimetres behind your back and 0.4 metres on your left");
+  ASSERT_EQ(meet.slots.size(), 2u);
+  EXPECT_NEAR(meet.slots[0].value, std::atan2(0.4, -1.5), 1e-9);
+  EXPECT_EQ(standardizer()
+                .standardize("i was just saying that these things are everywhere now anyway youll find the scale five "
+                             "metres ahead of you and three meters to the write")
+                .segments.front(),
+            "turn right <num> deg");
 }
 
 TEST(Standardizer, ATranslationWiderOrFartherThanThePreciseOnesIsTheTurnToFaceItAndTheDrive) {

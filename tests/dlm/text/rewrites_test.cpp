@@ -143,6 +143,18 @@ TEST(Standardizer, ACorrectionIsWhatThePersonFinallyMeant) {
   same("turn around, then go forward, sorry, go right, one metre", "turn around, then go right one metre");
   same("go forward 2 m, no, right 3 m", "right 3 m");  // a direction with its own number says the part again
   same("move back 2 m, actually 3 m", "move back 3 m");
+  // Marks of a mind changed, said in a sentence of its own or beside the part.
+  same("roll a couple of meters to your left. actually, i've changed my mind: go 2 yd to your left",
+       "go 2 yd to your left");
+  same("take yourself two yards to the right no silly me travel half a meter to the rite",
+       "travel half a meter to the right");
+  same("I was going to say do a 135 degree turn anti-clockwise, but actually spin forty degrees left!",
+       "spin forty degrees left");
+  same("Cross 250 centimetres to the right. Hmm, no, better idea: move right 200 cm.", "move right 200 cm");
+  same("do a hundred and sixty degree turn counter clockwise hmm on reflection turn to your left by twenty degrees",
+       "turn to your left by twenty degrees");
+  same("keep going forward for 6 ft... no, hold on, I mean 3.5 metres straight ahead instead",
+       "keep going forward for 3.5 metres straight ahead");
   // A mark with nothing before it, or before anything but a direction, a number or a verb, is talk.
   same("no, go left", "go left");
   same("sorry, could you go left 2 m", "could you go left 2 m");
@@ -244,6 +256,27 @@ TEST(Standardizer, ANumberSaidAsItSoundsBeforeAUnitAndARequestWithAModal) {
   same("drive one and three quarters metres to your left", "drive 1.75 metres to your left");
   same("roll one and three quarters meters in reverse", "roll 1.75 meters in reverse");
   same("Mvoe 5.5 meters towards the front.", "move 5.5 meters forward");
+}
+
+TEST(Standardizer, UrgingPraiseAndRequestsSayNothingOfTheMotion) {
+  const auto same = test_support::expectSameReading;
+  same("turn left. Oh, and nice work yesterday.", "turn left");
+  same("Hurry up! Ease a little to the left!", "ease a little to the left");
+  same("The apples are nearly ripe. Hold your position.", "hold your position");  // "ripe" is no "right"
+  EXPECT_EQ(standardizer().standardize("drive two metres to the rear").text, "move <num> m to the back");
+  same("you should give me a thirty degree turn to the left", "make a thirty degree turn to the left");
+  same("If you would be so good, try and back off a smidge.", "back off a smidge");
+  same("i do apologise for the bother could you head right for a metre and a half", "head right for 1.5 metres");
+  same("robot acknowledge and execute pivot left eighty degrees", "pivot left eighty degrees");
+  // A length or an angle done or covered is the going or the turn; zero said as "nought".
+  same("Finally, do five metres.", "move five metres");
+  same("cover nought point six metres", "move 0.6 metres");
+  same("do ninety degrees to the left", "turn ninety degrees to the left");
+  // A chatted "u" before a turn to a side, a recogniser's u-turn, a reverse gear mapped.
+  same("can u turn left", "turn left");
+  same("next do a u tern", "turn around");
+  same("Drive ten meters in revrse.", "drive ten meters back");
+  same("sorry robot youll find me zero point four metres back from you", "i am 0.4 metres behind you");
 }
 
 TEST(Standardizer, WaysSaidAsADirectionOrABearingAndHeadingsKept) {

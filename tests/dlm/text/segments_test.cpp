@@ -443,6 +443,10 @@ TEST(Standardizer, ATailAfterThePartsMotionThatSaysNothingOfItIsARemark) {
   EXPECT_EQ(standardizer().standardize("a little bit back shift leftwards one point two metres").segments.size(), 2u);
   EXPECT_EQ(
       standardizer().standardize("i am on your left three quarters of a meter away come over now").segments.size(), 1u);
+  // Asides that open a sentence of their own, and a question of the speaker's after the motion.
+  same("before i forget your battery light is on so swivel sixty degrees to the right by the way your wheels squeak",
+       "swivel sixty degrees to the right");
+  same("turn left can i go home now", "turn left");
 }
 
 }  // namespace
