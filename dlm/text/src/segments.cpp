@@ -252,9 +252,15 @@ bool urges(const Words& segment) {
 
 void dropCautions(std::vector<Part>& parts) {
   const auto caution = [](const Part& p) { return cautions(p.words); };
-  // Only beside a part that moves: "no no, don't move, stay there" is the hold.
-  if (std::none_of(parts.begin(), parts.end(), [&](const Part& p) { return !caution(p) && hasMotionMeaning(p.words); }))
+  // Only beside a part that moves: "no no, don't move, stay there" is the hold. Alone, a motion
+  // said not to be done is the hold too ("don't turn right", "never go back" turned and went):
+  // COMMANDS.md's empty motion, in the hold's trained words.
+  if (std::none_of(parts.begin(), parts.end(),
+                   [&](const Part& p) { return !caution(p) && hasMotionMeaning(p.words); })) {
+    for (Part& p : parts)
+      if (caution(p) && hasMotionMeaning(p.words)) p.words = {"do", "not", "move"};
     return;
+  }
   parts.erase(std::remove_if(parts.begin(), parts.end(), caution), parts.end());
 }
 

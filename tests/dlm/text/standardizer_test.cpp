@@ -158,7 +158,7 @@ const std::vector<Phrasing>& phrasings() {
       {"continue forward 2 meters", "continue forward <num> m", {{2, "m"}}},
       {"could you turn right", "turn right", {}},
       {"do a u-turn", "turn around", {}},
-      {"do not turn", "do not turn", {}},
+      {"do not turn", "do not move", {}},  // the hold in its trained words
       {"don't go", "do not move", {}},
       {"drive forward", "move forward", {}},
       {"erm, hmm, go back", "move back", {}},
