@@ -34,8 +34,8 @@ const Words& otherKnownWords() {
                "further", "much", "lot", "quite", "very", "less", "same", "half", "quarter", "about", "around",
                "approximately", "roughly",
                // negation and sequences
-               "do", "not", "no", "never", "don't", "then", "after", "afterwards", "afterward", "finally", "first",
-               "followed", "which", "make", "take", "before", "when", "have"};
+               "do", "not", "no", "don't", "then", "after", "afterwards", "afterward", "finally", "first", "followed",
+               "which", "make", "take", "before", "when", "have"};
     // number words
     v.insert(v.end(), numberWordList().begin(), numberWordList().end());
     v.push_back("point");
